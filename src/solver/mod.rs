@@ -1,0 +1,9 @@
+//! The equilibrium solve: one sample (docs/model.md §5) and one gait cycle.
+
+pub mod cycle;
+pub mod patella;
+pub mod roots;
+pub mod sample;
+
+pub use cycle::{CycleSolution, solve_cycle};
+pub use sample::{Equilibrium, Infeasibility, SampleProblem, SampleSolution, Status};

@@ -1,0 +1,218 @@
+//! The inner step of the solve (docs/model.md §5.1): the massless patella is a
+//! three-force member, so its equilibrium alone fixes the tendon's direction for
+//! a given femur pose. The unknown is the contact position `s` on the posterior
+//! face, measured from the apex end.
+
+use crate::geometry::{Vec2, cross, perp};
+
+/// The tendon may point at most this far from the tibial axis (docs/model.md §5.1).
+pub const MAX_TENDON_ANGLE_RAD: f64 = std::f64::consts::FRAC_PI_3;
+
+/// The patellofemoral problem for one femur pose, all in T.
+#[derive(Debug, Clone, Copy)]
+pub struct PatellaProblem {
+    pub groove_centre: Vec2,
+    pub groove_radius: f64,
+    pub thickness: f64,
+    pub height: f64,
+    pub tuberosity: Vec2,
+    pub tendon_length: f64,
+    pub quadriceps_origins: [Vec2; 2],
+    pub quadriceps_weights: [f64; 2],
+}
+
+/// The patella placed for one contact position `s`, with the force ratios its
+/// equilibrium gives per unit tendon tension.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PatellaState {
+    pub s: f64,
+    /// A: the anterior apex vertex, where the tendon attaches.
+    pub apex: Vec2,
+    /// Unit tendon direction from the tuberosity to A.
+    pub tendon_dir: Vec2,
+    /// `e_p`: unit normal of the posterior face, pointing to the femur.
+    pub face_normal: Vec2,
+    /// The patellofemoral contact point.
+    pub contact: Vec2,
+    /// B: the middle of the base, where the quadriceps attach.
+    pub base: Vec2,
+    /// `q = Σ w_k û_k`, the quadriceps resultant per unit quadriceps force.
+    pub quadriceps_dir: Vec2,
+    /// `G(s)`: the patella's moment balance; zero at equilibrium.
+    pub residual: f64,
+}
+
+impl PatellaState {
+    /// Quadriceps force per unit tendon tension, `(e_p × u)/(e_p × q)`.
+    pub fn quadriceps_per_tension(&self) -> f64 {
+        cross(self.face_normal, self.tendon_dir) / cross(self.face_normal, self.quadriceps_dir)
+    }
+
+    /// Patellofemoral contact force per unit tendon tension, `(q × u)/(e_p × q)`.
+    pub fn contact_per_tension(&self) -> f64 {
+        cross(self.quadriceps_dir, self.tendon_dir) / cross(self.face_normal, self.quadriceps_dir)
+    }
+
+    /// `e_l = R(−90°) e_p`, from apex to base along the posterior face.
+    pub fn face_direction(&self) -> Vec2 {
+        -perp(self.face_normal)
+    }
+}
+
+/// The range of `s ≥ 0` over which the tendon stays within
+/// [`MAX_TENDON_ANGLE_RAD`] of the tibial axis; the mirror range `−hi..−lo` holds
+/// the contacts beyond the apex.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactRange {
+    pub lo: f64,
+    pub hi: f64,
+}
+
+impl PatellaProblem {
+    fn k(&self) -> f64 {
+        self.groove_radius + self.thickness
+    }
+
+    /// The admissible contact positions, or `None` when no tendon direction
+    /// within the allowed angle places the patella against the groove.
+    pub fn contact_range(&self) -> Option<ContactRange> {
+        let to_groove = self.groove_centre - self.tuberosity;
+        let d = to_groove.norm();
+        let l = self.tendon_length;
+        // ψ: the tendon's angle from the tuberosity→groove line, toward anterior;
+        // the tendon's angle from the tibial axis (toward anterior) is φ_e + ψ.
+        let phi_e = to_groove.x.atan2(to_groove.y);
+        let psi_lo = (-MAX_TENDON_ANGLE_RAD - phi_e).max(0.0);
+        let psi_hi = (MAX_TENDON_ANGLE_RAD - phi_e).min(std::f64::consts::PI);
+        if !(psi_hi >= psi_lo) {
+            return None;
+        }
+        let rho2 = |psi: f64| l * l + d * d - 2.0 * l * d * psi.cos();
+        let k2 = self.k() * self.k();
+        let hi2 = rho2(psi_hi) - k2;
+        if !(hi2 >= 0.0) {
+            return None;
+        }
+        Some(ContactRange {
+            lo: (rho2(psi_lo) - k2).max(0.0).sqrt(),
+            hi: hi2.sqrt(),
+        })
+    }
+
+    /// The patella placed with its contact at `s` (docs/model.md §5.1), or `None`
+    /// when the tendon cannot reach that far.
+    #[inline]
+    pub fn state(&self, s: f64) -> Option<PatellaState> {
+        let k = self.k();
+        let to_groove = self.groove_centre - self.tuberosity;
+        let d = to_groove.norm();
+        let e = to_groove / d;
+        let rho2 = k * k + s * s;
+        let l = self.tendon_length;
+        let a = (l * l - rho2 + d * d) / (2.0 * d);
+        let off2 = l * l - a * a;
+        if !(off2 >= 0.0) {
+            return None;
+        }
+        let apex = self.tuberosity + a * e - off2.sqrt() * perp(e);
+        let tendon_dir = (apex - self.tuberosity) / l;
+        let w = self.groove_centre - apex;
+        let face_normal = (k * w + s * perp(w)) / rho2;
+        let contact = self.groove_centre - self.groove_radius * face_normal;
+        let face_dir = -perp(face_normal);
+        let base = apex + self.height * face_dir + 0.5 * self.thickness * face_normal;
+        let mut quadriceps_dir = Vec2::zeros();
+        for (origin, weight) in self.quadriceps_origins.iter().zip(self.quadriceps_weights) {
+            quadriceps_dir += weight * (origin - base).normalize();
+        }
+        let residual = cross(face_normal, quadriceps_dir) * cross(apex - contact, -tendon_dir)
+            + cross(face_normal, tendon_dir) * cross(base - contact, quadriceps_dir);
+        Some(PatellaState {
+            s,
+            apex,
+            tendon_dir,
+            face_normal,
+            contact,
+            base,
+            quadriceps_dir,
+            residual,
+        })
+    }
+}
+
+/// How finely the inner and outer roots are resolved (mm).
+pub const S_TOLERANCE: f64 = 1e-13;
+
+/// Intervals of the scan used when the ends of the range do not bracket a
+/// single root.
+const SCAN_INTERVALS: usize = 32;
+
+impl PatellaProblem {
+    /// Solves the patella's moment balance `G(s) = 0` for the contact position
+    /// (docs/model.md §5.1). Of several roots, one with `s ≥ 0` is taken (the one
+    /// nearest the middle of the face); where none has `s ≥ 0`, the root with
+    /// `s < 0` nearest 0, which keeps the outer residual continuous (such a pose
+    /// is infeasible). `hint`, a nearby earlier root, speeds the search up.
+    pub fn solve(&self, hint: Option<f64>) -> Option<PatellaState> {
+        let range = self.contact_range()?;
+        let g = |s: f64| self.state(s).map_or(f64::NAN, |st| st.residual);
+        let (lo, hi) = (-range.hi, range.hi);
+        let (g_lo, g_hi) = (g(lo), g(hi));
+        // Fast path: the whole range brackets a root and the scan is only needed
+        // when it could hold several. G is monotone on every pose seen with the
+        // default parameters; the tests check the fast path against the scan.
+        if roots_are_single(g_lo, g_hi) {
+            let s = match hint.filter(|h| (lo..=hi).contains(h)) {
+                Some(h) => {
+                    let g_h = g(h);
+                    if brackets(g_h, g_hi) {
+                        brent(h, hi, S_TOLERANCE, g)
+                    } else {
+                        brent(lo, h, S_TOLERANCE, g)
+                    }
+                }
+                None => brent(lo, hi, S_TOLERANCE, g),
+            }?;
+            return self.state(s);
+        }
+        self.solve_by_scan(range)
+    }
+
+    /// Every root of `G` found on a regular scan of the range, chosen by the rule
+    /// of [`solve`](Self::solve).
+    pub fn solve_by_scan(&self, range: ContactRange) -> Option<PatellaState> {
+        let g = |s: f64| self.state(s).map_or(f64::NAN, |st| st.residual);
+        let (lo, hi) = (-range.hi, range.hi);
+        let step = (hi - lo) / SCAN_INTERVALS as f64;
+        let mut found: Vec<f64> = Vec::new();
+        let mut a = lo;
+        let mut g_a = g(a);
+        for i in 1..=SCAN_INTERVALS {
+            let b = if i == SCAN_INTERVALS { hi } else { lo + step * i as f64 };
+            let g_b = g(b);
+            if brackets(g_a, g_b)
+                && let Some(root) = brent(a, b, S_TOLERANCE, g)
+                && found.last().is_none_or(|last| (root - last).abs() > 1e-9)
+            {
+                found.push(root);
+            }
+            (a, g_a) = (b, g_b);
+        }
+        let middle = 0.5 * self.height;
+        let best = found
+            .iter()
+            .copied()
+            .filter(|s| *s >= 0.0)
+            .min_by(|x, y| (x - middle).abs().total_cmp(&(y - middle).abs()))
+            .or_else(|| found.iter().copied().max_by(f64::total_cmp))?;
+        self.state(best)
+    }
+}
+
+/// The end values differ in sign, so at least one root lies between; the fast
+/// path takes it as the only one.
+fn roots_are_single(g_lo: f64, g_hi: f64) -> bool {
+    g_lo.is_finite() && g_hi.is_finite() && g_lo * g_hi < 0.0
+}
+
+use super::roots::{brackets, brent};
