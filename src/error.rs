@@ -84,7 +84,14 @@ mod tests {
 
     #[test]
     fn message_names_the_field() {
-        let e = InputError::new(Location::file("s.toml"), Some("patella.height-mm"), "must be positive");
-        assert_eq!(e.to_string(), "s.toml: `patella.height-mm`: must be positive");
+        let e = InputError::new(
+            Location::file("s.toml"),
+            Some("patella.height-mm"),
+            "must be positive",
+        );
+        assert_eq!(
+            e.to_string(),
+            "s.toml: `patella.height-mm`: must be positive"
+        );
     }
 }

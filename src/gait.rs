@@ -47,15 +47,24 @@ pub const REQUIRED_COLUMNS: [(&str, &str); 15] = [
     ("leg_alpha_rad_s2", "shank angular acceleration (rad/s²)"),
     ("leg_com_x_m", "shank centre of mass X (m)"),
     ("leg_com_y_m", "shank centre of mass Y (m)"),
-    ("leg_com_ax_m_s2", "shank centre of mass acceleration X (m/s²)"),
-    ("leg_com_ay_m_s2", "shank centre of mass acceleration Y (m/s²)"),
+    (
+        "leg_com_ax_m_s2",
+        "shank centre of mass acceleration X (m/s²)",
+    ),
+    (
+        "leg_com_ay_m_s2",
+        "shank centre of mass acceleration Y (m/s²)",
+    ),
     ("knee_marker_x_m", "knee joint centre X (m)"),
     ("knee_marker_y_m", "knee joint centre Y (m)"),
     ("ankle_marker_x_m", "ankle joint centre X (m)"),
     ("ankle_marker_y_m", "ankle joint centre Y (m)"),
     ("leg_ankle_rx_N", "force on the shank at the ankle, X (N)"),
     ("leg_ankle_ry_N", "force on the shank at the ankle, Y (N)"),
-    ("leg_ankle_moment_Nm", "moment on the shank at the ankle (N·m)"),
+    (
+        "leg_ankle_moment_Nm",
+        "moment on the shank at the ankle (N·m)",
+    ),
 ];
 
 /// Optional columns: the data set's own knee reaction on the shank.
@@ -71,10 +80,7 @@ impl GaitCycle {
             .comment(Some(b'#'))
             .trim(csv::Trim::All)
             .from_reader(text.as_bytes());
-        let headers = reader
-            .headers()
-            .map_err(|e| csv_error(file, &e))?
-            .clone();
+        let headers = reader.headers().map_err(|e| csv_error(file, &e))?.clone();
         let header_line = reader.position().line().max(1) as usize;
         let find = |name: &str| headers.iter().position(|h| h == name);
         let mut required = [0usize; 15];
@@ -114,13 +120,24 @@ impl GaitCycle {
                     )
                 })?;
                 if !value.is_finite() {
-                    return Err(InputError::new(location, Some(name), format!("expected a finite number, found {raw:?}")));
+                    return Err(InputError::new(
+                        location,
+                        Some(name),
+                        format!("expected a finite number, found {raw:?}"),
+                    ));
                 }
                 Ok(value)
             };
-            let v: Vec<f64> = required.iter().map(|&i| cell(i)).collect::<Result<_, _>>()?;
+            let v: Vec<f64> = required
+                .iter()
+                .map(|&i| cell(i))
+                .collect::<Result<_, _>>()?;
             let knee_reaction = if has_check {
-                let c: Vec<f64> = check.iter().flatten().map(|&i| cell(i)).collect::<Result<_, _>>()?;
+                let c: Vec<f64> = check
+                    .iter()
+                    .flatten()
+                    .map(|&i| cell(i))
+                    .collect::<Result<_, _>>()?;
                 Some((Vec2::new(c[0], c[1]), c[2]))
             } else {
                 None
@@ -192,7 +209,9 @@ impl GaitCycle {
 fn csv_error(file: &str, e: &csv::Error) -> InputError {
     let line = e.position().map(|p| p.line() as usize);
     let message = match e.kind() {
-        csv::ErrorKind::UnequalLengths { expected_len, len, .. } => {
+        csv::ErrorKind::UnequalLengths {
+            expected_len, len, ..
+        } => {
             format!("expected {expected_len} fields like the header, found {len}")
         }
         csv::ErrorKind::Utf8 { .. } => "the file is not valid UTF-8".to_string(),
@@ -214,7 +233,11 @@ mod tests {
     use super::*;
 
     fn header() -> String {
-        REQUIRED_COLUMNS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(",")
+        REQUIRED_COLUMNS
+            .iter()
+            .map(|(n, _)| *n)
+            .collect::<Vec<_>>()
+            .join(",")
     }
 
     fn row(pct: f64) -> String {
@@ -223,7 +246,13 @@ mod tests {
 
     #[test]
     fn parses_rows_and_skips_comments() {
-        let text = format!("# a comment\n{}\n{}\n{}\n{}\n", header(), row(0.0), row(1.0), row(2.0));
+        let text = format!(
+            "# a comment\n{}\n{}\n{}\n{}\n",
+            header(),
+            row(0.0),
+            row(1.0),
+            row(2.0)
+        );
         let cycle = GaitCycle::parse("g.csv", &text).unwrap();
         assert_eq!(cycle.len(), 3);
         assert_eq!(cycle.samples[1].pct, 1.0);
@@ -232,7 +261,11 @@ mod tests {
 
     #[test]
     fn missing_column_is_named() {
-        let text = format!("{}\n{}\n", header().replace(",leg_alpha_rad_s2", ""), row(0.0));
+        let text = format!(
+            "{}\n{}\n",
+            header().replace(",leg_alpha_rad_s2", ""),
+            row(0.0)
+        );
         let e = GaitCycle::parse("g.csv", &text).unwrap_err();
         assert_eq!(e.field.as_deref(), Some("leg_alpha_rad_s2"));
         assert!(e.to_string().contains("missing column"), "{e}");

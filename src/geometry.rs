@@ -28,7 +28,10 @@ impl Rotation {
 
     #[inline]
     pub fn apply(&self, v: Vec2) -> Vec2 {
-        Vec2::new(self.cos * v.x - self.sin * v.y, self.sin * v.x + self.cos * v.y)
+        Vec2::new(
+            self.cos * v.x - self.sin * v.y,
+            self.sin * v.x + self.cos * v.y,
+        )
     }
 
     pub fn matrix(&self) -> Matrix2<f64> {
@@ -182,7 +185,12 @@ impl HamstringPath {
 /// The hamstring line of action at the tibia (docs/model.md §3): straight to the
 /// origin unless that line passes anterior of the posterior tangent to the action
 /// circle and the tangent point is nearer than the origin.
-pub fn hamstring_path(insertion: Vec2, origin: Vec2, circle_centre: Vec2, radius: f64) -> HamstringPath {
+pub fn hamstring_path(
+    insertion: Vec2,
+    origin: Vec2,
+    circle_centre: Vec2,
+    radius: f64,
+) -> HamstringPath {
     let straight = origin - insertion;
     let straight_len = straight.norm();
     let straight_dir = straight / straight_len;
@@ -263,7 +271,11 @@ mod tests {
         let x0 = 2.0;
         let origin = Vec2::new(x0, t.y0(x0));
         // The centre is h above the line: n·(origin + c) = h.
-        assert_relative_eq!(plateau.normal.dot(&(origin + e.centre)), 7f64.sqrt(), epsilon = 1e-12);
+        assert_relative_eq!(
+            plateau.normal.dot(&(origin + e.centre)),
+            7f64.sqrt(),
+            epsilon = 1e-12
+        );
         let contact = t.contact_point(origin);
         let expected = origin + e.centre + Vec2::new(8.0, -2.0 * 3f64.sqrt()) / 7f64.sqrt();
         assert_relative_eq!(contact, expected, epsilon = 1e-12);
@@ -298,7 +310,11 @@ mod tests {
         let p = place_patella(Vec2::new(0.0, -5.0), Vec2::zeros(), 1.0, 2.0).unwrap();
         assert_relative_eq!(p.contact_s, 4.0, epsilon = 1e-12);
         let angle = FRAC_PI_2 + (0.6f64).acos();
-        assert_relative_eq!(p.face_normal, Vec2::new(angle.cos(), angle.sin()), epsilon = 1e-12);
+        assert_relative_eq!(
+            p.face_normal,
+            Vec2::new(angle.cos(), angle.sin()),
+            epsilon = 1e-12
+        );
         // The face is tangent: the contact point A + t_p e_p + s e_l is r from the centre
         // along −e_p.
         let e_l = Vec2::new(p.face_normal.y, -p.face_normal.x);
@@ -353,7 +369,12 @@ mod tests {
 
     #[test]
     fn hamstring_inside_circle_is_flagged() {
-        let path = hamstring_path(Vec2::new(1.0, 1.0), Vec2::new(0.0, 100.0), Vec2::zeros(), 5.0);
+        let path = hamstring_path(
+            Vec2::new(1.0, 1.0),
+            Vec2::new(0.0, 100.0),
+            Vec2::zeros(),
+            5.0,
+        );
         assert!(matches!(path, HamstringPath::InsertionInsideCircle(_)));
     }
 }

@@ -12,5 +12,6 @@ pub mod geometry;
 pub mod ligament;
 pub mod loads;
 pub mod params;
+pub mod report;
 pub mod scenario;
 pub mod solver;

@@ -67,7 +67,8 @@ pub struct LigamentSet(u8);
 impl LigamentSet {
     pub const EMPTY: LigamentSet = LigamentSet(0);
     /// Both ACL bundles: what the ACL-deficient knee lacks.
-    pub const ACL: LigamentSet = LigamentSet((1 << Ligament::Aacl as u8) | (1 << Ligament::Pacl as u8));
+    pub const ACL: LigamentSet =
+        LigamentSet((1 << Ligament::Aacl as u8) | (1 << Ligament::Pacl as u8));
 
     pub fn contains(self, l: Ligament) -> bool {
         self.0 & (1 << l as u8) != 0
@@ -204,7 +205,10 @@ mod tests {
         assert!(acl.contains(Ligament::Aacl) && acl.contains(Ligament::Pacl));
         assert!(!acl.contains(Ligament::Mcl));
         let s: LigamentSet = [Ligament::Mcl, Ligament::Lcl].into_iter().collect();
-        assert_eq!(s.iter().collect::<Vec<_>>(), vec![Ligament::Mcl, Ligament::Lcl]);
+        assert_eq!(
+            s.iter().collect::<Vec<_>>(),
+            vec![Ligament::Mcl, Ligament::Lcl]
+        );
         assert_eq!(Ligament::from_key("capsule"), Some(Ligament::Capsule));
         assert_eq!(Ligament::from_key("acl"), None);
     }

@@ -46,7 +46,11 @@ fn shank_direction(sample: &GaitSample) -> Vec2 {
 ///
 /// `F_knee = m a_C − F_ankle − m g`,
 /// `M_knee,P = I_C α + (C − P) × m a_C − M_ankle − (A − P) × F_ankle − (C − P) × m g`.
-pub fn knee_resultant(sample: &GaitSample, shank: &ShankParams, knee_to_p_m: f64) -> GlobalKneeResultant {
+pub fn knee_resultant(
+    sample: &GaitSample,
+    shank: &ShankParams,
+    knee_to_p_m: f64,
+) -> GlobalKneeResultant {
     let m = shank.mass_kg;
     let gravity = Vec2::new(0.0, -GRAVITY);
     let p = sample.knee_marker - knee_to_p_m * shank_direction(sample);
@@ -57,7 +61,11 @@ pub fn knee_resultant(sample: &GaitSample, shank: &ShankParams, knee_to_p_m: f64
         - sample.ankle_moment
         - cross(sample.ankle_marker - p, sample.ankle_force)
         - cross(c, m * gravity);
-    GlobalKneeResultant { force, moment, point: p }
+    GlobalKneeResultant {
+        force,
+        moment,
+        point: p,
+    }
 }
 
 /// The loads of one sample in the tibial frame and solver units: `v_T =

@@ -242,19 +242,26 @@ struct Checker<'a> {
 
 impl Checker<'_> {
     fn error(&self, span: Range<usize>, field: &str, message: impl Into<String>) -> InputError {
-        InputError::new(Location::at_offset(self.file, self.text, span.start), Some(field), message)
+        InputError::new(
+            Location::at_offset(self.file, self.text, span.start),
+            Some(field),
+            message,
+        )
     }
 
     fn num(&self, v: &Num, field: &str, rule: Rule) -> Result<f64, InputError> {
         let value = *v.get_ref();
-        rule.check(value).map_err(|m| self.error(v.span(), field, m))?;
+        rule.check(value)
+            .map_err(|m| self.error(v.span(), field, m))?;
         Ok(value)
     }
 
     fn point(&self, v: &Point, field: &str) -> Result<Vec2, InputError> {
         let [x, y] = *v.get_ref();
         for c in [x, y] {
-            Rule::Finite.check(c).map_err(|m| self.error(v.span(), field, m))?;
+            Rule::Finite
+                .check(c)
+                .map_err(|m| self.error(v.span(), field, m))?;
         }
         Ok(Vec2::new(x, y))
     }
@@ -285,7 +292,11 @@ impl Checker<'_> {
         Ok(LigamentParams {
             femoral: self.point(&l.femoral_mm, &format!("{table}.femoral-mm"))?,
             tibial: self.point(&l.tibial_mm, &format!("{table}.tibial-mm"))?,
-            k_linear: self.num(&l.k_linear_n_per_mm, &format!("{table}.k-linear-n-per-mm"), Rule::Positive)?,
+            k_linear: self.num(
+                &l.k_linear_n_per_mm,
+                &format!("{table}.k-linear-n-per-mm"),
+                Rule::Positive,
+            )?,
             k_quadratic: l
                 .k_quadratic_n_per_mm2
                 .as_ref()
@@ -346,10 +357,22 @@ impl Scenario {
 
         let condyle = Ellipse {
             centre: ck.point(&raw.condyle.centre_mm, "condyle.centre-mm")?,
-            a: ck.num(&raw.condyle.semi_axis_a_mm, "condyle.semi-axis-a-mm", Rule::Positive)?,
-            b: ck.num(&raw.condyle.semi_axis_b_mm, "condyle.semi-axis-b-mm", Rule::Positive)?,
+            a: ck.num(
+                &raw.condyle.semi_axis_a_mm,
+                "condyle.semi-axis-a-mm",
+                Rule::Positive,
+            )?,
+            b: ck.num(
+                &raw.condyle.semi_axis_b_mm,
+                "condyle.semi-axis-b-mm",
+                Rule::Positive,
+            )?,
             tilt_rad: ck
-                .num(&raw.condyle.tilt_deg, "condyle.tilt-deg", Rule::Within(-90.0, 90.0))?
+                .num(
+                    &raw.condyle.tilt_deg,
+                    "condyle.tilt-deg",
+                    Rule::Within(-90.0, 90.0),
+                )?
                 .to_radians(),
         };
         let mut ligaments = [LigamentParams {
@@ -360,23 +383,39 @@ impl Scenario {
             reference_strain: 0.0,
         }; 7];
         for l in Ligament::ALL {
-            ligaments[l.index()] = ck.ligament(raw.ligaments.get(l), &format!("ligaments.{}", l.key()))?;
+            ligaments[l.index()] =
+                ck.ligament(raw.ligaments.get(l), &format!("ligaments.{}", l.key()))?;
         }
         let params = KneeParams {
             slope_rad: ck
-                .num(&raw.plateau.slope_deg, "plateau.slope-deg", Rule::Within(-30.0, 30.0))?
+                .num(
+                    &raw.plateau.slope_deg,
+                    "plateau.slope-deg",
+                    Rule::Within(-30.0, 30.0),
+                )?
                 .to_radians(),
-            x_ref: ck.num(&raw.plateau.x_ref_mm, "plateau.x-ref-mm", Rule::Within(-50.0, 50.0))?,
+            x_ref: ck.num(
+                &raw.plateau.x_ref_mm,
+                "plateau.x-ref-mm",
+                Rule::Within(-50.0, 50.0),
+            )?,
             condyle,
             groove: ck.circle(&raw.groove, "groove")?,
             patella_height: ck.num(&raw.patella.height_mm, "patella.height-mm", Rule::Positive)?,
-            patella_thickness: ck.num(&raw.patella.thickness_mm, "patella.thickness-mm", Rule::Positive)?,
+            patella_thickness: ck.num(
+                &raw.patella.thickness_mm,
+                "patella.thickness-mm",
+                Rule::Positive,
+            )?,
             tendon_length: ck.num(
                 &raw.patellar_tendon.length_mm,
                 "patellar-tendon.length-mm",
                 Rule::Positive,
             )?,
-            tuberosity: ck.point(&raw.patellar_tendon.tuberosity_mm, "patellar-tendon.tuberosity-mm")?,
+            tuberosity: ck.point(
+                &raw.patellar_tendon.tuberosity_mm,
+                "patellar-tendon.tuberosity-mm",
+            )?,
             hamstrings: [
                 ck.hamstring(&raw.hamstrings.long_head, "hamstrings.long-head")?,
                 ck.hamstring(&raw.hamstrings.short_head, "hamstrings.short-head")?,
@@ -388,8 +427,16 @@ impl Scenario {
             ],
             shank: ShankParams {
                 mass_kg: ck.num(&raw.shank.mass_kg, "shank.mass-kg", Rule::Positive)?,
-                inertia_kg_m2: ck.num(&raw.shank.inertia_kg_m2, "shank.inertia-kg-m2", Rule::Positive)?,
-                knee_to_p_mm: ck.num(&raw.shank.knee_to_p_mm, "shank.knee-to-p-mm", Rule::Within(0.0, 100.0))?,
+                inertia_kg_m2: ck.num(
+                    &raw.shank.inertia_kg_m2,
+                    "shank.inertia-kg-m2",
+                    Rule::Positive,
+                )?,
+                knee_to_p_mm: ck.num(
+                    &raw.shank.knee_to_p_mm,
+                    "shank.knee-to-p-mm",
+                    Rule::Within(0.0, 100.0),
+                )?,
             },
             linear_strain: ck.num(
                 &raw.ligaments.linear_strain,
@@ -400,13 +447,26 @@ impl Scenario {
         };
         let normal = &raw.activation.normal;
         let normal_activation = NormalActivation {
-            peak: ck.num(&normal.peak, "activation.normal.peak", Rule::Within(0.0, 3.0))?,
-            peak_pct: ck.num(&normal.peak_pct, "activation.normal.peak-pct", Rule::Within(0.0, 100.0))?,
-            width_pct: ck.num(&normal.width_pct, "activation.normal.width-pct", Rule::Positive)?,
+            peak: ck.num(
+                &normal.peak,
+                "activation.normal.peak",
+                Rule::Within(0.0, 3.0),
+            )?,
+            peak_pct: ck.num(
+                &normal.peak_pct,
+                "activation.normal.peak-pct",
+                Rule::Within(0.0, 100.0),
+            )?,
+            width_pct: ck.num(
+                &normal.width_pct,
+                "activation.normal.width-pct",
+                Rule::Positive,
+            )?,
             periodic: normal.periodic,
         };
 
-        let model = KneeModel::new(params).map_err(|e| InputError::new(Location::file(file), None, e.to_string()))?;
+        let model = KneeModel::new(params)
+            .map_err(|e| InputError::new(Location::file(file), None, e.to_string()))?;
 
         let mut warnings = Vec::new();
         for l in Ligament::ALL {
@@ -444,17 +504,28 @@ impl Scenario {
 
 /// Reads the gait file a scenario names; the embedded copy stands in for
 /// [`EMBEDDED_GAIT_PATH`] when no such file exists.
-fn load_gait(ck: &Checker<'_>, gait: &Spanned<String>, dir: Option<&Path>) -> Result<GaitCycle, InputError> {
+fn load_gait(
+    ck: &Checker<'_>,
+    gait: &Spanned<String>,
+    dir: Option<&Path>,
+) -> Result<GaitCycle, InputError> {
     let name = gait.get_ref();
     let path: Option<PathBuf> = dir.map(|d| d.join(name));
     match path {
         Some(path) if path.exists() => {
             let shown = path.display().to_string();
-            let text = std::fs::read_to_string(&path)
-                .map_err(|e| ck.error(gait.span(), "scenario.gait", format!("cannot read {shown}: {e}")))?;
+            let text = std::fs::read_to_string(&path).map_err(|e| {
+                ck.error(
+                    gait.span(),
+                    "scenario.gait",
+                    format!("cannot read {shown}: {e}"),
+                )
+            })?;
             GaitCycle::parse(&shown, &text)
         }
-        _ if name == EMBEDDED_GAIT_PATH => GaitCycle::parse("scenarios/gait/winter-normal.csv (embedded)", EMBEDDED_GAIT),
+        _ if name == EMBEDDED_GAIT_PATH => {
+            GaitCycle::parse("scenarios/gait/winter-normal.csv (embedded)", EMBEDDED_GAIT)
+        }
         Some(path) => Err(ck.error(
             gait.span(),
             "scenario.gait",
@@ -465,5 +536,25 @@ fn load_gait(ck: &Checker<'_>, gait: &Spanned<String>, dir: Option<&Path>) -> Re
             "scenario.gait",
             format!("only the embedded gait data `{EMBEDDED_GAIT_PATH}` can be named here"),
         )),
+    }
+}
+
+impl Scenario {
+    /// The knee loads of every gait sample (docs/model.md §4).
+    pub fn loads(&self) -> Vec<crate::loads::KneeLoads> {
+        self.gait
+            .samples
+            .iter()
+            .map(|g| crate::loads::knee_loads(g, &self.model.params.shank))
+            .collect()
+    }
+
+    /// The normal hamstring activation at every gait sample.
+    pub fn normal_activations(&self) -> Vec<f64> {
+        self.gait
+            .samples
+            .iter()
+            .map(|g| self.normal_activation.at(g.pct))
+            .collect()
     }
 }

@@ -21,7 +21,12 @@ impl CycleSolution {
 
 /// Solves every sample of `loads` with the hamstring activation `activation[i]`
 /// and the ligaments in `cut` removed.
-pub fn solve_cycle(model: &KneeModel, loads: &[KneeLoads], activation: &[f64], cut: LigamentSet) -> CycleSolution {
+pub fn solve_cycle(
+    model: &KneeModel,
+    loads: &[KneeLoads],
+    activation: &[f64],
+    cut: LigamentSet,
+) -> CycleSolution {
     assert_eq!(loads.len(), activation.len(), "one activation per sample");
     let mut previous_x0 = None;
     let mut previous_s = None;

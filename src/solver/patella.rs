@@ -188,7 +188,11 @@ impl PatellaProblem {
         let mut a = lo;
         let mut g_a = g(a);
         for i in 1..=SCAN_INTERVALS {
-            let b = if i == SCAN_INTERVALS { hi } else { lo + step * i as f64 };
+            let b = if i == SCAN_INTERVALS {
+                hi
+            } else {
+                lo + step * i as f64
+            };
             let g_b = g(b);
             if brackets(g_a, g_b)
                 && let Some(root) = brent(a, b, S_TOLERANCE, g)

@@ -25,7 +25,10 @@ impl roots::Convergency<f64> for Tolerance {
 /// `x_tol`. `None` when `f` is undefined (NaN) somewhere on the way or the
 /// search fails to converge.
 pub fn brent(a: f64, b: f64, x_tol: f64, f: impl Fn(f64) -> f64) -> Option<f64> {
-    let mut tolerance = Tolerance { x_tol, max_iter: 100 };
+    let mut tolerance = Tolerance {
+        x_tol,
+        max_iter: 100,
+    };
     roots::find_root_brent(a, b, f, &mut tolerance)
         .ok()
         .filter(|x| x.is_finite())

@@ -24,6 +24,9 @@ const OUTWARD_STEPS: [f64; 8] = [0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0];
 /// The fallback scan's spacing (mm).
 const SCAN_STEP_MM: f64 = 1.0;
 
+/// The brute-force scan's spacing (mm).
+const EXHAUSTIVE_SCAN_STEP_MM: f64 = 0.25;
+
 /// Whether a sample found its equilibrium.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -53,7 +56,11 @@ pub struct FeasibilityCheck {
 
 impl FeasibilityCheck {
     pub fn feasible(&self) -> bool {
-        self.tf_pushes && self.tendon_pulls && self.pf_pushes && self.quadriceps_pulls && self.contact_on_face
+        self.tf_pushes
+            && self.tendon_pulls
+            && self.pf_pushes
+            && self.quadriceps_pulls
+            && self.contact_on_face
     }
 
     /// The failed conditions, in words.
@@ -151,6 +158,9 @@ pub struct SampleProblem<'a> {
     circle_centre: Vec2,
     /// The last patella root, to start the next inner search from.
     s_hint: Cell<Option<f64>>,
+    /// Scan every root (inner and outer) instead of warm-starting: slow, for
+    /// checking the fast path.
+    exhaustive: bool,
 }
 
 /// One trial X0 with the quantities the residual needs.
@@ -187,6 +197,7 @@ impl<'a> SampleProblem<'a> {
             hamstring_origins: p.hamstrings.map(|h| rot.apply(h.origin)),
             circle_centre: rot.apply(p.action_circle.centre),
             s_hint: Cell::new(None),
+            exhaustive: false,
         }
     }
 
@@ -218,7 +229,12 @@ impl<'a> SampleProblem<'a> {
     fn trial(&self, x0: f64) -> Option<Trial> {
         let p = &self.model.params;
         let origin = self.femur_origin(x0);
-        let patella = self.patella_problem(origin).solve(self.s_hint.get())?;
+        let problem = self.patella_problem(origin);
+        let patella = if self.exhaustive {
+            problem.solve_by_scan(problem.contact_range()?)?
+        } else {
+            problem.solve(self.s_hint.get())?
+        };
         self.s_hint.set(Some(patella.s));
 
         let mut external = Vec2::zeros();
@@ -304,7 +320,8 @@ impl<'a> SampleProblem<'a> {
         // The six equations, evaluated from the forces themselves.
         let tendon = tension * u;
         let tf_force = -tf * n;
-        let ext: Vec2 = t.ligament_forces.iter().sum::<Vec2>() + t.hamstring_forces.iter().sum::<Vec2>();
+        let ext: Vec2 =
+            t.ligament_forces.iter().sum::<Vec2>() + t.hamstring_forces.iter().sum::<Vec2>();
         let ext_moment: f64 = self
             .ligaments
             .iter()
@@ -316,12 +333,14 @@ impl<'a> SampleProblem<'a> {
                 .map(|(h, f)| cross(h.insertion, f))
                 .sum::<f64>();
         let tibia_force = tf_force + tendon + ext - self.loads.force;
-        let tibia_moment = cross(contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment - self.loads.moment_p;
+        let tibia_moment = cross(contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment
+            - self.loads.moment_p;
         let pf_force = -pf * t.patella.face_normal;
         let quad_force = quadriceps * t.patella.quadriceps_dir;
         let patella_force = -tendon + pf_force + quad_force;
-        let patella_moment =
-            cross(t.patella.apex, -tendon) + cross(t.patella.contact, pf_force) + cross(t.patella.base, quad_force);
+        let patella_moment = cross(t.patella.apex, -tendon)
+            + cross(t.patella.contact, pf_force)
+            + cross(t.patella.base, quad_force);
         let scale = 1f64.max(self.loads.force.norm()).max(tf.abs());
         let moment_scale = scale * MOMENT_LEVER_MM;
         let residuals = [
@@ -373,14 +392,31 @@ impl<'a> SampleProblem<'a> {
             }
             nearest_failure = Some(check);
         }
-        match self.scan(lo, hi) {
+        match self.scan(lo, hi, SCAN_STEP_MM) {
             (Some(eq), _) => self.solved(eq),
             (None, failure) => self.infeasible(failure.or(nearest_failure)),
         }
     }
 
+    /// Solves the sample by brute force: every root of the patella's balance and
+    /// of `H` on a 0.25 mm scan of the whole X0 range, the feasible one nearest
+    /// X_ref kept. The reference the fast [`solve`](Self::solve) is tested against.
+    pub fn solve_exhaustive(mut self) -> SampleSolution {
+        self.exhaustive = true;
+        let (lo, hi) = self.model.x0_range();
+        match self.scan(lo, hi, EXHAUSTIVE_SCAN_STEP_MM) {
+            (Some(eq), _) => self.solved(eq),
+            (None, failure) => self.infeasible(failure),
+        }
+    }
+
     /// The first sign change of `H` stepping outward from `x_start`, refined.
-    fn search_outward(&self, x_start: f64, lo: f64, hi: f64) -> Option<(Equilibrium, FeasibilityCheck)> {
+    fn search_outward(
+        &self,
+        x_start: f64,
+        lo: f64,
+        hi: f64,
+    ) -> Option<(Equilibrium, FeasibilityCheck)> {
         let h_start = self.residual(x_start);
         if h_start == 0.0 {
             return self.equilibrium(x_start);
@@ -411,17 +447,21 @@ impl<'a> SampleProblem<'a> {
         None
     }
 
-    /// Every root of `H` on a 1 mm scan of `[lo, hi]`: the feasible one nearest
-    /// X_ref, or else the failure of the root nearest X_ref.
-    fn scan(&self, lo: f64, hi: f64) -> (Option<Equilibrium>, Option<FeasibilityCheck>) {
+    /// Every root of `H` on a scan of `[lo, hi]` with spacing `step`: the
+    /// feasible one nearest X_ref, or else the failure of the root nearest X_ref.
+    fn scan(&self, lo: f64, hi: f64, step: f64) -> (Option<Equilibrium>, Option<FeasibilityCheck>) {
         let x_ref = self.model.params.x_ref;
-        let intervals = ((hi - lo) / SCAN_STEP_MM).round().max(1.0) as usize;
+        let intervals = ((hi - lo) / step).round().max(1.0) as usize;
         let mut best: Option<Equilibrium> = None;
         let mut failure: Option<(f64, FeasibilityCheck)> = None;
         let mut a = lo;
         let mut h_a = self.residual(a);
         for i in 1..=intervals {
-            let b = if i == intervals { hi } else { lo + SCAN_STEP_MM * i as f64 };
+            let b = if i == intervals {
+                hi
+            } else {
+                lo + step * i as f64
+            };
             let h_b = self.residual(b);
             if brackets(h_a, h_b)
                 && let Some((eq, check)) = self.root_in(a, b)
@@ -455,7 +495,9 @@ impl<'a> SampleProblem<'a> {
 
     fn infeasible(&self, failure: Option<FeasibilityCheck>) -> SampleSolution {
         SampleSolution {
-            infeasibility: Some(failure.map_or(Infeasibility::NoEquilibrium, Infeasibility::Violates)),
+            infeasibility: Some(
+                failure.map_or(Infeasibility::NoEquilibrium, Infeasibility::Violates),
+            ),
             ..self.blank()
         }
     }
