@@ -1,1 +1,39 @@
-fn main() {}
+//! Solver benchmarks: one sample, and one whole 70-sample cycle of each knee with
+//! the normal activation (README: "Speed").
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use kneesim::ligament::LigamentSet;
+use kneesim::scenario::Scenario;
+use kneesim::solver::{SampleProblem, solve_cycle};
+
+fn scenario() -> Scenario {
+    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/substitute.toml")).unwrap()
+}
+
+fn one_sample(c: &mut Criterion) {
+    let s = scenario();
+    let loads = s.loads();
+    let activations = s.normal_activations();
+    // Mid-stance (20 % of the cycle), started cold from X_ref as the first sample is.
+    let i = 14;
+    c.bench_function("sample/healthy-20pct-cold", |b| {
+        b.iter(|| SampleProblem::new(&s.model, black_box(loads[i]), activations[i], LigamentSet::EMPTY).solve(None))
+    });
+}
+
+fn one_cycle(c: &mut Criterion) {
+    let s = scenario();
+    let loads = s.loads();
+    let activations = s.normal_activations();
+    for (name, cut) in [("healthy", LigamentSet::EMPTY), ("acld", LigamentSet::ACL)] {
+        c.bench_function(&format!("cycle/{name}"), |b| {
+            b.iter(|| solve_cycle(&s.model, black_box(&loads), &activations, cut))
+        });
+    }
+}
+
+criterion_group!(benches, one_sample, one_cycle);
+criterion_main!(benches);

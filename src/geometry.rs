@@ -339,8 +339,10 @@ mod tests {
                 // The tangent line is at distance r from the centre.
                 let dist = cross(d, Vec2::zeros() - insertion).abs();
                 assert_relative_eq!(dist, 5.0, epsilon = 1e-12);
-                // And it passes posterior of the centre.
-                assert!(cross(d, -insertion) > 0.0);
+                // And it passes posterior of the centre: the centre lies clockwise
+                // of (anterior to) the upward line.
+                assert!(cross(d, -insertion) < 0.0);
+                assert!(d.x < (origin - insertion).normalize().x);
             }
             other => panic!("expected wrapping, got {other:?}"),
         }

@@ -143,37 +143,38 @@ impl PatellaProblem {
 /// How finely the inner and outer roots are resolved (mm).
 pub const S_TOLERANCE: f64 = 1e-13;
 
-/// Intervals of the scan used when the ends of the range do not bracket a
-/// single root.
+/// Intervals of the scan used when no nearby root is known.
 const SCAN_INTERVALS: usize = 32;
 
+/// Outward steps (mm) from a warm start to the first sign change of `G`.
+const OUTWARD_STEPS: [f64; 9] = [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0];
+
 impl PatellaProblem {
+    fn g(&self, s: f64) -> f64 {
+        self.state(s).map_or(f64::NAN, |st| st.residual)
+    }
+
     /// Solves the patella's moment balance `G(s) = 0` for the contact position
     /// (docs/model.md §5.1). Of several roots, one with `s ≥ 0` is taken (the one
     /// nearest the middle of the face); where none has `s ≥ 0`, the root with
     /// `s < 0` nearest 0, which keeps the outer residual continuous (such a pose
-    /// is infeasible). `hint`, a nearby earlier root, speeds the search up.
+    /// is infeasible).
+    ///
+    /// `hint`, a root of a nearby pose, makes it fast: the root nearest the hint
+    /// is taken when it has `s ≥ 0` (`G` has a single root on every pose seen
+    /// with the default parameters; the tests check this fast path against the
+    /// full scan). Without a hint, or when that root is negative, every root is
+    /// scanned for.
     pub fn solve(&self, hint: Option<f64>) -> Option<PatellaState> {
         let range = self.contact_range()?;
-        let g = |s: f64| self.state(s).map_or(f64::NAN, |st| st.residual);
-        let (lo, hi) = (-range.hi, range.hi);
-        let (g_lo, g_hi) = (g(lo), g(hi));
-        // Fast path: the whole range brackets a root and the scan is only needed
-        // when it could hold several. G is monotone on every pose seen with the
-        // default parameters; the tests check the fast path against the scan.
-        if roots_are_single(g_lo, g_hi) {
-            let s = match hint.filter(|h| (lo..=hi).contains(h)) {
-                Some(h) => {
-                    let g_h = g(h);
-                    if brackets(g_h, g_hi) {
-                        brent(h, hi, S_TOLERANCE, g)
-                    } else {
-                        brent(lo, h, S_TOLERANCE, g)
-                    }
-                }
-                None => brent(lo, hi, S_TOLERANCE, g),
-            }?;
-            return self.state(s);
+        if let Some(h) = hint.filter(|h| (-range.hi..=range.hi).contains(h)) {
+            let g = |s| self.g(s);
+            let near = bracket_outward(h, g(h), -range.hi, range.hi, &OUTWARD_STEPS, g)
+                .and_then(|bracket| brent(bracket, S_TOLERANCE, g))
+                .filter(|s| *s >= 0.0);
+            if let Some(s) = near {
+                return self.state(s);
+            }
         }
         self.solve_by_scan(range)
     }
@@ -181,27 +182,7 @@ impl PatellaProblem {
     /// Every root of `G` found on a regular scan of the range, chosen by the rule
     /// of [`solve`](Self::solve).
     pub fn solve_by_scan(&self, range: ContactRange) -> Option<PatellaState> {
-        let g = |s: f64| self.state(s).map_or(f64::NAN, |st| st.residual);
-        let (lo, hi) = (-range.hi, range.hi);
-        let step = (hi - lo) / SCAN_INTERVALS as f64;
-        let mut found: Vec<f64> = Vec::new();
-        let mut a = lo;
-        let mut g_a = g(a);
-        for i in 1..=SCAN_INTERVALS {
-            let b = if i == SCAN_INTERVALS {
-                hi
-            } else {
-                lo + step * i as f64
-            };
-            let g_b = g(b);
-            if brackets(g_a, g_b)
-                && let Some(root) = brent(a, b, S_TOLERANCE, g)
-                && found.last().is_none_or(|last| (root - last).abs() > 1e-9)
-            {
-                found.push(root);
-            }
-            (a, g_a) = (b, g_b);
-        }
+        let found = scan_roots(-range.hi, range.hi, SCAN_INTERVALS, S_TOLERANCE, |s| self.g(s));
         let middle = 0.5 * self.height;
         let best = found
             .iter()
@@ -213,10 +194,4 @@ impl PatellaProblem {
     }
 }
 
-/// The end values differ in sign, so at least one root lies between; the fast
-/// path takes it as the only one.
-fn roots_are_single(g_lo: f64, g_hi: f64) -> bool {
-    g_lo.is_finite() && g_hi.is_finite() && g_lo * g_hi < 0.0
-}
-
-use super::roots::{brackets, brent};
+use super::roots::{bracket_outward, brent, scan_roots};

@@ -1,63 +1,244 @@
-//! One-dimensional root finding on a bracket, with the tolerances the solver
-//! needs (Brent's method from the `roots` crate).
+//! One-dimensional root finding: Brent's method on a bracket, and the outward
+//! search that finds a bracket near a warm start.
+//!
+//! Brent's method is written here rather than taken from a crate: the small
+//! crates that offer it evaluate the function twice per iteration or cannot take
+//! end values already known, and every evaluation here is an inner solve.
 
-/// Converges when the bracket is narrower than `x_tol` or the value is exactly 0.
-struct Tolerance {
-    x_tol: f64,
-    max_iter: usize,
-}
-
-impl roots::Convergency<f64> for Tolerance {
-    fn is_root_found(&mut self, y: f64) -> bool {
-        y == 0.0
-    }
-
-    fn is_converged(&mut self, a: f64, b: f64) -> bool {
-        (a - b).abs() <= self.x_tol
-    }
-
-    fn is_iteration_limit_reached(&mut self, iter: usize) -> bool {
-        iter >= self.max_iter
-    }
-}
-
-/// A root of `f` in `[a, b]`, whose end values must differ in sign, to within
-/// `x_tol`. `None` when `f` is undefined (NaN) somewhere on the way or the
-/// search fails to converge.
-pub fn brent(a: f64, b: f64, x_tol: f64, f: impl Fn(f64) -> f64) -> Option<f64> {
-    let mut tolerance = Tolerance {
-        x_tol,
-        max_iter: 100,
-    };
-    roots::find_root_brent(a, b, f, &mut tolerance)
-        .ok()
-        .filter(|x| x.is_finite())
+/// A bracket `[a, b]` with the function's values at its ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bracket {
+    pub a: f64,
+    pub fa: f64,
+    pub b: f64,
+    pub fb: f64,
 }
 
 /// Whether `fa` and `fb` bracket a root (differ in sign, or one is exactly 0).
+/// False when either is NaN.
 #[inline]
 pub fn brackets(fa: f64, fb: f64) -> bool {
     (fa <= 0.0 && fb >= 0.0) || (fa >= 0.0 && fb <= 0.0)
+}
+
+/// Brent's method (Brent 1973, *Algorithms for Minimization without
+/// Derivatives*, ch. 4): inverse quadratic interpolation and secant steps,
+/// safeguarded by bisection, on a bracket whose end values differ in sign. The
+/// root is found to within `x_tol` (plus a few ulps). `None` when the ends do
+/// not bracket a root or `f` is NaN on the way.
+pub fn brent(bracket: Bracket, x_tol: f64, mut f: impl FnMut(f64) -> f64) -> Option<f64> {
+    let Bracket {
+        mut a,
+        mut fa,
+        mut b,
+        mut fb,
+    } = bracket;
+    if fa == 0.0 {
+        return Some(a);
+    }
+    if fb == 0.0 {
+        return Some(b);
+    }
+    if !brackets(fa, fb) {
+        return None;
+    }
+    // b is the best estimate, a the previous one, c the far end of the bracket.
+    let (mut c, mut fc) = (a, fa);
+    let mut step = b - a;
+    let mut previous_step = step;
+    for _ in 0..200 {
+        if (fb > 0.0) == (fc > 0.0) {
+            (c, fc) = (a, fa);
+            step = b - a;
+            previous_step = step;
+        }
+        if fc.abs() < fb.abs() {
+            (a, fa) = (b, fb);
+            (b, fb) = (c, fc);
+            (c, fc) = (a, fa);
+        }
+        let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * x_tol;
+        let half = 0.5 * (c - b);
+        if half.abs() <= tol || fb == 0.0 {
+            return Some(b);
+        }
+        if previous_step.abs() >= tol && fa.abs() > fb.abs() {
+            let s = fb / fa;
+            let (mut p, mut q) = if a == c {
+                // Secant.
+                (2.0 * half * s, 1.0 - s)
+            } else {
+                // Inverse quadratic interpolation.
+                let qa = fa / fc;
+                let r = fb / fc;
+                (
+                    s * (2.0 * half * qa * (qa - r) - (b - a) * (r - 1.0)),
+                    (qa - 1.0) * (r - 1.0) * (s - 1.0),
+                )
+            };
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            // Accept the interpolation only if it stays well inside the bracket
+            // and shrinks faster than bisection would.
+            if 2.0 * p < (3.0 * half * q - (tol * q).abs()).min((previous_step * q).abs()) {
+                previous_step = step;
+                step = p / q;
+            } else {
+                step = half;
+                previous_step = half;
+            }
+        } else {
+            step = half;
+            previous_step = half;
+        }
+        (a, fa) = (b, fb);
+        b += if step.abs() > tol { step } else { tol.copysign(half) };
+        fb = f(b);
+        if fb.is_nan() {
+            return None;
+        }
+    }
+    None
+}
+
+/// Steps outward from `start` (where `f` is `f_start`) by each of `steps` in
+/// turn, to the right then to the left, staying within `[lo, hi]`, and returns
+/// the first interval over which `f` changes sign: the bracket nearest the
+/// start. Points where `f` is NaN break no bracket but are stepped over.
+pub fn bracket_outward(
+    start: f64,
+    f_start: f64,
+    lo: f64,
+    hi: f64,
+    steps: &[f64],
+    mut f: impl FnMut(f64) -> f64,
+) -> Option<Bracket> {
+    let mut right = (start, f_start);
+    let mut left = (start, f_start);
+    for step in steps {
+        let xr = (start + step).min(hi);
+        if xr > right.0 {
+            let fr = f(xr);
+            if brackets(right.1, fr) {
+                return Some(Bracket {
+                    a: right.0,
+                    fa: right.1,
+                    b: xr,
+                    fb: fr,
+                });
+            }
+            right = (xr, fr);
+        }
+        let xl = (start - step).max(lo);
+        if xl < left.0 {
+            let fl = f(xl);
+            if brackets(fl, left.1) {
+                return Some(Bracket {
+                    a: xl,
+                    fa: fl,
+                    b: left.0,
+                    fb: left.1,
+                });
+            }
+            left = (xl, fl);
+        }
+        if right.0 >= hi && left.0 <= lo {
+            break;
+        }
+    }
+    None
+}
+
+/// Every root of `f` found on a regular scan of `[lo, hi]` with `intervals`
+/// intervals, each refined to `x_tol`, in increasing order.
+pub fn scan_roots(lo: f64, hi: f64, intervals: usize, x_tol: f64, mut f: impl FnMut(f64) -> f64) -> Vec<f64> {
+    let step = (hi - lo) / intervals as f64;
+    let mut found: Vec<f64> = Vec::new();
+    let mut a = lo;
+    let mut fa = f(a);
+    for i in 1..=intervals {
+        let b = if i == intervals { hi } else { lo + step * i as f64 };
+        let fb = f(b);
+        // An exact zero at a scan point shows in two intervals: keep it once.
+        if brackets(fa, fb)
+            && let Some(root) = brent(Bracket { a, fa, b, fb }, x_tol, &mut f)
+            && found.last().is_none_or(|last| (root - last).abs() > 2.0 * x_tol)
+        {
+            found.push(root);
+        }
+        (a, fa) = (b, fb);
+    }
+    found
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    fn bracket(a: f64, b: f64, f: impl Fn(f64) -> f64) -> Bracket {
+        Bracket { a, fa: f(a), b, fb: f(b) }
+    }
+
     #[test]
-    fn finds_a_bracketed_root() {
-        let r = brent(0.0, 3.0, 1e-13, |x| x * x - 2.0).unwrap();
-        assert!((r - 2f64.sqrt()).abs() < 1e-12);
+    fn finds_a_bracketed_root_to_tolerance() {
+        let f = |x: f64| x * x - 2.0;
+        let r = brent(bracket(0.0, 3.0, f), 1e-13, f).unwrap();
+        assert!((r - 2f64.sqrt()).abs() < 1e-12, "{r}");
+        let g = |x: f64| (x - 1.0).powi(3);
+        let r = brent(bracket(-4.0, 3.0, g), 1e-12, g).unwrap();
+        assert!((r - 1.0).abs() < 1e-4, "{r}"); // a triple root is flat: f is ~1e-12 there
+    }
+
+    #[test]
+    fn converges_in_few_evaluations_on_a_smooth_function() {
+        let mut calls = 0;
+        let f = |x: f64| x.exp() - 3.0;
+        let r = brent(bracket(0.0, 2.0, f), 1e-13, |x| {
+            calls += 1;
+            f(x)
+        })
+        .unwrap();
+        assert!((r - 3f64.ln()).abs() < 1e-12);
+        assert!(calls <= 12, "{calls} evaluations");
     }
 
     #[test]
     fn no_bracket_no_root() {
-        assert!(brent(2.0, 3.0, 1e-13, |x| x * x - 2.0).is_none());
+        let f = |x: f64| x * x - 2.0;
+        assert!(brent(bracket(2.0, 3.0, f), 1e-13, f).is_none());
+        let nan = |_: f64| f64::NAN;
+        assert!(brent(bracket(0.0, 3.0, f), 1e-13, nan).is_none());
     }
 
     #[test]
     fn brackets_includes_exact_zeros() {
         assert!(brackets(-1.0, 2.0) && brackets(0.0, 2.0) && !brackets(1.0, 2.0));
         assert!(!brackets(f64::NAN, 1.0));
+    }
+
+    #[test]
+    fn outward_search_finds_the_nearest_sign_change() {
+        // Roots at −3 and 5.5. From 1, the right side reaches 2, 3, 5 with no
+        // change of sign while the left side reaches 0, −1 and then −3, a root.
+        let f = |x: f64| (x + 3.0) * (x - 5.5);
+        let b = bracket_outward(1.0, f(1.0), -10.0, 10.0, &[1.0, 2.0, 4.0, 8.0], f).unwrap();
+        assert!(b.a <= -3.0 && b.b >= -3.0, "{b:?}");
+        // Confined to [0, 10] only the right root is found.
+        let b = bracket_outward(1.0, f(1.0), 0.0, 10.0, &[1.0, 2.0, 4.0, 8.0], f).unwrap();
+        assert!(b.a <= 5.5 && b.b >= 5.5, "{b:?}");
+        assert!(bracket_outward(1.0, f(1.0), 0.0, 2.0, &[1.0, 2.0], f).is_none());
+    }
+
+    #[test]
+    fn scan_finds_every_root() {
+        let f = |x: f64| (x + 3.0) * (x - 0.5) * (x - 5.5);
+        let roots = scan_roots(-10.0, 10.0, 40, 1e-13, f);
+        assert_eq!(roots.len(), 3, "{roots:?}");
+        for (r, e) in roots.iter().zip([-3.0, 0.5, 5.5]) {
+            assert!((r - e).abs() < 1e-12);
+        }
     }
 }

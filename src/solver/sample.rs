@@ -12,7 +12,7 @@ use crate::loads::KneeLoads;
 use crate::params::KneeModel;
 
 use super::patella::{PatellaProblem, PatellaState, S_TOLERANCE};
-use super::roots::{brackets, brent};
+use super::roots::{Bracket, bracket_outward, brackets, brent};
 
 /// The moment lever (mm) that turns the force scale into the moment scale of the
 /// relative residuals (docs/model.md §5).
@@ -372,9 +372,9 @@ impl<'a> SampleProblem<'a> {
         Some((equilibrium, check))
     }
 
-    /// Refines a bracket `[a, b]` of `H` and evaluates the equilibrium there.
-    fn root_in(&self, a: f64, b: f64) -> Option<(Equilibrium, FeasibilityCheck)> {
-        let x0 = brent(a, b, S_TOLERANCE, |x| self.residual(x))?;
+    /// Refines a bracket of `H` and evaluates the equilibrium there.
+    fn root_in(&self, bracket: Bracket) -> Option<(Equilibrium, FeasibilityCheck)> {
+        let x0 = brent(bracket, S_TOLERANCE, |x| self.residual(x))?;
         self.equilibrium(x0)
     }
 
@@ -411,40 +411,10 @@ impl<'a> SampleProblem<'a> {
     }
 
     /// The first sign change of `H` stepping outward from `x_start`, refined.
-    fn search_outward(
-        &self,
-        x_start: f64,
-        lo: f64,
-        hi: f64,
-    ) -> Option<(Equilibrium, FeasibilityCheck)> {
-        let h_start = self.residual(x_start);
-        if h_start == 0.0 {
-            return self.equilibrium(x_start);
-        }
-        let mut right = (x_start, h_start);
-        let mut left = (x_start, h_start);
-        for step in OUTWARD_STEPS {
-            let xr = (x_start + step).min(hi);
-            if xr > right.0 {
-                let hr = self.residual(xr);
-                if brackets(right.1, hr) {
-                    return self.root_in(right.0, xr);
-                }
-                right = (xr, hr);
-            }
-            let xl = (x_start - step).max(lo);
-            if xl < left.0 {
-                let hl = self.residual(xl);
-                if brackets(hl, left.1) {
-                    return self.root_in(xl, left.0);
-                }
-                left = (xl, hl);
-            }
-            if right.0 >= hi && left.0 <= lo {
-                break;
-            }
-        }
-        None
+    fn search_outward(&self, x_start: f64, lo: f64, hi: f64) -> Option<(Equilibrium, FeasibilityCheck)> {
+        let h = |x| self.residual(x);
+        let bracket = bracket_outward(x_start, h(x_start), lo, hi, &OUTWARD_STEPS, h)?;
+        self.root_in(bracket)
     }
 
     /// Every root of `H` on a scan of `[lo, hi]` with spacing `step`: the
@@ -464,7 +434,12 @@ impl<'a> SampleProblem<'a> {
             };
             let h_b = self.residual(b);
             if brackets(h_a, h_b)
-                && let Some((eq, check)) = self.root_in(a, b)
+                && let Some((eq, check)) = self.root_in(Bracket {
+                    a,
+                    fa: h_a,
+                    b,
+                    fb: h_b,
+                })
             {
                 let distance = (eq.x0 - x_ref).abs();
                 if check.feasible() {
