@@ -10,7 +10,8 @@ use kneesim::scenario::Scenario;
 use kneesim::solver::{SampleProblem, solve_cycle};
 
 fn scenario() -> Scenario {
-    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/substitute.toml")).unwrap()
+    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/substitute.toml"))
+        .unwrap()
 }
 
 fn one_sample(c: &mut Criterion) {
@@ -20,7 +21,15 @@ fn one_sample(c: &mut Criterion) {
     // Mid-stance (20 % of the cycle), started cold from X_ref as the first sample is.
     let i = 14;
     c.bench_function("sample/healthy-20pct-cold", |b| {
-        b.iter(|| SampleProblem::new(&s.model, black_box(loads[i]), activations[i], LigamentSet::EMPTY).solve(None))
+        b.iter(|| {
+            SampleProblem::new(
+                &s.model,
+                black_box(loads[i]),
+                activations[i],
+                LigamentSet::EMPTY,
+            )
+            .solve(None)
+        })
     });
 }
 

@@ -199,8 +199,13 @@ pub fn hamstring_path(
     if v_len <= radius {
         return HamstringPath::InsertionInsideCircle(straight_dir);
     }
-    let tangent = Rotation::new((radius / v_len).asin()).apply(v / v_len);
+    // R(+asin(r/|v|)) v̂, with the sine and cosine written out (no trigonometry).
     let tangent_len = (v_len * v_len - radius * radius).sqrt();
+    let rotation = Rotation {
+        cos: tangent_len / v_len,
+        sin: radius / v_len,
+    };
+    let tangent = rotation.apply(v / v_len);
     if cross(tangent, straight_dir) < 0.0 && tangent_len < straight_len {
         HamstringPath::Wrapped(tangent)
     } else {

@@ -28,18 +28,29 @@ pub fn solve_cycle(
     cut: LigamentSet,
 ) -> CycleSolution {
     assert_eq!(loads.len(), activation.len(), "one activation per sample");
-    let mut previous_x0 = None;
+    // The last two solved samples' X0 (newest first) and the last patella root.
+    let mut recent_x0: [Option<f64>; 2] = [None, None];
     let mut previous_s = None;
     let samples = loads
         .iter()
         .zip(activation)
         .map(|(l, &a)| {
+            // Start where the last two solutions point (a linear extrapolation),
+            // or at the last one.
+            let start = match recent_x0 {
+                [Some(x1), Some(x2)] => Some(2.0 * x1 - x2),
+                [x1, _] => x1,
+            };
             let solution = SampleProblem::new(model, *l, a, cut)
                 .with_patella_hint(previous_s)
-                .solve(previous_x0);
-            if let Some(eq) = &solution.equilibrium {
-                previous_x0 = Some(eq.x0);
-                previous_s = Some(eq.patella.s);
+                .solve(start);
+            match &solution.equilibrium {
+                Some(eq) => {
+                    recent_x0 = [Some(eq.x0), recent_x0[0]];
+                    previous_s = Some(eq.patella.s);
+                }
+                // A gap breaks the trend: start the next from the last solution.
+                None => recent_x0[1] = None,
             }
             solution
         })

@@ -146,8 +146,25 @@ pub const S_TOLERANCE: f64 = 1e-13;
 /// Intervals of the scan used when no nearby root is known.
 const SCAN_INTERVALS: usize = 32;
 
-/// Outward steps (mm) from a warm start to the first sign change of `G`.
-const OUTWARD_STEPS: [f64; 9] = [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0];
+/// The first step (mm) from a warm start with no slope to predict from.
+const FIRST_STEP: f64 = 0.05;
+
+/// Secant steps tried from a warm start before falling back to a bracket.
+const SECANT_ITERATIONS: usize = 12;
+
+/// A root of `G` from a nearby pose, to start the next search from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PatellaHint {
+    pub s: f64,
+    /// `dG/ds` near `s`, NaN where unknown.
+    pub slope: f64,
+}
+
+impl PatellaHint {
+    pub fn at(s: f64) -> Self {
+        Self { s, slope: f64::NAN }
+    }
+}
 
 impl PatellaProblem {
     fn g(&self, s: f64) -> f64 {
@@ -165,24 +182,87 @@ impl PatellaProblem {
     /// with the default parameters; the tests check this fast path against the
     /// full scan). Without a hint, or when that root is negative, every root is
     /// scanned for.
-    pub fn solve(&self, hint: Option<f64>) -> Option<PatellaState> {
-        let range = self.contact_range()?;
-        if let Some(h) = hint.filter(|h| (-range.hi..=range.hi).contains(h)) {
-            let g = |s| self.g(s);
-            let near = bracket_outward(h, g(h), -range.hi, range.hi, &OUTWARD_STEPS, g)
-                .and_then(|bracket| brent(bracket, S_TOLERANCE, g))
-                .filter(|s| *s >= 0.0);
-            if let Some(s) = near {
-                return self.state(s);
+    pub fn solve(&self, hint: Option<PatellaHint>) -> Option<(PatellaState, PatellaHint)> {
+        if let Some(hint) = hint {
+            let found = self.solve_near(hint);
+            if found.is_some() {
+                return found;
             }
         }
-        self.solve_by_scan(range)
+        let state = self.solve_by_scan(self.contact_range()?)?;
+        Some((state, PatellaHint::at(state.s)))
+    }
+
+    /// The root nearest a hint, if it is admissible and has `s ≥ 0`: secant
+    /// steps from the hint (using its slope where known), and where they do not
+    /// settle, the nearest bracket refined by Brent's method.
+    fn solve_near(&self, hint: PatellaHint) -> Option<(PatellaState, PatellaHint)> {
+        // The admissible range is exactly where the patella can be placed with
+        // the tendon within the angle limit (`u_y ≥ cos 60°`), so the warm search
+        // needs no range, only that check on its root.
+        let reach = self.tendon_length + (self.groove_centre - self.tuberosity).norm();
+        let admissible =
+            |st: &PatellaState| st.s >= 0.0 && st.tendon_dir.y >= MAX_TENDON_ANGLE_RAD.cos();
+        let first = self.state(hint.s)?;
+        if let Some(found) = self.secant(first, hint.slope, reach) {
+            return Some(found).filter(|(st, _)| admissible(st));
+        }
+        let g = |s| self.g(s);
+        let steps = geometric_steps(FIRST_STEP, reach);
+        let bracket = bracket_outward(hint.s, first.residual, -reach, reach, steps, g)?;
+        let slope = (bracket.fb - bracket.fa) / (bracket.b - bracket.a);
+        let s = brent(bracket, S_TOLERANCE, g)?;
+        let state = self.state(s).filter(admissible)?;
+        Some((state, PatellaHint { s, slope }))
+    }
+
+    /// Secant iteration from a state, until a step is below [`S_TOLERANCE`];
+    /// `None` if it leaves the reachable poses or does not settle quickly.
+    fn secant(
+        &self,
+        start: PatellaState,
+        slope: f64,
+        reach: f64,
+    ) -> Option<(PatellaState, PatellaHint)> {
+        let mut previous = start;
+        if previous.residual == 0.0 {
+            return Some((
+                previous,
+                PatellaHint {
+                    s: previous.s,
+                    slope,
+                },
+            ));
+        }
+        let mut s = if slope.is_finite() && slope != 0.0 {
+            previous.s - previous.residual / slope
+        } else {
+            previous.s + FIRST_STEP
+        };
+        for _ in 0..SECANT_ITERATIONS {
+            if !(s.abs() <= reach) {
+                return None;
+            }
+            let current = self.state(s)?;
+            let slope = (current.residual - previous.residual) / (current.s - previous.s);
+            if current.residual == 0.0 || (current.s - previous.s).abs() <= S_TOLERANCE {
+                return Some((current, PatellaHint { s, slope }));
+            }
+            if !(slope.is_finite() && slope != 0.0) {
+                return None;
+            }
+            s = current.s - current.residual / slope;
+            previous = current;
+        }
+        None
     }
 
     /// Every root of `G` found on a regular scan of the range, chosen by the rule
     /// of [`solve`](Self::solve).
     pub fn solve_by_scan(&self, range: ContactRange) -> Option<PatellaState> {
-        let found = scan_roots(-range.hi, range.hi, SCAN_INTERVALS, S_TOLERANCE, |s| self.g(s));
+        let found = scan_roots(-range.hi, range.hi, SCAN_INTERVALS, S_TOLERANCE, |s| {
+            self.g(s)
+        });
         let middle = 0.5 * self.height;
         let best = found
             .iter()
@@ -194,4 +274,4 @@ impl PatellaProblem {
     }
 }
 
-use super::roots::{bracket_outward, brent, scan_roots};
+use super::roots::{bracket_outward, brent, geometric_steps, scan_roots};

@@ -95,7 +95,11 @@ pub fn brent(bracket: Bracket, x_tol: f64, mut f: impl FnMut(f64) -> f64) -> Opt
             previous_step = half;
         }
         (a, fa) = (b, fb);
-        b += if step.abs() > tol { step } else { tol.copysign(half) };
+        b += if step.abs() > tol {
+            step
+        } else {
+            tol.copysign(half)
+        };
         fb = f(b);
         if fb.is_nan() {
             return None;
@@ -113,7 +117,7 @@ pub fn bracket_outward(
     f_start: f64,
     lo: f64,
     hi: f64,
-    steps: &[f64],
+    steps: impl IntoIterator<Item = f64>,
     mut f: impl FnMut(f64) -> f64,
 ) -> Option<Bracket> {
     let mut right = (start, f_start);
@@ -152,20 +156,37 @@ pub fn bracket_outward(
     None
 }
 
+/// Steps growing fourfold from `first` until they exceed `reach`.
+pub fn geometric_steps(first: f64, reach: f64) -> impl Iterator<Item = f64> {
+    std::iter::successors(Some(first), |s| Some(s * 4.0)).take_while(move |s| *s <= 4.0 * reach)
+}
+
 /// Every root of `f` found on a regular scan of `[lo, hi]` with `intervals`
 /// intervals, each refined to `x_tol`, in increasing order.
-pub fn scan_roots(lo: f64, hi: f64, intervals: usize, x_tol: f64, mut f: impl FnMut(f64) -> f64) -> Vec<f64> {
+pub fn scan_roots(
+    lo: f64,
+    hi: f64,
+    intervals: usize,
+    x_tol: f64,
+    mut f: impl FnMut(f64) -> f64,
+) -> Vec<f64> {
     let step = (hi - lo) / intervals as f64;
     let mut found: Vec<f64> = Vec::new();
     let mut a = lo;
     let mut fa = f(a);
     for i in 1..=intervals {
-        let b = if i == intervals { hi } else { lo + step * i as f64 };
+        let b = if i == intervals {
+            hi
+        } else {
+            lo + step * i as f64
+        };
         let fb = f(b);
         // An exact zero at a scan point shows in two intervals: keep it once.
         if brackets(fa, fb)
             && let Some(root) = brent(Bracket { a, fa, b, fb }, x_tol, &mut f)
-            && found.last().is_none_or(|last| (root - last).abs() > 2.0 * x_tol)
+            && found
+                .last()
+                .is_none_or(|last| (root - last).abs() > 2.0 * x_tol)
         {
             found.push(root);
         }
@@ -179,7 +200,12 @@ mod tests {
     use super::*;
 
     fn bracket(a: f64, b: f64, f: impl Fn(f64) -> f64) -> Bracket {
-        Bracket { a, fa: f(a), b, fb: f(b) }
+        Bracket {
+            a,
+            fa: f(a),
+            b,
+            fb: f(b),
+        }
     }
 
     #[test]
@@ -224,12 +250,12 @@ mod tests {
         // Roots at −3 and 5.5. From 1, the right side reaches 2, 3, 5 with no
         // change of sign while the left side reaches 0, −1 and then −3, a root.
         let f = |x: f64| (x + 3.0) * (x - 5.5);
-        let b = bracket_outward(1.0, f(1.0), -10.0, 10.0, &[1.0, 2.0, 4.0, 8.0], f).unwrap();
+        let b = bracket_outward(1.0, f(1.0), -10.0, 10.0, [1.0, 2.0, 4.0, 8.0], f).unwrap();
         assert!(b.a <= -3.0 && b.b >= -3.0, "{b:?}");
         // Confined to [0, 10] only the right root is found.
-        let b = bracket_outward(1.0, f(1.0), 0.0, 10.0, &[1.0, 2.0, 4.0, 8.0], f).unwrap();
+        let b = bracket_outward(1.0, f(1.0), 0.0, 10.0, [1.0, 2.0, 4.0, 8.0], f).unwrap();
         assert!(b.a <= 5.5 && b.b >= 5.5, "{b:?}");
-        assert!(bracket_outward(1.0, f(1.0), 0.0, 2.0, &[1.0, 2.0], f).is_none());
+        assert!(bracket_outward(1.0, f(1.0), 0.0, 2.0, [1.0, 2.0], f).is_none());
     }
 
     #[test]

@@ -11,7 +11,7 @@ use crate::ligament::{Ligament, LigamentSet};
 use crate::loads::KneeLoads;
 use crate::params::KneeModel;
 
-use super::patella::{PatellaProblem, PatellaState, S_TOLERANCE};
+use super::patella::{PatellaHint, PatellaProblem, PatellaState, S_TOLERANCE};
 use super::roots::{Bracket, bracket_outward, brackets, brent};
 
 /// The moment lever (mm) that turns the force scale into the moment scale of the
@@ -157,7 +157,7 @@ pub struct SampleProblem<'a> {
     hamstring_origins: [Vec2; 2],
     circle_centre: Vec2,
     /// The last patella root, to start the next inner search from.
-    s_hint: Cell<Option<f64>>,
+    s_hint: Cell<Option<PatellaHint>>,
     /// Scan every root (inner and outer) instead of warm-starting: slow, for
     /// checking the fast path.
     exhaustive: bool,
@@ -203,7 +203,7 @@ impl<'a> SampleProblem<'a> {
 
     /// Starts the inner searches from a known patella contact position.
     pub fn with_patella_hint(self, s: Option<f64>) -> Self {
-        self.s_hint.set(s);
+        self.s_hint.set(s.map(PatellaHint::at));
         self
     }
 
@@ -233,9 +233,10 @@ impl<'a> SampleProblem<'a> {
         let patella = if self.exhaustive {
             problem.solve_by_scan(problem.contact_range()?)?
         } else {
-            problem.solve(self.s_hint.get())?
+            let (patella, hint) = problem.solve(self.s_hint.get())?;
+            self.s_hint.set(Some(hint));
+            patella
         };
-        self.s_hint.set(Some(patella.s));
 
         let mut external = Vec2::zeros();
         let mut external_moment = 0.0;
@@ -411,9 +412,14 @@ impl<'a> SampleProblem<'a> {
     }
 
     /// The first sign change of `H` stepping outward from `x_start`, refined.
-    fn search_outward(&self, x_start: f64, lo: f64, hi: f64) -> Option<(Equilibrium, FeasibilityCheck)> {
+    fn search_outward(
+        &self,
+        x_start: f64,
+        lo: f64,
+        hi: f64,
+    ) -> Option<(Equilibrium, FeasibilityCheck)> {
         let h = |x| self.residual(x);
-        let bracket = bracket_outward(x_start, h(x_start), lo, hi, &OUTWARD_STEPS, h)?;
+        let bracket = bracket_outward(x_start, h(x_start), lo, hi, OUTWARD_STEPS, h)?;
         self.root_in(bracket)
     }
 
