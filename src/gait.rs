@@ -81,7 +81,11 @@ impl GaitCycle {
             .trim(csv::Trim::All)
             .from_reader(text.as_bytes());
         let headers = reader.headers().map_err(|e| csv_error(file, &e))?.clone();
-        let header_line = reader.position().line().max(1) as usize;
+        // The header is the first line that is not a comment.
+        let header_line = text
+            .lines()
+            .position(|l| !l.trim_start().starts_with('#'))
+            .map_or(1, |i| i + 1);
         let find = |name: &str| headers.iter().position(|h| h == name);
         let mut required = [0usize; 15];
         for (slot, (name, what)) in required.iter_mut().zip(REQUIRED_COLUMNS) {
@@ -156,7 +160,7 @@ impl GaitCycle {
                 knee_reaction,
             };
             if let Some(previous) = samples.last()
-                && !(sample.pct > previous.pct)
+                && sample.pct <= previous.pct
             {
                 return Err(InputError::new(
                     Location {

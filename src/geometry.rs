@@ -151,7 +151,7 @@ pub fn place_patella(
     let to_centre = groove_centre - apex;
     let d = to_centre.norm();
     let k = radius + thickness;
-    if !(d >= k) {
+    if d.is_nan() || d < k {
         return None;
     }
     let angle = to_centre.y.atan2(to_centre.x) + (k / d).acos();

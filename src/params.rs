@@ -122,7 +122,7 @@ impl KneeModel {
             let p = &params.ligaments[lig.index()];
             // At α = 0 the femoral frame is only translated.
             let reference_length = (femur_ref + p.femoral - p.tibial).norm();
-            if !(reference_length > 0.0) {
+            if reference_length.is_nan() || reference_length <= 0.0 {
                 return Err(ModelError::ZeroLengthLigament {
                     ligament: lig.label(),
                 });

@@ -9,10 +9,13 @@ use serde_json::{Map, Value};
 use crate::ligament::Ligament;
 use crate::solver::{Equilibrium, SampleSolution, Status};
 
+/// Reads one column's value off a sample.
+type ValueFn = Box<dyn Fn(&SampleSolution) -> Option<f64> + Send + Sync>;
+
 /// One output column: its name and how to read it off a sample.
 pub struct Column {
     pub name: String,
-    value: Box<dyn Fn(&SampleSolution) -> Option<f64> + Send + Sync>,
+    value: ValueFn,
 }
 
 impl Column {

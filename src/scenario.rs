@@ -204,7 +204,6 @@ struct RawNormalActivation {
 enum Rule {
     Finite,
     Positive,
-    NonNegative,
     Within(f64, f64),
     /// Strictly inside.
     Between(f64, f64),
@@ -216,7 +215,6 @@ impl Rule {
             && match self {
                 Rule::Finite => true,
                 Rule::Positive => v > 0.0,
-                Rule::NonNegative => v >= 0.0,
                 Rule::Within(lo, hi) => (lo..=hi).contains(&v),
                 Rule::Between(lo, hi) => v > lo && v < hi,
             };
@@ -226,7 +224,6 @@ impl Rule {
         let expected = match self {
             Rule::Finite => "a finite number".to_string(),
             Rule::Positive => "a finite number > 0".to_string(),
-            Rule::NonNegative => "a finite number ≥ 0".to_string(),
             Rule::Within(lo, hi) => format!("a number from {lo} to {hi}"),
             Rule::Between(lo, hi) => format!("a number strictly between {lo} and {hi}"),
         };
@@ -347,11 +344,15 @@ impl Scenario {
     /// with `None` only the embedded gait data can be named.
     pub fn parse(file: &str, text: &str, dir: Option<&Path>) -> Result<Self, InputError> {
         let raw: RawScenario = toml::from_str(text).map_err(|e| {
-            let location = match e.span() {
-                Some(span) => Location::at_offset(file, text, span.start),
-                None => Location::file(file),
-            };
-            InputError::new(location, None, e.message().trim_end().to_string())
+            let message = e.message().trim_end().to_string();
+            match e.span() {
+                Some(span) => InputError::new(
+                    Location::at_offset(file, text, span.start),
+                    field_at(text, span.start, &message).as_deref(),
+                    message,
+                ),
+                None => InputError::new(Location::file(file), None, message),
+            }
         })?;
         let ck = Checker { file, text };
 
@@ -499,6 +500,47 @@ impl Scenario {
             normal_activation,
             warnings,
         })
+    }
+}
+
+/// The dotted name of the key at byte `offset` of a scenario's text, for the
+/// errors the TOML reader reports by position only: the last table header
+/// before it, and the key on its line (or, for a missing field, the key the
+/// message names).
+fn field_at(text: &str, offset: usize, message: &str) -> Option<String> {
+    let before = &text[..offset.min(text.len())];
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[line_start..]
+        .find('\n')
+        .map_or(text.len(), |i| line_start + i);
+    let line = text[line_start..line_end].trim();
+    let table_of = |header: &str| {
+        header
+            .trim_start_matches('[')
+            .split(']')
+            .next()
+            .map(|t| t.trim().to_string())
+    };
+    let table = if line.starts_with('[') {
+        table_of(line)
+    } else {
+        before[..line_start]
+            .lines()
+            .rev()
+            .map(str::trim)
+            .find(|l| l.starts_with('['))
+            .and_then(table_of)
+    };
+    let key = match message.strip_prefix("missing field `") {
+        Some(rest) => rest.split('`').next().map(str::to_string),
+        None if !line.starts_with('[') => line.split('=').next().map(|k| k.trim().to_string()),
+        None => None,
+    };
+    match (table, key) {
+        (Some(t), Some(k)) if !k.is_empty() => Some(format!("{t}.{k}")),
+        (Some(t), _) => Some(t),
+        (None, Some(k)) if !k.is_empty() => Some(k),
+        _ => None,
     }
 }
 

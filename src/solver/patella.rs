@@ -84,13 +84,13 @@ impl PatellaProblem {
         let phi_e = to_groove.x.atan2(to_groove.y);
         let psi_lo = (-MAX_TENDON_ANGLE_RAD - phi_e).max(0.0);
         let psi_hi = (MAX_TENDON_ANGLE_RAD - phi_e).min(std::f64::consts::PI);
-        if !(psi_hi >= psi_lo) {
+        if psi_hi.is_nan() || psi_hi < psi_lo {
             return None;
         }
         let rho2 = |psi: f64| l * l + d * d - 2.0 * l * d * psi.cos();
         let k2 = self.k() * self.k();
         let hi2 = rho2(psi_hi) - k2;
-        if !(hi2 >= 0.0) {
+        if hi2.is_nan() || hi2 < 0.0 {
             return None;
         }
         Some(ContactRange {
@@ -111,7 +111,7 @@ impl PatellaProblem {
         let l = self.tendon_length;
         let a = (l * l - rho2 + d * d) / (2.0 * d);
         let off2 = l * l - a * a;
-        if !(off2 >= 0.0) {
+        if off2.is_nan() || off2 < 0.0 {
             return None;
         }
         let apex = self.tuberosity + a * e - off2.sqrt() * perp(e);
@@ -240,7 +240,7 @@ impl PatellaProblem {
             previous.s + FIRST_STEP
         };
         for _ in 0..SECANT_ITERATIONS {
-            if !(s.abs() <= reach) {
+            if s.is_nan() || s.abs() > reach {
                 return None;
             }
             let current = self.state(s)?;

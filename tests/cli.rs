@@ -1,0 +1,167 @@
+//! The built binary, end to end: `solve` output, and one fixture file per kind
+//! of bad input under tests/fixtures/, each naming the message users must read
+//! in `# expect:` lines.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use common::Table;
+use kneesim::report;
+
+fn kneesim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kneesim"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("kneesim runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+#[test]
+fn solve_prints_seventy_rows_with_every_column() {
+    let out = kneesim(&["solve"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let table = Table::parse(&stdout(&out));
+    assert_eq!(table.rows.len(), 70);
+    let expected = [
+        "pct",
+        "knee_angle_deg",
+        "x0_mm",
+        "y0_mm",
+        "att_mm",
+        "hamstring_activation",
+        "hamstring_force_n",
+        "quadriceps_activation",
+        "quadriceps_force_n",
+        "patellar_tendon_n",
+        "tf_contact_n",
+        "pf_contact_n",
+        "status",
+        "residual",
+    ];
+    let mut names: Vec<String> = expected.iter().map(|s| s.to_string()).collect();
+    for lig in ["aacl", "pacl", "apcl", "ppcl", "mcl", "lcl", "capsule"] {
+        names.push(format!("{lig}_n"));
+        names.push(format!("{lig}_ap_n"));
+    }
+    for name in &names {
+        assert!(table.rows[0].contains_key(name), "no column {name}");
+    }
+    // Infeasible rows leave undefined cells empty, never NaN.
+    assert!(!stdout(&out).to_lowercase().contains("nan"));
+    for row in 0..70 {
+        let status = table.text(row, "status");
+        assert!(status == "solved" || status == "infeasible", "{status}");
+        assert_eq!(table.number(row, "x0_mm").is_some(), status == "solved");
+    }
+    let summary = stderr(&out);
+    assert!(summary.contains("69 solved, 1 infeasible"), "{summary}");
+}
+
+#[test]
+fn solve_json_carries_the_same_fields() {
+    let out = kneesim(&["solve", "--condition", "acld", "--format", "json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let samples = v["samples"].as_array().unwrap();
+    assert_eq!(samples.len(), 70);
+    for c in report::columns() {
+        assert!(samples[10].get(&c.name).is_some(), "no field {}", c.name);
+    }
+    assert_eq!(samples[0]["status"], "infeasible");
+    assert!(samples[0]["x0_mm"].is_null());
+    assert_eq!(samples[10]["aacl_n"], 0.0);
+}
+
+#[test]
+fn constant_activation_and_output_file() {
+    let dir = std::env::temp_dir().join(format!("kneesim-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("out.csv");
+    let out = kneesim(&[
+        "solve",
+        "--activation",
+        "0.5",
+        "--out",
+        path.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(stdout(&out).is_empty());
+    let table = Table::read(&path);
+    assert_eq!(table.rows.len(), 70);
+    for row in 0..70 {
+        assert_eq!(table.number(row, "hamstring_activation"), Some(0.5));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_arguments_are_refused() {
+    for args in [
+        &["solve", "--activation", "-1"][..],
+        &["solve", "--activation", "nan"],
+        &["solve", "--condition", "pcld"],
+        &["solve", "--format", "xml"],
+    ] {
+        let out = kneesim(args);
+        assert!(!out.status.success(), "{args:?} succeeded");
+        assert!(!stderr(&out).contains("panicked"), "{args:?}");
+    }
+    let out = kneesim(&["solve", "--scenario", "no/such/scenario.toml"]);
+    assert!(!out.status.success());
+    assert!(
+        stderr(&out).contains("no/such/scenario.toml"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+fn fixtures() -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/scenarios");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    files
+}
+
+#[test]
+fn every_bad_scenario_is_reported_with_file_line_and_field() {
+    let files = fixtures();
+    assert!(files.len() >= 15, "{} fixtures", files.len());
+    for path in files {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let expected: Vec<&str> = text
+            .lines()
+            .filter_map(|l| l.strip_prefix("# expect: "))
+            .collect();
+        assert!(
+            !expected.is_empty(),
+            "{}: no `# expect:` lines",
+            path.display()
+        );
+        let out = kneesim(&["solve", "--scenario", path.to_str().unwrap()]);
+        let err = stderr(&out);
+        assert!(!out.status.success(), "{}: accepted", path.display());
+        assert!(out.stdout.is_empty(), "{}: printed results", path.display());
+        assert!(!err.contains("panicked"), "{}: {err}", path.display());
+        for e in expected {
+            assert!(
+                err.contains(e),
+                "{}: expected {e:?} in\n{err}",
+                path.display()
+            );
+        }
+    }
+}

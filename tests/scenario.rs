@@ -1,0 +1,137 @@
+//! Scenario files: the shipped ones hold the documented parameters, and
+//! loading reports what it cannot take.
+
+mod common;
+
+use common::substitute;
+use kneesim::geometry::Vec2;
+use kneesim::ligament::Ligament;
+use kneesim::scenario::{EMBEDDED_SCENARIO, Scenario};
+
+#[test]
+fn embedded_study_loads_from_anywhere() {
+    let s = Scenario::embedded();
+    assert_eq!(s.name, "paper");
+    assert_eq!(s.gait.len(), 70);
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    // The embedded copy stands in for the gait file when no file is beside it.
+    let elsewhere = Scenario::parse(
+        "/nowhere/paper.toml",
+        EMBEDDED_SCENARIO,
+        Some(std::path::Path::new("/nowhere")),
+    );
+    assert_eq!(elsewhere.unwrap().gait, s.gait);
+}
+
+/// scenarios/substitute.toml holds docs/model.md §9 exactly.
+#[test]
+fn substitute_holds_the_documented_defaults() {
+    let s = substitute();
+    let p = &s.model.params;
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    assert!(close(p.slope_rad, 8f64.to_radians()));
+    assert_eq!(p.x_ref, 0.0);
+    assert_eq!(p.condyle.centre, Vec2::new(5.6, -0.1));
+    assert_eq!((p.condyle.a, p.condyle.b), (28.5, 22.5));
+    assert!(close(p.condyle.tilt_rad, (-3.6f64).to_radians()));
+    assert_eq!(
+        (p.groove.centre, p.groove.radius),
+        (Vec2::new(14.5, 9.1), 24.1)
+    );
+    assert_eq!((p.patella_height, p.patella_thickness), (34.0, 22.0));
+    assert_eq!(
+        (p.tendon_length, p.tuberosity),
+        (46.3, Vec2::new(34.9, -26.2))
+    );
+    let [long, short] = p.hamstrings;
+    assert_eq!(
+        (long.mif, long.insertion, long.origin),
+        (2170.0, Vec2::new(-24.5, -20.5), Vec2::new(-40.0, 315.0))
+    );
+    assert_eq!(
+        (short.mif, short.insertion, short.origin),
+        (632.0, Vec2::new(-24.3, -20.2), Vec2::new(10.2, 178.9))
+    );
+    assert_eq!(
+        (p.action_circle.centre, p.action_circle.radius),
+        (Vec2::new(5.6, -0.1), 25.0)
+    );
+    let [vasti, rectus] = p.quadriceps;
+    assert_eq!((vasti.mif, vasti.origin), (4723.0, Vec2::new(34.2, 139.6)));
+    assert_eq!((rectus.mif, rectus.origin), (849.0, Vec2::new(35.0, 400.0)));
+    assert_eq!(
+        (p.shank.mass_kg, p.shank.inertia_kg_m2, p.shank.knee_to_p_mm),
+        (2.664, 0.035, 22.0)
+    );
+    assert_eq!(p.linear_strain, 0.03);
+    let table = [
+        (Ligament::Aacl, (0.0, 2.2), (15.7, 0.9), 83.15),
+        (Ligament::Pacl, (-2.3, -2.3), (12.2, 0.6), 83.15),
+        (Ligament::Apcl, (4.5, -3.2), (-12.3, -7.2), 125.0),
+        (Ligament::Ppcl, (4.0, -7.1), (-15.0, -9.9), 60.0),
+        (Ligament::Mcl, (2.1, 12.2), (10.1, -42.9), 91.25),
+        (Ligament::Lcl, (-1.2, 4.7), (-12.9, -28.7), 72.22),
+        (Ligament::Capsule, (1.0, 1.7), (2.5, -10.3), 52.59),
+    ];
+    for (l, f, t, k) in table {
+        let lp = &p.ligaments[l.index()];
+        assert_eq!(lp.femoral, Vec2::new(f.0, f.1), "{}", l.label());
+        assert_eq!(lp.tibial, Vec2::new(t.0, t.1), "{}", l.label());
+        assert_eq!(
+            (lp.k_linear, lp.k_quadratic, lp.reference_strain),
+            (k, None, 0.0),
+            "{}",
+            l.label()
+        );
+    }
+    let n = s.normal_activation;
+    assert_eq!(
+        (n.peak, n.peak_pct, n.width_pct, n.periodic),
+        (0.6, 96.0, 100.0, false)
+    );
+    // docs/model.md §1: the reference pose is about 23.9 mm high.
+    assert!((s.model.y0_ref - 23.9).abs() < 0.05, "{}", s.model.y0_ref);
+}
+
+#[test]
+fn the_published_study_starts_from_the_same_parameters() {
+    // Until a calibration replaces them, paper.toml is the substitute set.
+    assert_eq!(Scenario::embedded().model, substitute().model);
+}
+
+#[test]
+fn explicit_quadratic_coefficient_that_jumps_is_warned_about() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/substitute.toml"
+    ))
+    .unwrap();
+    let text = text.replacen(
+        "k-linear-n-per-mm = 60.0",
+        "k-linear-n-per-mm = 60.0\nk-quadratic-n-per-mm2 = 29.19",
+        1,
+    );
+    let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"));
+    let s = Scenario::parse("edited.toml", &text, Some(dir)).unwrap();
+    assert_eq!(s.model.laws[Ligament::Ppcl.index()].k_quadratic, 29.19);
+    assert_eq!(s.warnings.len(), 1, "{:?}", s.warnings);
+    assert!(
+        s.warnings[0].contains("ligaments.ppcl.k-quadratic-n-per-mm2"),
+        "{}",
+        s.warnings[0]
+    );
+    // An explicit value that keeps the law continuous is not warned about.
+    let continuous = s.model.laws[Ligament::Ppcl.index()];
+    let k = 60.0 / (4.0 * 0.03 * continuous.zero_load_length);
+    let text2 = text.replacen(
+        "k-quadratic-n-per-mm2 = 29.19",
+        &format!("k-quadratic-n-per-mm2 = {k:?}"),
+        1,
+    );
+    assert!(
+        Scenario::parse("edited.toml", &text2, Some(dir))
+            .unwrap()
+            .warnings
+            .is_empty()
+    );
+}
