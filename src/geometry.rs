@@ -13,6 +13,15 @@ pub fn cross(a: Vec2, b: Vec2) -> f64 {
     a.x * b.y - a.y * b.x
 }
 
+/// Splits `v` along two directions: the `(x, y)` with `x a + y b = v`, by
+/// Cramer's rule in cross products, `x = (v × b)/(a × b)`, `y = (a × v)/(a × b)`.
+/// Not finite when `a` and `b` are parallel.
+#[inline]
+pub fn decompose(v: Vec2, a: Vec2, b: Vec2) -> (f64, f64) {
+    let det = cross(a, b);
+    (cross(v, b) / det, cross(a, v) / det)
+}
+
 /// A counter-clockwise rotation, stored as its cosine and sine.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rotation {
@@ -225,6 +234,18 @@ mod tests {
         let r = Rotation::new(FRAC_PI_2).apply(v);
         assert_relative_eq!(r, perp(v), epsilon = 1e-12);
         assert_relative_eq!(cross(Vec2::x(), Vec2::y()), 1.0);
+    }
+
+    #[test]
+    fn decompose_solves_the_two_by_two_system() {
+        let (a, b) = (Vec2::new(-0.14, -0.99), Vec2::new(0.3, 0.95));
+        let v = Vec2::new(120.0, -850.0);
+        let (x, y) = decompose(v, a, b);
+        let m = Matrix2::from_columns(&[a, b]);
+        let expected = m.lu().solve(&v).unwrap();
+        assert_relative_eq!(Vec2::new(x, y), expected, epsilon = 1e-9);
+        assert_relative_eq!(x * a + y * b, v, epsilon = 1e-9);
+        assert!(!decompose(v, a, 2.0 * a).0.is_finite());
     }
 
     #[test]

@@ -275,3 +275,90 @@ impl PatellaProblem {
 }
 
 use super::roots::{bracket_outward, brent, geometric_steps, scan_roots};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::place_patella;
+    use approx::assert_relative_eq;
+
+    /// Roughly the default knee near extension, in T.
+    fn problem() -> PatellaProblem {
+        PatellaProblem {
+            groove_centre: Vec2::new(9.3, 32.3),
+            groove_radius: 24.1,
+            thickness: 22.0,
+            height: 34.0,
+            tuberosity: Vec2::new(34.9, -26.2),
+            tendon_length: 46.3,
+            quadriceps_origins: [Vec2::new(29.0, 162.0), Vec2::new(30.0, 423.0)],
+            quadriceps_weights: [4723.0 / 5572.0, 849.0 / 5572.0],
+        }
+    }
+
+    #[test]
+    fn state_places_the_patella_as_the_placement_rule_does() {
+        let p = problem();
+        // (Not s = 0, where `s = √(d² − k²)` turns rounding into 1e-7 mm.)
+        for s in [2.0, 5.0, 12.5, 30.0] {
+            let st = p.state(s).unwrap();
+            // The tendon is inextensible and the face touches the groove.
+            assert_relative_eq!(
+                (st.apex - p.tuberosity).norm(),
+                p.tendon_length,
+                epsilon = 1e-9
+            );
+            assert_relative_eq!(
+                (st.contact - p.groove_centre).norm(),
+                p.groove_radius,
+                epsilon = 1e-9
+            );
+            // Placing the patella from its apex by docs/model.md §2 gives the same pose.
+            let placed =
+                place_patella(st.apex, p.groove_centre, p.groove_radius, p.thickness).unwrap();
+            assert_relative_eq!(placed.contact_s, s, epsilon = 1e-9);
+            assert_relative_eq!(placed.face_normal, st.face_normal, epsilon = 1e-9);
+            let on_face = st.apex + p.thickness * st.face_normal + s * st.face_direction();
+            assert_relative_eq!(on_face, st.contact, epsilon = 1e-9);
+        }
+    }
+
+    #[test]
+    fn solved_patella_is_in_equilibrium() {
+        let p = problem();
+        let (st, _) = p.solve(None).unwrap();
+        assert!(st.s >= 0.0 && st.s <= p.height, "s = {}", st.s);
+        assert!(st.residual.abs() < 1e-9);
+        // Per unit tendon tension, the three forces sum to zero, and so do their moments.
+        let tendon = -st.tendon_dir;
+        let pf = -st.contact_per_tension() * st.face_normal;
+        let quad = st.quadriceps_per_tension() * st.quadriceps_dir;
+        assert_relative_eq!(tendon + pf + quad, Vec2::zeros(), epsilon = 1e-9);
+        let moment = cross(st.apex, tendon) + cross(st.contact, pf) + cross(st.base, quad);
+        assert!(moment.abs() < 1e-8, "{moment}");
+        // A warm start finds the same root.
+        let (warm, _) = p.solve(Some(PatellaHint::at(st.s + 3.0))).unwrap();
+        assert_relative_eq!(warm.s, st.s, epsilon = 1e-10);
+    }
+
+    #[test]
+    fn tendon_angle_limits_the_contact_range() {
+        let p = problem();
+        let range = p.contact_range().unwrap();
+        let at_limit = p.state(range.hi).unwrap();
+        assert_relative_eq!(
+            at_limit.tendon_dir.y,
+            MAX_TENDON_ANGLE_RAD.cos(),
+            epsilon = 1e-9
+        );
+        assert!(at_limit.tendon_dir.x > 0.0, "the limit is anterior");
+        // A groove so close to the tuberosity that the patella cannot fit
+        // between them with the tendon within the limit: no placement.
+        let near = PatellaProblem {
+            groove_centre: p.tuberosity + Vec2::new(0.0, 10.0),
+            ..p
+        };
+        assert!(near.contact_range().is_none());
+        assert!(near.solve(None).is_none());
+    }
+}

@@ -6,7 +6,9 @@
 
 use std::cell::Cell;
 
-use crate::geometry::{CondyleTangency, HamstringPath, Rotation, Vec2, cross, hamstring_path};
+use crate::geometry::{
+    CondyleTangency, HamstringPath, Rotation, Vec2, cross, decompose, hamstring_path,
+};
 use crate::ligament::{Ligament, LigamentSet};
 use crate::loads::KneeLoads;
 use crate::params::KneeModel;
@@ -303,9 +305,8 @@ impl<'a> SampleProblem<'a> {
         let p = &self.model.params;
         let n = self.model.plateau.normal;
         let u = t.patella.tendon_dir;
-        let d = cross(-n, u);
-        let tf = cross(t.rhs, u) / d;
-        let tension = cross(-n, t.rhs) / d;
+        // −N_TF n + T u = rhs.
+        let (tf, tension) = decompose(t.rhs, -n, u);
         let quadriceps = tension * t.patella.quadriceps_per_tension();
         let pf = tension * t.patella.contact_per_tension();
         let contact = self.tangency.contact_point(t.origin);
