@@ -7,7 +7,7 @@ use std::path::Path;
 use criterion::{Criterion, criterion_group, criterion_main};
 use kneesim::ligament::LigamentSet;
 use kneesim::scenario::Scenario;
-use kneesim::solver::{SampleProblem, solve_cycle};
+use kneesim::solver::{SampleProblem, WarmStart, solve_cycle};
 
 fn scenario() -> Scenario {
     Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/substitute.toml"))
@@ -22,13 +22,8 @@ fn one_sample(c: &mut Criterion) {
     let i = 14;
     c.bench_function("sample/healthy-20pct-cold", |b| {
         b.iter(|| {
-            SampleProblem::new(
-                &s.model,
-                black_box(loads[i]),
-                activations[i],
-                LigamentSet::EMPTY,
-            )
-            .solve(None)
+            SampleProblem::new(&s.model, black_box(loads[i]), LigamentSet::EMPTY)
+                .solve(activations[i], WarmStart::default())
         })
     });
 }

@@ -7,7 +7,7 @@ use std::io::Write;
 use serde_json::{Map, Value};
 
 use crate::ligament::Ligament;
-use crate::solver::{Equilibrium, SampleSolution, Status};
+use crate::solver::{Equilibrium, SampleSolution};
 
 /// Reads one column's value off a sample.
 type ValueFn = Box<dyn Fn(&SampleSolution) -> Option<f64> + Send + Sync>;
@@ -75,13 +75,6 @@ pub fn columns() -> Vec<Column> {
     cols
 }
 
-pub fn status_name(status: Status) -> &'static str {
-    match status {
-        Status::Solved => "solved",
-        Status::Infeasible => "infeasible",
-    }
-}
-
 /// Writes the samples as CSV: a header row, then one row per sample.
 pub fn write_csv(out: impl Write, samples: &[SampleSolution]) -> std::io::Result<()> {
     let cols = columns();
@@ -94,7 +87,7 @@ pub fn write_csv(out: impl Write, samples: &[SampleSolution]) -> std::io::Result
             .iter()
             .map(|c| c.value(s).map(format_number).unwrap_or_default())
             .collect();
-        row.push(status_name(s.status).to_string());
+        row.push(s.status.name().to_string());
         w.write_record(&row)?;
     }
     w.flush()?;
@@ -117,7 +110,7 @@ pub fn to_json(samples: &[SampleSolution]) -> Value {
             for c in &cols {
                 m.insert(c.name.clone(), c.value(s).map_or(Value::Null, Value::from));
             }
-            m.insert("status".into(), Value::from(status_name(s.status)));
+            m.insert("status".into(), Value::from(s.status.name()));
             Value::Object(m)
         })
         .collect();

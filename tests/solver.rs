@@ -134,7 +134,7 @@ fn fast_solve_finds_the_same_solutions_as_brute_force() {
         for (knee, cut) in KNEES {
             let fast = solve_cycle(model, &loads, &vec![activation; loads.len()], cut);
             for (l, f) in loads.iter().zip(&fast.samples) {
-                let slow = SampleProblem::new(model, *l, activation, cut).solve_exhaustive();
+                let slow = SampleProblem::new(model, *l, cut).solve_exhaustive(activation);
                 let at = format!("{knee} at {}% (a_H = {activation})", l.pct);
                 assert_eq!(f.status, slow.status, "{at}");
                 if let (Some(a), Some(b)) = (f.equilibrium, slow.equilibrium) {

@@ -1,11 +1,11 @@
 //! One gait cycle: every sample solved in order, each warm-started from the
-//! previous solved sample.
+//! solved samples before it.
 
 use crate::ligament::LigamentSet;
 use crate::loads::KneeLoads;
 use crate::params::KneeModel;
 
-use super::sample::{SampleProblem, SampleSolution, Status};
+use super::sample::{SampleProblem, SampleSolution, Status, WarmStart};
 
 /// The solutions of every sample of one cycle for one knee and activation.
 #[derive(Debug, Clone, PartialEq)]
@@ -19,6 +19,69 @@ impl CycleSolution {
     }
 }
 
+/// Warm starts along a cycle: each sample starts where the last two solved
+/// samples point (a linear extrapolation of X0), or at the last one.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CycleWarmStart {
+    /// The last two solved samples' X0, newest first.
+    recent_x0: [Option<f64>; 2],
+    last: WarmStart,
+}
+
+impl CycleWarmStart {
+    pub fn next(&self) -> WarmStart {
+        let x0 = match self.recent_x0 {
+            [Some(x1), Some(x2)] => Some(2.0 * x1 - x2),
+            [x1, _] => x1,
+        };
+        WarmStart { x0, ..self.last }
+    }
+
+    /// Takes note of a sample's solution.
+    pub fn record(&mut self, solution: &SampleSolution) {
+        match &solution.equilibrium {
+            Some(eq) => {
+                self.recent_x0 = [Some(eq.x0), self.recent_x0[0]];
+                self.last = WarmStart::at(eq);
+            }
+            // A gap breaks the trend: start the next from the last solution.
+            None => self.recent_x0[1] = None,
+        }
+    }
+}
+
+/// The per-sample problems of one knee over a cycle.
+pub fn problems<'a>(
+    model: &'a KneeModel,
+    loads: &[KneeLoads],
+    cut: LigamentSet,
+) -> Vec<SampleProblem<'a>> {
+    loads
+        .iter()
+        .map(|l| SampleProblem::new(model, *l, cut))
+        .collect()
+}
+
+/// Solves every sample with the hamstring activation `activation[i]`.
+pub fn solve_problems(problems: &[SampleProblem<'_>], activation: &[f64]) -> CycleSolution {
+    assert_eq!(
+        problems.len(),
+        activation.len(),
+        "one activation per sample"
+    );
+    let mut warm = CycleWarmStart::default();
+    let samples = problems
+        .iter()
+        .zip(activation)
+        .map(|(problem, &a)| {
+            let solution = problem.solve(a, warm.next());
+            warm.record(&solution);
+            solution
+        })
+        .collect();
+    CycleSolution { samples }
+}
+
 /// Solves every sample of `loads` with the hamstring activation `activation[i]`
 /// and the ligaments in `cut` removed.
 pub fn solve_cycle(
@@ -27,33 +90,5 @@ pub fn solve_cycle(
     activation: &[f64],
     cut: LigamentSet,
 ) -> CycleSolution {
-    assert_eq!(loads.len(), activation.len(), "one activation per sample");
-    // The last two solved samples' X0 (newest first) and the last patella root.
-    let mut recent_x0: [Option<f64>; 2] = [None, None];
-    let mut previous_s = None;
-    let samples = loads
-        .iter()
-        .zip(activation)
-        .map(|(l, &a)| {
-            // Start where the last two solutions point (a linear extrapolation),
-            // or at the last one.
-            let start = match recent_x0 {
-                [Some(x1), Some(x2)] => Some(2.0 * x1 - x2),
-                [x1, _] => x1,
-            };
-            let solution = SampleProblem::new(model, *l, a, cut)
-                .with_patella_hint(previous_s)
-                .solve(start);
-            match &solution.equilibrium {
-                Some(eq) => {
-                    recent_x0 = [Some(eq.x0), recent_x0[0]];
-                    previous_s = Some(eq.patella.s);
-                }
-                // A gap breaks the trend: start the next from the last solution.
-                None => recent_x0[1] = None,
-            }
-            solution
-        })
-        .collect();
-    CycleSolution { samples }
+    solve_problems(&problems(model, loads, cut), activation)
 }

@@ -5,5 +5,5 @@ pub mod patella;
 pub mod roots;
 pub mod sample;
 
-pub use cycle::{CycleSolution, solve_cycle};
-pub use sample::{Equilibrium, Infeasibility, SampleProblem, SampleSolution, Status};
+pub use cycle::{CycleSolution, CycleWarmStart, problems, solve_cycle, solve_problems};
+pub use sample::{Equilibrium, Infeasibility, SampleProblem, SampleSolution, Status, WarmStart};

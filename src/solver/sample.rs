@@ -5,6 +5,7 @@
 //! equilibrium.
 
 use std::cell::Cell;
+use std::sync::OnceLock;
 
 use crate::geometry::{
     CondyleTangency, HamstringPath, Rotation, Vec2, cross, decompose, hamstring_path,
@@ -29,12 +30,26 @@ const SCAN_STEP_MM: f64 = 1.0;
 /// The brute-force scan's spacing (mm).
 const EXHAUSTIVE_SCAN_STEP_MM: f64 = 0.25;
 
-/// Whether a sample found its equilibrium.
+/// Whether a sample found its equilibrium (and, for a compensated condition,
+/// its target).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Status {
     Solved,
     Infeasible,
+    /// A compensation target no activation up to the cap reaches; the sample
+    /// holds the lowest-ATT solution found (docs/model.md §6).
+    Unreachable,
+}
+
+impl Status {
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Solved => "solved",
+            Status::Infeasible => "infeasible",
+            Status::Unreachable => "unreachable",
+        }
+    }
 }
 
 /// Why a sample has no feasible equilibrium.
@@ -144,13 +159,38 @@ pub struct SampleSolution {
     /// A hamstring insertion lies inside the action circle at the solution (a
     /// geometry error: docs/model.md §3).
     pub insertion_inside_circle: bool,
+    /// The minimum hamstring activation of this knee at this sample, where it
+    /// was computed (`None` also where no activation up to the limit is feasible).
+    pub min_activation: Option<f64>,
+    /// The compensation target for ATT (mm), where the condition has one.
+    pub att_target: Option<f64>,
 }
 
-/// Everything about one sample that does not depend on X0.
+/// Where to start a sample's searches: an X0 and a patella root from a nearby
+/// solution.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WarmStart {
+    pub x0: Option<f64>,
+    pub patella: Option<PatellaHint>,
+}
+
+impl WarmStart {
+    /// Starting at a solved equilibrium.
+    pub fn at(eq: &Equilibrium) -> Self {
+        Self {
+            x0: Some(eq.x0),
+            patella: Some(PatellaHint::at(eq.patella.s)),
+        }
+    }
+}
+
+/// Everything about one sample and one knee that does not depend on X0 or on
+/// the hamstring activation. It is shared by every activation tried at the
+/// sample (minimum activation, compensation), and caches the scan of `H` that
+/// proving a sample infeasible needs.
 pub struct SampleProblem<'a> {
     model: &'a KneeModel,
     loads: KneeLoads,
-    activation: f64,
     tangency: CondyleTangency,
     groove_centre: Vec2,
     quadriceps_origins: [Vec2; 2],
@@ -158,33 +198,53 @@ pub struct SampleProblem<'a> {
     ligaments: Vec<(usize, Vec2, Vec2)>,
     hamstring_origins: [Vec2; 2],
     circle_centre: Vec2,
-    /// The last patella root, to start the next inner search from.
-    s_hint: Cell<Option<PatellaHint>>,
-    /// Scan every root (inner and outer) instead of warm-starting: slow, for
-    /// checking the fast path.
-    exhaustive: bool,
+    /// `(H0, H1)` at every point of the 1 mm scan of the X0 range, computed on
+    /// first need.
+    scan_grid: OnceLock<Vec<(f64, Option<(f64, f64)>)>>,
 }
 
-/// One trial X0 with the quantities the residual needs.
-struct Trial {
+/// How a trial pose finds its patella root.
+#[derive(Clone, Copy)]
+enum Inner<'h> {
+    /// From the hint in the cell, which each solve updates.
+    Warm(&'h Cell<Option<PatellaHint>>),
+    /// By a scan of every root: slow, for checking the fast path.
+    Scan,
+}
+
+/// One trial X0: everything but the hamstring activation. The tibia's moment
+/// residual is affine in the activation, `H = H0 + a_H H1`, because the
+/// hamstring lines of action depend on the pose only.
+struct Pose {
     origin: Vec2,
+    contact: Vec2,
     patella: PatellaState,
-    rhs: Vec2,
     ligament_forces: [Vec2; 7],
     ligament_tensions: [f64; 7],
-    hamstring_forces: [Vec2; 2],
+    /// `F_knee − Σ ligaments`.
+    rhs_passive: Vec2,
+    /// Each hamstring unit's force at full activation (`MIF · direction`).
+    hamstring_unit_forces: [Vec2; 2],
     hamstring_paths: [HamstringPath; 2],
-    residual_h: f64,
+    /// Σ of those forces.
+    hamstring_force_per_activation: Vec2,
+    /// `(H0, H1)`.
+    residual_parts: (f64, f64),
+}
+
+impl Pose {
+    fn residual(&self, activation: f64) -> f64 {
+        self.residual_parts.0 + activation * self.residual_parts.1
+    }
 }
 
 impl<'a> SampleProblem<'a> {
-    pub fn new(model: &'a KneeModel, loads: KneeLoads, activation: f64, cut: LigamentSet) -> Self {
+    pub fn new(model: &'a KneeModel, loads: KneeLoads, cut: LigamentSet) -> Self {
         let p = &model.params;
         let rot = Rotation::new(loads.flexion_rad);
         Self {
             model,
             loads,
-            activation,
             tangency: CondyleTangency::new(&p.condyle, &model.plateau, loads.flexion_rad),
             groove_centre: rot.apply(p.groove.centre),
             quadriceps_origins: p.quadriceps.map(|q| rot.apply(q.origin)),
@@ -198,15 +258,12 @@ impl<'a> SampleProblem<'a> {
                 .collect(),
             hamstring_origins: p.hamstrings.map(|h| rot.apply(h.origin)),
             circle_centre: rot.apply(p.action_circle.centre),
-            s_hint: Cell::new(None),
-            exhaustive: false,
+            scan_grid: OnceLock::new(),
         }
     }
 
-    /// Starts the inner searches from a known patella contact position.
-    pub fn with_patella_hint(self, s: Option<f64>) -> Self {
-        self.s_hint.set(s.map(PatellaHint::at));
-        self
+    pub fn loads(&self) -> &KneeLoads {
+        &self.loads
     }
 
     /// The femur origin `(X0, Y0)` with the condyle on the plateau.
@@ -228,20 +285,21 @@ impl<'a> SampleProblem<'a> {
         }
     }
 
-    fn trial(&self, x0: f64) -> Option<Trial> {
+    fn pose(&self, x0: f64, inner: Inner<'_>) -> Option<Pose> {
         let p = &self.model.params;
         let origin = self.femur_origin(x0);
         let problem = self.patella_problem(origin);
-        let patella = if self.exhaustive {
-            problem.solve_by_scan(problem.contact_range()?)?
-        } else {
-            let (patella, hint) = problem.solve(self.s_hint.get())?;
-            self.s_hint.set(Some(hint));
-            patella
+        let patella = match inner {
+            Inner::Scan => problem.solve_by_scan(problem.contact_range()?)?,
+            Inner::Warm(hint) => {
+                let (patella, next) = problem.solve(hint.get())?;
+                hint.set(Some(next));
+                patella
+            }
         };
 
-        let mut external = Vec2::zeros();
-        let mut external_moment = 0.0;
+        let mut rhs_passive = self.loads.force;
+        let mut moment_passive = 0.0;
         let mut ligament_forces = [Vec2::zeros(); 7];
         let mut ligament_tensions = [0.0; 7];
         for &(index, femoral, tibial) in &self.ligaments {
@@ -252,12 +310,14 @@ impl<'a> SampleProblem<'a> {
                 let force = tension / length * span;
                 ligament_forces[index] = force;
                 ligament_tensions[index] = tension;
-                external += force;
-                external_moment += cross(tibial, force);
+                rhs_passive -= force;
+                moment_passive += cross(tibial, force);
             }
         }
-        let mut hamstring_forces = [Vec2::zeros(); 2];
+        let mut hamstring_unit_forces = [Vec2::zeros(); 2];
         let mut hamstring_paths = [HamstringPath::Straight(Vec2::y()); 2];
+        let mut hamstring_force_per_activation = Vec2::zeros();
+        let mut hamstring_moment_per_activation = 0.0;
         for (k, unit) in p.hamstrings.iter().enumerate() {
             let path = hamstring_path(
                 unit.insertion,
@@ -265,51 +325,66 @@ impl<'a> SampleProblem<'a> {
                 self.circle_centre + origin,
                 p.action_circle.radius,
             );
-            let force = self.activation * unit.mif * path.direction();
-            hamstring_forces[k] = force;
+            let force = unit.mif * path.direction();
+            hamstring_unit_forces[k] = force;
             hamstring_paths[k] = path;
-            external += force;
-            external_moment += cross(unit.insertion, force);
+            hamstring_force_per_activation += force;
+            hamstring_moment_per_activation += cross(unit.insertion, force);
         }
 
-        // −N_TF n + T u = rhs, solved by cross products; the moment residual is
-        // multiplied by D = (−n) × u to remove its pole (docs/model.md §5.2).
+        // −N_TF n + T u = rhs, with rhs = rhs_passive − a_H Σ hamstrings; the
+        // moment residual is multiplied by D = (−n) × u to remove its pole
+        // (docs/model.md §5.2), which leaves it affine in a_H.
         let n = self.model.plateau.normal;
         let u = patella.tendon_dir;
-        let rhs = self.loads.force - external;
         let d = cross(-n, u);
         let contact = self.tangency.contact_point(origin);
-        let residual_h = cross(contact, -n) * cross(rhs, u)
-            + cross(p.tuberosity, u) * cross(-n, rhs)
-            + (external_moment - self.loads.moment_p) * d;
-        Some(Trial {
+        let lever_tf = cross(contact, -n);
+        let lever_tendon = cross(p.tuberosity, u);
+        let h = |rhs: Vec2, moment: f64| {
+            lever_tf * cross(rhs, u) + lever_tendon * cross(-n, rhs) + moment * d
+        };
+        let h0 = h(rhs_passive, moment_passive - self.loads.moment_p);
+        let h1 = h(
+            -hamstring_force_per_activation,
+            hamstring_moment_per_activation,
+        );
+        Some(Pose {
             origin,
+            contact,
             patella,
-            rhs,
             ligament_forces,
             ligament_tensions,
-            hamstring_forces,
+            rhs_passive,
+            hamstring_unit_forces,
             hamstring_paths,
-            residual_h,
+            hamstring_force_per_activation,
+            residual_parts: (h0, h1),
         })
     }
 
-    /// `H(X0)`, NaN where the patella cannot be placed.
-    pub fn residual(&self, x0: f64) -> f64 {
-        self.trial(x0).map_or(f64::NAN, |t| t.residual_h)
+    /// `H(X0)` at an activation, NaN where the patella cannot be placed.
+    fn residual(&self, x0: f64, activation: f64, inner: Inner<'_>) -> f64 {
+        self.pose(x0, inner)
+            .map_or(f64::NAN, |pose| pose.residual(activation))
     }
 
     /// The full equilibrium at a root of `H`.
-    fn equilibrium(&self, x0: f64) -> Option<(Equilibrium, FeasibilityCheck)> {
-        let t = self.trial(x0)?;
+    fn equilibrium(
+        &self,
+        x0: f64,
+        activation: f64,
+        inner: Inner<'_>,
+    ) -> Option<(Equilibrium, FeasibilityCheck)> {
+        let t = self.pose(x0, inner)?;
         let p = &self.model.params;
         let n = self.model.plateau.normal;
         let u = t.patella.tendon_dir;
+        let rhs = t.rhs_passive - activation * t.hamstring_force_per_activation;
         // −N_TF n + T u = rhs.
-        let (tf, tension) = decompose(t.rhs, -n, u);
+        let (tf, tension) = decompose(rhs, -n, u);
         let quadriceps = tension * t.patella.quadriceps_per_tension();
         let pf = tension * t.patella.contact_per_tension();
-        let contact = self.tangency.contact_point(t.origin);
 
         let check = FeasibilityCheck {
             tf_pushes: tf >= 0.0,
@@ -322,8 +397,9 @@ impl<'a> SampleProblem<'a> {
         // The six equations, evaluated from the forces themselves.
         let tendon = tension * u;
         let tf_force = -tf * n;
+        let hamstring_forces = t.hamstring_unit_forces.map(|f| activation * f);
         let ext: Vec2 =
-            t.ligament_forces.iter().sum::<Vec2>() + t.hamstring_forces.iter().sum::<Vec2>();
+            t.ligament_forces.iter().sum::<Vec2>() + hamstring_forces.iter().sum::<Vec2>();
         let ext_moment: f64 = self
             .ligaments
             .iter()
@@ -331,11 +407,11 @@ impl<'a> SampleProblem<'a> {
             .sum::<f64>()
             + p.hamstrings
                 .iter()
-                .zip(t.hamstring_forces)
+                .zip(hamstring_forces)
                 .map(|(h, f)| cross(h.insertion, f))
                 .sum::<f64>();
         let tibia_force = tf_force + tendon + ext - self.loads.force;
-        let tibia_moment = cross(contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment
+        let tibia_moment = cross(t.contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment
             - self.loads.moment_p;
         let pf_force = -pf * t.patella.face_normal;
         let quad_force = quadriceps * t.patella.quadriceps_dir;
@@ -357,14 +433,14 @@ impl<'a> SampleProblem<'a> {
             x0,
             y0: t.origin.y,
             att: p.x_ref - x0,
-            hamstring_force: self.activation * self.model.hamstring_total_mif,
-            hamstring_forces: t.hamstring_forces,
+            hamstring_force: activation * self.model.hamstring_total_mif,
+            hamstring_forces,
             hamstring_paths: t.hamstring_paths,
             quadriceps_force: quadriceps,
             quadriceps_activation: quadriceps / self.model.quadriceps_total_mif,
             tendon_tension: tension,
             tf_contact_force: tf,
-            tf_contact_point: contact,
+            tf_contact_point: t.contact,
             pf_contact_force: pf,
             patella: t.patella,
             ligament_forces: t.ligament_forces,
@@ -375,78 +451,104 @@ impl<'a> SampleProblem<'a> {
     }
 
     /// Refines a bracket of `H` and evaluates the equilibrium there.
-    fn root_in(&self, bracket: Bracket) -> Option<(Equilibrium, FeasibilityCheck)> {
-        let x0 = brent(bracket, S_TOLERANCE, |x| self.residual(x))?;
-        self.equilibrium(x0)
+    fn root_in(
+        &self,
+        bracket: Bracket,
+        activation: f64,
+        inner: Inner<'_>,
+    ) -> Option<(Equilibrium, FeasibilityCheck)> {
+        let x0 = brent(bracket, S_TOLERANCE, |x| {
+            self.residual(x, activation, inner)
+        })?;
+        self.equilibrium(x0, activation, inner)
     }
 
-    /// Solves the sample (docs/model.md §5.2): from `start` (the previous
-    /// sample's X0, or X_ref) step outward to the first sign change of `H` and
-    /// refine it; if that root is not feasible, scan the whole X0 range and keep
-    /// the feasible root nearest X_ref.
-    pub fn solve(&self, start: Option<f64>) -> SampleSolution {
+    /// Solves the sample at a hamstring activation (docs/model.md §5.4): from the
+    /// warm start (or X_ref) step outward to the first sign change of `H` and
+    /// refine it; if that root is not feasible, scan the whole X0 range at 1 mm
+    /// and keep the feasible root nearest X_ref.
+    pub fn solve(&self, activation: f64, warm: WarmStart) -> SampleSolution {
         let (lo, hi) = self.model.x0_range();
-        let x_start = start.unwrap_or(self.model.params.x_ref).clamp(lo, hi);
-        let mut nearest_failure: Option<FeasibilityCheck> = None;
-        if let Some((eq, check)) = self.search_outward(x_start, lo, hi) {
+        let x_start = warm.x0.unwrap_or(self.model.params.x_ref).clamp(lo, hi);
+        let hint = Cell::new(warm.patella);
+        let inner = Inner::Warm(&hint);
+        let h = |x| self.residual(x, activation, inner);
+        let mut nearest_failure = None;
+        if let Some(bracket) = bracket_outward(x_start, h(x_start), lo, hi, OUTWARD_STEPS, h)
+            && let Some((eq, check)) = self.root_in(bracket, activation, inner)
+        {
             if check.feasible() {
-                return self.solved(eq);
+                return self.solved(eq, activation);
             }
             nearest_failure = Some(check);
         }
-        match self.scan(lo, hi, SCAN_STEP_MM) {
-            (Some(eq), _) => self.solved(eq),
-            (None, failure) => self.infeasible(failure.or(nearest_failure)),
+        let grid = self.scan_grid.get_or_init(|| {
+            let steps = ((hi - lo) / SCAN_STEP_MM).round().max(1.0) as usize;
+            (0..=steps)
+                .map(|i| {
+                    let x = if i == steps {
+                        hi
+                    } else {
+                        lo + SCAN_STEP_MM * i as f64
+                    };
+                    (x, self.pose(x, inner).map(|pose| pose.residual_parts))
+                })
+                .collect()
+        });
+        let values = grid
+            .iter()
+            .map(|&(x, parts)| (x, parts.map_or(f64::NAN, |(h0, h1)| h0 + activation * h1)));
+        match self.best_root(values, activation, inner) {
+            (Some(eq), _) => self.solved(eq, activation),
+            (None, failure) => self.infeasible(activation, failure.or(nearest_failure)),
         }
     }
 
     /// Solves the sample by brute force: every root of the patella's balance and
     /// of `H` on a 0.25 mm scan of the whole X0 range, the feasible one nearest
     /// X_ref kept. The reference the fast [`solve`](Self::solve) is tested against.
-    pub fn solve_exhaustive(mut self) -> SampleSolution {
-        self.exhaustive = true;
+    pub fn solve_exhaustive(&self, activation: f64) -> SampleSolution {
         let (lo, hi) = self.model.x0_range();
-        match self.scan(lo, hi, EXHAUSTIVE_SCAN_STEP_MM) {
-            (Some(eq), _) => self.solved(eq),
-            (None, failure) => self.infeasible(failure),
+        let steps = ((hi - lo) / EXHAUSTIVE_SCAN_STEP_MM).round() as usize;
+        let values = (0..=steps).map(|i| {
+            let x = if i == steps {
+                hi
+            } else {
+                lo + EXHAUSTIVE_SCAN_STEP_MM * i as f64
+            };
+            (x, self.residual(x, activation, Inner::Scan))
+        });
+        match self.best_root(values, activation, Inner::Scan) {
+            (Some(eq), _) => self.solved(eq, activation),
+            (None, failure) => self.infeasible(activation, failure),
         }
     }
 
-    /// The first sign change of `H` stepping outward from `x_start`, refined.
-    fn search_outward(
-        &self,
-        x_start: f64,
-        lo: f64,
-        hi: f64,
-    ) -> Option<(Equilibrium, FeasibilityCheck)> {
-        let h = |x| self.residual(x);
-        let bracket = bracket_outward(x_start, h(x_start), lo, hi, OUTWARD_STEPS, h)?;
-        self.root_in(bracket)
-    }
-
-    /// Every root of `H` on a scan of `[lo, hi]` with spacing `step`: the
+    /// Of the roots of `H` between consecutive scan points `(x, H(x))`, the
     /// feasible one nearest X_ref, or else the failure of the root nearest X_ref.
-    fn scan(&self, lo: f64, hi: f64, step: f64) -> (Option<Equilibrium>, Option<FeasibilityCheck>) {
+    fn best_root(
+        &self,
+        values: impl Iterator<Item = (f64, f64)>,
+        activation: f64,
+        inner: Inner<'_>,
+    ) -> (Option<Equilibrium>, Option<FeasibilityCheck>) {
         let x_ref = self.model.params.x_ref;
-        let intervals = ((hi - lo) / step).round().max(1.0) as usize;
         let mut best: Option<Equilibrium> = None;
         let mut failure: Option<(f64, FeasibilityCheck)> = None;
-        let mut a = lo;
-        let mut h_a = self.residual(a);
-        for i in 1..=intervals {
-            let b = if i == intervals {
-                hi
-            } else {
-                lo + step * i as f64
-            };
-            let h_b = self.residual(b);
-            if brackets(h_a, h_b)
-                && let Some((eq, check)) = self.root_in(Bracket {
-                    a,
-                    fa: h_a,
-                    b,
-                    fb: h_b,
-                })
+        let mut previous: Option<(f64, f64)> = None;
+        for (b, h_b) in values {
+            if let Some((a, h_a)) = previous
+                && brackets(h_a, h_b)
+                && let Some((eq, check)) = self.root_in(
+                    Bracket {
+                        a,
+                        fa: h_a,
+                        b,
+                        fb: h_b,
+                    },
+                    activation,
+                    inner,
+                )
             {
                 let distance = (eq.x0 - x_ref).abs();
                 if check.feasible() {
@@ -457,42 +559,43 @@ impl<'a> SampleProblem<'a> {
                     failure = Some((distance, check));
                 }
             }
-            (a, h_a) = (b, h_b);
+            previous = Some((b, h_b));
         }
         (best, failure.map(|(_, c)| c))
     }
 
-    fn solved(&self, eq: Equilibrium) -> SampleSolution {
+    fn solved(&self, eq: Equilibrium, activation: f64) -> SampleSolution {
         SampleSolution {
             insertion_inside_circle: eq
                 .hamstring_paths
                 .iter()
                 .any(|p| matches!(p, HamstringPath::InsertionInsideCircle(_))),
             equilibrium: Some(eq),
-            infeasibility: None,
             status: Status::Solved,
-            ..self.blank()
+            ..self.blank(activation)
         }
     }
 
-    fn infeasible(&self, failure: Option<FeasibilityCheck>) -> SampleSolution {
+    fn infeasible(&self, activation: f64, failure: Option<FeasibilityCheck>) -> SampleSolution {
         SampleSolution {
             infeasibility: Some(
                 failure.map_or(Infeasibility::NoEquilibrium, Infeasibility::Violates),
             ),
-            ..self.blank()
+            ..self.blank(activation)
         }
     }
 
-    fn blank(&self) -> SampleSolution {
+    fn blank(&self, activation: f64) -> SampleSolution {
         SampleSolution {
             pct: self.loads.pct,
             flexion_deg: self.loads.flexion_deg,
-            activation: self.activation,
+            activation,
             status: Status::Infeasible,
             equilibrium: None,
             infeasibility: None,
             insertion_inside_circle: false,
+            min_activation: None,
+            att_target: None,
         }
     }
 }
