@@ -200,8 +200,12 @@ pub struct SampleProblem<'a> {
     circle_centre: Vec2,
     /// `(H0, H1)` at every point of the 1 mm scan of the X0 range, computed on
     /// first need.
-    scan_grid: OnceLock<Vec<(f64, Option<(f64, f64)>)>>,
+    scan_grid: OnceLock<Vec<GridPoint>>,
 }
+
+/// A point of the X0 scan: X0 and `(H0, H1)` there, `None` where the patella
+/// cannot be placed.
+type GridPoint = (f64, Option<(f64, f64)>);
 
 /// How a trial pose finds its patella root.
 #[derive(Clone, Copy)]
