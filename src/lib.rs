@@ -15,3 +15,5 @@ pub mod params;
 pub mod report;
 pub mod scenario;
 pub mod solver;
+pub mod study;
+pub mod summary;

@@ -6,10 +6,11 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
-use kneesim::ligament::LigamentSet;
 use kneesim::report;
 use kneesim::scenario::Scenario;
-use kneesim::solver::{CycleSolution, Status, solve_cycle};
+use kneesim::solver::Status;
+use kneesim::study::{ActivationRule, Condition, ConditionResult, StudyResult};
+use kneesim::summary;
 
 #[derive(Parser)]
 #[command(
@@ -24,8 +25,10 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Solve one gait cycle of one knee and print every sample's results.
+    /// Solve one condition over the gait cycle and print every sample's results.
     Solve(SolveArgs),
+    /// Run every condition of the study and print the peaks of every output.
+    Study(StudyArgs),
 }
 
 #[derive(clap::Args)]
@@ -33,47 +36,44 @@ struct SolveArgs {
     /// Scenario file (TOML); default: the embedded published study.
     #[arg(long, value_name = "FILE")]
     scenario: Option<PathBuf>,
-    /// Which knee to solve.
-    #[arg(long, value_enum, default_value_t = Condition::Healthy)]
-    condition: Condition,
+    /// Which of the scenario's conditions to solve.
+    #[arg(long, value_name = "NAME", default_value = "healthy")]
+    condition: String,
     /// A constant hamstring activation on every sample (fraction of MIF),
-    /// instead of the scenario's normal activation.
+    /// instead of the condition's activation rule.
     #[arg(long, value_name = "A", value_parser = parse_activation)]
     activation: Option<f64>,
     /// Output format.
-    #[arg(long, value_enum, default_value_t = Format::Csv)]
-    format: Format,
+    #[arg(long, value_enum, default_value_t = SampleFormat::Csv)]
+    format: SampleFormat,
+    /// Write to this file instead of standard output.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+}
+
+#[derive(clap::Args)]
+struct StudyArgs {
+    /// Scenario file (TOML); default: the embedded published study.
+    #[arg(long, value_name = "FILE")]
+    scenario: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = StudyFormat::Table)]
+    format: StudyFormat,
     /// Write to this file instead of standard output.
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
-enum Condition {
-    /// The intact knee.
-    Healthy,
-    /// The ACL-deficient knee (both ACL bundles removed).
-    Acld,
-}
-
-impl Condition {
-    fn name(self) -> &'static str {
-        match self {
-            Condition::Healthy => "healthy",
-            Condition::Acld => "acld",
-        }
-    }
-
-    fn cut(self) -> LigamentSet {
-        match self {
-            Condition::Healthy => LigamentSet::EMPTY,
-            Condition::Acld => LigamentSet::ACL,
-        }
-    }
+enum SampleFormat {
+    Csv,
+    Json,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
-enum Format {
+enum StudyFormat {
+    /// Aligned text for a terminal.
+    Table,
     Csv,
     Json,
 }
@@ -95,6 +95,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Solve(args)) => solve(&args),
+        Some(Command::Study(args)) => study(&args),
         None => {
             use clap::CommandFactory;
             let _ = Cli::command().print_help();
@@ -121,72 +122,120 @@ fn load_scenario(path: Option<&PathBuf>) -> Result<Scenario, String> {
     Ok(scenario)
 }
 
+/// Writes to the file, or to standard output; a reader that stops early
+/// (`| head`) is not an error.
+fn emit(
+    out: Option<&PathBuf>,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), String> {
+    let result = match out {
+        Some(path) => std::fs::File::create(path).and_then(|f| {
+            let mut w = std::io::BufWriter::new(f);
+            write(&mut w)?;
+            w.flush()
+        }),
+        None => {
+            let mut w = std::io::stdout().lock();
+            write(&mut w).and_then(|()| w.flush())
+        }
+    };
+    match result {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(match out {
+            Some(path) => format!("{}: cannot write: {e}", path.display()),
+            None => format!("cannot write the results: {e}"),
+        }),
+    }
+}
+
+fn write_json(w: &mut dyn Write, value: &serde_json::Value) -> std::io::Result<()> {
+    let text = serde_json::to_string_pretty(value).expect("JSON values always serialise");
+    writeln!(w, "{text}")
+}
+
+fn print_warnings(study: &StudyResult) {
+    for w in &study.warnings {
+        eprintln!("kneesim: warning: {w}");
+    }
+}
+
 fn solve(args: &SolveArgs) -> Result<(), String> {
     let scenario = load_scenario(args.scenario.as_ref())?;
-    let loads = scenario.loads();
-    let activations = match args.activation {
-        Some(a) => vec![a; loads.len()],
-        None => scenario.normal_activations(),
+    let Some(condition) = scenario.condition(&args.condition) else {
+        let names: Vec<&str> = scenario
+            .conditions
+            .iter()
+            .map(|c| c.name.as_str())
+            .collect();
+        return Err(format!(
+            "{}: no condition named {:?}: expected one of {}",
+            scenario.source,
+            args.condition,
+            names.join(", ")
+        ));
     };
-    let cycle = solve_cycle(&scenario.model, &loads, &activations, args.condition.cut());
+    let study = match args.activation {
+        // The condition's knee at a constant activation: no references needed.
+        Some(a) => scenario.run_conditions(&[Condition {
+            rule: ActivationRule::Constant(a),
+            ..condition.clone()
+        }]),
+        None => scenario.run_study(),
+    };
+    let result = study
+        .condition(&condition.name)
+        .expect("the condition was run");
+    emit(args.out.as_ref(), |w| match args.format {
+        SampleFormat::Csv => report::write_csv(w, &result.samples),
+        SampleFormat::Json => write_json(w, &report::to_json(&result.samples)),
+    })?;
+    print_warnings(&study);
+    eprintln!("{}", summary_line(&scenario, result));
+    Ok(())
+}
 
-    let mut out: Box<dyn Write> = match &args.out {
-        Some(path) => Box::new(std::io::BufWriter::new(
-            std::fs::File::create(path)
-                .map_err(|e| format!("{}: cannot write: {e}", path.display()))?,
-        )),
-        None => Box::new(std::io::stdout().lock()),
-    };
-    let written = match args.format {
-        Format::Csv => report::write_csv(&mut out, &cycle.samples),
-        Format::Json => {
-            let text = serde_json::to_string_pretty(&report::to_json(&cycle.samples))
-                .expect("JSON values always serialise");
-            writeln!(out, "{text}")
+fn study(args: &StudyArgs) -> Result<(), String> {
+    let scenario = load_scenario(args.scenario.as_ref())?;
+    let study = scenario.run_study();
+    let summaries = summary::summarise(&study);
+    emit(args.out.as_ref(), |w| match args.format {
+        StudyFormat::Table => {
+            writeln!(w, "kneesim study: {} ({})", scenario.name, scenario.source)?;
+            writeln!(w)?;
+            write!(w, "{}", summary::table(&summaries))
         }
-    };
-    match written.and_then(|()| out.flush()) {
-        Ok(()) => {}
-        // A reader that stops early (`| head`) is not an error.
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => return Ok(()),
-        Err(e) => {
-            return Err(match &args.out {
-                Some(path) => format!("{}: cannot write: {e}", path.display()),
-                None => format!("cannot write the results: {e}"),
-            });
-        }
+        StudyFormat::Csv => summary::write_csv(w, &summaries),
+        StudyFormat::Json => write_json(w, &summary::to_json(&summaries)),
+    })?;
+    print_warnings(&study);
+    for c in &study.conditions {
+        eprintln!("{}", summary_line(&scenario, c));
     }
-    eprintln!("{}", summary(args.condition.name(), &scenario, &cycle));
     Ok(())
 }
 
 /// One line for the terminal: counts, and each infeasible sample with why.
-fn summary(condition: &str, scenario: &Scenario, cycle: &CycleSolution) -> String {
+fn summary_line(scenario: &Scenario, result: &ConditionResult) -> String {
     let mut line = format!(
-        "kneesim: {} / {condition}: {} solved, {} infeasible",
+        "kneesim: {} / {}: {} solved, {} infeasible, {} unreachable",
         scenario.name,
-        cycle.count(Status::Solved),
-        cycle.count(Status::Infeasible),
+        result.name,
+        result.count(Status::Solved),
+        result.count(Status::Infeasible),
+        result.count(Status::Unreachable),
     );
-    let infeasible: Vec<String> = cycle
+    let infeasible: Vec<String> = result
         .samples
         .iter()
-        .filter_map(|s| s.infeasibility.map(|why| format!("{}% ({why})", s.pct)))
+        .filter(|s| s.status == Status::Infeasible)
+        .map(|s| match s.infeasibility {
+            Some(why) => format!("{}% ({why})", s.pct),
+            None => format!("{}% (no feasible activation up to the limit)", s.pct),
+        })
         .collect();
     if !infeasible.is_empty() {
         line += &format!(" — infeasible at {}", infeasible.join(", "));
-    }
-    let inside: Vec<String> = cycle
-        .samples
-        .iter()
-        .filter(|s| s.insertion_inside_circle)
-        .map(|s| format!("{}%", s.pct))
-        .collect();
-    if !inside.is_empty() {
-        line += &format!(
-            "\nkneesim: warning: a hamstring insertion lies inside the action circle at {} (its line of action is not physical there)",
-            inside.join(", ")
-        );
     }
     line
 }

@@ -26,6 +26,16 @@ impl Column {
         }
     }
 
+    fn optional(
+        name: &str,
+        f: impl Fn(&SampleSolution) -> Option<f64> + Send + Sync + 'static,
+    ) -> Self {
+        Self {
+            name: name.to_string(),
+            value: Box::new(f),
+        }
+    }
+
     /// A column defined only where the sample solved.
     fn solved(name: &str, f: impl Fn(&Equilibrium) -> f64 + Send + Sync + 'static) -> Self {
         Self {
@@ -48,7 +58,9 @@ pub fn columns() -> Vec<Column> {
         Column::solved("x0_mm", |e| e.x0),
         Column::solved("y0_mm", |e| e.y0),
         Column::solved("att_mm", |e| e.att),
+        Column::optional("att_target_mm", |s| s.att_target),
         Column::always("hamstring_activation", |s| s.activation),
+        Column::optional("min_hamstring_activation", |s| s.min_activation),
         Column::solved("hamstring_force_n", |e| e.hamstring_force),
         Column::solved("quadriceps_activation", |e| e.quadriceps_activation),
         Column::solved("quadriceps_force_n", |e| e.quadriceps_force),

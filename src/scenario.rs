@@ -14,10 +14,11 @@ use crate::activation::NormalActivation;
 use crate::error::{InputError, Location};
 use crate::gait::GaitCycle;
 use crate::geometry::{Ellipse, Vec2};
-use crate::ligament::{Ligament, LigamentLaw};
+use crate::ligament::{Ligament, LigamentLaw, LigamentSet};
 use crate::params::{
     Circle, HamstringUnit, KneeModel, KneeParams, LigamentParams, QuadricepsUnit, ShankParams,
 };
+use crate::study::{ActivationRule, Compensation, Condition, DEFAULT_CAP};
 
 /// The published study, embedded in the binary as the default scenario.
 pub const EMBEDDED_SCENARIO: &str = include_str!("../scenarios/paper.toml");
@@ -40,6 +41,8 @@ pub struct Scenario {
     pub model: KneeModel,
     pub gait: GaitCycle,
     pub normal_activation: NormalActivation,
+    /// The study's conditions, in the file's order.
+    pub conditions: Vec<Condition>,
     /// Things worth telling the user that do not stop the load.
     pub warnings: Vec<String>,
 }
@@ -75,6 +78,44 @@ struct RawScenario {
     shank: RawShank,
     ligaments: RawLigaments,
     activation: RawActivation,
+    conditions: Vec<RawCondition>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawCondition {
+    name: Spanned<String>,
+    knee: Spanned<RawKnee>,
+    activation: Spanned<RawRule>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+enum RawKnee {
+    Healthy,
+    AclDeficient,
+    /// The healthy knee with these ligaments cut.
+    Cut(Vec<Spanned<String>>),
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+enum RawRule {
+    Normal,
+    Minimum,
+    Constant(Num),
+    Compensate(RawCompensate),
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawCompensate {
+    fraction: Num,
+    window_pct: Point,
+    healthy: Spanned<String>,
+    deficient: Spanned<String>,
+    #[serde(default)]
+    cap: Option<Num>,
 }
 
 #[derive(Deserialize)]
@@ -308,6 +349,139 @@ impl Checker<'_> {
     }
 }
 
+impl Checker<'_> {
+    /// Validates the conditions: unique names, known ligaments, rules in range,
+    /// compensation references that name uncompensated conditions.
+    fn conditions(&self, raw: &[RawCondition]) -> Result<Vec<Condition>, InputError> {
+        if raw.is_empty() {
+            return Err(InputError::new(
+                Location::file(self.file),
+                Some("conditions"),
+                "a scenario needs at least one [[conditions]] entry",
+            ));
+        }
+        let mut out: Vec<Condition> = Vec::new();
+        for (i, c) in raw.iter().enumerate() {
+            let field = |key: &str| format!("conditions[{i}].{key}");
+            let name = c.name.get_ref().trim().to_string();
+            if name.is_empty()
+                || !name
+                    .chars()
+                    .all(|ch| ch.is_ascii_alphanumeric() || ch == '-' || ch == '_')
+            {
+                return Err(self.error(
+                    c.name.span(),
+                    &field("name"),
+                    format!(
+                        "expected a name of letters, digits, `-` and `_`, found {:?}",
+                        c.name.get_ref()
+                    ),
+                ));
+            }
+            if out.iter().any(|o| o.name == name) {
+                return Err(self.error(
+                    c.name.span(),
+                    &field("name"),
+                    format!("a condition named `{name}` comes earlier"),
+                ));
+            }
+            let cut = match c.knee.get_ref() {
+                RawKnee::Healthy => LigamentSet::EMPTY,
+                RawKnee::AclDeficient => LigamentSet::ACL,
+                RawKnee::Cut(keys) => keys
+                    .iter()
+                    .map(|k| {
+                        Ligament::from_key(k.get_ref()).ok_or_else(|| {
+                            let known: Vec<&str> = Ligament::ALL.iter().map(|l| l.key()).collect();
+                            self.error(
+                                k.span(),
+                                &field("knee.cut"),
+                                format!(
+                                    "unknown ligament {:?}: expected one of {}",
+                                    k.get_ref(),
+                                    known.join(", ")
+                                ),
+                            )
+                        })
+                    })
+                    .collect::<Result<LigamentSet, _>>()?,
+            };
+            let rule = match c.activation.get_ref() {
+                RawRule::Normal => ActivationRule::Normal,
+                RawRule::Minimum => ActivationRule::Minimum,
+                RawRule::Constant(a) => ActivationRule::Constant(self.num(
+                    a,
+                    &field("activation.constant"),
+                    Rule::Within(0.0, 10.0),
+                )?),
+                RawRule::Compensate(comp) => {
+                    let f = |key: &str| field(&format!("activation.compensate.{key}"));
+                    let [start, end] = *comp.window_pct.get_ref();
+                    let window_ok =
+                        [start, end].iter().all(|v| (0.0..=100.0).contains(v)) && start <= end;
+                    if !window_ok {
+                        return Err(self.error(
+                            comp.window_pct.span(),
+                            &f("window-pct"),
+                            format!("expected [start, end] with 0 ≤ start ≤ end ≤ 100 (% of cycle), found [{start}, {end}]"),
+                        ));
+                    }
+                    ActivationRule::Compensate(Compensation {
+                        fraction: self.num(
+                            &comp.fraction,
+                            &f("fraction"),
+                            Rule::Within(0.0, 1.0),
+                        )?,
+                        window_pct: (start, end),
+                        healthy: comp.healthy.get_ref().clone(),
+                        deficient: comp.deficient.get_ref().clone(),
+                        cap: comp
+                            .cap
+                            .as_ref()
+                            .map(|cap| self.num(cap, &f("cap"), Rule::Within(0.0, 10.0)))
+                            .transpose()?
+                            .unwrap_or(DEFAULT_CAP),
+                    })
+                }
+            };
+            out.push(Condition { name, cut, rule });
+        }
+        // References name conditions that exist and are not compensated themselves.
+        for (i, c) in raw.iter().enumerate() {
+            if let RawRule::Compensate(comp) = c.activation.get_ref() {
+                for (key, reference) in [("healthy", &comp.healthy), ("deficient", &comp.deficient)]
+                {
+                    let target = out.iter().find(|o| o.name == *reference.get_ref());
+                    let field = format!("conditions[{i}].activation.compensate.{key}");
+                    match target {
+                        None => {
+                            let names: Vec<&str> = out.iter().map(|o| o.name.as_str()).collect();
+                            return Err(self.error(
+                                reference.span(),
+                                &field,
+                                format!(
+                                    "no condition named {:?}: expected one of {}",
+                                    reference.get_ref(),
+                                    names.join(", ")
+                                ),
+                            ));
+                        }
+                        Some(t) if matches!(t.rule, ActivationRule::Compensate(_)) => {
+                            return Err(self.error(
+                                reference.span(),
+                                &field,
+                                format!("`{}` is itself compensated: a reference must be solved with its own rule", t.name),
+                            ));
+                        }
+                        Some(_) => {}
+                    }
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
 impl RawLigaments {
     fn get(&self, l: Ligament) -> &RawLigament {
         match l {
@@ -487,6 +661,7 @@ impl Scenario {
             }
         }
 
+        let conditions = ck.conditions(&raw.conditions)?;
         let gait_path = raw.scenario.gait.get_ref().clone();
         let gait = load_gait(&ck, &raw.scenario.gait, dir)?;
 
@@ -498,6 +673,7 @@ impl Scenario {
             model,
             gait,
             normal_activation,
+            conditions,
             warnings,
         })
     }
@@ -598,5 +774,27 @@ impl Scenario {
             .iter()
             .map(|g| self.normal_activation.at(g.pct))
             .collect()
+    }
+}
+
+impl Scenario {
+    /// Runs the scenario's study: every condition.
+    pub fn run_study(&self) -> crate::study::StudyResult {
+        self.run_conditions(&self.conditions)
+    }
+
+    /// Runs some conditions with this scenario's knee, gait and normal
+    /// activation.
+    pub fn run_conditions(&self, conditions: &[Condition]) -> crate::study::StudyResult {
+        crate::study::run(
+            &self.model,
+            &self.loads(),
+            &self.normal_activations(),
+            conditions,
+        )
+    }
+
+    pub fn condition(&self, name: &str) -> Option<&Condition> {
+        self.conditions.iter().find(|c| c.name == name)
     }
 }

@@ -1,7 +1,9 @@
 //! Agreement with an independent implementation of the model
-//! (tests/data/reference/README.md): the same status on every sample, X0 within
-//! 1e-6 mm, and every force and activation within 1e-6 relative where both
-//! solved.
+//! (tests/data/reference/README.md). At a given activation: the same status on
+//! every sample, X0 within 1e-6 mm, and every force and activation within 1e-6
+//! relative where both solved. For the activation searches, which both
+//! implementations resolve to 1e-3 by bisection: the same status on every sample,
+//! activations within 2e-3 and the ATT of compensated samples within 2e-2 mm.
 
 mod common;
 
@@ -9,6 +11,7 @@ use common::{Table, substitute};
 use kneesim::ligament::LigamentSet;
 use kneesim::report;
 use kneesim::solver::solve_cycle;
+use kneesim::study::StudyResult;
 
 /// Lengths compared absolutely (mm).
 const LENGTH_COLUMNS: [&str; 7] = [
@@ -48,7 +51,8 @@ fn compare(reference_file: &str, cut: LigamentSet) {
             "{reference_file} row {row}: status"
         );
         for column in report::columns().iter().map(|c| c.name.as_str()) {
-            if column == "residual" {
+            // The activation searches' columns are compared below.
+            if ["residual", "min_hamstring_activation", "att_target_mm"].contains(&column) {
                 continue;
             }
             let (a, b) = (ours.number(row, column), reference.number(row, column));
@@ -89,4 +93,101 @@ fn healthy_knee_matches_the_reference() {
 #[test]
 fn acl_deficient_knee_matches_the_reference() {
     compare("acld.csv", LigamentSet::ACL);
+}
+
+fn study() -> StudyResult {
+    substitute().run_study()
+}
+
+fn rows_of(study: &StudyResult, condition: &str) -> Table {
+    let mut out = Vec::new();
+    report::write_csv(&mut out, &study.condition(condition).unwrap().samples).unwrap();
+    Table::parse(std::str::from_utf8(&out).unwrap())
+}
+
+#[test]
+fn minimum_activation_matches_the_reference() {
+    let study = study();
+    let ours = rows_of(&study, "healthy");
+    let reference = Table::reference("healthy.csv");
+    let mut positive = 0;
+    for row in 0..reference.rows.len() {
+        let (a, b) = (
+            ours.number(row, "min_hamstring_activation"),
+            reference.number(row, "min_hamstring_activation"),
+        );
+        let (Some(a), Some(b)) = (a, b) else {
+            assert_eq!(a, b, "row {row}");
+            continue;
+        };
+        assert!(
+            (a - b).abs() <= 2e-3,
+            "row {row}: minimum activation {a} vs {b}"
+        );
+        assert_eq!(a == 0.0, b == 0.0, "row {row}: {a} vs {b}");
+        positive += usize::from(b > 0.0);
+    }
+    assert!(
+        positive > 20,
+        "only {positive} samples need hamstring force"
+    );
+}
+
+fn compare_compensation(condition: &str) {
+    let study = study();
+    let ours = rows_of(&study, condition);
+    let reference = Table::reference(&format!("{condition}.csv"));
+    assert_eq!(ours.rows.len(), reference.rows.len());
+    let mut targets = 0;
+    for row in 0..reference.rows.len() {
+        let status = reference.text(row, "status");
+        assert_eq!(
+            ours.text(row, "status"),
+            status,
+            "{condition} row {row}: status"
+        );
+        let activation = |t: &Table| t.number(row, "hamstring_activation").unwrap();
+        let (a, b) = (activation(&ours), activation(&reference));
+        assert!(
+            (a - b).abs() <= 2e-3,
+            "{condition} row {row}: activation {a} vs {b}"
+        );
+        let (ta, tb) = (
+            ours.number(row, "att_target_mm"),
+            reference.number(row, "att_target_mm"),
+        );
+        assert_eq!(
+            ta.is_some(),
+            tb.is_some(),
+            "{condition} row {row}: target {ta:?} vs {tb:?}"
+        );
+        if let (Some(ta), Some(tb)) = (ta, tb) {
+            assert!(
+                (ta - tb).abs() <= 1e-6,
+                "{condition} row {row}: target {ta} vs {tb}"
+            );
+            targets += 1;
+        }
+        if status != "infeasible" {
+            let (x, y) = (
+                ours.number(row, "att_mm").unwrap(),
+                reference.number(row, "att_mm").unwrap(),
+            );
+            assert!(
+                (x - y).abs() <= 2e-2,
+                "{condition} row {row}: ATT {x} vs {y}"
+            );
+        }
+    }
+    assert!(targets > 30, "{condition}: only {targets} targets");
+}
+
+#[test]
+fn half_compensation_matches_the_reference() {
+    compare_compensation("comp50");
+}
+
+#[test]
+fn full_compensation_matches_the_reference() {
+    compare_compensation("comp100");
 }

@@ -1,0 +1,305 @@
+//! A study's summary (docs/model.md §7): per condition, the sample counts and
+//! the peak of every output over its solved samples, with its % of cycle and its
+//! change against the `healthy` condition; as a terminal table, CSV or JSON.
+
+use std::fmt::Write as _;
+
+use serde_json::{Map, Value, json};
+
+use crate::report::{self, Column};
+use crate::solver::{SampleSolution, Status};
+use crate::study::StudyResult;
+
+/// The condition peaks are compared against.
+pub const BASELINE: &str = "healthy";
+
+/// The published study's headline quantities, first in the table.
+const HEADLINE: [&str; 9] = [
+    "att_mm",
+    "hamstring_activation",
+    "quadriceps_activation",
+    "tf_contact_n",
+    "pf_contact_n",
+    "aacl_ap_n",
+    "pacl_ap_n",
+    "aacl_n",
+    "pacl_n",
+];
+
+/// The largest-magnitude value of an output, sign kept, and where it occurs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Peak {
+    pub value: f64,
+    pub pct: f64,
+}
+
+/// One condition's summary.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConditionSummary {
+    pub name: String,
+    pub solved: usize,
+    pub infeasible: usize,
+    pub unreachable: usize,
+    /// `(column, peak)` for every summarised column, `None` where no solved
+    /// sample defines it.
+    pub peaks: Vec<(String, Option<Peak>)>,
+    /// `(column, change %)` against the baseline's peak, `None` where either
+    /// peak is missing or the baseline's is 0.
+    pub change_pct: Vec<(String, Option<f64>)>,
+}
+
+/// The summarised columns: every output but `pct` and `residual`, headline
+/// quantities first.
+pub fn summary_columns() -> Vec<Column> {
+    let mut cols: Vec<Column> = report::columns()
+        .into_iter()
+        .filter(|c| c.name != "pct" && c.name != "residual")
+        .collect();
+    cols.sort_by_key(|c| {
+        HEADLINE
+            .iter()
+            .position(|h| *h == c.name)
+            .unwrap_or(HEADLINE.len())
+    });
+    cols
+}
+
+/// The peak of a column over the solved samples.
+pub fn peak(column: &Column, samples: &[SampleSolution]) -> Option<Peak> {
+    samples
+        .iter()
+        .filter(|s| s.status == Status::Solved)
+        .filter_map(|s| column.value(s).map(|value| Peak { value, pct: s.pct }))
+        .fold(None, |best: Option<Peak>, p| match best {
+            Some(b) if b.value.abs() >= p.value.abs() => Some(b),
+            _ => Some(p),
+        })
+}
+
+/// `(peak − baseline) / |baseline| × 100`.
+pub fn change_pct(peak: Option<Peak>, baseline: Option<Peak>) -> Option<f64> {
+    let (p, b) = (peak?, baseline?);
+    (b.value != 0.0).then(|| (p.value - b.value) / b.value.abs() * 100.0)
+}
+
+pub fn summarise(study: &StudyResult) -> Vec<ConditionSummary> {
+    let cols = summary_columns();
+    let baseline = study.condition(BASELINE);
+    study
+        .conditions
+        .iter()
+        .map(|c| {
+            let peaks: Vec<(String, Option<Peak>)> = cols
+                .iter()
+                .map(|col| (col.name.clone(), peak(col, &c.samples)))
+                .collect();
+            let change_pct = cols
+                .iter()
+                .zip(&peaks)
+                .map(|(col, (_, p))| {
+                    (
+                        col.name.clone(),
+                        change_pct(*p, baseline.and_then(|b| peak(col, &b.samples))),
+                    )
+                })
+                .collect();
+            ConditionSummary {
+                name: c.name.clone(),
+                solved: c.count(Status::Solved),
+                infeasible: c.count(Status::Infeasible),
+                unreachable: c.count(Status::Unreachable),
+                peaks,
+                change_pct,
+            }
+        })
+        .collect()
+}
+
+/// `{"conditions": [{"name", "solved", "infeasible", "unreachable", "peaks":
+/// {COLUMN: {"value", "pct"}}, "change_pct": {COLUMN: number}}]}`, with `null`
+/// where a value is undefined.
+pub fn to_json(summaries: &[ConditionSummary]) -> Value {
+    let conditions: Vec<Value> = summaries
+        .iter()
+        .map(|s| {
+            let peaks: Map<String, Value> = s
+                .peaks
+                .iter()
+                .map(|(name, p)| {
+                    let v = p.map_or(Value::Null, |p| json!({ "value": p.value, "pct": p.pct }));
+                    (name.clone(), v)
+                })
+                .collect();
+            let changes: Map<String, Value> = s
+                .change_pct
+                .iter()
+                .map(|(name, c)| (name.clone(), c.map_or(Value::Null, Value::from)))
+                .collect();
+            json!({
+                "name": s.name,
+                "solved": s.solved,
+                "infeasible": s.infeasible,
+                "unreachable": s.unreachable,
+                "peaks": peaks,
+                "change_pct": changes,
+            })
+        })
+        .collect();
+    json!({ "conditions": conditions })
+}
+
+/// One row per condition and column: counts, peak, where, change.
+pub fn write_csv(out: impl std::io::Write, summaries: &[ConditionSummary]) -> std::io::Result<()> {
+    let mut w = csv::Writer::from_writer(out);
+    w.write_record([
+        "condition",
+        "solved",
+        "infeasible",
+        "unreachable",
+        "column",
+        "peak",
+        "peak_pct",
+        "change_pct",
+    ])?;
+    for s in summaries {
+        for ((name, p), (_, c)) in s.peaks.iter().zip(&s.change_pct) {
+            let num = |v: Option<f64>| v.map(report::format_number).unwrap_or_default();
+            w.write_record([
+                s.name.clone(),
+                s.solved.to_string(),
+                s.infeasible.to_string(),
+                s.unreachable.to_string(),
+                name.clone(),
+                num(p.map(|p| p.value)),
+                num(p.map(|p| p.pct)),
+                num(*c),
+            ])?;
+        }
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// What a column is called in the table, with its unit.
+pub fn label(column: &str) -> String {
+    let known = [
+        ("att_mm", "ATT (mm)"),
+        ("att_target_mm", "ATT target (mm)"),
+        ("hamstring_activation", "hamstring activation (MIF)"),
+        (
+            "min_hamstring_activation",
+            "minimum hamstring activation (MIF)",
+        ),
+        ("hamstring_force_n", "hamstring force (N)"),
+        ("quadriceps_activation", "quadriceps activation (MIF)"),
+        ("quadriceps_force_n", "quadriceps force (N)"),
+        ("patellar_tendon_n", "patellar tendon (N)"),
+        ("tf_contact_n", "TF contact (N)"),
+        ("pf_contact_n", "PF contact (N)"),
+        ("knee_angle_deg", "knee angle (°)"),
+        ("x0_mm", "X0 (mm)"),
+        ("y0_mm", "Y0 (mm)"),
+        ("tf_contact_x_mm", "TF contact x (mm)"),
+        ("tf_contact_y_mm", "TF contact y (mm)"),
+        ("pf_contact_x_mm", "PF contact x (mm)"),
+        ("pf_contact_y_mm", "PF contact y (mm)"),
+    ];
+    if let Some((_, l)) = known.iter().find(|(k, _)| *k == column) {
+        return l.to_string();
+    }
+    for lig in crate::ligament::Ligament::ALL {
+        if column == format!("{}_ap_n", lig.key()) {
+            return format!("{} AP (N)", lig.label());
+        }
+        if column == format!("{}_n", lig.key()) {
+            return format!("{} (N)", lig.label());
+        }
+    }
+    column.to_string()
+}
+
+/// A value with as many decimals as its unit deserves.
+fn format_value(column: &str, v: f64) -> String {
+    let decimals = if column.ends_with("_n") {
+        0
+    } else if column.contains("activation") {
+        3
+    } else if column.ends_with("_deg") {
+        1
+    } else {
+        2
+    };
+    format!("{v:.decimals$}")
+}
+
+/// The table a person reads in a terminal: one row per quantity, one column per
+/// condition, each cell the peak and its % of cycle, and for other conditions
+/// the change against the baseline.
+pub fn table(summaries: &[ConditionSummary]) -> String {
+    let mut rows: Vec<Vec<String>> = Vec::new();
+    let mut header = vec!["peak (% of cycle) [change vs healthy]".to_string()];
+    header.extend(summaries.iter().map(|s| s.name.clone()));
+    rows.push(header);
+    for (label, get) in [
+        (
+            "solved samples",
+            Box::new(|s: &ConditionSummary| s.solved) as Box<dyn Fn(&ConditionSummary) -> usize>,
+        ),
+        (
+            "infeasible samples",
+            Box::new(|s: &ConditionSummary| s.infeasible),
+        ),
+        (
+            "unreachable samples",
+            Box::new(|s: &ConditionSummary| s.unreachable),
+        ),
+    ] {
+        let mut row = vec![label.to_string()];
+        row.extend(summaries.iter().map(|s| get(s).to_string()));
+        rows.push(row);
+    }
+    let Some(first) = summaries.first() else {
+        return String::new();
+    };
+    for (k, (column, _)) in first.peaks.iter().enumerate() {
+        let mut row = vec![label(column)];
+        for s in summaries {
+            let cell = match s.peaks[k].1 {
+                None => "—".to_string(),
+                Some(p) => {
+                    let mut cell = format!("{} ({:.0}%)", format_value(column, p.value), p.pct);
+                    if s.name != BASELINE {
+                        match s.change_pct[k].1 {
+                            Some(c) => write!(cell, " [{c:+.0}%]").unwrap(),
+                            None => cell.push_str(" [—]"),
+                        }
+                    }
+                    cell
+                }
+            };
+            row.push(cell);
+        }
+        rows.push(row);
+    }
+    let widths: Vec<usize> = (0..rows[0].len())
+        .map(|i| rows.iter().map(|r| r[i].chars().count()).max().unwrap_or(0))
+        .collect();
+    let mut out = String::new();
+    for (r, row) in rows.iter().enumerate() {
+        for (i, cell) in row.iter().enumerate() {
+            let pad = widths[i] - cell.chars().count();
+            if i == 0 {
+                write!(out, "{cell}{}", " ".repeat(pad)).unwrap();
+            } else {
+                write!(out, "  {}{cell}", " ".repeat(pad)).unwrap();
+            }
+        }
+        out.push('\n');
+        if r == 0 || r == 3 {
+            let total: usize = widths.iter().sum::<usize>() + 2 * (widths.len() - 1);
+            out.push_str(&"─".repeat(total));
+            out.push('\n');
+        }
+    }
+    out
+}
