@@ -1,5 +1,5 @@
-//! Solver benchmarks: one sample, and one whole 70-sample cycle of each knee with
-//! the normal activation (README: "Speed").
+//! Solver benchmarks: one sample, one whole 70-sample cycle of each knee with the
+//! normal activation, and the whole study (README: "Speed").
 
 use std::hint::black_box;
 use std::path::Path;
@@ -39,5 +39,14 @@ fn one_cycle(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, one_sample, one_cycle);
+/// The whole four-condition study (minimum activation of both knees and both
+/// compensation searches included), on one core and on every core.
+fn whole_study(c: &mut Criterion) {
+    let s = scenario();
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    c.bench_function("study/one-core", |b| b.iter(|| one.install(|| s.run_study())));
+    c.bench_function("study/all-cores", |b| b.iter(|| s.run_study()));
+}
+
+criterion_group!(benches, one_sample, one_cycle, whole_study);
 criterion_main!(benches);
