@@ -141,7 +141,7 @@ impl PatellaProblem {
 }
 
 /// How finely the inner and outer roots are resolved (mm).
-pub const S_TOLERANCE: f64 = 1e-13;
+pub const S_TOLERANCE: f64 = 1e-11;
 
 /// Intervals of the scan used when no nearby root is known.
 const SCAN_INTERVALS: usize = 32;

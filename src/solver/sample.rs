@@ -5,7 +5,7 @@
 //! equilibrium.
 
 use std::cell::Cell;
-use std::sync::OnceLock;
+use std::sync::{Mutex, OnceLock};
 
 use crate::geometry::{
     CondyleTangency, HamstringPath, Rotation, Vec2, cross, decompose, hamstring_path,
@@ -201,6 +201,9 @@ pub struct SampleProblem<'a> {
     /// `(H0, H1)` at every point of the 1 mm scan of the X0 range, computed on
     /// first need.
     scan_grid: OnceLock<Vec<GridPoint>>,
+    /// Solutions already found, by activation: the activation searches of
+    /// several conditions on one knee try many of the same activations.
+    solved: Mutex<Vec<(f64, SampleSolution)>>,
 }
 
 /// A point of the X0 scan: X0 and `(H0, H1)` there, `None` where the patella
@@ -263,6 +266,7 @@ impl<'a> SampleProblem<'a> {
             hamstring_origins: p.hamstrings.map(|h| rot.apply(h.origin)),
             circle_centre: rot.apply(p.action_circle.centre),
             scan_grid: OnceLock::new(),
+            solved: Mutex::new(Vec::new()),
         }
     }
 
@@ -471,7 +475,23 @@ impl<'a> SampleProblem<'a> {
     /// warm start (or X_ref) step outward to the first sign change of `H` and
     /// refine it; if that root is not feasible, scan the whole X0 range at 1 mm
     /// and keep the feasible root nearest X_ref.
+    ///
+    /// A sample solved before at the same activation gives the same solution
+    /// again, whatever the warm start.
     pub fn solve(&self, activation: f64, warm: WarmStart) -> SampleSolution {
+        let known = |memo: &Vec<(f64, SampleSolution)>| memo.iter().find(|(a, _)| *a == activation).map(|(_, s)| *s);
+        if let Some(s) = known(&self.solved.lock().unwrap_or_else(|e| e.into_inner())) {
+            return s;
+        }
+        let solution = self.solve_uncached(activation, warm);
+        self.solved
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push((activation, solution));
+        solution
+    }
+
+    fn solve_uncached(&self, activation: f64, warm: WarmStart) -> SampleSolution {
         let (lo, hi) = self.model.x0_range();
         let x_start = warm.x0.unwrap_or(self.model.params.x_ref).clamp(lo, hi);
         let hint = Cell::new(warm.patella);
@@ -484,7 +504,7 @@ impl<'a> SampleProblem<'a> {
             if check.feasible() {
                 return self.solved(eq, activation);
             }
-            nearest_failure = Some(check);
+            nearest_failure = Some((eq.x0, check));
         }
         let grid = self.scan_grid.get_or_init(|| {
             let steps = ((hi - lo) / SCAN_STEP_MM).round().max(1.0) as usize;
@@ -502,9 +522,9 @@ impl<'a> SampleProblem<'a> {
         let values = grid
             .iter()
             .map(|&(x, parts)| (x, parts.map_or(f64::NAN, |(h0, h1)| h0 + activation * h1)));
-        match self.best_root(values, activation, inner) {
+        match self.best_root(values, activation, inner, nearest_failure) {
             (Some(eq), _) => self.solved(eq, activation),
-            (None, failure) => self.infeasible(activation, failure.or(nearest_failure)),
+            (None, failure) => self.infeasible(activation, failure),
         }
     }
 
@@ -522,7 +542,7 @@ impl<'a> SampleProblem<'a> {
             };
             (x, self.residual(x, activation, Inner::Scan))
         });
-        match self.best_root(values, activation, Inner::Scan) {
+        match self.best_root(values, activation, Inner::Scan, None) {
             (Some(eq), _) => self.solved(eq, activation),
             (None, failure) => self.infeasible(activation, failure),
         }
@@ -530,19 +550,24 @@ impl<'a> SampleProblem<'a> {
 
     /// Of the roots of `H` between consecutive scan points `(x, H(x))`, the
     /// feasible one nearest X_ref, or else the failure of the root nearest X_ref.
+    /// `known` is a root already found to be infeasible: the interval holding it
+    /// is not searched again.
     fn best_root(
         &self,
         values: impl Iterator<Item = (f64, f64)>,
         activation: f64,
         inner: Inner<'_>,
+        known: Option<(f64, FeasibilityCheck)>,
     ) -> (Option<Equilibrium>, Option<FeasibilityCheck>) {
         let x_ref = self.model.params.x_ref;
         let mut best: Option<Equilibrium> = None;
-        let mut failure: Option<(f64, FeasibilityCheck)> = None;
+        let mut failure: Option<(f64, FeasibilityCheck)> = known.map(|(x, c)| ((x - x_ref).abs(), c));
         let mut previous: Option<(f64, f64)> = None;
         for (b, h_b) in values {
+            let holds_known = |a: f64| known.is_some_and(|(x, _)| a <= x && x <= b);
             if let Some((a, h_a)) = previous
                 && brackets(h_a, h_b)
+                && !holds_known(a)
                 && let Some((eq, check)) = self.root_in(
                     Bracket {
                         a,
