@@ -43,8 +43,13 @@ fn one_cycle(c: &mut Criterion) {
 /// compensation searches included), on one core and on every core.
 fn whole_study(c: &mut Criterion) {
     let s = scenario();
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
-    c.bench_function("study/one-core", |b| b.iter(|| one.install(|| s.run_study())));
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    c.bench_function("study/one-core", |b| {
+        b.iter(|| one.install(|| s.run_study()))
+    });
     c.bench_function("study/all-cores", |b| b.iter(|| s.run_study()));
 }
 

@@ -35,9 +35,19 @@ fn minimum_activation_is_the_feasibility_threshold() {
                 Some(0.0) => assert_eq!(at(0.0), Status::Solved, "{knee} {}%", s.pct),
                 Some(m) => {
                     positive += 1;
-                    assert_eq!(at(0.0), Status::Infeasible, "{knee} {}%: feasible with no hamstring force", s.pct);
+                    assert_eq!(
+                        at(0.0),
+                        Status::Infeasible,
+                        "{knee} {}%: feasible with no hamstring force",
+                        s.pct
+                    );
                     assert_eq!(at(m), Status::Solved, "{knee} {}%: minimum {m}", s.pct);
-                    assert_eq!(at(m - 1e-3), Status::Infeasible, "{knee} {}%: just below {m}", s.pct);
+                    assert_eq!(
+                        at(m - 1e-3),
+                        Status::Infeasible,
+                        "{knee} {}%: just below {m}",
+                        s.pct
+                    );
                 }
                 None => {
                     for k in 0..=60 {
@@ -47,7 +57,10 @@ fn minimum_activation_is_the_feasibility_threshold() {
             }
         }
     }
-    assert!(positive > 40, "only {positive} samples with a positive minimum");
+    assert!(
+        positive > 40,
+        "only {positive} samples with a positive minimum"
+    );
 }
 
 #[test]
@@ -59,21 +72,38 @@ fn compensated_samples_meet_their_targets_from_the_normal_activation_up() {
         let c = study.condition(name).unwrap();
         let mut targets = 0;
         for (s, a_normal) in c.samples.iter().zip(&normal) {
-            assert!(s.activation >= *a_normal, "{name} {}%: {} below normal {a_normal}", s.pct, s.activation);
+            assert!(
+                s.activation >= *a_normal,
+                "{name} {}%: {} below normal {a_normal}",
+                s.pct,
+                s.activation
+            );
             if let Some(target) = s.att_target {
                 targets += 1;
-                assert!((7.0..=60.0).contains(&s.pct), "{name}: target outside the window at {}%", s.pct);
+                assert!(
+                    (7.0..=60.0).contains(&s.pct),
+                    "{name}: target outside the window at {}%",
+                    s.pct
+                );
                 match s.status {
                     Status::Solved => {
                         let att = s.equilibrium.unwrap().att;
-                        assert!(att <= target + 1e-3, "{name} {}%: ATT {att} above target {target}", s.pct);
+                        assert!(
+                            att <= target + 1e-3,
+                            "{name} {}%: ATT {att} above target {target}",
+                            s.pct
+                        );
                     }
                     Status::Unreachable => assert!(s.equilibrium.is_some(), "{name} {}%", s.pct),
                     Status::Infeasible => {}
                 }
             } else {
                 assert_ne!(s.status, Status::Unreachable, "{name} {}%", s.pct);
-                assert_eq!(s.activation, *a_normal, "{name} {}%: no target, normal activation", s.pct);
+                assert_eq!(
+                    s.activation, *a_normal,
+                    "{name} {}%: no target, normal activation",
+                    s.pct
+                );
             }
         }
         assert!(targets > 30, "{name}: {targets} targets");
@@ -91,12 +121,21 @@ activation = { compensate = { fraction = 0.0, window-pct = [7.0, 60.0], healthy 
 "#,
     );
     let study = scenario.run_study();
-    let (acld, comp0) = (study.condition("acld").unwrap(), study.condition("comp0").unwrap());
+    let (acld, comp0) = (
+        study.condition("acld").unwrap(),
+        study.condition("comp0").unwrap(),
+    );
     for (a, c) in acld.samples.iter().zip(&comp0.samples) {
         assert_eq!(a.status, c.status, "{}%", a.pct);
         assert_eq!(a.activation, c.activation, "{}%", a.pct);
         if let (Some(ea), Some(ec)) = (a.equilibrium, c.equilibrium) {
-            assert!((ea.x0 - ec.x0).abs() < 1e-9, "{}%: X0 {} vs {}", a.pct, ea.x0, ec.x0);
+            assert!(
+                (ea.x0 - ec.x0).abs() < 1e-9,
+                "{}%: X0 {} vs {}",
+                a.pct,
+                ea.x0,
+                ec.x0
+            );
             assert!(ec.att <= c.att_target.unwrap_or(f64::INFINITY) + REACH_TOLERANCE_MM);
         }
     }
@@ -136,10 +175,31 @@ fn every_condition_holds_physical_equilibria() {
     for c in scenario.run_study().conditions {
         for s in &c.samples {
             let Some(eq) = s.equilibrium else { continue };
-            assert!(eq.residual() < 1e-6, "{} {}%: residual {}", c.name, s.pct, eq.residual());
-            assert!(eq.tf_contact_force >= 0.0 && eq.pf_contact_force >= 0.0, "{} {}%", c.name, s.pct);
-            assert!(eq.tendon_tension > 0.0 && eq.quadriceps_force >= 0.0, "{} {}%", c.name, s.pct);
-            assert!(eq.ligament_tensions.iter().all(|t| *t >= 0.0), "{} {}%", c.name, s.pct);
+            assert!(
+                eq.residual() < 1e-6,
+                "{} {}%: residual {}",
+                c.name,
+                s.pct,
+                eq.residual()
+            );
+            assert!(
+                eq.tf_contact_force >= 0.0 && eq.pf_contact_force >= 0.0,
+                "{} {}%",
+                c.name,
+                s.pct
+            );
+            assert!(
+                eq.tendon_tension > 0.0 && eq.quadriceps_force >= 0.0,
+                "{} {}%",
+                c.name,
+                s.pct
+            );
+            assert!(
+                eq.ligament_tensions.iter().all(|t| *t >= 0.0),
+                "{} {}%",
+                c.name,
+                s.pct
+            );
             if c.cut.contains(kneesim::ligament::Ligament::Aacl) {
                 assert_eq!(eq.ligament_tensions[0], 0.0);
             }
@@ -150,7 +210,13 @@ fn every_condition_holds_physical_equilibria() {
 #[test]
 fn peaks_are_the_largest_magnitudes_of_the_per_sample_results() {
     let out = Command::new(env!("CARGO_BIN_EXE_kneesim"))
-        .args(["study", "--scenario", "scenarios/substitute.toml", "--format", "json"])
+        .args([
+            "study",
+            "--scenario",
+            "scenarios/substitute.toml",
+            "--format",
+            "json",
+        ])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
@@ -160,7 +226,13 @@ fn peaks_are_the_largest_magnitudes_of_the_per_sample_results() {
     assert_eq!(conditions.len(), 4);
     let csv_of = |name: &str| {
         let out = Command::new(env!("CARGO_BIN_EXE_kneesim"))
-            .args(["solve", "--scenario", "scenarios/substitute.toml", "--condition", name])
+            .args([
+                "solve",
+                "--scenario",
+                "scenarios/substitute.toml",
+                "--condition",
+                name,
+            ])
             .current_dir(env!("CARGO_MANIFEST_DIR"))
             .output()
             .unwrap();
@@ -170,7 +242,10 @@ fn peaks_are_the_largest_magnitudes_of_the_per_sample_results() {
     let peak_of = |t: &Table, column: &str| -> Option<(f64, f64)> {
         (0..t.rows.len())
             .filter(|&r| t.text(r, "status") == "solved")
-            .filter_map(|r| t.number(r, column).map(|v| (v, t.number(r, "pct").unwrap())))
+            .filter_map(|r| {
+                t.number(r, column)
+                    .map(|v| (v, t.number(r, "pct").unwrap()))
+            })
             .fold(None, |best, p| match best {
                 Some(b) if b.0.abs() >= p.0.abs() => Some(b),
                 _ => Some(p),
@@ -179,7 +254,11 @@ fn peaks_are_the_largest_magnitudes_of_the_per_sample_results() {
     for c in conditions {
         let name = c["name"].as_str().unwrap();
         let table = csv_of(name);
-        let count = |status: &str| (0..table.rows.len()).filter(|&r| table.text(r, "status") == status).count();
+        let count = |status: &str| {
+            (0..table.rows.len())
+                .filter(|&r| table.text(r, "status") == status)
+                .count()
+        };
         assert_eq!(c["solved"], count("solved"), "{name}");
         assert_eq!(c["infeasible"], count("infeasible"), "{name}");
         assert_eq!(c["unreachable"], count("unreachable"), "{name}");
@@ -195,7 +274,10 @@ fn peaks_are_the_largest_magnitudes_of_the_per_sample_results() {
                     match peak_of(&healthy, &column) {
                         Some((h, _)) if h != 0.0 => {
                             let expected = (v - h) / h.abs() * 100.0;
-                            assert!((change.as_f64().unwrap() - expected).abs() < 1e-9, "{name} {column}");
+                            assert!(
+                                (change.as_f64().unwrap() - expected).abs() < 1e-9,
+                                "{name} {column}"
+                            );
                         }
                         _ => assert!(change.is_null(), "{name} {column}"),
                     }
@@ -214,9 +296,21 @@ fn study_runs_from_anywhere_with_the_embedded_defaults() {
         .current_dir(std::env::temp_dir())
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8(out.stdout).unwrap();
-    for expected in ["healthy", "acld", "comp50", "comp100", "ATT (mm)", "TF contact (N)", "unreachable samples"] {
+    for expected in [
+        "healthy",
+        "acld",
+        "comp50",
+        "comp100",
+        "ATT (mm)",
+        "TF contact (N)",
+        "unreachable samples",
+    ] {
         assert!(text.contains(expected), "{expected} missing from\n{text}");
     }
 }
@@ -266,5 +360,11 @@ activation = "minimum"
         })
     );
     let _: &Condition = comp;
-    assert_eq!(report::columns().iter().filter(|c| c.name == "att_target_mm").count(), 1);
+    assert_eq!(
+        report::columns()
+            .iter()
+            .filter(|c| c.name == "att_target_mm")
+            .count(),
+        1
+    );
 }

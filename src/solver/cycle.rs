@@ -39,10 +39,10 @@ impl CycleWarmStart {
 
     /// Takes note of a sample's solution.
     pub fn record(&mut self, solution: &SampleSolution) {
-        match &solution.equilibrium {
-            Some(eq) => {
-                self.recent_x0 = [Some(eq.x0), self.recent_x0[0]];
-                self.last = WarmStart::at(eq);
+        match WarmStart::from_solution(solution) {
+            Some(warm) => {
+                self.recent_x0 = [warm.x0, self.recent_x0[0]];
+                self.last = warm;
             }
             // A gap breaks the trend: start the next from the last solution.
             None => self.recent_x0[1] = None,

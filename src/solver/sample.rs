@@ -24,6 +24,12 @@ pub const MOMENT_LEVER_MM: f64 = 50.0;
 /// Outward steps (mm) from the warm start to the first sign change of `H`.
 const OUTWARD_STEPS: [f64; 8] = [0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0];
 
+/// The step (mm) of the difference that measures the slopes of `H`.
+const SLOPE_STEP_MM: f64 = 1e-4;
+
+/// Newton and secant steps tried from a warm start with known slopes.
+const SECANT_ITERATIONS: usize = 8;
+
 /// The fallback scan's spacing (mm).
 const SCAN_STEP_MM: f64 = 1.0;
 
@@ -164,6 +170,9 @@ pub struct SampleSolution {
     pub min_activation: Option<f64>,
     /// The compensation target for ATT (mm), where the condition has one.
     pub att_target: Option<f64>,
+    /// `(dH0/dX0, dH1/dX0)` at the solution, where the search measured them: a
+    /// warm start for neighbouring activations and samples.
+    pub slopes: Option<(f64, f64)>,
 }
 
 /// Where to start a sample's searches: an X0 and a patella root from a nearby
@@ -172,6 +181,9 @@ pub struct SampleSolution {
 pub struct WarmStart {
     pub x0: Option<f64>,
     pub patella: Option<PatellaHint>,
+    /// `(dH0/dX0, dH1/dX0)` near `x0`, where known: with them the residual's
+    /// slope at any activation is known, and a Newton step starts the search.
+    pub slopes: Option<(f64, f64)>,
 }
 
 impl WarmStart {
@@ -180,7 +192,16 @@ impl WarmStart {
         Self {
             x0: Some(eq.x0),
             patella: Some(PatellaHint::at(eq.patella.s)),
+            slopes: None,
         }
+    }
+
+    /// Starting at a solution: where it solved, with the slopes it found.
+    pub fn from_solution(solution: &SampleSolution) -> Option<Self> {
+        solution.equilibrium.as_ref().map(|eq| Self {
+            slopes: solution.slopes,
+            ..Self::at(eq)
+        })
     }
 }
 
@@ -210,11 +231,65 @@ pub struct SampleProblem<'a> {
 /// cannot be placed.
 type GridPoint = (f64, Option<(f64, f64)>);
 
+/// The last patella root, where it was found, and how fast it moves with X0:
+/// the next trial pose starts from the root extrapolated to its X0.
+#[derive(Debug, Clone, Copy)]
+struct InnerHint {
+    patella: PatellaHint,
+    x0: Option<f64>,
+    ds_dx0: f64,
+}
+
+impl InnerHint {
+    fn start(patella: Option<PatellaHint>) -> Option<Self> {
+        patella.map(|patella| Self {
+            patella,
+            x0: None,
+            ds_dx0: 0.0,
+        })
+    }
+
+    /// The hint moved to `x0`.
+    fn at(&self, x0: f64) -> PatellaHint {
+        match self.x0 {
+            Some(last) => PatellaHint {
+                s: self.patella.s + (x0 - last) * self.ds_dx0,
+                ..self.patella
+            },
+            None => self.patella,
+        }
+    }
+
+    /// The hint after a root `next` was found at `x0`.
+    fn after(previous: Option<Self>, x0: f64, next: PatellaHint) -> Self {
+        let ds_dx0 = match previous {
+            Some(InnerHint {
+                patella,
+                x0: Some(last),
+                ds_dx0,
+            }) => {
+                let dx = x0 - last;
+                if dx.abs() > 1e-9 {
+                    (next.s - patella.s) / dx
+                } else {
+                    ds_dx0
+                }
+            }
+            _ => 0.0,
+        };
+        Self {
+            patella: next,
+            x0: Some(x0),
+            ds_dx0,
+        }
+    }
+}
+
 /// How a trial pose finds its patella root.
 #[derive(Clone, Copy)]
 enum Inner<'h> {
     /// From the hint in the cell, which each solve updates.
-    Warm(&'h Cell<Option<PatellaHint>>),
+    Warm(&'h Cell<Option<InnerHint>>),
     /// By a scan of every root: slow, for checking the fast path.
     Scan,
 }
@@ -300,8 +375,9 @@ impl<'a> SampleProblem<'a> {
         let patella = match inner {
             Inner::Scan => problem.solve_by_scan(problem.contact_range()?)?,
             Inner::Warm(hint) => {
-                let (patella, next) = problem.solve(hint.get())?;
-                hint.set(Some(next));
+                let previous = hint.get();
+                let (patella, next) = problem.solve(previous.map(|h| h.at(x0)))?;
+                hint.set(Some(InnerHint::after(previous, x0, next)));
                 patella
             }
         };
@@ -384,7 +460,16 @@ impl<'a> SampleProblem<'a> {
         activation: f64,
         inner: Inner<'_>,
     ) -> Option<(Equilibrium, FeasibilityCheck)> {
-        let t = self.pose(x0, inner)?;
+        Some(self.equilibrium_of(&self.pose(x0, inner)?, x0, activation))
+    }
+
+    /// The full equilibrium of a pose at a root of `H`.
+    fn equilibrium_of(
+        &self,
+        t: &Pose,
+        x0: f64,
+        activation: f64,
+    ) -> (Equilibrium, FeasibilityCheck) {
         let p = &self.model.params;
         let n = self.model.plateau.normal;
         let u = t.patella.tendon_dir;
@@ -455,7 +540,7 @@ impl<'a> SampleProblem<'a> {
             ligament_tensions: t.ligament_tensions,
             residuals,
         };
-        Some((equilibrium, check))
+        (equilibrium, check)
     }
 
     /// Refines a bracket of `H` and evaluates the equilibrium there.
@@ -479,7 +564,9 @@ impl<'a> SampleProblem<'a> {
     /// A sample solved before at the same activation gives the same solution
     /// again, whatever the warm start.
     pub fn solve(&self, activation: f64, warm: WarmStart) -> SampleSolution {
-        let known = |memo: &Vec<(f64, SampleSolution)>| memo.iter().find(|(a, _)| *a == activation).map(|(_, s)| *s);
+        let known = |memo: &Vec<(f64, SampleSolution)>| {
+            memo.iter().find(|(a, _)| *a == activation).map(|(_, s)| *s)
+        };
         if let Some(s) = known(&self.solved.lock().unwrap_or_else(|e| e.into_inner())) {
             return s;
         }
@@ -494,15 +581,32 @@ impl<'a> SampleProblem<'a> {
     fn solve_uncached(&self, activation: f64, warm: WarmStart) -> SampleSolution {
         let (lo, hi) = self.model.x0_range();
         let x_start = warm.x0.unwrap_or(self.model.params.x_ref).clamp(lo, hi);
-        let hint = Cell::new(warm.patella);
+        let hint = Cell::new(InnerHint::start(warm.patella));
         let inner = Inner::Warm(&hint);
-        let h = |x| self.residual(x, activation, inner);
-        let mut nearest_failure = None;
-        if let Some(bracket) = bracket_outward(x_start, h(x_start), lo, hi, OUTWARD_STEPS, h)
-            && let Some((eq, check)) = self.root_in(bracket, activation, inner)
+        // The root nearest the start: by Newton and secant steps where the
+        // slopes are known, else by the first sign change stepping outward.
+        let nearest = match warm
+            .slopes
+            .and_then(|slopes| self.newton_secant(x_start, slopes, activation, inner))
         {
+            Some((pose, x0, slopes)) => {
+                let (eq, check) = self.equilibrium_of(&pose, x0, activation);
+                Some((eq, check, Some(slopes)))
+            }
+            None => {
+                let h = |x| self.residual(x, activation, inner);
+                bracket_outward(x_start, h(x_start), lo, hi, OUTWARD_STEPS, h)
+                    .and_then(|bracket| self.root_in(bracket, activation, inner))
+                    .map(|(eq, check)| (eq, check, None))
+            }
+        };
+        let mut nearest_failure = None;
+        if let Some((eq, check, slopes)) = nearest {
             if check.feasible() {
-                return self.solved(eq, activation);
+                return SampleSolution {
+                    slopes: slopes.or_else(|| self.slopes_at(eq.x0, inner)),
+                    ..self.solved(eq, activation)
+                };
             }
             nearest_failure = Some((eq.x0, check));
         }
@@ -526,6 +630,56 @@ impl<'a> SampleProblem<'a> {
             (Some(eq), _) => self.solved(eq, activation),
             (None, failure) => self.infeasible(activation, failure),
         }
+    }
+
+    /// `(dH0/dX0, dH1/dX0)` at `x0`, by a central difference.
+    fn slopes_at(&self, x0: f64, inner: Inner<'_>) -> Option<(f64, f64)> {
+        let h = SLOPE_STEP_MM;
+        let (a0, a1) = self.pose(x0 - h, inner)?.residual_parts;
+        let (b0, b1) = self.pose(x0 + h, inner)?.residual_parts;
+        Some(((b0 - a0) / (2.0 * h), (b1 - a1) / (2.0 * h)))
+    }
+
+    /// The root of `H` near `x_start` by a Newton step with the known slopes and
+    /// secant steps after it, with the pose there and the slopes measured on
+    /// the way; `None` if it leaves the X0 range or does not settle quickly (the
+    /// bracketing search then takes over).
+    fn newton_secant(
+        &self,
+        x_start: f64,
+        slopes: (f64, f64),
+        activation: f64,
+        inner: Inner<'_>,
+    ) -> Option<(Pose, f64, (f64, f64))> {
+        let (lo, hi) = self.model.x0_range();
+        let mut x_a = x_start;
+        let mut pose_a = self.pose(x_a, inner)?;
+        let mut slope = slopes.0 + activation * slopes.1;
+        for _ in 0..SECANT_ITERATIONS {
+            if !(slope.is_finite() && slope != 0.0) {
+                return None;
+            }
+            let x_b = x_a - pose_a.residual(activation) / slope;
+            if x_b.is_nan() || x_b < lo || x_b > hi {
+                return None;
+            }
+            let pose_b = self.pose(x_b, inner)?;
+            let dx = x_b - x_a;
+            let (b0, b1) = pose_b.residual_parts;
+            let (a0, a1) = pose_a.residual_parts;
+            let measured = ((b0 - a0) / dx, (b1 - a1) / dx);
+            if (x_b - x_a).abs() <= S_TOLERANCE || pose_b.residual(activation) == 0.0 {
+                let slopes = if measured.0.is_finite() && measured.1.is_finite() {
+                    measured
+                } else {
+                    slopes
+                };
+                return Some((pose_b, x_b, slopes));
+            }
+            slope = measured.0 + activation * measured.1;
+            (x_a, pose_a) = (x_b, pose_b);
+        }
+        None
     }
 
     /// Solves the sample by brute force: every root of the patella's balance and
@@ -561,7 +715,8 @@ impl<'a> SampleProblem<'a> {
     ) -> (Option<Equilibrium>, Option<FeasibilityCheck>) {
         let x_ref = self.model.params.x_ref;
         let mut best: Option<Equilibrium> = None;
-        let mut failure: Option<(f64, FeasibilityCheck)> = known.map(|(x, c)| ((x - x_ref).abs(), c));
+        let mut failure: Option<(f64, FeasibilityCheck)> =
+            known.map(|(x, c)| ((x - x_ref).abs(), c));
         let mut previous: Option<(f64, f64)> = None;
         for (b, h_b) in values {
             let holds_known = |a: f64| known.is_some_and(|(x, _)| a <= x && x <= b);
@@ -625,6 +780,7 @@ impl<'a> SampleProblem<'a> {
             insertion_inside_circle: false,
             min_activation: None,
             att_target: None,
+            slopes: None,
         }
     }
 }

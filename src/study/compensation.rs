@@ -84,8 +84,8 @@ fn compensate_sample(
     };
     let mut solve = |a: f64| {
         let s = problem.solve(a, warm);
-        if let Some(eq) = &s.equilibrium {
-            warm = WarmStart::at(eq);
+        if let Some(w) = WarmStart::from_solution(&s) {
+            warm = w;
         }
         s
     };

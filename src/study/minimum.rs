@@ -20,9 +20,9 @@ pub fn minimum_activations(problems: &[SampleProblem<'_>]) -> Vec<Option<f64>> {
         .map(|problem| {
             let mut feasible = |a: f64| {
                 let s = problem.solve(a, warm);
-                match s.equilibrium {
-                    Some(eq) if s.status == Status::Solved => {
-                        warm = WarmStart::at(&eq);
+                match WarmStart::from_solution(&s) {
+                    Some(w) if s.status == Status::Solved => {
+                        warm = w;
                         true
                     }
                     _ => false,
