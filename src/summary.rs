@@ -229,7 +229,22 @@ fn format_value(column: &str, v: f64) -> String {
     } else {
         2
     };
-    format!("{v:.decimals$}")
+    let text = format!("{v:.decimals$}");
+    // A value that rounds to zero is shown without a sign.
+    match text.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => text,
+    }
+}
+
+/// A change in whole percent with its sign; one that rounds to zero is `+0%`.
+fn signed_percent(c: f64) -> String {
+    let rounded = c.round();
+    if rounded == 0.0 {
+        "+0%".to_string()
+    } else {
+        format!("{rounded:+.0}%")
+    }
 }
 
 /// The table a person reads in a terminal: one row per quantity, one column per
@@ -270,7 +285,7 @@ pub fn table(summaries: &[ConditionSummary]) -> String {
                     let mut cell = format!("{} ({:.0}%)", format_value(column, p.value), p.pct);
                     if s.name != BASELINE {
                         match s.change_pct[k].1 {
-                            Some(c) => write!(cell, " [{c:+.0}%]").unwrap(),
+                            Some(c) => write!(cell, " [{}]", signed_percent(c)).unwrap(),
                             None => cell.push_str(" [—]"),
                         }
                     }
@@ -302,4 +317,37 @@ pub fn table(summaries: &[ConditionSummary]) -> String {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_keep_the_precision_of_their_unit() {
+        assert_eq!(format_value("tf_contact_n", 3089.96), "3090");
+        assert_eq!(format_value("att_mm", 9.6767), "9.68");
+        assert_eq!(format_value("hamstring_activation", 0.6), "0.600");
+        assert_eq!(format_value("mcl_ap_n", -0.4), "0");
+        assert_eq!(format_value("att_mm", -0.001), "0.00");
+        assert_eq!(signed_percent(-0.2), "+0%");
+        assert_eq!(signed_percent(93.6), "+94%");
+        assert_eq!(signed_percent(-100.0), "-100%");
+    }
+
+    #[test]
+    fn change_is_relative_to_the_baseline_magnitude() {
+        let p = |value| Some(Peak { value, pct: 0.0 });
+        assert_eq!(change_pct(p(15.0), p(10.0)), Some(50.0));
+        assert_eq!(change_pct(p(0.0), p(-248.0)), Some(100.0));
+        assert_eq!(change_pct(p(1.0), p(0.0)), None);
+        assert_eq!(change_pct(None, p(1.0)), None);
+    }
+
+    #[test]
+    fn labels_carry_units() {
+        assert_eq!(label("att_mm"), "ATT (mm)");
+        assert_eq!(label("aacl_ap_n"), "aACL AP (N)");
+        assert_eq!(label("capsule_n"), "medial capsule (N)");
+    }
 }
