@@ -110,7 +110,8 @@ pub struct CondyleTangency {
     pub support: f64,
     /// From the condyle centre to the contact point, `−S n / h(n)`.
     pub contact_offset: Vec2,
-    slope_rad: f64,
+    /// The plateau's slope: `(sin β, cos β)`.
+    slope_sin_cos: (f64, f64),
 }
 
 impl CondyleTangency {
@@ -121,14 +122,14 @@ impl CondyleTangency {
             centre_rotated,
             support,
             contact_offset,
-            slope_rad: plateau.slope_rad,
+            slope_sin_cos: plateau.slope_rad.sin_cos(),
         }
     }
 
     /// `Y0 = (h(n) + sin β (X0 + c_x)) / cos β − c_y`: the femur height at which
     /// the condyle touches the plateau from above.
     pub fn y0(&self, x0: f64) -> f64 {
-        let (s, c) = self.slope_rad.sin_cos();
+        let (s, c) = self.slope_sin_cos;
         (self.support + s * (x0 + self.centre_rotated.x)) / c - self.centre_rotated.y
     }
 

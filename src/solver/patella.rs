@@ -59,6 +59,14 @@ impl PatellaState {
     }
 }
 
+/// See [`PatellaProblem::frame`].
+#[derive(Debug, Clone, Copy)]
+struct Frame {
+    e: Vec2,
+    d: f64,
+    k: f64,
+}
+
 /// The range of `s ≥ 0` over which the tendon stays within
 /// [`MAX_TENDON_ANGLE_RAD`] of the tibial axis; the mirror range `−hi..−lo` holds
 /// the contacts beyond the apex.
@@ -99,14 +107,27 @@ impl PatellaProblem {
         })
     }
 
-    /// The patella placed with its contact at `s` (docs/model.md §5.1), or `None`
-    /// when the tendon cannot reach that far.
-    #[inline]
-    pub fn state(&self, s: f64) -> Option<PatellaState> {
-        let k = self.k();
+    /// What every contact position of this pose shares: the unit vector `e`
+    /// from the tuberosity to the groove centre, their distance `d`, and `k`.
+    fn frame(&self) -> Frame {
         let to_groove = self.groove_centre - self.tuberosity;
         let d = to_groove.norm();
-        let e = to_groove / d;
+        Frame {
+            e: to_groove / d,
+            d,
+            k: self.k(),
+        }
+    }
+
+    /// The patella placed with its contact at `s` (docs/model.md §5.1), or `None`
+    /// when the tendon cannot reach that far.
+    pub fn state(&self, s: f64) -> Option<PatellaState> {
+        self.state_in(&self.frame(), s)
+    }
+
+    #[inline]
+    fn state_in(&self, frame: &Frame, s: f64) -> Option<PatellaState> {
+        let Frame { e, d, k } = *frame;
         let rho2 = k * k + s * s;
         let l = self.tendon_length;
         let a = (l * l - rho2 + d * d) / (2.0 * d);
@@ -167,8 +188,8 @@ impl PatellaHint {
 }
 
 impl PatellaProblem {
-    fn g(&self, s: f64) -> f64 {
-        self.state(s).map_or(f64::NAN, |st| st.residual)
+    fn g(&self, frame: &Frame, s: f64) -> f64 {
+        self.state_in(frame, s).map_or(f64::NAN, |st| st.residual)
     }
 
     /// Solves the patella's moment balance `G(s) = 0` for the contact position
@@ -203,16 +224,17 @@ impl PatellaProblem {
         let reach = self.tendon_length + (self.groove_centre - self.tuberosity).norm();
         let admissible =
             |st: &PatellaState| st.s >= 0.0 && st.tendon_dir.y >= MAX_TENDON_ANGLE_RAD.cos();
-        let first = self.state(hint.s)?;
-        if let Some(found) = self.secant(first, hint.slope, reach) {
+        let frame = self.frame();
+        let first = self.state_in(&frame, hint.s)?;
+        if let Some(found) = self.secant(&frame, first, hint.slope, reach) {
             return Some(found).filter(|(st, _)| admissible(st));
         }
-        let g = |s| self.g(s);
+        let g = |s| self.g(&frame, s);
         let steps = geometric_steps(FIRST_STEP, reach);
         let bracket = bracket_outward(hint.s, first.residual, -reach, reach, steps, g)?;
         let slope = (bracket.fb - bracket.fa) / (bracket.b - bracket.a);
         let s = brent(bracket, S_TOLERANCE, g)?;
-        let state = self.state(s).filter(admissible)?;
+        let state = self.state_in(&frame, s).filter(admissible)?;
         Some((state, PatellaHint { s, slope }))
     }
 
@@ -220,6 +242,7 @@ impl PatellaProblem {
     /// `None` if it leaves the reachable poses or does not settle quickly.
     fn secant(
         &self,
+        frame: &Frame,
         start: PatellaState,
         slope: f64,
         reach: f64,
@@ -243,7 +266,7 @@ impl PatellaProblem {
             if s.is_nan() || s.abs() > reach {
                 return None;
             }
-            let current = self.state(s)?;
+            let current = self.state_in(frame, s)?;
             let slope = (current.residual - previous.residual) / (current.s - previous.s);
             if current.residual == 0.0 || (current.s - previous.s).abs() <= S_TOLERANCE {
                 return Some((current, PatellaHint { s, slope }));
@@ -260,8 +283,9 @@ impl PatellaProblem {
     /// Every root of `G` found on a regular scan of the range, chosen by the rule
     /// of [`solve`](Self::solve).
     pub fn solve_by_scan(&self, range: ContactRange) -> Option<PatellaState> {
+        let frame = self.frame();
         let found = scan_roots(-range.hi, range.hi, SCAN_INTERVALS, S_TOLERANCE, |s| {
-            self.g(s)
+            self.g(&frame, s)
         });
         let middle = 0.5 * self.height;
         let best = found
@@ -270,7 +294,7 @@ impl PatellaProblem {
             .filter(|s| *s >= 0.0)
             .min_by(|x, y| (x - middle).abs().total_cmp(&(y - middle).abs()))
             .or_else(|| found.iter().copied().max_by(f64::total_cmp))?;
-        self.state(best)
+        self.state_in(&frame, best)
     }
 }
 

@@ -24,6 +24,11 @@ pub const MOMENT_LEVER_MM: f64 = 50.0;
 /// Outward steps (mm) from the warm start to the first sign change of `H`.
 const OUTWARD_STEPS: [f64; 8] = [0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0];
 
+/// The first step (mm) along a branch of equilibria toward its feasibility
+/// threshold, and how many doubling steps are tried.
+const THRESHOLD_FIRST_STEP_MM: f64 = 0.02;
+const THRESHOLD_STEPS: usize = 16;
+
 /// The step (mm) of the difference that measures the slopes of `H`.
 const SLOPE_STEP_MM: f64 = 1e-4;
 
@@ -75,6 +80,11 @@ pub struct FeasibilityCheck {
     pub pf_pushes: bool,
     pub quadriceps_pulls: bool,
     pub contact_on_face: bool,
+    /// How far inside the feasible region the equilibrium is: the least of the
+    /// forces relative to the load scale and of the contact's distances to the
+    /// face's ends relative to its height; negative when infeasible. Continuous
+    /// along a branch of equilibria.
+    pub margin: f64,
 }
 
 impl FeasibilityCheck {
@@ -479,12 +489,23 @@ impl<'a> SampleProblem<'a> {
         let quadriceps = tension * t.patella.quadriceps_per_tension();
         let pf = tension * t.patella.contact_per_tension();
 
+        let load_scale = 1.0 + self.loads.force.norm();
         let check = FeasibilityCheck {
             tf_pushes: tf >= 0.0,
             tendon_pulls: tension > 0.0 && u.y > 0.0,
             pf_pushes: pf >= 0.0,
             quadriceps_pulls: quadriceps >= 0.0,
             contact_on_face: (0.0..=p.patella_height).contains(&t.patella.s),
+            margin: [
+                tf / load_scale,
+                tension / load_scale,
+                pf / load_scale,
+                quadriceps / load_scale,
+                t.patella.s / p.patella_height,
+                (p.patella_height - t.patella.s) / p.patella_height,
+            ]
+            .into_iter()
+            .fold(f64::INFINITY, f64::min),
         };
 
         // The six equations, evaluated from the forces themselves.
@@ -630,6 +651,72 @@ impl<'a> SampleProblem<'a> {
             (Some(eq), _) => self.solved(eq, activation),
             (None, failure) => self.infeasible(activation, failure),
         }
+    }
+
+    /// The activation below which the branch of equilibria through a feasible
+    /// solution stops being feasible, searched toward lower activation but not
+    /// below `a_floor`: along the branch, `a_H(X0) = −H0/H1`, and the threshold
+    /// is where the feasibility margin crosses zero (docs/model.md §6). `None`
+    /// where the branch does not behave so (the caller then bisects).
+    pub fn feasibility_threshold(&self, from: &Equilibrium, a_floor: f64) -> Option<f64> {
+        let (lo, hi) = self.model.x0_range();
+        let hint = Cell::new(InnerHint::start(Some(PatellaHint::at(from.patella.s))));
+        let inner = Inner::Warm(&hint);
+        // The branch point at X0, with its activation and margin.
+        let on_branch = |x: f64| -> Option<(f64, f64)> {
+            let pose = self.pose(x, inner)?;
+            let (h0, h1) = pose.residual_parts;
+            let a = -h0 / h1;
+            if !a.is_finite() {
+                return None;
+            }
+            let (_, check) = self.equilibrium_of(&pose, x, a);
+            Some((a, check.margin))
+        };
+        let x_from = from.x0;
+        let (a_from, m_from) = on_branch(x_from)?;
+        if m_from < 0.0 {
+            return None;
+        }
+        // Which way along X0 the activation falls.
+        let probe = THRESHOLD_FIRST_STEP_MM;
+        let (a_probe, _) = on_branch((x_from + probe).min(hi))?;
+        let direction = if a_probe < a_from { 1.0 } else { -1.0 };
+        let mut inside = (x_from, m_from);
+        let mut step = probe;
+        for _ in 0..THRESHOLD_STEPS {
+            let x = (inside.0 + direction * step).clamp(lo, hi);
+            if x == inside.0 {
+                return None;
+            }
+            let (a, m) = on_branch(x)?;
+            if m < 0.0 {
+                let margin = |x: f64| on_branch(x).map_or(f64::NAN, |(_, m)| m);
+                let (a_end, f_end) = if direction > 0.0 {
+                    (inside, (x, m))
+                } else {
+                    ((x, m), inside)
+                };
+                let root = brent(
+                    Bracket {
+                        a: a_end.0,
+                        fa: a_end.1,
+                        b: f_end.0,
+                        fb: f_end.1,
+                    },
+                    S_TOLERANCE,
+                    margin,
+                )?;
+                let (a_star, _) = on_branch(root)?;
+                return (a_floor..=a_from).contains(&a_star).then_some(a_star);
+            }
+            if a < a_floor {
+                return None;
+            }
+            inside = (x, m);
+            step *= 2.0;
+        }
+        None
     }
 
     /// `(dH0/dX0, dH1/dX0)` at `x0`, by a central difference.

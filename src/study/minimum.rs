@@ -1,6 +1,8 @@
 //! The minimum hamstring activation (docs/model.md §6): the smallest `a_H ≥ 0`,
 //! to 1e-3, at which a sample has a feasible equilibrium.
 
+use std::cell::Cell;
+
 use crate::solver::{SampleProblem, Status, WarmStart};
 
 /// The scan's step: feasibility need not be monotone in `a_H`, so it is
@@ -14,20 +16,21 @@ pub const ACTIVATION_TOLERANCE: f64 = 1e-3;
 /// The minimum activation of every sample: 0 where the sample is feasible with
 /// no hamstring force, `None` where no activation up to the limit is feasible.
 pub fn minimum_activations(problems: &[SampleProblem<'_>]) -> Vec<Option<f64>> {
-    let mut warm = WarmStart::default();
+    let warm = Cell::new(WarmStart::default());
     problems
         .iter()
         .map(|problem| {
-            let mut feasible = |a: f64| {
-                let s = problem.solve(a, warm);
-                match WarmStart::from_solution(&s) {
-                    Some(w) if s.status == Status::Solved => {
-                        warm = w;
-                        true
-                    }
-                    _ => false,
+            // Each feasible solution is the next search's warm start.
+            let solve = |a: f64| {
+                let s = problem.solve(a, warm.get());
+                if s.status == Status::Solved
+                    && let Some(w) = WarmStart::from_solution(&s)
+                {
+                    warm.set(w);
                 }
+                s
             };
+            let mut feasible = |a: f64| solve(a).status == Status::Solved;
             if feasible(0.0) {
                 return Some(0.0);
             }
@@ -35,8 +38,9 @@ pub fn minimum_activations(problems: &[SampleProblem<'_>]) -> Vec<Option<f64>> {
             let mut below = 0.0;
             for k in 1..=steps {
                 let a = MIN_ACTIVATION_STEP * k as f64;
-                if feasible(a) {
-                    return Some(bisect(below, a, &mut feasible));
+                let s = solve(a);
+                if let (Status::Solved, Some(eq)) = (s.status, s.equilibrium) {
+                    return Some(refine(problem, below, a, &eq, &mut feasible));
                 }
                 below = a;
             }
@@ -44,6 +48,30 @@ pub fn minimum_activations(problems: &[SampleProblem<'_>]) -> Vec<Option<f64>> {
         })
         .collect()
 }
+
+/// The feasibility threshold in `(lo, hi]`, where `lo` is infeasible and `hi`
+/// feasible with the equilibrium `at_hi`: found along the branch of equilibria
+/// through `at_hi` where that works and the result checks out (feasible at it,
+/// infeasible just below by more than the tolerance), by bisection otherwise.
+fn refine(
+    problem: &SampleProblem<'_>,
+    lo: f64,
+    hi: f64,
+    at_hi: &crate::solver::Equilibrium,
+    feasible: &mut impl FnMut(f64) -> bool,
+) -> f64 {
+    if let Some(threshold) = problem.feasibility_threshold(at_hi, lo) {
+        // Just above the threshold, where the margin is positive.
+        let a = (threshold + THRESHOLD_OFFSET).min(hi);
+        if feasible(a) && (a - ACTIVATION_TOLERANCE <= lo || !feasible(a - ACTIVATION_TOLERANCE)) {
+            return a;
+        }
+    }
+    bisect(lo, hi, feasible)
+}
+
+/// How far above the branch's exact threshold the minimum is reported.
+const THRESHOLD_OFFSET: f64 = 1e-6;
 
 /// The smallest activation in `(lo, hi]` that passes `test`, to
 /// [`ACTIVATION_TOLERANCE`], given that `hi` passes and `lo` does not.
