@@ -231,7 +231,7 @@ fn summary_line(scenario: &Scenario, result: &ConditionResult) -> String {
         .filter(|s| s.status == Status::Infeasible)
         .map(|s| match s.infeasibility {
             Some(why) => format!("{}% ({why})", s.pct),
-            None => format!("{}% (no feasible activation up to the limit)", s.pct),
+            None => format!("{}%", s.pct),
         })
         .collect();
     if !infeasible.is_empty() {

@@ -20,6 +20,18 @@ fn with_conditions(extra: &str) -> Scenario {
     Scenario::parse("edited.toml", &text, Some(&dir)).unwrap()
 }
 
+/// A compensated condition like the published ones, with another fraction.
+fn compensation(name: &str, fraction: f64) -> String {
+    format!(
+        r#"
+[[conditions]]
+name = "{name}"
+knee = "acl-deficient"
+activation = {{ compensate = {{ fraction = {fraction:?}, window-pct = [7.0, 60.0], healthy = "healthy", deficient = "acld" }} }}
+"#
+    )
+}
+
 #[test]
 fn minimum_activation_is_the_feasibility_threshold() {
     let scenario = substitute();
@@ -112,14 +124,7 @@ fn compensated_samples_meet_their_targets_from_the_normal_activation_up() {
 
 #[test]
 fn zero_compensation_is_the_deficient_knee() {
-    let scenario = with_conditions(
-        r#"
-[[conditions]]
-name = "comp0"
-knee = "acl-deficient"
-activation = { compensate = { fraction = 0.0, window-pct = [7.0, 60.0], healthy = "healthy", deficient = "acld" } }
-"#,
-    );
+    let scenario = with_conditions(&compensation("comp0", 0.0));
     let study = scenario.run_study();
     let (acld, comp0) = (
         study.condition("acld").unwrap(),
@@ -143,14 +148,7 @@ activation = { compensate = { fraction = 0.0, window-pct = [7.0, 60.0], healthy 
 
 #[test]
 fn more_compensation_needs_more_hamstring_force() {
-    let scenario = with_conditions(
-        r#"
-[[conditions]]
-name = "comp75"
-knee = "acl-deficient"
-activation = { compensate = { fraction = 0.75, window-pct = [7.0, 60.0], healthy = "healthy", deficient = "acld" } }
-"#,
-    );
+    let scenario = with_conditions(&compensation("comp75", 0.75));
     let study = scenario.run_study();
     let get = |n: &str| &study.condition(n).unwrap().samples;
     let (c50, c75, c100) = (get("comp50"), get("comp75"), get("comp100"));

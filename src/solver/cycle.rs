@@ -64,6 +64,16 @@ pub fn problems<'a>(
 
 /// Solves every sample with the hamstring activation `activation[i]`.
 pub fn solve_problems(problems: &[SampleProblem<'_>], activation: &[f64]) -> CycleSolution {
+    let activation: Vec<Option<f64>> = activation.iter().copied().map(Some).collect();
+    solve_problems_where(problems, &activation)
+}
+
+/// Solves every sample that has an activation; a sample without one is
+/// infeasible (no activation is).
+pub fn solve_problems_where(
+    problems: &[SampleProblem<'_>],
+    activation: &[Option<f64>],
+) -> CycleSolution {
     assert_eq!(
         problems.len(),
         activation.len(),
@@ -73,8 +83,11 @@ pub fn solve_problems(problems: &[SampleProblem<'_>], activation: &[f64]) -> Cyc
     let samples = problems
         .iter()
         .zip(activation)
-        .map(|(problem, &a)| {
-            let solution = problem.solve(a, warm.next());
+        .map(|(problem, a)| {
+            let solution = match a {
+                Some(a) => problem.solve(*a, warm.next()),
+                None => problem.without_activation(),
+            };
             warm.record(&solution);
             solution
         })

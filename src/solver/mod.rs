@@ -5,5 +5,7 @@ pub mod patella;
 pub mod roots;
 pub mod sample;
 
-pub use cycle::{CycleSolution, CycleWarmStart, problems, solve_cycle, solve_problems};
+pub use cycle::{
+    CycleSolution, CycleWarmStart, problems, solve_cycle, solve_problems, solve_problems_where,
+};
 pub use sample::{Equilibrium, Infeasibility, SampleProblem, SampleSolution, Status, WarmStart};

@@ -68,6 +68,9 @@ impl Status {
 pub enum Infeasibility {
     /// `H(X0)` has no root in the X0 range.
     NoEquilibrium,
+    /// No hamstring activation up to the limit gives a feasible equilibrium (a
+    /// condition that asks for the minimum activation where there is none).
+    NoFeasibleActivation,
     /// Equilibria exist, but the nearest to X_ref fails a condition of §5.
     Violates(FeasibilityCheck),
 }
@@ -122,6 +125,9 @@ impl std::fmt::Display for Infeasibility {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Infeasibility::NoEquilibrium => write!(f, "no equilibrium in the X0 range"),
+            Infeasibility::NoFeasibleActivation => {
+                write!(f, "no feasible hamstring activation up to the limit")
+            }
             Infeasibility::Violates(check) => write!(f, "{}", check.failures().join("; ")),
         }
     }
@@ -853,6 +859,14 @@ impl<'a> SampleProblem<'a> {
                 failure.map_or(Infeasibility::NoEquilibrium, Infeasibility::Violates),
             ),
             ..self.blank(activation)
+        }
+    }
+
+    /// The sample where no activation is feasible: nothing to solve at.
+    pub fn without_activation(&self) -> SampleSolution {
+        SampleSolution {
+            infeasibility: Some(Infeasibility::NoFeasibleActivation),
+            ..self.blank(f64::NAN)
         }
     }
 

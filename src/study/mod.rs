@@ -10,7 +10,7 @@ use rayon::prelude::*;
 use crate::ligament::LigamentSet;
 use crate::loads::KneeLoads;
 use crate::params::KneeModel;
-use crate::solver::{SampleProblem, SampleSolution, Status, problems, solve_problems};
+use crate::solver::{SampleProblem, SampleSolution, Status, problems, solve_problems_where};
 
 pub use compensation::{REACH_TOLERANCE_MM, WINDOW_EXCESS_MM};
 pub use minimum::{MIN_ACTIVATION_LIMIT, MIN_ACTIVATION_STEP, minimum_activations};
@@ -135,22 +135,13 @@ pub fn run(
     // Conditions that depend on no other first, then the compensated ones.
     let solve_base = |c: &Condition| -> Option<ConditionResult> {
         let k = knee(c.cut);
-        let activation: Vec<f64> = match &c.rule {
-            ActivationRule::Normal => normal.to_vec(),
-            ActivationRule::Minimum => k.minimum.iter().map(|m| m.unwrap_or(f64::NAN)).collect(),
-            ActivationRule::Constant(a) => vec![*a; loads.len()],
+        let activation: Vec<Option<f64>> = match &c.rule {
+            ActivationRule::Normal => normal.iter().copied().map(Some).collect(),
+            ActivationRule::Minimum => k.minimum.clone(),
+            ActivationRule::Constant(a) => vec![Some(*a); loads.len()],
             ActivationRule::Compensate(_) => return None,
         };
-        let mut samples = solve_problems(&k.problems, &activation).samples;
-        if c.rule == ActivationRule::Minimum {
-            for (s, m) in samples.iter_mut().zip(&k.minimum) {
-                if m.is_none() {
-                    // No feasible activation: nothing to solve at.
-                    s.equilibrium = None;
-                    s.status = Status::Infeasible;
-                }
-            }
-        }
+        let samples = solve_problems_where(&k.problems, &activation).samples;
         Some(ConditionResult {
             name: c.name.clone(),
             cut: c.cut,
@@ -192,32 +183,20 @@ pub fn run(
         for (s, m) in r.samples.iter_mut().zip(minimum) {
             s.min_activation = *m;
         }
-        if c.rule == ActivationRule::Normal {
-            let below: Vec<String> = r
-                .samples
-                .iter()
-                .filter(|s| s.min_activation.is_none_or(|m| s.activation < m))
-                .map(|s| format!("{}%", s.pct))
-                .collect();
-            if !below.is_empty() {
-                warnings.push(format!(
-                    "condition `{}`: the normal hamstring activation is below the minimum activation at {}",
-                    c.name,
-                    below.join(", ")
-                ));
-            }
-        }
-        let inside: Vec<String> = r
-            .samples
-            .iter()
-            .filter(|s| s.insertion_inside_circle)
-            .map(|s| format!("{}%", s.pct))
-            .collect();
-        if !inside.is_empty() {
+        if c.rule == ActivationRule::Normal
+            && let Some(at) = pct_list(&r.samples, |s| {
+                s.min_activation.is_none_or(|m| s.activation < m)
+            })
+        {
             warnings.push(format!(
-                "condition `{}`: a hamstring insertion lies inside the action circle at {} (its line of action is not physical there)",
-                c.name,
-                inside.join(", ")
+                "condition `{}`: the normal hamstring activation is below the minimum activation at {at}",
+                c.name
+            ));
+        }
+        if let Some(at) = pct_list(&r.samples, |s| s.insertion_inside_circle) {
+            warnings.push(format!(
+                "condition `{}`: a hamstring insertion lies inside the action circle at {at} (its line of action is not physical there)",
+                c.name
             ));
         }
     }
@@ -225,4 +204,14 @@ pub fn run(
         conditions: results,
         warnings,
     }
+}
+
+/// The % of cycle of the samples `pick` picks, as a list (`None` when none is).
+fn pct_list(samples: &[SampleSolution], pick: impl Fn(&SampleSolution) -> bool) -> Option<String> {
+    let picked: Vec<String> = samples
+        .iter()
+        .filter(|s| pick(s))
+        .map(|s| format!("{}%", s.pct))
+        .collect();
+    (!picked.is_empty()).then(|| picked.join(", "))
 }
