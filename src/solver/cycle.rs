@@ -5,7 +5,9 @@ use crate::ligament::LigamentSet;
 use crate::loads::KneeLoads;
 use crate::params::KneeModel;
 
-use super::sample::{SampleProblem, SampleSolution, Status, WarmStart};
+use std::sync::Arc;
+
+use super::sample::{SampleGeometry, SampleProblem, SampleSolution, Status, WarmStart};
 
 /// The solutions of every sample of one cycle for one knee and activation.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,6 +50,27 @@ impl CycleWarmStart {
             None => self.recent_x0[1] = None,
         }
     }
+}
+
+/// The knee-independent geometry of every sample of a cycle, to share
+/// between knees.
+pub fn geometries<'a>(model: &'a KneeModel, loads: &[KneeLoads]) -> Vec<Arc<SampleGeometry<'a>>> {
+    loads
+        .iter()
+        .map(|l| Arc::new(SampleGeometry::new(model, *l)))
+        .collect()
+}
+
+/// The per-sample problems of one knee over a cycle, sharing the samples'
+/// geometry.
+pub fn problems_sharing<'a>(
+    geometries: &[Arc<SampleGeometry<'a>>],
+    cut: LigamentSet,
+) -> Vec<SampleProblem<'a>> {
+    geometries
+        .iter()
+        .map(|g| SampleProblem::sharing(Arc::clone(g), cut))
+        .collect()
 }
 
 /// The per-sample problems of one knee over a cycle.

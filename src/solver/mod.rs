@@ -6,6 +6,9 @@ pub mod roots;
 pub mod sample;
 
 pub use cycle::{
-    CycleSolution, CycleWarmStart, problems, solve_cycle, solve_problems, solve_problems_where,
+    CycleSolution, CycleWarmStart, geometries, problems, problems_sharing, solve_cycle,
+    solve_problems, solve_problems_where,
 };
-pub use sample::{Equilibrium, Infeasibility, SampleProblem, SampleSolution, Status, WarmStart};
+pub use sample::{
+    Equilibrium, Infeasibility, SampleGeometry, SampleProblem, SampleSolution, Status, WarmStart,
+};

@@ -5,7 +5,7 @@
 //! equilibrium.
 
 use std::cell::Cell;
-use std::sync::{Mutex, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 
 use crate::geometry::{
     CondyleTangency, HamstringPath, Rotation, Vec2, cross, decompose, hamstring_path,
@@ -226,21 +226,29 @@ impl WarmStart {
 /// sample (minimum activation, compensation), and caches the scan of `H` that
 /// proving a sample infeasible needs.
 pub struct SampleProblem<'a> {
-    model: &'a KneeModel,
-    loads: KneeLoads,
-    tangency: CondyleTangency,
-    groove_centre: Vec2,
-    quadriceps_origins: [Vec2; 2],
+    geometry: Arc<SampleGeometry<'a>>,
     /// (law index, femoral insertion rotated, tibial insertion) of each intact ligament.
     ligaments: Vec<(usize, Vec2, Vec2)>,
-    hamstring_origins: [Vec2; 2],
-    circle_centre: Vec2,
     /// `(H0, H1)` at every point of the 1 mm scan of the X0 range, computed on
     /// first need.
     scan_grid: OnceLock<Vec<GridPoint>>,
     /// Solutions already found, by activation: the activation searches of
     /// several conditions on one knee try many of the same activations.
     solved: Mutex<Vec<(f64, SampleSolution)>>,
+}
+
+/// Everything about one sample that depends on no ligament: shared by the
+/// problems of every knee at that sample, with the knee-independent part of the
+/// 1 mm scan of X0 (the patella and the hamstring paths at each point).
+pub struct SampleGeometry<'a> {
+    model: &'a KneeModel,
+    loads: KneeLoads,
+    tangency: CondyleTangency,
+    groove_centre: Vec2,
+    quadriceps_origins: [Vec2; 2],
+    hamstring_origins: [Vec2; 2],
+    circle_centre: Vec2,
+    scan_bases: OnceLock<Vec<(f64, Option<PoseBase>)>>,
 }
 
 /// A point of the X0 scan: X0 and `(H0, H1)` there, `None` where the patella
@@ -330,14 +338,51 @@ struct Pose {
     residual_parts: (f64, f64),
 }
 
+/// The part of a trial pose that depends on no ligament.
+#[derive(Clone, Copy)]
+struct PoseBase {
+    origin: Vec2,
+    contact: Vec2,
+    patella: PatellaState,
+    hamstring_unit_forces: [Vec2; 2],
+    hamstring_paths: [HamstringPath; 2],
+    hamstring_force_per_activation: Vec2,
+    /// The tibia's moment residual (times D) from the gait loads alone, and per
+    /// unit hamstring activation.
+    h_loads: f64,
+    h1: f64,
+    /// What turns a force and moment on the tibia into their share of `H`.
+    levers: Levers,
+}
+
+/// `H` is linear in the forces on the tibia: a force `f` with moment `m` about P
+/// adds `lever_tf (f × u) + lever_tendon ((−n) × f) + m D` (docs/model.md §5.2).
+#[derive(Clone, Copy)]
+struct Levers {
+    u: Vec2,
+    n: Vec2,
+    lever_tf: f64,
+    lever_tendon: f64,
+    d: f64,
+}
+
+impl Levers {
+    #[inline]
+    fn h(&self, force: Vec2, moment: f64) -> f64 {
+        self.lever_tf * cross(force, self.u)
+            + self.lever_tendon * cross(-self.n, force)
+            + moment * self.d
+    }
+}
+
 impl Pose {
     fn residual(&self, activation: f64) -> f64 {
         self.residual_parts.0 + activation * self.residual_parts.1
     }
 }
 
-impl<'a> SampleProblem<'a> {
-    pub fn new(model: &'a KneeModel, loads: KneeLoads, cut: LigamentSet) -> Self {
+impl<'a> SampleGeometry<'a> {
+    pub fn new(model: &'a KneeModel, loads: KneeLoads) -> Self {
         let p = &model.params;
         let rot = Rotation::new(loads.flexion_rad);
         Self {
@@ -346,23 +391,10 @@ impl<'a> SampleProblem<'a> {
             tangency: CondyleTangency::new(&p.condyle, &model.plateau, loads.flexion_rad),
             groove_centre: rot.apply(p.groove.centre),
             quadriceps_origins: p.quadriceps.map(|q| rot.apply(q.origin)),
-            ligaments: Ligament::ALL
-                .into_iter()
-                .filter(|l| !cut.contains(*l))
-                .map(|l| {
-                    let lp = &p.ligaments[l.index()];
-                    (l.index(), rot.apply(lp.femoral), lp.tibial)
-                })
-                .collect(),
             hamstring_origins: p.hamstrings.map(|h| rot.apply(h.origin)),
             circle_centre: rot.apply(p.action_circle.centre),
-            scan_grid: OnceLock::new(),
-            solved: Mutex::new(Vec::new()),
+            scan_bases: OnceLock::new(),
         }
-    }
-
-    pub fn loads(&self) -> &KneeLoads {
-        &self.loads
     }
 
     /// The femur origin `(X0, Y0)` with the condyle on the plateau.
@@ -384,7 +416,8 @@ impl<'a> SampleProblem<'a> {
         }
     }
 
-    fn pose(&self, x0: f64, inner: Inner<'_>) -> Option<Pose> {
+    /// The pose at `x0` but for the ligaments.
+    fn pose_base(&self, x0: f64, inner: Inner<'_>) -> Option<PoseBase> {
         let p = &self.model.params;
         let origin = self.femur_origin(x0);
         let problem = self.patella_problem(origin);
@@ -397,23 +430,6 @@ impl<'a> SampleProblem<'a> {
                 patella
             }
         };
-
-        let mut rhs_passive = self.loads.force;
-        let mut moment_passive = 0.0;
-        let mut ligament_forces = [Vec2::zeros(); 7];
-        let mut ligament_tensions = [0.0; 7];
-        for &(index, femoral, tibial) in &self.ligaments {
-            let span = femoral + origin - tibial;
-            let length = span.norm();
-            let tension = self.model.laws[index].force(length);
-            if tension > 0.0 {
-                let force = tension / length * span;
-                ligament_forces[index] = force;
-                ligament_tensions[index] = tension;
-                rhs_passive -= force;
-                moment_passive += cross(tibial, force);
-            }
-        }
         let mut hamstring_unit_forces = [Vec2::zeros(); 2];
         let mut hamstring_paths = [HamstringPath::Straight(Vec2::y()); 2];
         let mut hamstring_force_per_activation = Vec2::zeros();
@@ -431,35 +447,127 @@ impl<'a> SampleProblem<'a> {
             hamstring_force_per_activation += force;
             hamstring_moment_per_activation += cross(unit.insertion, force);
         }
-
-        // −N_TF n + T u = rhs, with rhs = rhs_passive − a_H Σ hamstrings; the
-        // moment residual is multiplied by D = (−n) × u to remove its pole
-        // (docs/model.md §5.2), which leaves it affine in a_H.
+        // −N_TF n + T u = rhs; the moment residual is multiplied by
+        // D = (−n) × u to remove its pole (docs/model.md §5.2), which leaves it
+        // linear in the forces on the tibia and so affine in a_H.
         let n = self.model.plateau.normal;
         let u = patella.tendon_dir;
-        let d = cross(-n, u);
         let contact = self.tangency.contact_point(origin);
-        let lever_tf = cross(contact, -n);
-        let lever_tendon = cross(p.tuberosity, u);
-        let h = |rhs: Vec2, moment: f64| {
-            lever_tf * cross(rhs, u) + lever_tendon * cross(-n, rhs) + moment * d
+        let levers = Levers {
+            u,
+            n,
+            lever_tf: cross(contact, -n),
+            lever_tendon: cross(p.tuberosity, u),
+            d: cross(-n, u),
         };
-        let h0 = h(rhs_passive, moment_passive - self.loads.moment_p);
-        let h1 = h(
-            -hamstring_force_per_activation,
-            hamstring_moment_per_activation,
-        );
-        Some(Pose {
+        Some(PoseBase {
             origin,
             contact,
             patella,
-            ligament_forces,
-            ligament_tensions,
-            rhs_passive,
             hamstring_unit_forces,
             hamstring_paths,
             hamstring_force_per_activation,
-            residual_parts: (h0, h1),
+            h_loads: levers.h(self.loads.force, -self.loads.moment_p),
+            h1: levers.h(
+                -hamstring_force_per_activation,
+                hamstring_moment_per_activation,
+            ),
+            levers,
+        })
+    }
+
+    /// The knee-independent part of the 1 mm scan of the X0 range, computed on
+    /// first need with its own chain of patella roots (so it is the same
+    /// whichever knee asks first).
+    fn scan_bases(&self) -> &[(f64, Option<PoseBase>)] {
+        self.scan_bases.get_or_init(|| {
+            let (lo, hi) = self.model.x0_range();
+            let steps = ((hi - lo) / SCAN_STEP_MM).round().max(1.0) as usize;
+            let hint = Cell::new(None);
+            (0..=steps)
+                .map(|i| {
+                    let x = if i == steps {
+                        hi
+                    } else {
+                        lo + SCAN_STEP_MM * i as f64
+                    };
+                    (x, self.pose_base(x, Inner::Warm(&hint)))
+                })
+                .collect()
+        })
+    }
+}
+
+impl<'a> SampleProblem<'a> {
+    pub fn new(model: &'a KneeModel, loads: KneeLoads, cut: LigamentSet) -> Self {
+        Self::sharing(Arc::new(SampleGeometry::new(model, loads)), cut)
+    }
+
+    /// A knee's problem at a sample whose geometry other knees share.
+    pub fn sharing(geometry: Arc<SampleGeometry<'a>>, cut: LigamentSet) -> Self {
+        let p = &geometry.model.params;
+        let rot = Rotation::new(geometry.loads.flexion_rad);
+        let ligaments = Ligament::ALL
+            .into_iter()
+            .filter(|l| !cut.contains(*l))
+            .map(|l| {
+                let lp = &p.ligaments[l.index()];
+                (l.index(), rot.apply(lp.femoral), lp.tibial)
+            })
+            .collect();
+        Self {
+            geometry,
+            ligaments,
+            scan_grid: OnceLock::new(),
+            solved: Mutex::new(Vec::new()),
+        }
+    }
+
+    pub fn loads(&self) -> &KneeLoads {
+        &self.geometry.loads
+    }
+
+    /// The ligaments' forces at a pose, their sum and the sum of their moments.
+    fn ligament_forces(&self, origin: Vec2) -> ([Vec2; 7], [f64; 7], Vec2, f64) {
+        let mut forces = [Vec2::zeros(); 7];
+        let mut tensions = [0.0; 7];
+        let mut sum = Vec2::zeros();
+        let mut moment = 0.0;
+        for &(index, femoral, tibial) in &self.ligaments {
+            let span = femoral + origin - tibial;
+            let length = span.norm();
+            let tension = self.geometry.model.laws[index].force(length);
+            if tension > 0.0 {
+                let force = tension / length * span;
+                forces[index] = force;
+                tensions[index] = tension;
+                sum += force;
+                moment += cross(tibial, force);
+            }
+        }
+        (forces, tensions, sum, moment)
+    }
+
+    /// `(H0, H1)` of this knee at a pose base.
+    fn residual_parts(&self, base: &PoseBase) -> (f64, f64) {
+        let (_, _, sum, moment) = self.ligament_forces(base.origin);
+        (base.h_loads + base.levers.h(-sum, moment), base.h1)
+    }
+
+    fn pose(&self, x0: f64, inner: Inner<'_>) -> Option<Pose> {
+        let base = self.geometry.pose_base(x0, inner)?;
+        let (ligament_forces, ligament_tensions, sum, moment) = self.ligament_forces(base.origin);
+        Some(Pose {
+            origin: base.origin,
+            contact: base.contact,
+            patella: base.patella,
+            ligament_forces,
+            ligament_tensions,
+            rhs_passive: self.geometry.loads.force - sum,
+            hamstring_unit_forces: base.hamstring_unit_forces,
+            hamstring_paths: base.hamstring_paths,
+            hamstring_force_per_activation: base.hamstring_force_per_activation,
+            residual_parts: (base.h_loads + base.levers.h(-sum, moment), base.h1),
         })
     }
 
@@ -486,8 +594,8 @@ impl<'a> SampleProblem<'a> {
         x0: f64,
         activation: f64,
     ) -> (Equilibrium, FeasibilityCheck) {
-        let p = &self.model.params;
-        let n = self.model.plateau.normal;
+        let p = &self.geometry.model.params;
+        let n = self.geometry.model.plateau.normal;
         let u = t.patella.tendon_dir;
         let rhs = t.rhs_passive - activation * t.hamstring_force_per_activation;
         // −N_TF n + T u = rhs.
@@ -495,7 +603,7 @@ impl<'a> SampleProblem<'a> {
         let quadriceps = tension * t.patella.quadriceps_per_tension();
         let pf = tension * t.patella.contact_per_tension();
 
-        let load_scale = 1.0 + self.loads.force.norm();
+        let load_scale = 1.0 + self.geometry.loads.force.norm();
         let check = FeasibilityCheck {
             tf_pushes: tf >= 0.0,
             tendon_pulls: tension > 0.0 && u.y > 0.0,
@@ -530,16 +638,16 @@ impl<'a> SampleProblem<'a> {
                 .zip(hamstring_forces)
                 .map(|(h, f)| cross(h.insertion, f))
                 .sum::<f64>();
-        let tibia_force = tf_force + tendon + ext - self.loads.force;
+        let tibia_force = tf_force + tendon + ext - self.geometry.loads.force;
         let tibia_moment = cross(t.contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment
-            - self.loads.moment_p;
+            - self.geometry.loads.moment_p;
         let pf_force = -pf * t.patella.face_normal;
         let quad_force = quadriceps * t.patella.quadriceps_dir;
         let patella_force = -tendon + pf_force + quad_force;
         let patella_moment = cross(t.patella.apex, -tendon)
             + cross(t.patella.contact, pf_force)
             + cross(t.patella.base, quad_force);
-        let scale = 1f64.max(self.loads.force.norm()).max(tf.abs());
+        let scale = 1f64.max(self.geometry.loads.force.norm()).max(tf.abs());
         let moment_scale = scale * MOMENT_LEVER_MM;
         let residuals = [
             tibia_force.x / scale,
@@ -553,11 +661,11 @@ impl<'a> SampleProblem<'a> {
             x0,
             y0: t.origin.y,
             att: p.x_ref - x0,
-            hamstring_force: activation * self.model.hamstring_total_mif,
+            hamstring_force: activation * self.geometry.model.hamstring_total_mif,
             hamstring_forces,
             hamstring_paths: t.hamstring_paths,
             quadriceps_force: quadriceps,
-            quadriceps_activation: quadriceps / self.model.quadriceps_total_mif,
+            quadriceps_activation: quadriceps / self.geometry.model.quadriceps_total_mif,
             tendon_tension: tension,
             tf_contact_force: tf,
             tf_contact_point: t.contact,
@@ -606,8 +714,11 @@ impl<'a> SampleProblem<'a> {
     }
 
     fn solve_uncached(&self, activation: f64, warm: WarmStart) -> SampleSolution {
-        let (lo, hi) = self.model.x0_range();
-        let x_start = warm.x0.unwrap_or(self.model.params.x_ref).clamp(lo, hi);
+        let (lo, hi) = self.geometry.model.x0_range();
+        let x_start = warm
+            .x0
+            .unwrap_or(self.geometry.model.params.x_ref)
+            .clamp(lo, hi);
         let hint = Cell::new(InnerHint::start(warm.patella));
         let inner = Inner::Warm(&hint);
         // The root nearest the start: by Newton and secant steps where the
@@ -638,16 +749,10 @@ impl<'a> SampleProblem<'a> {
             nearest_failure = Some((eq.x0, check));
         }
         let grid = self.scan_grid.get_or_init(|| {
-            let steps = ((hi - lo) / SCAN_STEP_MM).round().max(1.0) as usize;
-            (0..=steps)
-                .map(|i| {
-                    let x = if i == steps {
-                        hi
-                    } else {
-                        lo + SCAN_STEP_MM * i as f64
-                    };
-                    (x, self.pose(x, inner).map(|pose| pose.residual_parts))
-                })
+            self.geometry
+                .scan_bases()
+                .iter()
+                .map(|(x, base)| (*x, base.as_ref().map(|b| self.residual_parts(b))))
                 .collect()
         });
         let values = grid
@@ -665,7 +770,7 @@ impl<'a> SampleProblem<'a> {
     /// is where the feasibility margin crosses zero (docs/model.md §6). `None`
     /// where the branch does not behave so (the caller then bisects).
     pub fn feasibility_threshold(&self, from: &Equilibrium, a_floor: f64) -> Option<f64> {
-        let (lo, hi) = self.model.x0_range();
+        let (lo, hi) = self.geometry.model.x0_range();
         let hint = Cell::new(InnerHint::start(Some(PatellaHint::at(from.patella.s))));
         let inner = Inner::Warm(&hint);
         // The branch point at X0, with its activation and margin.
@@ -744,7 +849,7 @@ impl<'a> SampleProblem<'a> {
         activation: f64,
         inner: Inner<'_>,
     ) -> Option<(Pose, f64, (f64, f64))> {
-        let (lo, hi) = self.model.x0_range();
+        let (lo, hi) = self.geometry.model.x0_range();
         let mut x_a = x_start;
         let mut pose_a = self.pose(x_a, inner)?;
         let mut slope = slopes.0 + activation * slopes.1;
@@ -779,7 +884,7 @@ impl<'a> SampleProblem<'a> {
     /// of `H` on a 0.25 mm scan of the whole X0 range, the feasible one nearest
     /// X_ref kept. The reference the fast [`solve`](Self::solve) is tested against.
     pub fn solve_exhaustive(&self, activation: f64) -> SampleSolution {
-        let (lo, hi) = self.model.x0_range();
+        let (lo, hi) = self.geometry.model.x0_range();
         let steps = ((hi - lo) / EXHAUSTIVE_SCAN_STEP_MM).round() as usize;
         let values = (0..=steps).map(|i| {
             let x = if i == steps {
@@ -806,7 +911,7 @@ impl<'a> SampleProblem<'a> {
         inner: Inner<'_>,
         known: Option<(f64, FeasibilityCheck)>,
     ) -> (Option<Equilibrium>, Option<FeasibilityCheck>) {
-        let x_ref = self.model.params.x_ref;
+        let x_ref = self.geometry.model.params.x_ref;
         let mut best: Option<Equilibrium> = None;
         let mut failure: Option<(f64, FeasibilityCheck)> =
             known.map(|(x, c)| ((x - x_ref).abs(), c));
@@ -872,8 +977,8 @@ impl<'a> SampleProblem<'a> {
 
     fn blank(&self, activation: f64) -> SampleSolution {
         SampleSolution {
-            pct: self.loads.pct,
-            flexion_deg: self.loads.flexion_deg,
+            pct: self.geometry.loads.pct,
+            flexion_deg: self.geometry.loads.flexion_deg,
             activation,
             status: Status::Infeasible,
             equilibrium: None,

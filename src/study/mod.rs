@@ -10,7 +10,9 @@ use rayon::prelude::*;
 use crate::ligament::LigamentSet;
 use crate::loads::KneeLoads;
 use crate::params::KneeModel;
-use crate::solver::{SampleProblem, SampleSolution, Status, problems, solve_problems_where};
+use crate::solver::{
+    SampleProblem, SampleSolution, Status, geometries, problems_sharing, solve_problems_where,
+};
 
 pub use compensation::{REACH_TOLERANCE_MM, WINDOW_EXCESS_MM};
 pub use minimum::{MIN_ACTIVATION_LIMIT, MIN_ACTIVATION_STEP, minimum_activations};
@@ -113,10 +115,11 @@ pub fn run(
             cuts.push(c.cut);
         }
     }
+    let geometries = geometries(model, loads);
     let knees: Vec<KneeCache<'_>> = cuts
         .par_iter()
         .map(|&cut| {
-            let problems = problems(model, loads, cut);
+            let problems = problems_sharing(&geometries, cut);
             let minimum = minimum_activations(&problems);
             KneeCache {
                 cut,
