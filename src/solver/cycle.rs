@@ -7,7 +7,9 @@ use crate::params::KneeModel;
 
 use std::sync::Arc;
 
-use super::sample::{SampleGeometry, SampleProblem, SampleSolution, Status, WarmStart};
+use super::pose::SampleGeometry;
+use super::sample::SampleProblem;
+use super::solution::{SampleSolution, Status, WarmStart};
 
 /// The solutions of every sample of one cycle for one knee and activation.
 #[derive(Debug, Clone, PartialEq)]

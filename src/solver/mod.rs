@@ -2,13 +2,17 @@
 
 pub mod cycle;
 pub mod patella;
+mod pose;
 pub mod roots;
 pub mod sample;
+pub mod solution;
 
 pub use cycle::{
     CycleSolution, CycleWarmStart, geometries, problems, problems_sharing, solve_cycle,
     solve_problems, solve_problems_where,
 };
-pub use sample::{
-    Equilibrium, Infeasibility, SampleGeometry, SampleProblem, SampleSolution, Status, WarmStart,
+pub use pose::SampleGeometry;
+pub use sample::SampleProblem;
+pub use solution::{
+    Equilibrium, FeasibilityCheck, Infeasibility, SampleSolution, Status, WarmStart,
 };

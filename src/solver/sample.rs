@@ -7,15 +7,17 @@
 use std::cell::Cell;
 use std::sync::{Arc, Mutex, OnceLock};
 
-use crate::geometry::{
-    CondyleTangency, HamstringPath, Rotation, Vec2, cross, decompose, hamstring_path,
-};
+use crate::geometry::{HamstringPath, Rotation, Vec2, cross, decompose};
 use crate::ligament::{Ligament, LigamentSet};
 use crate::loads::KneeLoads;
 use crate::params::KneeModel;
 
-use super::patella::{PatellaHint, PatellaProblem, PatellaState, S_TOLERANCE};
+use super::patella::{PatellaHint, S_TOLERANCE};
+use super::pose::{Inner, InnerHint, PoseBase, SampleGeometry};
 use super::roots::{Bracket, bracket_outward, brackets, brent};
+use super::solution::{
+    Equilibrium, FeasibilityCheck, Infeasibility, SampleSolution, Status, WarmStart,
+};
 
 /// The moment lever (mm) that turns the force scale into the moment scale of the
 /// relative residuals (docs/model.md §5).
@@ -36,190 +38,10 @@ const SLOPE_STEP_MM: f64 = 1e-4;
 const SECANT_ITERATIONS: usize = 8;
 
 /// The fallback scan's spacing (mm).
-const SCAN_STEP_MM: f64 = 1.0;
+pub(super) const SCAN_STEP_MM: f64 = 1.0;
 
 /// The brute-force scan's spacing (mm).
 const EXHAUSTIVE_SCAN_STEP_MM: f64 = 0.25;
-
-/// Whether a sample found its equilibrium (and, for a compensated condition,
-/// its target).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Status {
-    Solved,
-    Infeasible,
-    /// A compensation target no activation up to the cap reaches; the sample
-    /// holds the lowest-ATT solution found (docs/model.md §6).
-    Unreachable,
-}
-
-impl Status {
-    pub fn name(self) -> &'static str {
-        match self {
-            Status::Solved => "solved",
-            Status::Infeasible => "infeasible",
-            Status::Unreachable => "unreachable",
-        }
-    }
-}
-
-/// Why a sample has no feasible equilibrium.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Infeasibility {
-    /// `H(X0)` has no root in the X0 range.
-    NoEquilibrium,
-    /// No hamstring activation up to the limit gives a feasible equilibrium (a
-    /// condition that asks for the minimum activation where there is none).
-    NoFeasibleActivation,
-    /// Equilibria exist, but the nearest to X_ref fails a condition of §5.
-    Violates(FeasibilityCheck),
-}
-
-/// The feasibility conditions of docs/model.md §5 at one equilibrium.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FeasibilityCheck {
-    pub tf_pushes: bool,
-    pub tendon_pulls: bool,
-    pub pf_pushes: bool,
-    pub quadriceps_pulls: bool,
-    pub contact_on_face: bool,
-    /// How far inside the feasible region the equilibrium is: the least of the
-    /// forces relative to the load scale and of the contact's distances to the
-    /// face's ends relative to its height; negative when infeasible. Continuous
-    /// along a branch of equilibria.
-    pub margin: f64,
-}
-
-impl FeasibilityCheck {
-    pub fn feasible(&self) -> bool {
-        self.tf_pushes
-            && self.tendon_pulls
-            && self.pf_pushes
-            && self.quadriceps_pulls
-            && self.contact_on_face
-    }
-
-    /// The failed conditions, in words.
-    pub fn failures(&self) -> Vec<&'static str> {
-        let mut out = Vec::new();
-        if !self.tf_pushes {
-            out.push("TF contact would pull (N_TF < 0)");
-        }
-        if !self.tendon_pulls {
-            out.push("patellar tendon would push (T ≤ 0)");
-        }
-        if !self.pf_pushes {
-            out.push("PF contact would pull (N_PF < 0)");
-        }
-        if !self.quadriceps_pulls {
-            out.push("quadriceps would push (F_Q < 0)");
-        }
-        if !self.contact_on_face {
-            out.push("PF contact off the patella's face");
-        }
-        out
-    }
-}
-
-impl std::fmt::Display for Infeasibility {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Infeasibility::NoEquilibrium => write!(f, "no equilibrium in the X0 range"),
-            Infeasibility::NoFeasibleActivation => {
-                write!(f, "no feasible hamstring activation up to the limit")
-            }
-            Infeasibility::Violates(check) => write!(f, "{}", check.failures().join("; ")),
-        }
-    }
-}
-
-/// A solved equilibrium: every force and point of docs/model.md §7, in T.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Equilibrium {
-    pub x0: f64,
-    pub y0: f64,
-    /// `X_ref − X0` (mm).
-    pub att: f64,
-    /// Total hamstring force (N), `a_H Σ MIF`.
-    pub hamstring_force: f64,
-    /// Each unit's force vector on the tibia, and its path.
-    pub hamstring_forces: [Vec2; 2],
-    pub hamstring_paths: [HamstringPath; 2],
-    pub quadriceps_force: f64,
-    pub quadriceps_activation: f64,
-    pub tendon_tension: f64,
-    pub tf_contact_force: f64,
-    pub tf_contact_point: Vec2,
-    pub pf_contact_force: f64,
-    pub patella: PatellaState,
-    /// Each ligament's force vector on the tibia (zero when slack or cut).
-    pub ligament_forces: [Vec2; 7],
-    pub ligament_tensions: [f64; 7],
-    /// The six equilibrium residuals relative to the load scale: tibia x, y,
-    /// moment; patella x, y, moment.
-    pub residuals: [f64; 6],
-}
-
-impl Equilibrium {
-    /// The largest relative residual.
-    pub fn residual(&self) -> f64 {
-        self.residuals.iter().fold(0.0, |m, r| m.max(r.abs()))
-    }
-}
-
-/// The result of one sample.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SampleSolution {
-    pub pct: f64,
-    pub flexion_deg: f64,
-    pub activation: f64,
-    pub status: Status,
-    /// The equilibrium, for a solved sample.
-    pub equilibrium: Option<Equilibrium>,
-    /// Why not, for an infeasible one.
-    pub infeasibility: Option<Infeasibility>,
-    /// A hamstring insertion lies inside the action circle at the solution (a
-    /// geometry error: docs/model.md §3).
-    pub insertion_inside_circle: bool,
-    /// The minimum hamstring activation of this knee at this sample, where it
-    /// was computed (`None` also where no activation up to the limit is feasible).
-    pub min_activation: Option<f64>,
-    /// The compensation target for ATT (mm), where the condition has one.
-    pub att_target: Option<f64>,
-    /// `(dH0/dX0, dH1/dX0)` at the solution, where the search measured them: a
-    /// warm start for neighbouring activations and samples.
-    pub slopes: Option<(f64, f64)>,
-}
-
-/// Where to start a sample's searches: an X0 and a patella root from a nearby
-/// solution.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct WarmStart {
-    pub x0: Option<f64>,
-    pub patella: Option<PatellaHint>,
-    /// `(dH0/dX0, dH1/dX0)` near `x0`, where known: with them the residual's
-    /// slope at any activation is known, and a Newton step starts the search.
-    pub slopes: Option<(f64, f64)>,
-}
-
-impl WarmStart {
-    /// Starting at a solved equilibrium.
-    pub fn at(eq: &Equilibrium) -> Self {
-        Self {
-            x0: Some(eq.x0),
-            patella: Some(PatellaHint::at(eq.patella.s)),
-            slopes: None,
-        }
-    }
-
-    /// Starting at a solution: where it solved, with the slopes it found.
-    pub fn from_solution(solution: &SampleSolution) -> Option<Self> {
-        solution.equilibrium.as_ref().map(|eq| Self {
-            slopes: solution.slopes,
-            ..Self::at(eq)
-        })
-    }
-}
 
 /// Everything about one sample and one knee that does not depend on X0 or on
 /// the hamstring activation. It is shared by every activation tried at the
@@ -237,264 +59,26 @@ pub struct SampleProblem<'a> {
     solved: Mutex<Vec<(f64, SampleSolution)>>,
 }
 
-/// Everything about one sample that depends on no ligament: shared by the
-/// problems of every knee at that sample, with the knee-independent part of the
-/// 1 mm scan of X0 (the patella and the hamstring paths at each point).
-pub struct SampleGeometry<'a> {
-    model: &'a KneeModel,
-    loads: KneeLoads,
-    tangency: CondyleTangency,
-    groove_centre: Vec2,
-    quadriceps_origins: [Vec2; 2],
-    hamstring_origins: [Vec2; 2],
-    circle_centre: Vec2,
-    scan_bases: OnceLock<Vec<(f64, Option<PoseBase>)>>,
-}
-
 /// A point of the X0 scan: X0 and `(H0, H1)` there, `None` where the patella
 /// cannot be placed.
 type GridPoint = (f64, Option<(f64, f64)>);
 
-/// The last patella root, where it was found, and how fast it moves with X0:
-/// the next trial pose starts from the root extrapolated to its X0.
-#[derive(Debug, Clone, Copy)]
-struct InnerHint {
-    patella: PatellaHint,
-    x0: Option<f64>,
-    ds_dx0: f64,
-}
-
-impl InnerHint {
-    fn start(patella: Option<PatellaHint>) -> Option<Self> {
-        patella.map(|patella| Self {
-            patella,
-            x0: None,
-            ds_dx0: 0.0,
-        })
-    }
-
-    /// The hint moved to `x0`.
-    fn at(&self, x0: f64) -> PatellaHint {
-        match self.x0 {
-            Some(last) => PatellaHint {
-                s: self.patella.s + (x0 - last) * self.ds_dx0,
-                ..self.patella
-            },
-            None => self.patella,
-        }
-    }
-
-    /// The hint after a root `next` was found at `x0`.
-    fn after(previous: Option<Self>, x0: f64, next: PatellaHint) -> Self {
-        let ds_dx0 = match previous {
-            Some(InnerHint {
-                patella,
-                x0: Some(last),
-                ds_dx0,
-            }) => {
-                let dx = x0 - last;
-                if dx.abs() > 1e-9 {
-                    (next.s - patella.s) / dx
-                } else {
-                    ds_dx0
-                }
-            }
-            _ => 0.0,
-        };
-        Self {
-            patella: next,
-            x0: Some(x0),
-            ds_dx0,
-        }
-    }
-}
-
-/// How a trial pose finds its patella root.
-#[derive(Clone, Copy)]
-enum Inner<'h> {
-    /// From the hint in the cell, which each solve updates.
-    Warm(&'h Cell<Option<InnerHint>>),
-    /// By a scan of every root: slow, for checking the fast path.
-    Scan,
-}
-
-/// One trial X0: everything but the hamstring activation. The tibia's moment
-/// residual is affine in the activation, `H = H0 + a_H H1`, because the
-/// hamstring lines of action depend on the pose only.
+/// One trial X0 for this knee: everything but the hamstring activation. The
+/// tibia's moment residual is affine in the activation, `H = H0 + a_H H1`,
+/// because the hamstring lines of action depend on the pose only.
 struct Pose {
-    origin: Vec2,
-    contact: Vec2,
-    patella: PatellaState,
+    base: PoseBase,
     ligament_forces: [Vec2; 7],
     ligament_tensions: [f64; 7],
     /// `F_knee − Σ ligaments`.
     rhs_passive: Vec2,
-    /// Each hamstring unit's force at full activation (`MIF · direction`).
-    hamstring_unit_forces: [Vec2; 2],
-    hamstring_paths: [HamstringPath; 2],
-    /// Σ of those forces.
-    hamstring_force_per_activation: Vec2,
     /// `(H0, H1)`.
     residual_parts: (f64, f64),
-}
-
-/// The part of a trial pose that depends on no ligament.
-#[derive(Clone, Copy)]
-struct PoseBase {
-    origin: Vec2,
-    contact: Vec2,
-    patella: PatellaState,
-    hamstring_unit_forces: [Vec2; 2],
-    hamstring_paths: [HamstringPath; 2],
-    hamstring_force_per_activation: Vec2,
-    /// The tibia's moment residual (times D) from the gait loads alone, and per
-    /// unit hamstring activation.
-    h_loads: f64,
-    h1: f64,
-    /// What turns a force and moment on the tibia into their share of `H`.
-    levers: Levers,
-}
-
-/// `H` is linear in the forces on the tibia: a force `f` with moment `m` about P
-/// adds `lever_tf (f × u) + lever_tendon ((−n) × f) + m D` (docs/model.md §5.2).
-#[derive(Clone, Copy)]
-struct Levers {
-    u: Vec2,
-    n: Vec2,
-    lever_tf: f64,
-    lever_tendon: f64,
-    d: f64,
-}
-
-impl Levers {
-    #[inline]
-    fn h(&self, force: Vec2, moment: f64) -> f64 {
-        self.lever_tf * cross(force, self.u)
-            + self.lever_tendon * cross(-self.n, force)
-            + moment * self.d
-    }
 }
 
 impl Pose {
     fn residual(&self, activation: f64) -> f64 {
         self.residual_parts.0 + activation * self.residual_parts.1
-    }
-}
-
-impl<'a> SampleGeometry<'a> {
-    pub fn new(model: &'a KneeModel, loads: KneeLoads) -> Self {
-        let p = &model.params;
-        let rot = Rotation::new(loads.flexion_rad);
-        Self {
-            model,
-            loads,
-            tangency: CondyleTangency::new(&p.condyle, &model.plateau, loads.flexion_rad),
-            groove_centre: rot.apply(p.groove.centre),
-            quadriceps_origins: p.quadriceps.map(|q| rot.apply(q.origin)),
-            hamstring_origins: p.hamstrings.map(|h| rot.apply(h.origin)),
-            circle_centre: rot.apply(p.action_circle.centre),
-            scan_bases: OnceLock::new(),
-        }
-    }
-
-    /// The femur origin `(X0, Y0)` with the condyle on the plateau.
-    fn femur_origin(&self, x0: f64) -> Vec2 {
-        Vec2::new(x0, self.tangency.y0(x0))
-    }
-
-    fn patella_problem(&self, origin: Vec2) -> PatellaProblem {
-        let p = &self.model.params;
-        PatellaProblem {
-            groove_centre: self.groove_centre + origin,
-            groove_radius: p.groove.radius,
-            thickness: p.patella_thickness,
-            height: p.patella_height,
-            tuberosity: p.tuberosity,
-            tendon_length: p.tendon_length,
-            quadriceps_origins: self.quadriceps_origins.map(|q| q + origin),
-            quadriceps_weights: self.model.quadriceps_weights,
-        }
-    }
-
-    /// The pose at `x0` but for the ligaments.
-    fn pose_base(&self, x0: f64, inner: Inner<'_>) -> Option<PoseBase> {
-        let p = &self.model.params;
-        let origin = self.femur_origin(x0);
-        let problem = self.patella_problem(origin);
-        let patella = match inner {
-            Inner::Scan => problem.solve_by_scan(problem.contact_range()?)?,
-            Inner::Warm(hint) => {
-                let previous = hint.get();
-                let (patella, next) = problem.solve(previous.map(|h| h.at(x0)))?;
-                hint.set(Some(InnerHint::after(previous, x0, next)));
-                patella
-            }
-        };
-        let mut hamstring_unit_forces = [Vec2::zeros(); 2];
-        let mut hamstring_paths = [HamstringPath::Straight(Vec2::y()); 2];
-        let mut hamstring_force_per_activation = Vec2::zeros();
-        let mut hamstring_moment_per_activation = 0.0;
-        for (k, unit) in p.hamstrings.iter().enumerate() {
-            let path = hamstring_path(
-                unit.insertion,
-                self.hamstring_origins[k] + origin,
-                self.circle_centre + origin,
-                p.action_circle.radius,
-            );
-            let force = unit.mif * path.direction();
-            hamstring_unit_forces[k] = force;
-            hamstring_paths[k] = path;
-            hamstring_force_per_activation += force;
-            hamstring_moment_per_activation += cross(unit.insertion, force);
-        }
-        // −N_TF n + T u = rhs; the moment residual is multiplied by
-        // D = (−n) × u to remove its pole (docs/model.md §5.2), which leaves it
-        // linear in the forces on the tibia and so affine in a_H.
-        let n = self.model.plateau.normal;
-        let u = patella.tendon_dir;
-        let contact = self.tangency.contact_point(origin);
-        let levers = Levers {
-            u,
-            n,
-            lever_tf: cross(contact, -n),
-            lever_tendon: cross(p.tuberosity, u),
-            d: cross(-n, u),
-        };
-        Some(PoseBase {
-            origin,
-            contact,
-            patella,
-            hamstring_unit_forces,
-            hamstring_paths,
-            hamstring_force_per_activation,
-            h_loads: levers.h(self.loads.force, -self.loads.moment_p),
-            h1: levers.h(
-                -hamstring_force_per_activation,
-                hamstring_moment_per_activation,
-            ),
-            levers,
-        })
-    }
-
-    /// The knee-independent part of the 1 mm scan of the X0 range, computed on
-    /// first need with its own chain of patella roots (so it is the same
-    /// whichever knee asks first).
-    fn scan_bases(&self) -> &[(f64, Option<PoseBase>)] {
-        self.scan_bases.get_or_init(|| {
-            let (lo, hi) = self.model.x0_range();
-            let steps = ((hi - lo) / SCAN_STEP_MM).round().max(1.0) as usize;
-            let hint = Cell::new(None);
-            (0..=steps)
-                .map(|i| {
-                    let x = if i == steps {
-                        hi
-                    } else {
-                        lo + SCAN_STEP_MM * i as f64
-                    };
-                    (x, self.pose_base(x, Inner::Warm(&hint)))
-                })
-                .collect()
-        })
     }
 }
 
@@ -558,16 +142,11 @@ impl<'a> SampleProblem<'a> {
         let base = self.geometry.pose_base(x0, inner)?;
         let (ligament_forces, ligament_tensions, sum, moment) = self.ligament_forces(base.origin);
         Some(Pose {
-            origin: base.origin,
-            contact: base.contact,
-            patella: base.patella,
+            residual_parts: (base.h_loads + base.levers.h(-sum, moment), base.h1),
+            base,
             ligament_forces,
             ligament_tensions,
             rhs_passive: self.geometry.loads.force - sum,
-            hamstring_unit_forces: base.hamstring_unit_forces,
-            hamstring_paths: base.hamstring_paths,
-            hamstring_force_per_activation: base.hamstring_force_per_activation,
-            residual_parts: (base.h_loads + base.levers.h(-sum, moment), base.h1),
         })
     }
 
@@ -596,12 +175,12 @@ impl<'a> SampleProblem<'a> {
     ) -> (Equilibrium, FeasibilityCheck) {
         let p = &self.geometry.model.params;
         let n = self.geometry.model.plateau.normal;
-        let u = t.patella.tendon_dir;
-        let rhs = t.rhs_passive - activation * t.hamstring_force_per_activation;
+        let u = t.base.patella.tendon_dir;
+        let rhs = t.rhs_passive - activation * t.base.hamstring_force_per_activation;
         // −N_TF n + T u = rhs.
         let (tf, tension) = decompose(rhs, -n, u);
-        let quadriceps = tension * t.patella.quadriceps_per_tension();
-        let pf = tension * t.patella.contact_per_tension();
+        let quadriceps = tension * t.base.patella.quadriceps_per_tension();
+        let pf = tension * t.base.patella.contact_per_tension();
 
         let load_scale = 1.0 + self.geometry.loads.force.norm();
         let check = FeasibilityCheck {
@@ -609,14 +188,14 @@ impl<'a> SampleProblem<'a> {
             tendon_pulls: tension > 0.0 && u.y > 0.0,
             pf_pushes: pf >= 0.0,
             quadriceps_pulls: quadriceps >= 0.0,
-            contact_on_face: (0.0..=p.patella_height).contains(&t.patella.s),
+            contact_on_face: (0.0..=p.patella_height).contains(&t.base.patella.s),
             margin: [
                 tf / load_scale,
                 tension / load_scale,
                 pf / load_scale,
                 quadriceps / load_scale,
-                t.patella.s / p.patella_height,
-                (p.patella_height - t.patella.s) / p.patella_height,
+                t.base.patella.s / p.patella_height,
+                (p.patella_height - t.base.patella.s) / p.patella_height,
             ]
             .into_iter()
             .fold(f64::INFINITY, f64::min),
@@ -625,7 +204,7 @@ impl<'a> SampleProblem<'a> {
         // The six equations, evaluated from the forces themselves.
         let tendon = tension * u;
         let tf_force = -tf * n;
-        let hamstring_forces = t.hamstring_unit_forces.map(|f| activation * f);
+        let hamstring_forces = t.base.hamstring_unit_forces.map(|f| activation * f);
         let ext: Vec2 =
             t.ligament_forces.iter().sum::<Vec2>() + hamstring_forces.iter().sum::<Vec2>();
         let ext_moment: f64 = self
@@ -639,14 +218,15 @@ impl<'a> SampleProblem<'a> {
                 .map(|(h, f)| cross(h.insertion, f))
                 .sum::<f64>();
         let tibia_force = tf_force + tendon + ext - self.geometry.loads.force;
-        let tibia_moment = cross(t.contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment
-            - self.geometry.loads.moment_p;
-        let pf_force = -pf * t.patella.face_normal;
-        let quad_force = quadriceps * t.patella.quadriceps_dir;
+        let tibia_moment =
+            cross(t.base.contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment
+                - self.geometry.loads.moment_p;
+        let pf_force = -pf * t.base.patella.face_normal;
+        let quad_force = quadriceps * t.base.patella.quadriceps_dir;
         let patella_force = -tendon + pf_force + quad_force;
-        let patella_moment = cross(t.patella.apex, -tendon)
-            + cross(t.patella.contact, pf_force)
-            + cross(t.patella.base, quad_force);
+        let patella_moment = cross(t.base.patella.apex, -tendon)
+            + cross(t.base.patella.contact, pf_force)
+            + cross(t.base.patella.base, quad_force);
         let scale = 1f64.max(self.geometry.loads.force.norm()).max(tf.abs());
         let moment_scale = scale * MOMENT_LEVER_MM;
         let residuals = [
@@ -659,18 +239,18 @@ impl<'a> SampleProblem<'a> {
         ];
         let equilibrium = Equilibrium {
             x0,
-            y0: t.origin.y,
+            y0: t.base.origin.y,
             att: p.x_ref - x0,
             hamstring_force: activation * self.geometry.model.hamstring_total_mif,
             hamstring_forces,
-            hamstring_paths: t.hamstring_paths,
+            hamstring_paths: t.base.hamstring_paths,
             quadriceps_force: quadriceps,
             quadriceps_activation: quadriceps / self.geometry.model.quadriceps_total_mif,
             tendon_tension: tension,
             tf_contact_force: tf,
-            tf_contact_point: t.contact,
+            tf_contact_point: t.base.contact,
             pf_contact_force: pf,
-            patella: t.patella,
+            patella: t.base.patella,
             ligament_forces: t.ligament_forces,
             ligament_tensions: t.ligament_tensions,
             residuals,

@@ -1,0 +1,187 @@
+//! What solving a sample gives: its status, the equilibrium with every force
+//! of docs/model.md §7, why a sample is infeasible, and where the next search
+//! may start.
+
+use crate::geometry::{HamstringPath, Vec2};
+
+use super::patella::{PatellaHint, PatellaState};
+
+/// Whether a sample found its equilibrium (and, for a compensated condition,
+/// its target).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Status {
+    Solved,
+    Infeasible,
+    /// A compensation target no activation up to the cap reaches; the sample
+    /// holds the lowest-ATT solution found (docs/model.md §6).
+    Unreachable,
+}
+
+impl Status {
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Solved => "solved",
+            Status::Infeasible => "infeasible",
+            Status::Unreachable => "unreachable",
+        }
+    }
+}
+
+/// Why a sample has no feasible equilibrium.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Infeasibility {
+    /// `H(X0)` has no root in the X0 range.
+    NoEquilibrium,
+    /// No hamstring activation up to the limit gives a feasible equilibrium (a
+    /// condition that asks for the minimum activation where there is none).
+    NoFeasibleActivation,
+    /// Equilibria exist, but the nearest to X_ref fails a condition of §5.
+    Violates(FeasibilityCheck),
+}
+
+/// The feasibility conditions of docs/model.md §5 at one equilibrium.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FeasibilityCheck {
+    pub tf_pushes: bool,
+    pub tendon_pulls: bool,
+    pub pf_pushes: bool,
+    pub quadriceps_pulls: bool,
+    pub contact_on_face: bool,
+    /// How far inside the feasible region the equilibrium is: the least of the
+    /// forces relative to the load scale and of the contact's distances to the
+    /// face's ends relative to its height; negative when infeasible. Continuous
+    /// along a branch of equilibria.
+    pub margin: f64,
+}
+
+impl FeasibilityCheck {
+    pub fn feasible(&self) -> bool {
+        self.tf_pushes
+            && self.tendon_pulls
+            && self.pf_pushes
+            && self.quadriceps_pulls
+            && self.contact_on_face
+    }
+
+    /// The failed conditions, in words.
+    pub fn failures(&self) -> Vec<&'static str> {
+        let mut out = Vec::new();
+        if !self.tf_pushes {
+            out.push("TF contact would pull (N_TF < 0)");
+        }
+        if !self.tendon_pulls {
+            out.push("patellar tendon would push (T ≤ 0)");
+        }
+        if !self.pf_pushes {
+            out.push("PF contact would pull (N_PF < 0)");
+        }
+        if !self.quadriceps_pulls {
+            out.push("quadriceps would push (F_Q < 0)");
+        }
+        if !self.contact_on_face {
+            out.push("PF contact off the patella's face");
+        }
+        out
+    }
+}
+
+impl std::fmt::Display for Infeasibility {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Infeasibility::NoEquilibrium => write!(f, "no equilibrium in the X0 range"),
+            Infeasibility::NoFeasibleActivation => {
+                write!(f, "no feasible hamstring activation up to the limit")
+            }
+            Infeasibility::Violates(check) => write!(f, "{}", check.failures().join("; ")),
+        }
+    }
+}
+
+/// A solved equilibrium: every force and point of docs/model.md §7, in T.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Equilibrium {
+    pub x0: f64,
+    pub y0: f64,
+    /// `X_ref − X0` (mm).
+    pub att: f64,
+    /// Total hamstring force (N), `a_H Σ MIF`.
+    pub hamstring_force: f64,
+    /// Each unit's force vector on the tibia, and its path.
+    pub hamstring_forces: [Vec2; 2],
+    pub hamstring_paths: [HamstringPath; 2],
+    pub quadriceps_force: f64,
+    pub quadriceps_activation: f64,
+    pub tendon_tension: f64,
+    pub tf_contact_force: f64,
+    pub tf_contact_point: Vec2,
+    pub pf_contact_force: f64,
+    pub patella: PatellaState,
+    /// Each ligament's force vector on the tibia (zero when slack or cut).
+    pub ligament_forces: [Vec2; 7],
+    pub ligament_tensions: [f64; 7],
+    /// The six equilibrium residuals relative to the load scale: tibia x, y,
+    /// moment; patella x, y, moment.
+    pub residuals: [f64; 6],
+}
+
+impl Equilibrium {
+    /// The largest relative residual.
+    pub fn residual(&self) -> f64 {
+        self.residuals.iter().fold(0.0, |m, r| m.max(r.abs()))
+    }
+}
+
+/// The result of one sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SampleSolution {
+    pub pct: f64,
+    pub flexion_deg: f64,
+    pub activation: f64,
+    pub status: Status,
+    /// The equilibrium, for a solved sample.
+    pub equilibrium: Option<Equilibrium>,
+    /// Why not, for an infeasible one.
+    pub infeasibility: Option<Infeasibility>,
+    /// A hamstring insertion lies inside the action circle at the solution (a
+    /// geometry error: docs/model.md §3).
+    pub insertion_inside_circle: bool,
+    /// The minimum hamstring activation of this knee at this sample, where it
+    /// was computed (`None` also where no activation up to the limit is feasible).
+    pub min_activation: Option<f64>,
+    /// The compensation target for ATT (mm), where the condition has one.
+    pub att_target: Option<f64>,
+    /// `(dH0/dX0, dH1/dX0)` at the solution, where the search measured them: a
+    /// warm start for neighbouring activations and samples.
+    pub slopes: Option<(f64, f64)>,
+}
+
+/// Where to start a sample's searches: an X0 and a patella root from a nearby
+/// solution.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WarmStart {
+    pub x0: Option<f64>,
+    pub patella: Option<PatellaHint>,
+    /// `(dH0/dX0, dH1/dX0)` near `x0`, where known: with them the residual's
+    /// slope at any activation is known, and a Newton step starts the search.
+    pub slopes: Option<(f64, f64)>,
+}
+
+impl WarmStart {
+    /// Starting at a solved equilibrium.
+    pub fn at(eq: &Equilibrium) -> Self {
+        Self {
+            x0: Some(eq.x0),
+            patella: Some(PatellaHint::at(eq.patella.s)),
+            slopes: None,
+        }
+    }
+
+    /// Starting at a solution: where it solved, with the slopes it found.
+    pub fn from_solution(solution: &SampleSolution) -> Option<Self> {
+        solution.equilibrium.as_ref().map(|eq| Self {
+            slopes: solution.slopes,
+            ..Self::at(eq)
+        })
+    }
+}
