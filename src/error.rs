@@ -23,7 +23,7 @@ impl Location {
 
     /// The location of byte `offset` of `text`.
     pub fn at_offset(file: &str, text: &str, offset: usize) -> Self {
-        let offset = offset.min(text.len());
+        let offset = char_boundary_at_or_before(text, offset);
         let before = &text[..offset];
         let line = before.matches('\n').count() + 1;
         let line_start = before.rfind('\n').map_or(0, |i| i + 1);
@@ -34,6 +34,15 @@ impl Location {
             column: Some(column),
         }
     }
+}
+
+/// The largest char boundary of `text` at or before `offset`.
+pub fn char_boundary_at_or_before(text: &str, offset: usize) -> usize {
+    let mut offset = offset.min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    offset
 }
 
 impl fmt::Display for Location {
@@ -80,6 +89,8 @@ mod tests {
         assert_eq!((loc.line, loc.column), (Some(2), Some(6)));
         assert_eq!(loc.to_string(), "x.toml:2:6");
         assert_eq!(Location::at_offset("x", text, 0).to_string(), "x:1:1");
+        // An offset inside a character falls back to its start.
+        assert_eq!(Location::at_offset("x", "é = 1", 1).to_string(), "x:1:1");
     }
 
     #[test]

@@ -684,7 +684,7 @@ impl Scenario {
 /// before it, and the key on its line (or, for a missing field, the key the
 /// message names).
 fn field_at(text: &str, offset: usize, message: &str) -> Option<String> {
-    let before = &text[..offset.min(text.len())];
+    let before = &text[..crate::error::char_boundary_at_or_before(text, offset)];
     let line_start = before.rfind('\n').map_or(0, |i| i + 1);
     let line_end = text[line_start..]
         .find('\n')

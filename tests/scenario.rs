@@ -135,3 +135,44 @@ fn explicit_quadratic_coefficient_that_jumps_is_warned_about() {
             .is_empty()
     );
 }
+
+mod mangled {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn substitute_text() -> String {
+        std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/scenarios/substitute.toml"
+        ))
+        .unwrap()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+        /// A scenario with a line dropped, or a character replaced, loads or
+        /// fails with a located message: it never panics.
+        #[test]
+        fn mangled_scenarios_never_panic(line in 0usize..200, at in 0usize..8000, with in "[0-9a-z=\\[\\]\"., -é]") {
+            let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"));
+            let text = substitute_text();
+            let lines: Vec<&str> = text.lines().collect();
+            let dropped: String = lines
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i != line % lines.len())
+                .map(|(_, l)| format!("{l}\n"))
+                .collect();
+            let mut chars: Vec<char> = text.chars().collect();
+            let i = at % chars.len();
+            chars[i] = with.chars().next().unwrap();
+            let replaced: String = chars.into_iter().collect();
+            for candidate in [dropped, replaced] {
+                if let Err(e) = Scenario::parse("mangled.toml", &candidate, Some(dir)) {
+                    prop_assert!(e.to_string().starts_with("mangled.toml"), "{e}");
+                }
+            }
+        }
+    }
+}
