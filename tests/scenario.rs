@@ -95,7 +95,7 @@ fn substitute_holds_the_documented_defaults() {
 
 #[test]
 fn the_published_study_starts_from_the_same_parameters() {
-    // Until a calibration replaces them, paper.toml is the substitute set.
+    // paper.toml holds the substitute set.
     assert_eq!(Scenario::embedded().model, substitute().model);
 }
 
