@@ -268,13 +268,19 @@ impl PatellaProblem {
             }
             let current = self.state_in(frame, s)?;
             let slope = (current.residual - previous.residual) / (current.s - previous.s);
-            if current.residual == 0.0 || (current.s - previous.s).abs() <= S_TOLERANCE {
-                return Some((current, PatellaHint { s, slope }));
-            }
             if !(slope.is_finite() && slope != 0.0) {
                 return None;
             }
-            s = current.s - current.residual / slope;
+            // Settled when the last step, or the next one, is below the
+            // tolerance: the root is then that close to `s`.
+            let next_step = current.residual / slope;
+            if current.residual == 0.0
+                || (current.s - previous.s).abs() <= S_TOLERANCE
+                || next_step.abs() <= S_TOLERANCE
+            {
+                return Some((current, PatellaHint { s, slope }));
+            }
+            s = current.s - next_step;
             previous = current;
         }
         None

@@ -446,7 +446,13 @@ impl<'a> SampleProblem<'a> {
             let (b0, b1) = pose_b.residual_parts;
             let (a0, a1) = pose_a.residual_parts;
             let measured = ((b0 - a0) / dx, (b1 - a1) / dx);
-            if (x_b - x_a).abs() <= S_TOLERANCE || pose_b.residual(activation) == 0.0 {
+            // Settled when the last step, or the next one, is below the
+            // tolerance.
+            let next_step = pose_b.residual(activation) / (measured.0 + activation * measured.1);
+            if dx.abs() <= S_TOLERANCE
+                || pose_b.residual(activation) == 0.0
+                || next_step.abs() <= S_TOLERANCE
+            {
                 let slopes = if measured.0.is_finite() && measured.1.is_finite() {
                     measured
                 } else {
