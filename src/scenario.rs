@@ -36,6 +36,8 @@ pub struct Scenario {
     pub description: String,
     /// Where it was read from, for messages.
     pub source: String,
+    /// The file's text, to edit and save it with its comments.
+    pub text: String,
     /// The `gait` value as written.
     pub gait_path: String,
     pub model: KneeModel,
@@ -669,6 +671,7 @@ impl Scenario {
             name: raw.scenario.name,
             description: raw.scenario.description,
             source: file.to_string(),
+            text: text.to_string(),
             gait_path,
             model,
             gait,
@@ -792,6 +795,12 @@ impl Scenario {
             &self.normal_activations(),
             conditions,
         )
+    }
+
+    /// The scenario's file, parsed for editing (see [`crate::edit`]).
+    pub fn document(&self) -> crate::edit::ScenarioDocument {
+        crate::edit::ScenarioDocument::parse(&self.source, &self.text)
+            .expect("a scenario that loaded parses as a document")
     }
 
     pub fn condition(&self, name: &str) -> Option<&Condition> {

@@ -7,6 +7,7 @@ use common::substitute;
 use kneesim::geometry::Vec2;
 use kneesim::ligament::Ligament;
 use kneesim::scenario::{EMBEDDED_SCENARIO, Scenario};
+use kneesim::study::ActivationRule;
 
 #[test]
 fn embedded_study_loads_from_anywhere() {
@@ -175,4 +176,69 @@ mod mangled {
             }
         }
     }
+}
+
+/// Edited parameters saved to a file load back to the edited values, with every
+/// other parameter and every comment as it was.
+#[test]
+fn edited_scenarios_save_and_load_back() {
+    let original = substitute();
+    let mut doc = original.document();
+    assert_eq!(doc.to_string(), original.text);
+    doc.set_number("plateau.slope-deg", 6.5, None).unwrap();
+    doc.set_number("condyle.centre-mm[0]", 7.0, Some("moved anterior"))
+        .unwrap();
+    doc.set_number("ligaments.aacl.reference-strain", 0.02, None)
+        .unwrap();
+    doc.set_number("activation.normal.width-pct", 25.0, None)
+        .unwrap();
+    doc.set_number(
+        "conditions[2].activation.compensate.fraction",
+        0.75,
+        Some("edited"),
+    )
+    .unwrap();
+    doc.set_number(
+        "conditions[2].activation.compensate.window-pct[0]",
+        10.0,
+        None,
+    )
+    .unwrap();
+
+    let dir = std::env::temp_dir().join(format!("kneesim-edit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("edited.toml");
+    std::fs::write(&path, doc.to_string()).unwrap();
+    // Saved elsewhere, it still finds its gait data (the embedded copy).
+    let edited = Scenario::load(&path).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+
+    let (a, b) = (&original.model.params, &edited.model.params);
+    assert!((b.slope_rad - 6.5f64.to_radians()).abs() < 1e-15);
+    assert_eq!(b.condyle.centre, Vec2::new(7.0, -0.1));
+    assert_eq!(b.ligaments[Ligament::Aacl.index()].reference_strain, 0.02);
+    assert_eq!(edited.normal_activation.width_pct, 25.0);
+    let ActivationRule::Compensate(c) = &edited.condition("comp50").unwrap().rule else {
+        panic!("comp50 is compensated");
+    };
+    assert_eq!((c.fraction, c.window_pct), (0.75, (10.0, 60.0)));
+    // Everything else as it was.
+    assert_eq!(b.groove, a.groove);
+    assert_eq!(b.hamstrings, a.hamstrings);
+    assert_eq!(
+        b.ligaments[Ligament::Mcl.index()],
+        a.ligaments[Ligament::Mcl.index()]
+    );
+    assert_eq!(edited.gait, original.gait);
+    assert_eq!(edited.condition("comp100"), original.condition("comp100"));
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/substitute.toml"
+    ))
+    .unwrap();
+    let saved = edited.text;
+    for line in text.lines().filter(|l| l.starts_with('#')) {
+        assert!(saved.contains(line), "comment lost: {line}");
+    }
+    assert!(saved.contains("# moved anterior"));
 }

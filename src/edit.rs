@@ -1,0 +1,293 @@
+//! Editing a scenario file in place: numbers addressed by dotted paths
+//! (`plateau.slope-deg`, `condyle.centre-mm[0]`,
+//! `conditions[2].activation.compensate.fraction`) are read and replaced, and
+//! everything else — comments, layout, key order — stays as written. Saving an
+//! edited scenario gives a file that loads back to the edited values.
+
+use std::path::Path;
+
+use toml_edit::{DocumentMut, Item, Table, Value};
+
+use crate::error::{InputError, Location};
+use crate::scenario::Scenario;
+
+/// A scenario file's text, parsed for editing.
+#[derive(Debug, Clone)]
+pub struct ScenarioDocument {
+    file: String,
+    doc: DocumentMut,
+}
+
+/// Why an edit could not be made.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum EditError {
+    #[error("`{path}`: no such field in the scenario")]
+    NoSuchField { path: String },
+    #[error("`{path}`: not a number")]
+    NotANumber { path: String },
+    #[error(
+        "`{path}`: malformed path (expected names separated by `.`, each with an optional `[index]`)"
+    )]
+    BadPath { path: String },
+    #[error("`{path}`: {value} is not a finite number")]
+    NotFinite { path: String, value: String },
+}
+
+/// One step of a path: a key, with an index into an array or array of tables.
+struct Segment<'p> {
+    key: &'p str,
+    index: Option<usize>,
+}
+
+fn segments(path: &str) -> Result<Vec<Segment<'_>>, EditError> {
+    let bad = || EditError::BadPath {
+        path: path.to_string(),
+    };
+    path.split('.')
+        .map(|seg| match seg.split_once('[') {
+            None if !seg.is_empty() => Ok(Segment {
+                key: seg,
+                index: None,
+            }),
+            Some((key, rest)) if !key.is_empty() => {
+                let index = rest
+                    .strip_suffix(']')
+                    .and_then(|i| i.parse().ok())
+                    .ok_or_else(bad)?;
+                Ok(Segment {
+                    key,
+                    index: Some(index),
+                })
+            }
+            _ => Err(bad()),
+        })
+        .collect()
+}
+
+/// Where a path has led so far.
+enum Cursor<'d> {
+    Table(&'d mut Table),
+    Item(&'d mut Item),
+    Value(&'d mut Value),
+}
+
+/// A step along a path: on to the next cursor, or (for a line's value when
+/// that is what is sought) done.
+enum Step<'d> {
+    Go(Cursor<'d>),
+    Line(&'d mut Value),
+}
+
+/// Enters an item found in a table: a value there is the one written on the
+/// path's line.
+fn enter(item: &mut Item, whole_line: bool) -> Step<'_> {
+    match item {
+        Item::Value(v) => {
+            if whole_line {
+                Step::Line(v)
+            } else {
+                Step::Go(Cursor::Value(v))
+            }
+        }
+        item => Step::Go(Cursor::Item(item)),
+    }
+}
+
+impl ScenarioDocument {
+    /// Parses a scenario's text for editing; `file` names it in errors.
+    pub fn parse(file: &str, text: &str) -> Result<Self, InputError> {
+        let doc = text.parse::<DocumentMut>().map_err(|e| {
+            let location = match e.span() {
+                Some(span) => Location::at_offset(file, text, span.start),
+                None => Location::file(file),
+            };
+            InputError::new(location, None, e.message().trim_end().to_string())
+        })?;
+        Ok(Self {
+            file: file.to_string(),
+            doc,
+        })
+    }
+
+    /// The value at `path`; with `whole_line`, the value written on the path's
+    /// line instead: the outermost value (an inline table or array holding the
+    /// number, or the number itself), which is where a comment can go.
+    fn value_mut(&mut self, path: &str, whole_line: bool) -> Result<&mut Value, EditError> {
+        let missing = || EditError::NoSuchField {
+            path: path.to_string(),
+        };
+        let mut cursor = Cursor::Table(self.doc.as_table_mut());
+        for seg in segments(path)? {
+            // Step to the key (looking up never inserts).
+            let step = match cursor {
+                Cursor::Table(t) => enter(t.get_mut(seg.key).ok_or_else(missing)?, whole_line),
+                Cursor::Item(Item::Table(t)) => {
+                    enter(t.get_mut(seg.key).ok_or_else(missing)?, whole_line)
+                }
+                Cursor::Item(Item::Value(Value::InlineTable(t)))
+                | Cursor::Value(Value::InlineTable(t)) => {
+                    Step::Go(Cursor::Value(t.get_mut(seg.key).ok_or_else(missing)?))
+                }
+                _ => return Err(missing()),
+            };
+            cursor = match step {
+                Step::Line(v) => return Ok(v),
+                Step::Go(c) => c,
+            };
+            // And to its element.
+            if let Some(n) = seg.index {
+                cursor = match cursor {
+                    Cursor::Item(Item::ArrayOfTables(tables)) => {
+                        Cursor::Table(tables.get_mut(n).ok_or_else(missing)?)
+                    }
+                    Cursor::Item(Item::Value(Value::Array(values)))
+                    | Cursor::Value(Value::Array(values)) => {
+                        Cursor::Value(values.get_mut(n).ok_or_else(missing)?)
+                    }
+                    _ => return Err(missing()),
+                };
+            }
+        }
+        match cursor {
+            Cursor::Item(Item::Value(v)) | Cursor::Value(v) => Ok(v),
+            _ => Err(EditError::NotANumber {
+                path: path.to_string(),
+            }),
+        }
+    }
+
+    /// The number at `path`.
+    pub fn number(&mut self, path: &str) -> Result<f64, EditError> {
+        let not_a_number = || EditError::NotANumber {
+            path: path.to_string(),
+        };
+        match self.value_mut(path, false)? {
+            Value::Float(f) => Ok(*f.value()),
+            Value::Integer(i) => Ok(*i.value() as f64),
+            _ => Err(not_a_number()),
+        }
+    }
+
+    /// Replaces the number at `path`, keeping the comments around it, or, with
+    /// `comment`, replacing the comment that follows it on its line.
+    pub fn set_number(
+        &mut self,
+        path: &str,
+        value: f64,
+        comment: Option<&str>,
+    ) -> Result<(), EditError> {
+        if !value.is_finite() {
+            return Err(EditError::NotFinite {
+                path: path.to_string(),
+                value: value.to_string(),
+            });
+        }
+        let target = self.value_mut(path, false)?;
+        if !matches!(target, Value::Float(_) | Value::Integer(_)) {
+            return Err(EditError::NotANumber {
+                path: path.to_string(),
+            });
+        }
+        let decor = target.decor().clone();
+        *target = Value::from(value);
+        *target.decor_mut() = decor;
+        if let Some(c) = comment {
+            // The comment goes at the end of the line, lined up like the file's
+            // own comment where there was one.
+            let line = self.value_mut(path, true)?.decor_mut();
+            let pad = line
+                .suffix()
+                .and_then(|s| s.as_str())
+                .map(|s| s.len() - s.trim_start().len())
+                .filter(|n| *n > 0)
+                .unwrap_or(2);
+            line.set_suffix(format!("{}# {c}", " ".repeat(pad)));
+        }
+        Ok(())
+    }
+
+    /// Loads the edited scenario as if it were a file in `dir`.
+    pub fn load(&self, dir: Option<&Path>) -> Result<Scenario, InputError> {
+        Scenario::parse(&self.file, &self.to_string(), dir)
+    }
+}
+
+impl std::fmt::Display for ScenarioDocument {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.doc)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TEXT: &str = "[plateau]\nslope-deg = 8.0   # published\n\n[condyle]\ncentre-mm = [5.6, -0.1]\n\n[[conditions]]\nname = \"a\"\nactivation = { compensate = { fraction = 0.5 } }\n\n[[conditions]]\nname = \"b\"\nactivation = { constant = 1 }\n";
+
+    #[test]
+    fn numbers_are_found_by_path() {
+        let mut d = ScenarioDocument::parse("t.toml", TEXT).unwrap();
+        assert_eq!(d.number("plateau.slope-deg").unwrap(), 8.0);
+        assert_eq!(d.number("condyle.centre-mm[1]").unwrap(), -0.1);
+        assert_eq!(
+            d.number("conditions[0].activation.compensate.fraction")
+                .unwrap(),
+            0.5
+        );
+        assert_eq!(d.number("conditions[1].activation.constant").unwrap(), 1.0);
+        assert!(matches!(
+            d.number("conditions[2].activation.constant"),
+            Err(EditError::NoSuchField { .. })
+        ));
+        let r = d.number("plateau.width");
+        assert!(matches!(r, Err(EditError::NoSuchField { .. })), "{r:?}");
+        assert!(matches!(
+            d.number("conditions[0].name"),
+            Err(EditError::NotANumber { .. })
+        ));
+        assert!(matches!(
+            d.number("plateau..x"),
+            Err(EditError::BadPath { .. })
+        ));
+        assert!(matches!(
+            d.number("condyle.centre-mm[x]"),
+            Err(EditError::BadPath { .. })
+        ));
+    }
+
+    #[test]
+    fn edits_keep_everything_else() {
+        let mut d = ScenarioDocument::parse("t.toml", TEXT).unwrap();
+        assert_eq!(
+            d.to_string(),
+            TEXT,
+            "an unedited document is the file itself"
+        );
+        d.set_number("plateau.slope-deg", 6.5, None).unwrap();
+        d.set_number("condyle.centre-mm[0]", 7.25, None).unwrap();
+        d.set_number(
+            "conditions[0].activation.compensate.fraction",
+            0.75,
+            Some("edited"),
+        )
+        .unwrap();
+        let text = d.to_string();
+        assert!(text.contains("slope-deg = 6.5   # published\n"), "{text}");
+        assert!(text.contains("centre-mm = [7.25, -0.1]"), "{text}");
+        assert!(
+            text.contains("activation = { compensate = { fraction = 0.75 } }  # edited\n"),
+            "{text}"
+        );
+        // And the edited file still reads.
+        let mut again = ScenarioDocument::parse("t.toml", &text).unwrap();
+        assert_eq!(
+            again
+                .number("conditions[0].activation.compensate.fraction")
+                .unwrap(),
+            0.75
+        );
+        assert!(d.set_number("plateau.slope-deg", f64::NAN, None).is_err());
+        assert!(d.set_number("conditions[0].name", 1.0, None).is_err());
+    }
+}
