@@ -29,11 +29,7 @@ pub fn compensate(
         .enumerate()
         .map(|(i, problem)| {
             let d = &deficient.samples[i];
-            let warm = d
-                .equilibrium
-                .as_ref()
-                .map(WarmStart::at)
-                .unwrap_or_default();
+            let warm = WarmStart::from_solution(d).unwrap_or_default();
             let target = target_att(comp, problem.loads().pct, d, &healthy.samples[i]);
             match target {
                 Some(target) => compensate_sample(problem, normal[i], target, comp.cap, warm),
