@@ -24,6 +24,22 @@ const LENGTH_COLUMNS: [&str; 7] = [
     "pf_contact_y_mm",
 ];
 
+/// The same number of samples, and the same status on every one.
+fn assert_same_statuses(ours: &Table, reference: &Table, what: &str) {
+    assert_eq!(
+        ours.rows.len(),
+        reference.rows.len(),
+        "{what}: sample count"
+    );
+    for row in 0..reference.rows.len() {
+        assert_eq!(
+            ours.text(row, "status"),
+            reference.text(row, "status"),
+            "{what} row {row}: status"
+        );
+    }
+}
+
 fn compare(reference_file: &str, cut: LigamentSet) {
     let scenario = substitute();
     let cycle = solve_cycle(
@@ -36,20 +52,9 @@ fn compare(reference_file: &str, cut: LigamentSet) {
     report::write_csv(&mut ours, &cycle.samples).unwrap();
     let ours = Table::parse(std::str::from_utf8(&ours).unwrap());
     let reference = Table::reference(reference_file);
-    assert_eq!(
-        ours.rows.len(),
-        reference.rows.len(),
-        "{reference_file}: sample count"
-    );
-
+    assert_same_statuses(&ours, &reference, reference_file);
     let mut compared = 0;
     for row in 0..reference.rows.len() {
-        let status = reference.text(row, "status");
-        assert_eq!(
-            ours.text(row, "status"),
-            status,
-            "{reference_file} row {row}: status"
-        );
         for column in report::columns().iter().map(|c| c.name.as_str()) {
             // The activation searches' columns are compared below.
             if ["residual", "min_hamstring_activation", "att_target_mm"].contains(&column) {
@@ -137,15 +142,10 @@ fn compare_compensation(condition: &str) {
     let study = study();
     let ours = rows_of(&study, condition);
     let reference = Table::reference(&format!("{condition}.csv"));
-    assert_eq!(ours.rows.len(), reference.rows.len());
+    assert_same_statuses(&ours, &reference, condition);
     let mut targets = 0;
     for row in 0..reference.rows.len() {
         let status = reference.text(row, "status");
-        assert_eq!(
-            ours.text(row, "status"),
-            status,
-            "{condition} row {row}: status"
-        );
         let activation = |t: &Table| t.number(row, "hamstring_activation").unwrap();
         let (a, b) = (activation(&ours), activation(&reference));
         assert!(
