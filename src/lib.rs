@@ -18,3 +18,4 @@ pub mod scenario;
 pub mod solver;
 pub mod study;
 pub mod summary;
+pub mod tui;

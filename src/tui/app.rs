@@ -1,0 +1,481 @@
+//! The interface's model: the scenario being edited, what is selected, and the
+//! latest results; and `update`, which applies an action and re-solves the
+//! study when a parameter changed.
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use crate::edit::ScenarioDocument;
+use crate::ligament::{Ligament, LigamentSet};
+use crate::scenario::Scenario;
+use crate::study::{ActivationRule, StudyResult};
+use crate::summary::{self, ConditionSummary};
+
+use super::keymap::Action;
+
+/// What the plot shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlotKind {
+    Att,
+    Hamstring,
+    Quadriceps,
+    TfContact,
+    PfContact,
+    Ligaments,
+}
+
+impl PlotKind {
+    pub const ALL: [PlotKind; 6] = [
+        PlotKind::Att,
+        PlotKind::Hamstring,
+        PlotKind::Quadriceps,
+        PlotKind::TfContact,
+        PlotKind::PfContact,
+        PlotKind::Ligaments,
+    ];
+
+    pub fn title(self) -> &'static str {
+        match self {
+            PlotKind::Att => "anterior tibial translation (mm)",
+            PlotKind::Hamstring => "hamstring activation (MIF)",
+            PlotKind::Quadriceps => "quadriceps activation (MIF)",
+            PlotKind::TfContact => "tibiofemoral contact force (N)",
+            PlotKind::PfContact => "patellofemoral contact force (N)",
+            PlotKind::Ligaments => "ligament forces, AP component (N)",
+        }
+    }
+
+    /// The name `kneesim render --plot` takes.
+    pub fn key(self) -> &'static str {
+        match self {
+            PlotKind::Att => "att",
+            PlotKind::Hamstring => "hamstring",
+            PlotKind::Quadriceps => "quadriceps",
+            PlotKind::TfContact => "tf",
+            PlotKind::PfContact => "pf",
+            PlotKind::Ligaments => "ligaments",
+        }
+    }
+
+    pub fn from_key(key: &str) -> Option<PlotKind> {
+        PlotKind::ALL.into_iter().find(|p| p.key() == key)
+    }
+}
+
+/// The pane that has the keyboard.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Focus {
+    Controls,
+    Plot,
+}
+
+/// The lower panel's view.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Panel {
+    Readout,
+    Knee,
+    Peaks,
+}
+
+/// An editable control.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Control {
+    Condition,
+    Compensation,
+    Peak,
+    PeakPct,
+    Width,
+    WindowStart,
+    WindowEnd,
+    Slope,
+    Ligament(Ligament),
+}
+
+impl Control {
+    pub fn all() -> Vec<Control> {
+        let mut all = vec![
+            Control::Condition,
+            Control::Compensation,
+            Control::Peak,
+            Control::PeakPct,
+            Control::Width,
+            Control::WindowStart,
+            Control::WindowEnd,
+            Control::Slope,
+        ];
+        all.extend(Ligament::ALL.map(Control::Ligament));
+        all
+    }
+
+    pub fn label(self) -> String {
+        match self {
+            Control::Condition => "condition".into(),
+            Control::Compensation => "compensation".into(),
+            Control::Peak => "activation A0".into(),
+            Control::PeakPct => "activation t0".into(),
+            Control::Width => "activation w".into(),
+            Control::WindowStart => "window start".into(),
+            Control::WindowEnd => "window end".into(),
+            Control::Slope => "plateau slope".into(),
+            Control::Ligament(l) => l.label().into(),
+        }
+    }
+
+    /// The dotted path(s) of the number this control edits, its small and big
+    /// steps, and how it is shown.
+    fn number(self) -> Option<(&'static str, f64, f64)> {
+        Some(match self {
+            Control::Peak => ("activation.normal.peak", 0.01, 0.1),
+            Control::PeakPct => ("activation.normal.peak-pct", 1.0, 10.0),
+            Control::Width => ("activation.normal.width-pct", 1.0, 10.0),
+            Control::Slope => ("plateau.slope-deg", 0.5, 2.0),
+            _ => return None,
+        })
+    }
+}
+
+/// The interface's whole state.
+pub struct App {
+    /// The scenario as loaded, for `r`.
+    original: Scenario,
+    dir: Option<PathBuf>,
+    /// The edited file: the source of truth for every number.
+    doc: ScenarioDocument,
+    /// The edited scenario, with the cut ligaments applied to every condition.
+    pub scenario: Scenario,
+    /// Ligaments cut in every condition, on top of each condition's own cuts.
+    pub extra_cuts: LigamentSet,
+    pub study: StudyResult,
+    pub summaries: Vec<ConditionSummary>,
+    pub solve_time: Duration,
+    pub condition: usize,
+    pub overlay: bool,
+    pub plot: PlotKind,
+    pub panel: Panel,
+    pub cursor: usize,
+    pub focus: Focus,
+    pub control: usize,
+    pub playing: bool,
+    pub help: bool,
+    /// The last thing to tell the user (a file written, an edit refused).
+    pub message: Option<String>,
+    pub quit: bool,
+}
+
+impl App {
+    /// An interface on a scenario; `dir` is where relative gait paths resolve.
+    pub fn new(scenario: Scenario, dir: Option<&Path>) -> Self {
+        let doc = scenario.document();
+        let started = Instant::now();
+        let study = scenario.run_study();
+        let solve_time = started.elapsed();
+        let summaries = summary::summarise(&study);
+        Self {
+            original: scenario.clone(),
+            dir: dir.map(Path::to_path_buf),
+            doc,
+            scenario,
+            extra_cuts: LigamentSet::EMPTY,
+            study,
+            summaries,
+            solve_time,
+            condition: 0,
+            overlay: false,
+            plot: PlotKind::Att,
+            panel: Panel::Readout,
+            cursor: 0,
+            focus: Focus::Controls,
+            control: 0,
+            playing: false,
+            help: false,
+            message: None,
+            quit: false,
+        }
+    }
+
+    pub fn samples(&self) -> usize {
+        self.scenario.gait.len()
+    }
+
+    /// The compensated condition the compensation controls edit: the selected
+    /// one if it is compensated, else the first compensated one.
+    pub fn compensated_condition(&self) -> Option<usize> {
+        let is_comp = |i: &usize| {
+            matches!(
+                self.scenario.conditions[*i].rule,
+                ActivationRule::Compensate(_)
+            )
+        };
+        Some(self.condition)
+            .filter(is_comp)
+            .or_else(|| (0..self.scenario.conditions.len()).find(is_comp))
+    }
+
+    /// The focused control's value, as shown.
+    pub fn control_value(&self, control: Control) -> String {
+        let n = &self.scenario.normal_activation;
+        let comp =
+            self.compensated_condition()
+                .and_then(|i| match &self.scenario.conditions[i].rule {
+                    ActivationRule::Compensate(c) => Some(c.clone()),
+                    _ => None,
+                });
+        match control {
+            Control::Condition => self.scenario.conditions[self.condition].name.clone(),
+            Control::Compensation => {
+                comp.map_or("—".into(), |c| format!("{:.0} %", c.fraction * 100.0))
+            }
+            Control::Peak => format!("{:.2} MIF", n.peak),
+            Control::PeakPct => format!("{:.0} %", n.peak_pct),
+            Control::Width => format!("{:.0} %", n.width_pct),
+            Control::WindowStart => {
+                comp.map_or("—".into(), |c| format!("{:.0} %", c.window_pct.0))
+            }
+            Control::WindowEnd => comp.map_or("—".into(), |c| format!("{:.0} %", c.window_pct.1)),
+            Control::Slope => format!("{:.1}°", self.scenario.model.params.slope_rad.to_degrees()),
+            Control::Ligament(l) => if self.extra_cuts.contains(l) {
+                "cut"
+            } else {
+                "on"
+            }
+            .into(),
+        }
+    }
+
+    /// Applies one action.
+    pub fn update(&mut self, action: Action) {
+        self.message = None;
+        let controls = Control::all();
+        match action {
+            Action::Quit => self.quit = true,
+            Action::ToggleHelp => self.help = !self.help,
+            Action::FocusNext | Action::FocusPrevious => {
+                self.focus = match self.focus {
+                    Focus::Controls => Focus::Plot,
+                    Focus::Plot => Focus::Controls,
+                }
+            }
+            Action::Up => self.control = (self.control + controls.len() - 1) % controls.len(),
+            Action::Down => self.control = (self.control + 1) % controls.len(),
+            Action::Decrease | Action::Increase | Action::DecreaseMore | Action::IncreaseMore => {
+                let sign = if matches!(action, Action::Decrease | Action::DecreaseMore) {
+                    -1.0
+                } else {
+                    1.0
+                };
+                let big = matches!(action, Action::DecreaseMore | Action::IncreaseMore);
+                match self.focus {
+                    Focus::Plot => self.move_cursor(sign as i64 * if big { 10 } else { 1 }),
+                    Focus::Controls => self.adjust(controls[self.control], sign, big),
+                }
+            }
+            Action::SelectCondition(i) => {
+                if i < self.scenario.conditions.len() {
+                    self.condition = i;
+                }
+            }
+            Action::ToggleOverlay => self.overlay = !self.overlay,
+            Action::NextPlot | Action::PreviousPlot => {
+                let n = PlotKind::ALL.len();
+                let i = PlotKind::ALL
+                    .iter()
+                    .position(|p| *p == self.plot)
+                    .unwrap_or(0);
+                let next = if action == Action::NextPlot {
+                    (i + 1) % n
+                } else {
+                    (i + n - 1) % n
+                };
+                self.plot = PlotKind::ALL[next];
+            }
+            Action::NextPanel => {
+                self.panel = match self.panel {
+                    Panel::Readout => Panel::Knee,
+                    Panel::Knee => Panel::Peaks,
+                    Panel::Peaks => Panel::Readout,
+                }
+            }
+            Action::TogglePlay => self.playing = !self.playing,
+            Action::Reset => {
+                self.doc = self.original.document();
+                self.extra_cuts = LigamentSet::EMPTY;
+                self.reload();
+                self.message = Some("reset to the scenario's values".into());
+            }
+            Action::Export | Action::Save => {}
+        }
+    }
+
+    /// One animation step.
+    pub fn tick(&mut self) {
+        if self.playing {
+            self.cursor = (self.cursor + 1) % self.samples();
+        }
+    }
+
+    fn move_cursor(&mut self, by: i64) {
+        let n = self.samples() as i64;
+        self.cursor = (self.cursor as i64 + by).clamp(0, n - 1) as usize;
+    }
+
+    fn adjust(&mut self, control: Control, sign: f64, big: bool) {
+        if let Some((path, small, large)) = control.number() {
+            let step = if big { large } else { small };
+            self.edit(&[path.to_string()], |v| v + sign * step);
+            return;
+        }
+        match control {
+            Control::Condition => {
+                let n = self.scenario.conditions.len();
+                self.condition = (self.condition + if sign > 0.0 { 1 } else { n - 1 }) % n;
+            }
+            Control::Compensation => {
+                let Some(i) = self.compensated_condition() else {
+                    self.message = Some("the scenario has no compensated condition".into());
+                    return;
+                };
+                let step = if big { 0.25 } else { 0.05 };
+                let path = format!("conditions[{i}].activation.compensate.fraction");
+                self.edit(&[path], |v| ((v + sign * step) * 100.0).round() / 100.0);
+            }
+            Control::WindowStart | Control::WindowEnd => {
+                let end = usize::from(control == Control::WindowEnd);
+                let step = if big { 10.0 } else { 1.0 };
+                let paths: Vec<String> = self
+                    .scenario
+                    .conditions
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, c)| matches!(c.rule, ActivationRule::Compensate(_)))
+                    .map(|(i, _)| {
+                        format!("conditions[{i}].activation.compensate.window-pct[{end}]")
+                    })
+                    .collect();
+                if paths.is_empty() {
+                    self.message = Some("the scenario has no compensated condition".into());
+                    return;
+                }
+                self.edit(&paths, |v| v + sign * step);
+            }
+            Control::Ligament(l) => {
+                self.extra_cuts = if self.extra_cuts.contains(l) {
+                    self.extra_cuts.iter().filter(|x| *x != l).collect()
+                } else {
+                    self.extra_cuts.with(l)
+                };
+                self.reload();
+            }
+            _ => {}
+        }
+    }
+
+    /// Applies `change` to the numbers at `paths`; an edit the scenario would
+    /// refuse (out of range) is undone and said why.
+    fn edit(&mut self, paths: &[String], change: impl Fn(f64) -> f64) {
+        let before = self.doc.clone();
+        for path in paths {
+            let result = self
+                .doc
+                .number(path)
+                .and_then(|v| self.doc.set_number(path, change(v), None));
+            if let Err(e) = result {
+                self.doc = before;
+                self.message = Some(e.to_string());
+                return;
+            }
+        }
+        if let Err(e) = self.doc.load(self.dir.as_deref()) {
+            self.doc = before;
+            self.message = Some(format!("not applied: {}", e.message));
+            return;
+        }
+        self.reload();
+    }
+
+    /// Re-reads the edited document and re-solves the whole study.
+    fn reload(&mut self) {
+        let Ok(mut scenario) = self.doc.load(self.dir.as_deref()) else {
+            return;
+        };
+        for c in &mut scenario.conditions {
+            c.cut = c.cut.union(self.extra_cuts);
+        }
+        let started = Instant::now();
+        self.study = scenario.run_study();
+        self.solve_time = started.elapsed();
+        self.summaries = summary::summarise(&self.study);
+        self.scenario = scenario;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn app() -> App {
+        App::new(Scenario::embedded(), None)
+    }
+
+    #[test]
+    fn adjusting_a_control_re_solves() {
+        let mut app = app();
+        let att = |a: &App| a.study.conditions[1].samples[10].equilibrium.unwrap().att;
+        let before = att(&app);
+        // Focus the plateau slope and raise it.
+        while Control::all()[app.control] != Control::Slope {
+            app.update(Action::Down);
+        }
+        app.update(Action::IncreaseMore);
+        assert_eq!(app.control_value(Control::Slope), "10.0°");
+        assert_ne!(att(&app), before);
+        app.update(Action::Reset);
+        assert_eq!(att(&app), before);
+    }
+
+    #[test]
+    fn compensation_steps_and_limits() {
+        let mut app = app();
+        app.update(Action::SelectCondition(2));
+        app.control = 1;
+        app.update(Action::Increase);
+        assert_eq!(app.control_value(Control::Compensation), "55 %");
+        for _ in 0..20 {
+            app.update(Action::Increase);
+        }
+        // The loader refuses a fraction above 1: the edit stops there.
+        assert_eq!(app.control_value(Control::Compensation), "100 %");
+        assert!(app.message.is_some());
+    }
+
+    #[test]
+    fn cutting_a_ligament_applies_to_every_condition() {
+        let mut app = app();
+        app.control = Control::all()
+            .iter()
+            .position(|c| *c == Control::Ligament(Ligament::Mcl))
+            .unwrap();
+        app.update(Action::Increase);
+        assert_eq!(app.control_value(Control::Ligament(Ligament::Mcl)), "cut");
+        for c in &app.study.conditions {
+            assert!(c.cut.contains(Ligament::Mcl));
+            assert!(
+                c.samples
+                    .iter()
+                    .filter_map(|s| s.equilibrium)
+                    .all(|e| e.ligament_tensions[Ligament::Mcl.index()] == 0.0)
+            );
+        }
+    }
+
+    #[test]
+    fn cursor_stays_in_the_cycle() {
+        let mut app = app();
+        app.focus = Focus::Plot;
+        app.update(Action::Decrease);
+        assert_eq!(app.cursor, 0);
+        for _ in 0..10 {
+            app.update(Action::IncreaseMore);
+        }
+        assert_eq!(app.cursor, 69);
+    }
+}
