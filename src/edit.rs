@@ -207,6 +207,26 @@ impl ScenarioDocument {
         Ok(())
     }
 
+    /// Makes condition `index`'s knee the healthy knee with `cut` removed.
+    pub fn set_knee_cut(
+        &mut self,
+        index: usize,
+        cut: crate::ligament::LigamentSet,
+    ) -> Result<(), EditError> {
+        let path = format!("conditions[{index}].knee");
+        let target = self.value_mut(&path, false)?;
+        let mut keys = toml_edit::Array::new();
+        for l in cut.iter() {
+            keys.push(l.key());
+        }
+        let mut table = toml_edit::InlineTable::new();
+        table.insert("cut", Value::Array(keys));
+        let decor = target.decor().clone();
+        *target = Value::InlineTable(table);
+        *target.decor_mut() = decor;
+        Ok(())
+    }
+
     /// Loads the edited scenario as if it were a file in `dir`.
     pub fn load(&self, dir: Option<&Path>) -> Result<Scenario, InputError> {
         Scenario::parse(&self.file, &self.to_string(), dir)

@@ -37,6 +37,8 @@ pub struct GaitSample {
 #[derive(Debug, Clone, PartialEq)]
 pub struct GaitCycle {
     pub samples: Vec<GaitSample>,
+    /// % of cycle at toe-off, where an optional `event` column marks it `TOR`.
+    pub toe_off_pct: Option<f64>,
 }
 
 /// The columns a gait file must have, with what each is.
@@ -102,6 +104,8 @@ impl GaitCycle {
             })?;
         }
         let check: Vec<Option<usize>> = CHECK_COLUMNS.iter().map(|n| find(n)).collect();
+        let event_column = find("event");
+        let mut toe_off_pct = None;
         let has_check = check.iter().all(Option::is_some);
 
         let mut samples: Vec<GaitSample> = Vec::new();
@@ -186,6 +190,9 @@ impl GaitCycle {
                     "the knee and ankle markers coincide",
                 ));
             }
+            if toe_off_pct.is_none() && event_column.and_then(|i| record.get(i)) == Some("TOR") {
+                toe_off_pct = Some(sample.pct);
+            }
             samples.push(sample);
         }
         if samples.len() < MIN_SAMPLES {
@@ -198,7 +205,10 @@ impl GaitCycle {
                 ),
             ));
         }
-        Ok(Self { samples })
+        Ok(Self {
+            samples,
+            toe_off_pct,
+        })
     }
 
     pub fn len(&self) -> usize {
@@ -261,6 +271,7 @@ mod tests {
         assert_eq!(cycle.len(), 3);
         assert_eq!(cycle.samples[1].pct, 1.0);
         assert_eq!(cycle.samples[0].knee_reaction, None);
+        assert_eq!(cycle.toe_off_pct, None);
     }
 
     #[test]

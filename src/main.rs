@@ -1,7 +1,7 @@
 //! The `kneesim` command line.
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -11,6 +11,8 @@ use kneesim::scenario::Scenario;
 use kneesim::solver::Status;
 use kneesim::study::{ActivationRule, Condition, ConditionResult, StudyResult};
 use kneesim::summary;
+use kneesim::tui::app::{App, PlotKind};
+use kneesim::tui::view::Theme;
 
 #[derive(Parser)]
 #[command(
@@ -25,10 +27,69 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Explore the study in the terminal (the default).
+    Tui(TuiArgs),
+    /// Draw the interface into a text buffer and print it, after an optional
+    /// key sequence (headless).
+    Render(RenderArgs),
     /// Solve one condition over the gait cycle and print every sample's results.
     Solve(SolveArgs),
     /// Run every condition of the study and print the peaks of every output.
     Study(StudyArgs),
+}
+
+#[derive(clap::Args, Default)]
+struct TuiArgs {
+    /// Scenario file (TOML); default: the embedded published study.
+    #[arg(long, value_name = "FILE")]
+    scenario: Option<PathBuf>,
+    /// Plain-character plot markers, for fonts without Braille.
+    #[arg(long)]
+    ascii: bool,
+}
+
+#[derive(clap::Args)]
+struct RenderArgs {
+    /// Scenario file (TOML); default: the embedded published study.
+    #[arg(long, value_name = "FILE")]
+    scenario: Option<PathBuf>,
+    /// The condition to select.
+    #[arg(long, value_name = "NAME")]
+    condition: Option<String>,
+    /// The plot: att, hamstring, quadriceps, tf, pf or ligaments.
+    #[arg(long, value_name = "NAME", default_value = "att")]
+    plot: String,
+    /// The cursor's sample (1-based).
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    sample: usize,
+    /// The buffer's size.
+    #[arg(long, value_name = "WxH", default_value = "80x24", value_parser = parse_size)]
+    size: (u16, u16),
+    /// Keys to press first: characters, and <Tab>, <S-Tab>, <Left>, <Right>,
+    /// <Up>, <Down>, <S-Left>, <S-Right>, <Space>, <Esc>, <C-c>.
+    #[arg(long, value_name = "KEYS", default_value = "")]
+    keys: String,
+    /// Plain-character plot markers.
+    #[arg(long)]
+    ascii: bool,
+}
+
+fn parse_size(s: &str) -> Result<(u16, u16), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("expected WxH, such as 80x24, found {s:?}"))?;
+    let parse = |v: &str| {
+        v.trim()
+            .parse::<u16>()
+            .ok()
+            .filter(|n| (1..=1000).contains(n))
+    };
+    match (parse(w), parse(h)) {
+        (Some(w), Some(h)) => Ok((w, h)),
+        _ => Err(format!(
+            "expected a width and height from 1 to 1000, such as 80x24, found {s:?}"
+        )),
+    }
 }
 
 #[derive(clap::Args)]
@@ -96,11 +157,9 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Solve(args)) => solve(&args),
         Some(Command::Study(args)) => study(&args),
-        None => {
-            use clap::CommandFactory;
-            let _ = Cli::command().print_help();
-            return ExitCode::from(2);
-        }
+        Some(Command::Render(args)) => render(&args),
+        Some(Command::Tui(args)) => tui(&args),
+        None => tui(&TuiArgs::default()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -158,6 +217,78 @@ fn print_warnings(study: &StudyResult) {
     for w in &study.warnings {
         eprintln!("kneesim: warning: {w}");
     }
+}
+
+fn theme(ascii: bool) -> Theme {
+    Theme {
+        color: std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()),
+        ascii,
+    }
+}
+
+fn scenario_dir(path: Option<&PathBuf>) -> Option<PathBuf> {
+    path.map(|p| p.parent().map(Path::to_path_buf).unwrap_or_default())
+}
+
+fn tui(args: &TuiArgs) -> Result<(), String> {
+    let scenario = load_scenario(args.scenario.as_ref())?;
+    let app = App::new(scenario, scenario_dir(args.scenario.as_ref()).as_deref());
+    let here =
+        std::env::current_dir().map_err(|e| format!("cannot find the current folder: {e}"))?;
+    kneesim::tui::run(app, theme(args.ascii), &here).map_err(|e| format!("terminal: {e}"))
+}
+
+fn render(args: &RenderArgs) -> Result<(), String> {
+    let scenario = load_scenario(args.scenario.as_ref())?;
+    let plot = PlotKind::from_key(&args.plot).ok_or_else(|| {
+        let names: Vec<&str> = PlotKind::ALL.iter().map(|p| p.key()).collect();
+        format!(
+            "no plot named {:?}: expected one of {}",
+            args.plot,
+            names.join(", ")
+        )
+    })?;
+    let samples = scenario.gait.len();
+    if !(1..=samples).contains(&args.sample) {
+        return Err(format!(
+            "--sample {}: expected a sample from 1 to {samples}",
+            args.sample
+        ));
+    }
+    let condition = match &args.condition {
+        None => 0,
+        Some(name) => scenario
+            .conditions
+            .iter()
+            .position(|c| &c.name == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = scenario
+                    .conditions
+                    .iter()
+                    .map(|c| c.name.as_str())
+                    .collect();
+                format!(
+                    "no condition named {name:?}: expected one of {}",
+                    names.join(", ")
+                )
+            })?,
+    };
+    let keys = kneesim::tui::keymap::parse_keys(&args.keys).map_err(|e| format!("--keys: {e}"))?;
+    let mut app = App::new(scenario, scenario_dir(args.scenario.as_ref()).as_deref());
+    app.condition = condition;
+    app.plot = plot;
+    app.cursor = args.sample - 1;
+    for key in keys {
+        if let Some(action) = kneesim::tui::keymap::action_for(key) {
+            kneesim::tui::apply(&mut app, action, None);
+        }
+    }
+    let (w, h) = args.size;
+    print!(
+        "{}",
+        kneesim::tui::render_text(&app, w, h, theme(args.ascii))
+    );
+    Ok(())
 }
 
 fn solve(args: &SolveArgs) -> Result<(), String> {

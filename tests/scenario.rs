@@ -14,6 +14,8 @@ fn embedded_study_loads_from_anywhere() {
     let s = Scenario::embedded();
     assert_eq!(s.name, "paper");
     assert_eq!(s.gait.len(), 70);
+    // Winter's toe-off, frame 70: (70 − 28) / 69.
+    assert_eq!(s.gait.toe_off_pct, Some(60.87));
     assert!(s.warnings.is_empty(), "{:?}", s.warnings);
     // The embedded copy stands in for the gait file when no file is beside it.
     let elsewhere = Scenario::parse(

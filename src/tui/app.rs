@@ -193,6 +193,11 @@ impl App {
         }
     }
 
+    /// The edited scenario file.
+    pub fn document(&self) -> ScenarioDocument {
+        self.doc.clone()
+    }
+
     pub fn samples(&self) -> usize {
         self.scenario.gait.len()
     }

@@ -67,6 +67,8 @@ impl Key {
             other => format!("{other:?}"),
         };
         match self {
+            // Terminals send Shift-Tab as BackTab, with or without Shift.
+            Key::Code(KeyCode::BackTab) | Key::Shift(KeyCode::BackTab) => "Shift-Tab".to_string(),
             Key::Char(' ') => "Space".to_string(),
             Key::Char(c) => c.to_string(),
             Key::Ctrl(c) => format!("Ctrl-{}", c.to_ascii_uppercase()),

@@ -1,0 +1,559 @@
+//! The pure view: draws the model into a frame, and nothing else. The same
+//! drawing serves the terminal and `kneesim render`.
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::symbols::Marker;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::canvas::{Canvas, Circle, Line as CanvasLine};
+use ratatui::widgets::{Axis, Block, Chart, Clear, Dataset, GraphType, Paragraph, Wrap};
+
+use crate::geometry::{Rotation, Vec2, perp};
+use crate::ligament::Ligament;
+use crate::report;
+use crate::solver::{SampleSolution, Status};
+use crate::summary;
+
+use super::app::{App, Control, Focus, Panel, PlotKind};
+use super::keymap::help_lines;
+
+/// The smallest terminal the interface draws in.
+pub const MIN_WIDTH: u16 = 80;
+pub const MIN_HEIGHT: u16 = 24;
+
+/// How to draw: colours (off with `NO_COLOR`) and markers (plain characters
+/// for fonts without Braille).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Theme {
+    pub color: bool,
+    pub ascii: bool,
+}
+
+impl Theme {
+    fn fg(&self, c: Color) -> Style {
+        if self.color {
+            Style::default().fg(c)
+        } else {
+            Style::default()
+        }
+    }
+
+    /// The n-th series' marker: series differ by marker as well as colour.
+    fn marker(&self, n: usize) -> Marker {
+        const ASCII: [char; 7] = ['*', '+', 'o', 'x', '#', '%', '@'];
+        const UNICODE: [char; 6] = ['•', '×', '◦', '▪', '+', '*'];
+        match (self.ascii, n) {
+            (true, n) => Marker::Custom(ASCII[n % ASCII.len()]),
+            (false, 0) => Marker::Braille,
+            (false, n) => Marker::Custom(UNICODE[(n - 1) % UNICODE.len()]),
+        }
+    }
+}
+
+const SERIES_COLORS: [Color; 7] = [
+    Color::Cyan,
+    Color::Yellow,
+    Color::Magenta,
+    Color::Green,
+    Color::Red,
+    Color::Blue,
+    Color::White,
+];
+
+/// Draws the whole interface.
+pub fn draw(frame: &mut Frame, app: &App, theme: Theme) {
+    let area = frame.area();
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        too_small(frame, area);
+        return;
+    }
+    let [main, status] = Layout::vertical([Constraint::Fill(1), Constraint::Length(1)]).areas(area);
+    let [controls, right] =
+        Layout::horizontal([Constraint::Length(30), Constraint::Fill(1)]).areas(main);
+    draw_controls(frame, controls, app, theme);
+    let large = area.width >= 140 && area.height >= 40;
+    let [plot, lower] = Layout::vertical([
+        Constraint::Percentage(if large { 55 } else { 62 }),
+        Constraint::Fill(1),
+    ])
+    .areas(right);
+    draw_plot(frame, plot, app, theme);
+    if large {
+        let [readout, knee, peaks] = Layout::horizontal([
+            Constraint::Percentage(30),
+            Constraint::Percentage(25),
+            Constraint::Fill(1),
+        ])
+        .areas(lower);
+        draw_readout(frame, readout, app);
+        draw_knee(frame, knee, app, theme);
+        draw_peaks(frame, peaks, app);
+    } else {
+        match app.panel {
+            Panel::Readout => draw_readout(frame, lower, app),
+            Panel::Knee => draw_knee(frame, lower, app, theme),
+            Panel::Peaks => draw_peaks(frame, lower, app),
+        }
+    }
+    draw_status(frame, status, app, theme);
+    if app.help {
+        draw_help(frame, area);
+    }
+}
+
+fn too_small(frame: &mut Frame, area: Rect) {
+    let text = format!(
+        "kneesim needs a terminal of at least {MIN_WIDTH}×{MIN_HEIGHT}; this one is {}×{}. Enlarge it, or use `kneesim study`.",
+        area.width, area.height
+    );
+    frame.render_widget(Paragraph::new(text).wrap(Wrap { trim: true }), area);
+}
+
+fn pane(title: String, focused: bool) -> Block<'static> {
+    let block = Block::bordered().title(title);
+    if focused {
+        block.border_style(Style::default().add_modifier(Modifier::BOLD))
+    } else {
+        block
+    }
+}
+
+fn draw_controls(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
+    let focused = app.focus == Focus::Controls;
+    let lines: Vec<Line> = Control::all()
+        .into_iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let selected = i == app.control;
+            let pointer = if selected && focused { "▶ " } else { "  " };
+            let text = format!("{pointer}{:<15}{:>10}", c.label(), app.control_value(c));
+            let style = if selected && focused {
+                Style::default().add_modifier(Modifier::REVERSED)
+            } else if selected {
+                Style::default().add_modifier(Modifier::UNDERLINED)
+            } else if matches!(c, Control::Ligament(l) if app.extra_cuts.contains(l)) {
+                theme.fg(Color::DarkGray)
+            } else {
+                Style::default()
+            };
+            Line::styled(text, style)
+        })
+        .collect();
+    frame.render_widget(
+        Paragraph::new(lines).block(pane(" controls ".into(), focused)),
+        area,
+    );
+}
+
+/// One plotted curve.
+struct Series {
+    name: String,
+    points: Vec<(f64, f64)>,
+}
+
+/// The value a plot shows for a sample, where it is defined.
+fn plot_value(plot: PlotKind, s: &SampleSolution) -> Option<f64> {
+    let eq = s.equilibrium?;
+    Some(match plot {
+        PlotKind::Att => eq.att,
+        PlotKind::Hamstring => s.activation,
+        PlotKind::Quadriceps => eq.quadriceps_activation,
+        PlotKind::TfContact => eq.tf_contact_force,
+        PlotKind::PfContact => eq.pf_contact_force,
+        PlotKind::Ligaments => return None,
+    })
+}
+
+fn series(app: &App) -> Vec<Series> {
+    let shown: Vec<usize> = if app.overlay {
+        (0..app.study.conditions.len()).collect()
+    } else {
+        vec![app.condition]
+    };
+    let curve = |samples: &[SampleSolution],
+                 f: &dyn Fn(&SampleSolution) -> Option<f64>|
+     -> Vec<(f64, f64)> {
+        samples
+            .iter()
+            .filter_map(|s| f(s).filter(|v| v.is_finite()).map(|v| (s.pct, v)))
+            .collect()
+    };
+    let mut out = Vec::new();
+    if app.plot == PlotKind::Ligaments {
+        let c = &app.study.conditions[app.condition];
+        for l in Ligament::ALL.into_iter().filter(|l| !c.cut.contains(*l)) {
+            out.push(Series {
+                name: l.label().to_string(),
+                points: curve(&c.samples, &|s| {
+                    s.equilibrium.map(|e| e.ligament_forces[l.index()].x)
+                }),
+            });
+        }
+        return out;
+    }
+    for &i in &shown {
+        let c = &app.study.conditions[i];
+        out.push(Series {
+            name: c.name.clone(),
+            points: curve(&c.samples, &|s| plot_value(app.plot, s)),
+        });
+    }
+    if app.plot == PlotKind::Hamstring {
+        let c = &app.study.conditions[app.condition];
+        out.push(Series {
+            name: format!("minimum ({})", c.name),
+            points: curve(&c.samples, &|s| s.min_activation),
+        });
+    }
+    out
+}
+
+/// Axis bounds from the data, padded, never empty.
+fn bounds(values: impl Iterator<Item = f64>) -> [f64; 2] {
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+        (lo.min(v), hi.max(v))
+    });
+    if !lo.is_finite() || !hi.is_finite() {
+        return [0.0, 1.0];
+    }
+    let pad = ((hi - lo) * 0.08).max(1e-3 * hi.abs().max(1.0));
+    [lo - pad, hi + pad]
+}
+
+fn axis_number(v: f64) -> String {
+    if v.abs() >= 100.0 {
+        format!("{v:.0}")
+    } else if v.abs() >= 10.0 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:.2}")
+    }
+}
+
+fn draw_plot(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
+    let series = series(app);
+    let mut y_values: Vec<f64> = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .collect();
+    let activation_plot = matches!(app.plot, PlotKind::Hamstring | PlotKind::Quadriceps);
+    if activation_plot {
+        y_values.extend([0.0, 1.0]);
+    }
+    let y = bounds(y_values.into_iter());
+    let cursor_pct = app.scenario.gait.samples[app.cursor].pct;
+    // Reference lines: toe-off, the cursor and, for activations, 1 × MIF.
+    let toe_off: Vec<(f64, f64)> = app
+        .scenario
+        .gait
+        .toe_off_pct
+        .map(|t| vec![(t, y[0]), (t, y[1])])
+        .unwrap_or_default();
+    let cursor = vec![(cursor_pct, y[0]), (cursor_pct, y[1])];
+    let full = vec![(0.0, 1.0), (100.0, 1.0)];
+    let mut datasets: Vec<Dataset> = Vec::new();
+    let line_marker = if theme.ascii {
+        Marker::Custom('|')
+    } else {
+        Marker::Braille
+    };
+    if !toe_off.is_empty() {
+        datasets.push(
+            Dataset::default()
+                .name("toe-off")
+                .marker(line_marker)
+                .graph_type(GraphType::Line)
+                .style(theme.fg(Color::DarkGray))
+                .data(&toe_off),
+        );
+    }
+    datasets.push(
+        Dataset::default()
+            .marker(line_marker)
+            .graph_type(GraphType::Line)
+            .style(theme.fg(Color::Gray))
+            .data(&cursor),
+    );
+    if activation_plot {
+        let dash = if theme.ascii {
+            Marker::Custom('-')
+        } else {
+            Marker::Braille
+        };
+        datasets.push(
+            Dataset::default()
+                .name("1 × MIF")
+                .marker(dash)
+                .graph_type(GraphType::Line)
+                .style(theme.fg(Color::DarkGray))
+                .data(&full),
+        );
+    }
+    // The selected (or first) series last, so it is drawn on top.
+    for (n, s) in series.iter().enumerate().rev() {
+        datasets.push(
+            Dataset::default()
+                .name(s.name.clone())
+                .marker(theme.marker(n))
+                .graph_type(GraphType::Line)
+                .style(theme.fg(SERIES_COLORS[n % SERIES_COLORS.len()]))
+                .data(&s.points),
+        );
+    }
+    let title = format!(
+        " {} — {} ",
+        app.plot.title(),
+        if app.overlay {
+            "all conditions".to_string()
+        } else {
+            app.study.conditions[app.condition].name.clone()
+        }
+    );
+    let chart = Chart::new(datasets)
+        .block(pane(title, app.focus == Focus::Plot))
+        .x_axis(
+            Axis::default()
+                .title("% of gait cycle")
+                .bounds([0.0, 100.0])
+                .labels(["0", "50", "100"]),
+        )
+        .y_axis(Axis::default().bounds(y).labels([
+            axis_number(y[0]),
+            axis_number(0.5 * (y[0] + y[1])),
+            axis_number(y[1]),
+        ]))
+        .hidden_legend_constraints((Constraint::Percentage(50), Constraint::Percentage(60)));
+    frame.render_widget(chart, area);
+}
+
+fn selected_sample(app: &App) -> &SampleSolution {
+    &app.study.conditions[app.condition].samples[app.cursor]
+}
+
+fn draw_readout(frame: &mut Frame, area: Rect, app: &App) {
+    let s = selected_sample(app);
+    let status = match s.status {
+        Status::Solved => "solved".to_string(),
+        Status::Unreachable => "unreachable (lowest-ATT solution shown)".to_string(),
+        Status::Infeasible => match s.infeasibility {
+            Some(why) => format!("infeasible: {why}"),
+            None => "infeasible".to_string(),
+        },
+    };
+    let inner_width = area.width.saturating_sub(2) as usize;
+    // Each cell is a label and a value; labels shrink in a narrow panel.
+    let label_width = inner_width.saturating_sub(11).min(34);
+    let cells: Vec<String> = report::columns()
+        .iter()
+        .filter(|c| c.name != "pct")
+        .map(|c| {
+            let v = c.value(s).map_or("—".to_string(), |v| {
+                if c.name == "residual" {
+                    format!("{v:.1e}")
+                } else {
+                    format!("{v:.2}")
+                }
+            });
+            let label: String = summary::label(&c.name).chars().take(label_width).collect();
+            format!("{label:<label_width$} {v:>10}")
+        })
+        .collect();
+    let per_line = (inner_width / (label_width + 13)).max(1);
+    let mut lines = vec![Line::from(format!("{}% of cycle · {status}", s.pct))];
+    for chunk in cells.chunks(per_line) {
+        lines.push(Line::from(chunk.join("  ")));
+    }
+    let title = format!(
+        " {} at sample {} (v: next panel) ",
+        app.study.conditions[app.condition].name,
+        app.cursor + 1
+    );
+    frame.render_widget(Paragraph::new(lines).block(pane(title, false)), area);
+}
+
+fn draw_peaks(frame: &mut Frame, area: Rect, app: &App) {
+    let text = summary::table(&app.summaries);
+    frame.render_widget(
+        Paragraph::new(text).block(pane(" peaks (change vs healthy) ".into(), false)),
+        area,
+    );
+}
+
+/// The knee at the cursor's sample, in the tibial frame (mm).
+fn draw_knee(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
+    let s = selected_sample(app);
+    let title = format!(" knee at {}% ", s.pct);
+    let Some(eq) = s.equilibrium else {
+        let text = "no equilibrium at this sample";
+        frame.render_widget(Paragraph::new(text).block(pane(title, false)), area);
+        return;
+    };
+    let p = &app.scenario.model.params;
+    let rot = Rotation::new(s.flexion_deg.to_radians());
+    let origin = Vec2::new(eq.x0, eq.y0);
+    let to_t = |q: Vec2| rot.apply(q) + origin;
+    let slope = app.scenario.model.plateau;
+    let t = Vec2::new(slope.normal.y, -slope.normal.x);
+    let cut = app.study.conditions[app.condition].cut;
+    let most_loaded = Ligament::ALL
+        .into_iter()
+        .filter(|l| eq.ligament_tensions[l.index()] > 0.0)
+        .max_by(|a, b| eq.ligament_tensions[a.index()].total_cmp(&eq.ligament_tensions[b.index()]));
+    let marker = if theme.ascii {
+        Marker::Custom('.')
+    } else {
+        Marker::Braille
+    };
+    // Keep millimetres square: a cell is about twice as tall as it is wide.
+    let (y_lo, y_hi) = (-60.0, 100.0);
+    let cells = (
+        area.width.saturating_sub(2).max(1) as f64,
+        area.height.saturating_sub(2).max(1) as f64,
+    );
+    let half_x = 0.5 * (y_hi - y_lo) * cells.0 / (2.0 * cells.1);
+    let canvas = Canvas::default()
+        .block(pane(title, false))
+        .marker(marker)
+        .x_bounds([10.0 - half_x, 10.0 + half_x])
+        .y_bounds([y_lo, y_hi])
+        .paint(move |ctx| {
+            let line = |a: Vec2, b: Vec2, color: Color| CanvasLine::new(a.x, a.y, b.x, b.y, color);
+            // Plateau, condyle and groove.
+            ctx.draw(&line(-40.0 * t, 40.0 * t, Color::White));
+            let tilt = Rotation::new(s.flexion_deg.to_radians() + p.condyle.tilt_rad);
+            let centre = to_t(p.condyle.centre);
+            let point = |k: usize| {
+                let th = k as f64 / 48.0 * std::f64::consts::TAU;
+                centre + tilt.apply(Vec2::new(p.condyle.a * th.cos(), p.condyle.b * th.sin()))
+            };
+            for k in 0..48 {
+                ctx.draw(&line(point(k), point(k + 1), Color::White));
+            }
+            let g = to_t(p.groove.centre);
+            ctx.draw(&Circle {
+                x: g.x,
+                y: g.y,
+                radius: p.groove.radius,
+                color: Color::DarkGray,
+            });
+            // Patella, tendon, quadriceps.
+            let pat = eq.patella;
+            let e_l = -perp(pat.face_normal);
+            let corners = [
+                pat.apex,
+                pat.apex + p.patella_thickness * pat.face_normal,
+                pat.apex + p.patella_thickness * pat.face_normal + p.patella_height * e_l,
+                pat.apex + p.patella_height * e_l,
+            ];
+            for k in 0..4 {
+                ctx.draw(&line(corners[k], corners[(k + 1) % 4], Color::Yellow));
+            }
+            ctx.draw(&line(p.tuberosity, pat.apex, Color::Yellow));
+            ctx.draw(&line(
+                pat.base,
+                pat.base + 40.0 * pat.quadriceps_dir.normalize(),
+                Color::Red,
+            ));
+            // Hamstrings.
+            for (unit, path) in p.hamstrings.iter().zip(eq.hamstring_paths) {
+                ctx.draw(&line(
+                    unit.insertion,
+                    unit.insertion + 45.0 * path.direction(),
+                    Color::Magenta,
+                ));
+            }
+            // Ligaments: loaded ones bright, slack ones dim, cut ones absent.
+            ctx.layer();
+            for l in Ligament::ALL.into_iter().filter(|l| !cut.contains(*l)) {
+                let lp = &p.ligaments[l.index()];
+                let color = if eq.ligament_tensions[l.index()] > 0.0 {
+                    Color::Cyan
+                } else {
+                    Color::DarkGray
+                };
+                ctx.draw(&line(to_t(lp.femoral), lp.tibial, color));
+            }
+            if let Some(l) = most_loaded {
+                let lp = &p.ligaments[l.index()];
+                let mid = 0.5 * (to_t(lp.femoral) + lp.tibial);
+                ctx.print(
+                    mid.x + 4.0,
+                    mid.y,
+                    Span::raw(format!(
+                        "{} {:.0} N",
+                        l.label(),
+                        eq.ligament_tensions[l.index()]
+                    )),
+                );
+            }
+        });
+    frame.render_widget(canvas, area);
+}
+
+fn draw_status(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
+    let list = |status: Status| -> Option<String> {
+        let counts: Vec<String> = app
+            .study
+            .conditions
+            .iter()
+            .filter(|c| c.count(status) > 0)
+            .map(|c| format!("{} {}", c.name, c.count(status)))
+            .collect();
+        (!counts.is_empty()).then(|| format!("{}: {}", status.name(), counts.join(", ")))
+    };
+    let mut parts = vec![format!(
+        "solved in {:.1} ms",
+        app.solve_time.as_secs_f64() * 1000.0
+    )];
+    parts.extend(list(Status::Infeasible));
+    parts.extend(list(Status::Unreachable));
+    if !app.study.warnings.is_empty() {
+        parts.push(format!(
+            "{} warning(s): activation below minimum",
+            app.study.warnings.len()
+        ));
+    }
+    // The message first, then the counts, cut to fit; `? help` always shows.
+    let help = " │ ? help";
+    let width = (area.width as usize).saturating_sub(help.chars().count());
+    let mut left = parts.join(" │ ");
+    if let Some(m) = &app.message {
+        left = format!("{m} │ {left}");
+    }
+    let shown: String = if left.chars().count() > width {
+        left.chars()
+            .take(width.saturating_sub(1))
+            .chain(std::iter::once('…'))
+            .collect()
+    } else {
+        left
+    };
+    let style = if app.message.is_some() {
+        theme.fg(Color::Yellow)
+    } else {
+        Style::default()
+    };
+    let line = Line::from(vec![Span::styled(shown, style), Span::raw(help)]);
+    frame.render_widget(Paragraph::new(line), area);
+}
+
+fn draw_help(frame: &mut Frame, area: Rect) {
+    let lines: Vec<Line> = help_lines()
+        .into_iter()
+        .map(|(keys, what)| Line::from(format!("{keys:<18} {what}")))
+        .collect();
+    let height = (lines.len() as u16 + 2).min(area.height);
+    let width = 70.min(area.width);
+    let popup = Rect {
+        x: area.x + (area.width - width) / 2,
+        y: area.y + (area.height - height) / 2,
+        width,
+        height,
+    };
+    frame.render_widget(Clear, popup);
+    frame.render_widget(
+        Paragraph::new(lines).block(Block::bordered().title(" keys (? to close) ")),
+        popup,
+    );
+}

@@ -1,0 +1,158 @@
+//! The interface, headless: frames drawn into ratatui's `TestBackend` and
+//! snapshotted with insta under snapshots/, every terminal size, and random
+//! key sequences.
+
+use std::time::Duration;
+
+use kneesim::scenario::Scenario;
+use kneesim::tui::app::{App, PlotKind};
+use kneesim::tui::keymap::{action_for, parse_keys};
+use kneesim::tui::view::Theme;
+use kneesim::tui::{apply, render_text};
+use proptest::prelude::*;
+
+const THEME: Theme = Theme {
+    color: false,
+    ascii: false,
+};
+
+fn app() -> App {
+    App::new(Scenario::embedded(), None)
+}
+
+/// Presses keys as `kneesim render --keys` does.
+fn press(app: &mut App, keys: &str) {
+    for key in parse_keys(keys).unwrap() {
+        if let Some(action) = action_for(key) {
+            apply(app, action, None);
+        }
+    }
+}
+
+/// A frame, with the solve time (which varies from run to run) fixed.
+fn frame(app: &mut App, width: u16, height: u16) -> String {
+    app.solve_time = Duration::from_micros(4900);
+    render_text(app, width, height, THEME)
+}
+
+macro_rules! snapshot {
+    ($name:expr, $text:expr) => {
+        insta::with_settings!({ snapshot_path => "../snapshots", prepend_module_to_snapshot => false }, {
+            insta::assert_snapshot!($name, $text);
+        })
+    };
+}
+
+#[test]
+fn every_plot_at_80x24_and_160x48() {
+    for plot in PlotKind::ALL {
+        let mut a = app();
+        a.plot = plot;
+        a.cursor = 20;
+        snapshot!(format!("plot-{}-80x24", plot.key()), frame(&mut a, 80, 24));
+        snapshot!(
+            format!("plot-{}-160x48", plot.key()),
+            frame(&mut a, 160, 48)
+        );
+    }
+}
+
+#[test]
+fn help_overlay() {
+    let mut a = app();
+    press(&mut a, "?");
+    snapshot!("help-80x24", frame(&mut a, 80, 24));
+}
+
+#[test]
+fn knee_schematic_at_three_samples() {
+    for sample in [2usize, 30, 55] {
+        let mut a = app();
+        a.cursor = sample - 1;
+        press(&mut a, "v");
+        snapshot!(format!("knee-sample-{sample}"), frame(&mut a, 100, 30));
+    }
+}
+
+#[test]
+fn too_small_terminal_says_what_it_needs() {
+    let text = frame(&mut app(), 60, 20);
+    assert!(text.contains("at least 80×24"), "{text}");
+    snapshot!("too-small-60x20", text);
+}
+
+#[test]
+fn condition_change() {
+    let mut a = app();
+    press(&mut a, "2");
+    snapshot!("keys-condition-acld", frame(&mut a, 80, 24));
+}
+
+#[test]
+fn compensation_raised_from_50_to_75_percent() {
+    let mut a = app();
+    // comp50, the hamstring plot, the compensation control, and the cursor in
+    // the compensation window (27.5% of the cycle).
+    press(&mut a, "3p<Down>");
+    a.cursor = 19;
+    let at_50 = frame(&mut a, 80, 24);
+    press(&mut a, "<Right><Right><Right><Right><Right>");
+    let at_75 = frame(&mut a, 80, 24);
+    assert!(at_50.contains("compensation         50 %"), "{at_50}");
+    assert!(at_75.contains("compensation         75 %"), "{at_75}");
+    assert_ne!(
+        at_50.replace("50 %", "75 %"),
+        at_75,
+        "the plot must change, not only the control"
+    );
+    snapshot!("keys-compensation-50", at_50);
+    snapshot!("keys-compensation-75", at_75);
+}
+
+#[test]
+fn ligament_cut() {
+    let mut a = app();
+    // Down to the MCL (controls: condition … slope, then the ligaments).
+    press(
+        &mut a,
+        "<Down><Down><Down><Down><Down><Down><Down><Down><Down><Down><Down><Down><Right>",
+    );
+    let text = frame(&mut a, 80, 24);
+    assert!(text.contains("MCL                   cut"), "{text}");
+    snapshot!("keys-cut-mcl", text);
+}
+
+#[test]
+fn no_size_panics() {
+    let a = app();
+    for width in 1..=300u16 {
+        for height in (1..=100u16).step_by(if width % 10 == 0 { 1 } else { 33 }) {
+            let _ = render_text(&a, width, height, THEME);
+        }
+    }
+    for height in 1..=100u16 {
+        for width in [1u16, 79, 80, 81, 139, 140, 300] {
+            let _ = render_text(&a, width, height, THEME);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+
+    /// Random key sequences never panic and never put a NaN on screen.
+    #[test]
+    fn random_keys_are_safe(keys in proptest::collection::vec(prop_oneof![
+        Just("<Left>"), Just("<Right>"), Just("<Up>"), Just("<Down>"), Just("<S-Left>"), Just("<S-Right>"),
+        Just("<Tab>"), Just("<S-Tab>"), Just("<Space>"), Just("1"), Just("2"), Just("3"), Just("4"), Just("9"),
+        Just("a"), Just("p"), Just("P"), Just("v"), Just("r"), Just("?"), Just("e"), Just("s"), Just("H"), Just("L"),
+    ], 0..40)) {
+        let mut a = app();
+        press(&mut a, &keys.concat());
+        for (w, h) in [(80, 24), (160, 48)] {
+            let text = frame(&mut a, w, h);
+            let bad = text.split(|c: char| c.is_whitespace() || c == '│').any(|t| matches!(t, "NaN" | "inf" | "-inf"));
+            prop_assert!(!bad, "{}", text);
+        }
+    }
+}
