@@ -12,6 +12,7 @@ use crate::study::{ActivationRule, StudyResult};
 use crate::summary::{self, ConditionSummary};
 
 use super::keymap::Action;
+use super::worker::Worker;
 
 /// What the plot shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -160,6 +161,10 @@ pub struct App {
     /// The last thing to tell the user (a file written, an edit refused).
     pub message: Option<String>,
     pub quit: bool,
+    /// Solving off the input thread, in the interactive interface.
+    worker: Option<Worker>,
+    /// Which edit the shown results answer.
+    shown: u64,
 }
 
 impl App {
@@ -190,7 +195,30 @@ impl App {
             help: false,
             message: None,
             quit: false,
+            worker: None,
+            shown: 0,
         }
+    }
+
+    /// From now on, edits are solved on a worker thread and the results shown
+    /// when they arrive (see [`receive_results`](Self::receive_results)).
+    pub fn solve_in_background(&mut self) {
+        self.worker = Some(Worker::start());
+    }
+
+    /// Takes the newest results from the worker, if any have arrived.
+    pub fn receive_results(&mut self) {
+        if let Some(solved) = self.worker.as_mut().and_then(Worker::poll) {
+            self.shown = solved.generation;
+            self.solve_time = solved.time;
+            self.summaries = summary::summarise(&solved.study);
+            self.study = solved.study;
+        }
+    }
+
+    /// Whether the shown results are older than the last edit.
+    pub fn solving(&self) -> bool {
+        self.worker.as_ref().is_some_and(|w| w.busy(self.shown))
     }
 
     /// The edited scenario file.
@@ -389,21 +417,33 @@ impl App {
                 return;
             }
         }
-        if let Err(e) = self.doc.load(self.dir.as_deref()) {
-            self.doc = before;
-            self.message = Some(format!("not applied: {}", e.message));
-            return;
+        match self.doc.load(self.dir.as_deref()) {
+            Ok(scenario) => self.solve(scenario),
+            Err(e) => {
+                self.doc = before;
+                self.message = Some(format!("not applied: {}", e.message));
+            }
         }
-        self.reload();
     }
 
     /// Re-reads the edited document and re-solves the whole study.
     fn reload(&mut self) {
-        let Ok(mut scenario) = self.doc.load(self.dir.as_deref()) else {
-            return;
-        };
+        if let Ok(scenario) = self.doc.load(self.dir.as_deref()) {
+            self.solve(scenario);
+        }
+    }
+
+    /// Solves the study of an edited scenario (on the worker, if there is one),
+    /// with the ligaments cut here applied to every condition.
+    fn solve(&mut self, mut scenario: Scenario) {
         for c in &mut scenario.conditions {
             c.cut = c.cut.union(self.extra_cuts);
+        }
+        if let Some(worker) = &mut self.worker {
+            // The controls show the edit at once; its results follow.
+            worker.submit(scenario.clone());
+            self.scenario = scenario;
+            return;
         }
         let started = Instant::now();
         self.study = scenario.run_study();
@@ -470,6 +510,30 @@ mod tests {
                     .all(|e| e.ligament_tensions[Ligament::Mcl.index()] == 0.0)
             );
         }
+    }
+
+    #[test]
+    fn background_solves_arrive_and_match_the_foreground() {
+        let mut fg = app();
+        let mut bg = app();
+        bg.solve_in_background();
+        for a in [&mut fg, &mut bg] {
+            a.control = 7; // plateau slope
+            a.update(Action::Increase);
+            a.update(Action::Increase);
+        }
+        assert_eq!(
+            bg.control_value(Control::Slope),
+            "9.0°",
+            "controls show the edit at once"
+        );
+        let started = Instant::now();
+        while bg.solving() {
+            assert!(started.elapsed() < Duration::from_secs(30), "no result");
+            std::thread::sleep(Duration::from_millis(2));
+            bg.receive_results();
+        }
+        assert_eq!(bg.study, fg.study);
     }
 
     #[test]

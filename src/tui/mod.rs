@@ -6,6 +6,7 @@
 pub mod app;
 pub mod keymap;
 pub mod view;
+pub mod worker;
 
 use std::io;
 use std::path::{Path, PathBuf};
