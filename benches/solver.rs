@@ -53,5 +53,38 @@ fn whole_study(c: &mut Criterion) {
     c.bench_function("study/all-cores", |b| b.iter(|| s.run_study()));
 }
 
-criterion_group!(benches, one_sample, one_cycle, whole_study);
+/// What the interface does on a keypress: re-solve the whole study and draw a
+/// 160×48 frame.
+fn resolve_and_frame(c: &mut Criterion) {
+    use kneesim::tui::app::App;
+    use kneesim::tui::keymap::Action;
+    use kneesim::tui::render_text;
+    use kneesim::tui::view::Theme;
+    let mut app = App::new(Scenario::embedded(), None);
+    app.control = 7; // the plateau slope
+    let theme = Theme {
+        color: true,
+        ascii: false,
+    };
+    let mut up = true;
+    c.bench_function("interface/re-solve-and-frame-160x48", |b| {
+        b.iter(|| {
+            app.update(if up {
+                Action::Increase
+            } else {
+                Action::Decrease
+            });
+            up = !up;
+            black_box(render_text(&app, 160, 48, theme))
+        })
+    });
+}
+
+criterion_group!(
+    benches,
+    one_sample,
+    one_cycle,
+    whole_study,
+    resolve_and_frame
+);
 criterion_main!(benches);

@@ -156,3 +156,43 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn export_and_save_write_new_files_that_load_back() {
+    let dir = std::env::temp_dir().join(format!("kneesim-tui-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut a = app();
+    // Edit: comp50 at 75%, and cut the MCL everywhere.
+    press(&mut a, "3<Down><Right><Right><Right><Right><Right>");
+    press(
+        &mut a,
+        "<Down><Down><Down><Down><Down><Down><Down><Down><Down><Down><Down><Right>",
+    );
+    let edited = a.study.clone();
+    for action in [
+        kneesim::tui::keymap::Action::Save,
+        kneesim::tui::keymap::Action::Save,
+        kneesim::tui::keymap::Action::Export,
+    ] {
+        apply(&mut a, action, Some(&dir));
+        assert!(
+            a.message
+                .as_deref()
+                .is_some_and(|m| m.contains("written to")),
+            "{:?}",
+            a.message
+        );
+    }
+    // Saving twice writes a second file: nothing is overwritten.
+    assert!(dir.join("kneesim-edited.toml").exists() && dir.join("kneesim-edited-2.toml").exists());
+    let reloaded = Scenario::load(&dir.join("kneesim-edited.toml")).unwrap();
+    assert_eq!(
+        reloaded.run_study(),
+        edited,
+        "the saved scenario loads back to the edited study"
+    );
+    let csv = std::fs::read_to_string(dir.join("kneesim-results.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 4 * 70);
+    assert!(csv.starts_with("condition,pct,"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
