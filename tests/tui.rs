@@ -196,3 +196,14 @@ fn export_and_save_write_new_files_that_load_back() {
     assert!(csv.starts_with("condition,pct,"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The README's keys table is the key map's help, line for line.
+#[test]
+fn readme_lists_every_key() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    for (keys, what) in kneesim::tui::keymap::help_lines() {
+        let row = format!("| {keys} | {what} |");
+        assert!(readme.contains(&row), "README lacks the row {row}");
+    }
+}
