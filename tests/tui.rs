@@ -69,8 +69,8 @@ fn knee_schematic_at_three_samples() {
     for sample in [2usize, 30, 55] {
         let mut a = app();
         a.cursor = sample - 1;
-        press(&mut a, "v");
-        snapshot!(format!("knee-sample-{sample}"), frame(&mut a, 100, 30));
+        // At 160×48 the knee has a panel of its own.
+        snapshot!(format!("knee-sample-{sample}"), frame(&mut a, 160, 48));
     }
 }
 
@@ -122,19 +122,16 @@ fn ligament_cut() {
     snapshot!("keys-cut-mcl", text);
 }
 
+/// Every size from 1×1 to 300×100 draws without panicking.
 #[test]
 fn no_size_panics() {
-    let a = app();
-    for width in 1..=300u16 {
-        for height in (1..=100u16).step_by(if width % 10 == 0 { 1 } else { 33 }) {
-            let _ = render_text(&a, width, height, THEME);
+    use rayon::prelude::*;
+    (1..=300u16).into_par_iter().for_each_init(app, |a, width| {
+        for height in 1..=100u16 {
+            let text = render_text(a, width, height, THEME);
+            assert_eq!(text.lines().count(), height as usize);
         }
-    }
-    for height in 1..=100u16 {
-        for width in [1u16, 79, 80, 81, 139, 140, 300] {
-            let _ = render_text(&a, width, height, THEME);
-        }
-    }
+    });
 }
 
 proptest! {

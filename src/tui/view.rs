@@ -406,7 +406,7 @@ fn draw_knee(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
         Marker::Braille
     };
     // Keep millimetres square: a cell is about twice as tall as it is wide.
-    let (y_lo, y_hi) = (-60.0, 100.0);
+    let (y_lo, y_hi) = (-45.0, 75.0);
     let cells = (
         area.width.saturating_sub(2).max(1) as f64,
         area.height.saturating_sub(2).max(1) as f64,
