@@ -204,3 +204,18 @@ fn readme_lists_every_key() {
         assert!(readme.contains(&row), "README lacks the row {row}");
     }
 }
+
+/// At 80×24 the readout still shows every output at the cursor.
+#[test]
+fn readout_shows_every_output_at_80x24() {
+    let mut a = app();
+    a.cursor = 19;
+    let text = frame(&mut a, 80, 24);
+    for label in [
+        "knee ", "ATT ", "target ", "X0 ", "Y0 ", "aH ", "min ", "FH ", "aQ ", "FQ ", "tendon ",
+        "TF ", "PF ", "aACL ", "pACL ", "aPCL ", "pPCL ", "MCL ", "LCL ", "caps ", "TF@ ", "PF@ ",
+        "res ",
+    ] {
+        assert!(text.contains(label), "{label:?} missing:\n{text}");
+    }
+}

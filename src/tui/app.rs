@@ -161,6 +161,9 @@ pub struct App {
     /// The last thing to tell the user (a file written, an edit refused).
     pub message: Option<String>,
     pub quit: bool,
+    /// Edits not yet saved, and whether the user was told so on a quit.
+    pub unsaved: bool,
+    quit_warned: bool,
     /// Solving off the input thread, in the interactive interface.
     worker: Option<Worker>,
     /// Which edit the shown results answer.
@@ -195,6 +198,8 @@ impl App {
             help: false,
             message: None,
             quit: false,
+            unsaved: false,
+            quit_warned: false,
             worker: None,
             shown: 0,
         }
@@ -278,9 +283,17 @@ impl App {
     /// Applies one action.
     pub fn update(&mut self, action: Action) {
         self.message = None;
+        if action != Action::Quit {
+            self.quit_warned = false;
+        }
         let controls = Control::all();
         match action {
-            Action::Quit => self.quit = true,
+            Action::Quit if self.unsaved && !self.quit_warned => {
+                self.quit_warned = true;
+                self.message =
+                    Some("unsaved edits: s saves them, q again quits without saving".into());
+            }
+            Action::Quit | Action::ForceQuit => self.quit = true,
             Action::ToggleHelp => self.help = !self.help,
             Action::FocusNext | Action::FocusPrevious => {
                 self.focus = match self.focus {
@@ -332,6 +345,7 @@ impl App {
             Action::Reset => {
                 self.doc = self.original.document();
                 self.extra_cuts = LigamentSet::EMPTY;
+                self.unsaved = false;
                 self.reload();
                 self.message = Some("reset to the scenario's values".into());
             }
@@ -396,6 +410,7 @@ impl App {
                 } else {
                     self.extra_cuts.with(l)
                 };
+                self.unsaved = true;
                 self.reload();
             }
             _ => {}
@@ -418,7 +433,10 @@ impl App {
             }
         }
         match self.doc.load(self.dir.as_deref()) {
-            Ok(scenario) => self.solve(scenario),
+            Ok(scenario) => {
+                self.unsaved = true;
+                self.solve(scenario);
+            }
             Err(e) => {
                 self.doc = before;
                 self.message = Some(format!("not applied: {}", e.message));
@@ -534,6 +552,25 @@ mod tests {
             bg.receive_results();
         }
         assert_eq!(bg.study, fg.study);
+    }
+
+    #[test]
+    fn quitting_with_unsaved_edits_asks_once() {
+        let mut a = app();
+        a.update(Action::Quit);
+        assert!(a.quit, "nothing to lose: quits at once");
+        let mut a = app();
+        a.control = 7;
+        a.update(Action::Increase);
+        a.update(Action::Quit);
+        assert!(!a.quit && a.message.as_deref().is_some_and(|m| m.contains("unsaved")));
+        a.update(Action::Quit);
+        assert!(a.quit);
+        let mut a = app();
+        a.control = 7;
+        a.update(Action::Increase);
+        a.update(Action::ForceQuit);
+        assert!(a.quit, "Ctrl-C quits at once");
     }
 
     #[test]

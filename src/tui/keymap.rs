@@ -6,7 +6,10 @@ use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 /// Everything a key can ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Action {
+    /// Quit, asking once first if there are unsaved edits.
     Quit,
+    /// Quit at once.
+    ForceQuit,
     ToggleHelp,
     FocusNext,
     FocusPrevious,

@@ -94,7 +94,10 @@ pub fn apply(app: &mut App, action: Action, out_dir: Option<&Path>) {
         (Action::Save, Some(dir)) => {
             app.update(action);
             app.message = Some(match save(app, dir) {
-                Ok(path) => format!("scenario written to {}", path.display()),
+                Ok(path) => {
+                    app.unsaved = false;
+                    format!("scenario written to {}", path.display())
+                }
                 Err(e) => format!("save failed: {e}"),
             });
         }

@@ -74,7 +74,7 @@ pub fn draw(frame: &mut Frame, app: &App, theme: Theme) {
     draw_controls(frame, controls, app, theme);
     let large = area.width >= 140 && area.height >= 40;
     let [plot, lower] = Layout::vertical([
-        Constraint::Percentage(if large { 55 } else { 62 }),
+        Constraint::Percentage(if large { 55 } else { 52 }),
         Constraint::Fill(1),
     ])
     .areas(right);
@@ -184,7 +184,11 @@ fn series(app: &App) -> Vec<Series> {
         let c = &app.study.conditions[app.condition];
         for l in Ligament::ALL.into_iter().filter(|l| !c.cut.contains(*l)) {
             out.push(Series {
-                name: l.label().to_string(),
+                name: if l == Ligament::Capsule {
+                    "capsule".to_string()
+                } else {
+                    l.label().to_string()
+                },
                 points: curve(&c.samples, &|s| {
                     s.equilibrium.map(|e| e.ligament_forces[l.index()].x)
                 }),
@@ -310,8 +314,22 @@ fn draw_plot(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
             app.study.conditions[app.condition].name.clone()
         }
     );
+    // A key of markers in the lower border, for when the legend has no room.
+    let glyph = |n: usize| match theme.marker(n) {
+        Marker::Custom(c) => c,
+        _ => '⠿',
+    };
+    let mut block = pane(title, app.focus == Focus::Plot);
+    if series.len() > 1 {
+        let key: Vec<String> = series
+            .iter()
+            .enumerate()
+            .map(|(n, s)| format!("{} {}", glyph(n), s.name))
+            .collect();
+        block = block.title_bottom(format!(" {} ", key.join(" ")));
+    }
     let chart = Chart::new(datasets)
-        .block(pane(title, app.focus == Focus::Plot))
+        .block(block)
         .x_axis(
             Axis::default()
                 .title("% of gait cycle")
@@ -323,7 +341,7 @@ fn draw_plot(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
             axis_number(0.5 * (y[0] + y[1])),
             axis_number(y[1]),
         ]))
-        .hidden_legend_constraints((Constraint::Percentage(50), Constraint::Percentage(60)));
+        .hidden_legend_constraints((Constraint::Percentage(60), Constraint::Percentage(95)));
     frame.render_widget(chart, area);
 }
 
@@ -341,35 +359,113 @@ fn draw_readout(frame: &mut Frame, area: Rect, app: &App) {
             None => "infeasible".to_string(),
         },
     };
-    let inner_width = area.width.saturating_sub(2) as usize;
-    // Each cell is a label and a value; labels shrink in a narrow panel.
-    let label_width = inner_width.saturating_sub(11).min(34);
-    let cells: Vec<String> = report::columns()
-        .iter()
-        .filter(|c| c.name != "pct")
-        .map(|c| {
-            let v = c.value(s).map_or("—".to_string(), |v| {
-                if c.name == "residual" {
-                    format!("{v:.1e}")
-                } else {
-                    format!("{v:.2}")
-                }
-            });
-            let label: String = summary::label(&c.name).chars().take(label_width).collect();
-            format!("{label:<label_width$} {v:>10}")
-        })
-        .collect();
-    let per_line = (inner_width / (label_width + 13)).max(1);
-    let mut lines = vec![Line::from(format!("{}% of cycle · {status}", s.pct))];
-    for chunk in cells.chunks(per_line) {
-        lines.push(Line::from(chunk.join("  ")));
-    }
     let title = format!(
         " {} at sample {} (v: next panel) ",
         app.study.conditions[app.condition].name,
         app.cursor + 1
     );
+    let inner = (
+        area.width.saturating_sub(2) as usize,
+        area.height.saturating_sub(2) as usize,
+    );
+    let columns = report::columns();
+    let shown: Vec<_> = columns.iter().filter(|c| c.name != "pct").collect();
+    let text = |c: &report::Column| {
+        c.value(s).map_or("—".to_string(), |v| {
+            if c.name == "residual" {
+                format!("{v:.1e}")
+            } else {
+                format!("{v:.2}")
+            }
+        })
+    };
+    let mut lines = vec![Line::from(format!("{}% of cycle · {status}", s.pct))];
+    // One labelled value per cell where there is room for them all; else every
+    // value in a compact form (column names, several to a line), so nothing is
+    // left out at 80×24.
+    let label_width = inner.0.saturating_sub(11).min(34);
+    let per_line = (inner.0 / (label_width + 13)).max(1);
+    if shown.len().div_ceil(per_line) < inner.1 {
+        let cells: Vec<String> = shown
+            .iter()
+            .map(|c| {
+                let label: String = summary::label(&c.name).chars().take(label_width).collect();
+                format!("{label:<label_width$} {:>10}", text(c))
+            })
+            .collect();
+        lines.extend(
+            cells
+                .chunks(per_line)
+                .map(|chunk| Line::from(chunk.join("  "))),
+        );
+    } else {
+        let mut line = String::new();
+        for cell in compact_cells(s) {
+            if !line.is_empty() && line.chars().count() + 2 + cell.chars().count() > inner.0 {
+                lines.push(Line::from(std::mem::take(&mut line)));
+            }
+            if !line.is_empty() {
+                line.push_str("  ");
+            }
+            line.push_str(&cell);
+        }
+        lines.push(Line::from(line));
+    }
     frame.render_widget(Paragraph::new(lines).block(pane(title, false)), area);
+}
+
+/// Every output at a sample in short form: `ATT 7.99`, `aACL 356/-115` (tension
+/// and AP component), `TF@ 3.7,0.5` (contact point, mm).
+fn compact_cells(s: &SampleSolution) -> Vec<String> {
+    let num = |v: Option<f64>, decimals: usize| {
+        v.filter(|v| v.is_finite())
+            .map_or("—".to_string(), |v| format!("{v:.decimals$}"))
+    };
+    let eq = s.equilibrium;
+    let get = |f: &dyn Fn(&crate::solver::Equilibrium) -> f64| eq.as_ref().map(f);
+    let mut cells = vec![
+        format!("knee {}°", num(Some(s.flexion_deg), 1)),
+        format!("ATT {} mm", num(get(&|e| e.att), 2)),
+        format!("target {}", num(s.att_target, 2)),
+        format!("X0 {}", num(get(&|e| e.x0), 2)),
+        format!("Y0 {}", num(get(&|e| e.y0), 2)),
+        format!("aH {}", num(Some(s.activation), 3)),
+        format!("min {}", num(s.min_activation, 3)),
+        format!("FH {} N", num(get(&|e| e.hamstring_force), 0)),
+        format!("aQ {}", num(get(&|e| e.quadriceps_activation), 3)),
+        format!("FQ {} N", num(get(&|e| e.quadriceps_force), 0)),
+        format!("tendon {} N", num(get(&|e| e.tendon_tension), 0)),
+        format!("TF {} N", num(get(&|e| e.tf_contact_force), 0)),
+        format!("PF {} N", num(get(&|e| e.pf_contact_force), 0)),
+    ];
+    for l in Ligament::ALL {
+        let i = l.index();
+        let name = if l == Ligament::Capsule {
+            "caps"
+        } else {
+            l.label()
+        };
+        cells.push(format!(
+            "{name} {}/{}",
+            num(get(&|e| e.ligament_tensions[i]), 0),
+            num(get(&|e| e.ligament_forces[i].x), 0)
+        ));
+    }
+    cells.push(format!(
+        "TF@ {},{}",
+        num(get(&|e| e.tf_contact_point.x), 1),
+        num(get(&|e| e.tf_contact_point.y), 1)
+    ));
+    cells.push(format!(
+        "PF@ {},{}",
+        num(get(&|e| e.patella.contact.x), 1),
+        num(get(&|e| e.patella.contact.y), 1)
+    ));
+    cells.push(format!(
+        "res {}",
+        eq.map_or("—".to_string(), |e| format!("{:.0e}", e.residual()))
+    ));
+    cells
 }
 
 fn draw_peaks(frame: &mut Frame, area: Rect, app: &App) {
