@@ -263,36 +263,31 @@ fn draw_plot(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
         Marker::Braille
     };
     if !toe_off.is_empty() {
-        datasets.push(
-            Dataset::default()
-                .name("toe-off")
-                .marker(line_marker)
-                .graph_type(GraphType::Line)
-                .style(theme.fg(Color::DarkGray))
-                .data(&toe_off),
-        );
+        datasets.push(reference_line(
+            Some("toe-off"),
+            line_marker,
+            theme.fg(Color::DarkGray),
+            &toe_off,
+        ));
     }
-    datasets.push(
-        Dataset::default()
-            .marker(line_marker)
-            .graph_type(GraphType::Line)
-            .style(theme.fg(Color::Gray))
-            .data(&cursor),
-    );
+    datasets.push(reference_line(
+        None,
+        line_marker,
+        theme.fg(Color::Gray),
+        &cursor,
+    ));
     if activation_plot {
         let dash = if theme.ascii {
             Marker::Custom('-')
         } else {
             Marker::Braille
         };
-        datasets.push(
-            Dataset::default()
-                .name("1 × MIF")
-                .marker(dash)
-                .graph_type(GraphType::Line)
-                .style(theme.fg(Color::DarkGray))
-                .data(&full),
-        );
+        datasets.push(reference_line(
+            Some("1 × MIF"),
+            dash,
+            theme.fg(Color::DarkGray),
+            &full,
+        ));
     }
     // The selected (or first) series last, so it is drawn on top.
     for (n, s) in series.iter().enumerate().rev() {
@@ -343,6 +338,24 @@ fn draw_plot(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
         ]))
         .hidden_legend_constraints((Constraint::Percentage(60), Constraint::Percentage(95)));
     frame.render_widget(chart, area);
+}
+
+/// A straight reference line on the plot (toe-off, the cursor, 1 × MIF).
+fn reference_line<'a>(
+    name: Option<&'static str>,
+    marker: Marker,
+    style: Style,
+    data: &'a [(f64, f64)],
+) -> Dataset<'a> {
+    let line = Dataset::default()
+        .marker(marker)
+        .graph_type(GraphType::Line)
+        .style(style)
+        .data(data);
+    match name {
+        Some(n) => line.name(n),
+        None => line,
+    }
 }
 
 fn selected_sample(app: &App) -> &SampleSolution {
