@@ -81,10 +81,7 @@ pub fn problems<'a>(
     loads: &[KneeLoads],
     cut: LigamentSet,
 ) -> Vec<SampleProblem<'a>> {
-    loads
-        .iter()
-        .map(|l| SampleProblem::new(model, *l, cut))
-        .collect()
+    problems_sharing(&geometries(model, loads), cut)
 }
 
 /// Solves every sample with the hamstring activation `activation[i]`.

@@ -126,6 +126,14 @@ impl Levers {
     }
 }
 
+impl PoseBase {
+    /// `(H0, H1)` once a knee's ligaments add the force `sum` with moment
+    /// `moment` about P.
+    pub(super) fn residual_parts(&self, sum: Vec2, moment: f64) -> (f64, f64) {
+        (self.h_loads + self.levers.h(-sum, moment), self.h1)
+    }
+}
+
 impl<'a> SampleGeometry<'a> {
     pub fn new(model: &'a KneeModel, loads: KneeLoads) -> Self {
         let p = &model.params;

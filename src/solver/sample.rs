@@ -135,14 +135,14 @@ impl<'a> SampleProblem<'a> {
     /// `(H0, H1)` of this knee at a pose base.
     fn residual_parts(&self, base: &PoseBase) -> (f64, f64) {
         let (_, _, sum, moment) = self.ligament_forces(base.origin);
-        (base.h_loads + base.levers.h(-sum, moment), base.h1)
+        base.residual_parts(sum, moment)
     }
 
     fn pose(&self, x0: f64, inner: Inner<'_>) -> Option<Pose> {
         let base = self.geometry.pose_base(x0, inner)?;
         let (ligament_forces, ligament_tensions, sum, moment) = self.ligament_forces(base.origin);
         Some(Pose {
-            residual_parts: (base.h_loads + base.levers.h(-sum, moment), base.h1),
+            residual_parts: base.residual_parts(sum, moment),
             base,
             ligament_forces,
             ligament_tensions,
