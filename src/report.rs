@@ -89,18 +89,41 @@ pub fn columns() -> Vec<Column> {
 
 /// Writes the samples as CSV: a header row, then one row per sample.
 pub fn write_csv(out: impl Write, samples: &[SampleSolution]) -> std::io::Result<()> {
+    write_rows(out, None, &[("", samples)])
+}
+
+/// Writes several conditions' samples as one CSV, with a leading `condition`
+/// column naming each row's condition.
+pub fn write_conditions_csv(
+    out: impl Write,
+    conditions: &[(&str, &[SampleSolution])],
+) -> std::io::Result<()> {
+    write_rows(out, Some("condition"), conditions)
+}
+
+/// The header, then a row per sample, each led by its group's label when
+/// `label` names a leading column.
+fn write_rows(
+    out: impl Write,
+    label: Option<&str>,
+    groups: &[(&str, &[SampleSolution])],
+) -> std::io::Result<()> {
     let cols = columns();
     let mut w = csv::Writer::from_writer(out);
-    let mut header: Vec<&str> = cols.iter().map(|c| c.name.as_str()).collect();
+    let mut header: Vec<&str> = label.into_iter().collect();
+    header.extend(cols.iter().map(|c| c.name.as_str()));
     header.push("status");
     w.write_record(&header)?;
-    for s in samples {
-        let mut row: Vec<String> = cols
-            .iter()
-            .map(|c| c.value(s).map(format_number).unwrap_or_default())
-            .collect();
-        row.push(s.status.name().to_string());
-        w.write_record(&row)?;
+    for (group, samples) in groups {
+        for s in *samples {
+            let mut row: Vec<String> = label.map(|_| group.to_string()).into_iter().collect();
+            row.extend(
+                cols.iter()
+                    .map(|c| c.value(s).map(format_number).unwrap_or_default()),
+            );
+            row.push(s.status.name().to_string());
+            w.write_record(&row)?;
+        }
     }
     w.flush()?;
     Ok(())

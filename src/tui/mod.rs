@@ -121,21 +121,14 @@ fn fresh_path(dir: &Path, stem: &str, ext: &str) -> PathBuf {
 /// Every condition's per-sample results, one CSV with a `condition` column.
 fn export(app: &App, dir: &Path) -> io::Result<PathBuf> {
     let path = fresh_path(dir, "kneesim-results", "csv");
-    let mut out = String::new();
-    for (i, c) in app.study.conditions.iter().enumerate() {
-        let mut rows = Vec::new();
-        crate::report::write_csv(&mut rows, &c.samples)?;
-        let text = String::from_utf8(rows).expect("CSV output is UTF-8");
-        for (n, line) in text.lines().enumerate() {
-            if n == 0 {
-                if i == 0 {
-                    out.push_str(&format!("condition,{line}\n"));
-                }
-            } else {
-                out.push_str(&format!("{},{line}\n", c.name));
-            }
-        }
-    }
+    let groups: Vec<(&str, &[crate::solver::SampleSolution])> = app
+        .study
+        .conditions
+        .iter()
+        .map(|c| (c.name.as_str(), c.samples.as_slice()))
+        .collect();
+    let mut out = Vec::new();
+    crate::report::write_conditions_csv(&mut out, &groups)?;
     std::fs::write(&path, out)?;
     Ok(path)
 }
