@@ -82,6 +82,8 @@ pub fn columns() -> Vec<Column> {
         Column::solved("tf_contact_y_mm", |e| e.tf_contact_point.y),
         Column::solved("pf_contact_x_mm", |e| e.patella.contact.x),
         Column::solved("pf_contact_y_mm", |e| e.patella.contact.y),
+        Column::solved("hamstring_angle_deg", |e| e.hamstring_angle_deg()),
+        Column::solved("tendon_angle_deg", |e| e.tendon_angle_deg()),
         Column::solved("residual", |e| e.residual()),
     ]);
     cols

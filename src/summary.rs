@@ -203,6 +203,8 @@ pub fn label(column: &str) -> String {
         ("tf_contact_y_mm", "TF contact y (mm)"),
         ("pf_contact_x_mm", "PF contact x (mm)"),
         ("pf_contact_y_mm", "PF contact y (mm)"),
+        ("hamstring_angle_deg", "hamstring line vs tibia (°)"),
+        ("tendon_angle_deg", "patellar tendon vs tibia (°)"),
     ];
     if let Some((_, l)) = known.iter().find(|(k, _)| *k == column) {
         return l.to_string();

@@ -57,7 +57,17 @@ fn compare(reference_file: &str, cut: LigamentSet) {
     for row in 0..reference.rows.len() {
         for column in report::columns().iter().map(|c| c.name.as_str()) {
             // The activation searches' columns are compared below.
-            if ["residual", "min_hamstring_activation", "att_target_mm"].contains(&column) {
+            // The diagnostics (docs/model.md §7) are kneesim's own, not the
+            // reference's.
+            if [
+                "residual",
+                "min_hamstring_activation",
+                "att_target_mm",
+                "hamstring_angle_deg",
+                "tendon_angle_deg",
+            ]
+            .contains(&column)
+            {
                 continue;
             }
             let (a, b) = (ours.number(row, column), reference.number(row, column));

@@ -244,6 +244,7 @@ impl<'a> SampleProblem<'a> {
             hamstring_force: activation * self.geometry.model.hamstring_total_mif,
             hamstring_forces,
             hamstring_paths: t.base.hamstring_paths,
+            hamstring_line: t.base.hamstring_force_per_activation.normalize(),
             quadriceps_force: quadriceps,
             quadriceps_activation: quadriceps / self.geometry.model.quadriceps_total_mif,
             tendon_tension: tension,

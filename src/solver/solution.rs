@@ -110,6 +110,10 @@ pub struct Equilibrium {
     /// Each unit's force vector on the tibia, and its path.
     pub hamstring_forces: [Vec2; 2],
     pub hamstring_paths: [HamstringPath; 2],
+    /// The unit direction of the hamstrings' resultant pull on the tibia
+    /// (MIF-weighted sum of the units' lines of action), defined at any
+    /// activation.
+    pub hamstring_line: Vec2,
     pub quadriceps_force: f64,
     pub quadriceps_activation: f64,
     pub tendon_tension: f64,
@@ -126,6 +130,23 @@ pub struct Equilibrium {
 }
 
 impl Equilibrium {
+    /// The hamstrings' line of action relative to the tibial axis (degrees):
+    /// 0 along the axis, positive when it pulls the tibia posteriorly
+    /// (docs/model.md §7).
+    pub fn hamstring_angle_deg(&self) -> f64 {
+        (-self.hamstring_line.x)
+            .atan2(self.hamstring_line.y)
+            .to_degrees()
+    }
+
+    /// The patellar tendon relative to the tibial axis (degrees): positive when
+    /// it runs anteriorly from the tuberosity to the patella, so that its pull
+    /// draws the tibia forward (docs/model.md §7).
+    pub fn tendon_angle_deg(&self) -> f64 {
+        let u = self.patella.tendon_dir;
+        u.x.atan2(u.y).to_degrees()
+    }
+
     /// The largest relative residual.
     pub fn residual(&self) -> f64 {
         self.residuals.iter().fold(0.0, |m, r| m.max(r.abs()))

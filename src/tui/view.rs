@@ -475,6 +475,11 @@ fn compact_cells(s: &SampleSolution) -> Vec<String> {
         num(get(&|e| e.patella.contact.y), 1)
     ));
     cells.push(format!(
+        "ham∠ {}°",
+        num(get(&|e| e.hamstring_angle_deg()), 0)
+    ));
+    cells.push(format!("PT∠ {}°", num(get(&|e| e.tendon_angle_deg()), 0)));
+    cells.push(format!(
         "res {}",
         eq.map_or("—".to_string(), |e| format!("{:.0e}", e.residual()))
     ));
