@@ -30,6 +30,16 @@ pub enum EditError {
         "`{path}`: malformed path (expected names separated by `.`, each with an optional `[index]`)"
     )]
     BadPath { path: String },
+    #[error("`{path}`: {text:?} is not a TOML value")]
+    NotAValue { path: String, text: String },
+    #[error("`{path}`: expected a {expected}, found {text:?}")]
+    WrongKind {
+        path: String,
+        expected: &'static str,
+        text: String,
+    },
+    #[error("`{path}`: not a string")]
+    NotAString { path: String },
     #[error("`{path}`: {value} is not a finite number")]
     NotFinite { path: String, value: String },
 }
@@ -193,18 +203,100 @@ impl ScenarioDocument {
         *target = Value::from(value);
         *target.decor_mut() = decor;
         if let Some(c) = comment {
-            // The comment goes at the end of the line, lined up like the file's
-            // own comment where there was one.
-            let line = self.value_mut(path, true)?.decor_mut();
-            let pad = line
-                .suffix()
-                .and_then(|s| s.as_str())
-                .map(|s| s.len() - s.trim_start().len())
-                .filter(|n| *n > 0)
-                .unwrap_or(2);
-            line.set_suffix(format!("{}# {c}", " ".repeat(pad)));
+            self.set_comment(path, c)?;
         }
         Ok(())
+    }
+
+    /// Replaces the comment at the end of `path`'s line, lined up like the
+    /// file's own comment where there was one.
+    pub fn set_comment(&mut self, path: &str, comment: &str) -> Result<(), EditError> {
+        let line = self.value_mut(path, true)?.decor_mut();
+        let pad = line
+            .suffix()
+            .and_then(|s| s.as_str())
+            .map(|s| s.len() - s.trim_start().len())
+            .filter(|n| *n > 0)
+            .unwrap_or(2);
+        line.set_suffix(format!("{}# {comment}", " ".repeat(pad)));
+        Ok(())
+    }
+
+    /// Replaces the string at `path` (such as `scenario.name`), keeping the
+    /// comments around it.
+    pub fn set_string(&mut self, path: &str, value: &str) -> Result<(), EditError> {
+        let target = self.value_mut(path, false)?;
+        if !matches!(target, Value::String(_)) {
+            return Err(EditError::NotAString {
+                path: path.to_string(),
+            });
+        }
+        let decor = target.decor().clone();
+        *target = Value::from(value);
+        *target.decor_mut() = decor;
+        Ok(())
+    }
+
+    /// Replaces the value at `path` with `text` read as a TOML value (a
+    /// number, boolean, string or array), keeping the comments around it; the
+    /// new value must be of the same kind as the old.
+    pub fn set_value(&mut self, path: &str, text: &str) -> Result<(), EditError> {
+        let value: Value = text.trim().parse().map_err(|_| EditError::NotAValue {
+            path: path.to_string(),
+            text: text.to_string(),
+        })?;
+        let target = self.value_mut(path, false)?;
+        let kind = |v: &Value| match v {
+            Value::Integer(_) | Value::Float(_) => "number",
+            Value::String(_) => "string",
+            Value::Boolean(_) => "boolean",
+            Value::Array(_) => "array",
+            Value::InlineTable(_) => "table",
+            Value::Datetime(_) => "date",
+        };
+        if kind(target) != kind(&value) {
+            return Err(EditError::WrongKind {
+                path: path.to_string(),
+                expected: kind(target),
+                text: text.to_string(),
+            });
+        }
+        let decor = target.decor().clone();
+        *target = value;
+        *target.decor_mut() = decor;
+        Ok(())
+    }
+
+    /// Puts comment lines at the top of the file, before its own.
+    pub fn prepend_comment(&mut self, lines: &[String]) {
+        let mut header: String = lines.iter().map(|l| format!("# {l}\n")).collect();
+        header = header.replace("# \n", "#\n");
+        let table = self.doc.as_table_mut();
+        // The file's leading comments belong to its first table's header.
+        let first = table.iter().next().map(|(k, _)| k.to_string());
+        match first
+            .and_then(|k| table.get_mut(&k))
+            .and_then(Item::as_table_mut)
+        {
+            Some(t) => {
+                let own = t
+                    .decor()
+                    .prefix()
+                    .and_then(|p| p.as_str())
+                    .unwrap_or("")
+                    .to_string();
+                t.decor_mut().set_prefix(format!("{header}{own}"));
+            }
+            None => {
+                let own = table
+                    .decor()
+                    .prefix()
+                    .and_then(|p| p.as_str())
+                    .unwrap_or("")
+                    .to_string();
+                table.decor_mut().set_prefix(format!("{header}{own}"));
+            }
+        }
     }
 
     /// Makes condition `index`'s knee the healthy knee with `cut` removed.

@@ -6,6 +6,7 @@
 //! binary adds the command line and the report writers.
 
 pub mod activation;
+pub mod calibrate;
 pub mod edit;
 pub mod error;
 pub mod gait;

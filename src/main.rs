@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
+use kneesim::calibrate::{self, Calibration, Progress, SearchOptions, TargetSet};
 use kneesim::report;
 use kneesim::scenario::Scenario;
 use kneesim::solver::Status;
@@ -36,6 +37,9 @@ enum Command {
     Solve(SolveArgs),
     /// Run every condition of the study and print the peaks of every output.
     Study(StudyArgs),
+    /// Fit the scenario's free parameters (its [calibration] table) to target
+    /// figures, and write the fitted scenario.
+    Calibrate(CalibrateArgs),
 }
 
 #[derive(clap::Args, Default)]
@@ -125,6 +129,44 @@ struct StudyArgs {
     out: Option<PathBuf>,
 }
 
+#[derive(clap::Args)]
+struct CalibrateArgs {
+    /// Scenario file (TOML) with a [calibration] table; default: the embedded
+    /// published study.
+    #[arg(long, value_name = "FILE")]
+    scenario: Option<PathBuf>,
+    /// Target file (TOML), such as scenarios/targets/paper-healthy.toml.
+    #[arg(long, value_name = "FILE")]
+    targets: PathBuf,
+    /// Where to write the fitted scenario; default: beside the scenario, named
+    /// NAME-calibrated.toml. An existing file is kept unless --force is given.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+    /// Replace the output file if it exists.
+    #[arg(long)]
+    force: bool,
+    /// Change a value of the scenario before fitting, such as
+    /// `activation.normal.periodic=true` (repeatable; recorded in the output).
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    set: Vec<String>,
+    /// Seeds the random starting points: the same seed gives the same fit.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    seed: u64,
+    /// Independent starts of the search (the first is the scenario's values).
+    #[arg(long, value_name = "N", default_value_t = SearchOptions::default().starts as u64, value_parser = clap::value_parser!(u64).range(1..=1000))]
+    starts: u64,
+    /// Nelder–Mead iterations per start (each start runs twice).
+    #[arg(long, value_name = "N", default_value_t = SearchOptions::default().iterations, value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    iterations: u64,
+    /// The fitted scenario's `scenario.name`; default: the scenario's.
+    #[arg(long, value_name = "NAME")]
+    name: Option<String>,
+    /// The fitted scenario's `scenario.description`; default: the scenario's,
+    /// with what it was fitted to.
+    #[arg(long, value_name = "TEXT")]
+    description: Option<String>,
+}
+
 #[derive(Clone, Copy, ValueEnum)]
 enum SampleFormat {
     Csv,
@@ -157,6 +199,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Solve(args)) => solve(&args),
         Some(Command::Study(args)) => study(&args),
+        Some(Command::Calibrate(args)) => calibrate(&args),
         Some(Command::Render(args)) => render(&args),
         Some(Command::Tui(args)) => tui(&args),
         None => tui(&TuiArgs::default()),
@@ -369,4 +412,172 @@ fn summary_line(scenario: &Scenario, result: &ConditionResult) -> String {
         line += &format!(" — infeasible at {}", infeasible.join(", "));
     }
     line
+}
+
+fn calibrate(args: &CalibrateArgs) -> Result<(), String> {
+    let mut scenario = load_scenario(args.scenario.as_ref())?;
+    if !args.set.is_empty() {
+        let mut doc = scenario.document();
+        for change in &args.set {
+            let (path, value) = change
+                .split_once('=')
+                .ok_or_else(|| format!("--set {change:?}: expected PATH=VALUE"))?;
+            let path = path.trim();
+            doc.set_value(path, value)
+                .and_then(|()| {
+                    doc.set_comment(
+                        path,
+                        &format!("set for this calibration (--set {path}={})", value.trim()),
+                    )
+                })
+                .map_err(|e| format!("--set: {e}"))?;
+        }
+        scenario = scenario
+            .reparse(&doc.to_string())
+            .map_err(|e| format!("after --set: {e}"))?;
+    }
+    let targets = TargetSet::load(&args.targets).map_err(|e| e.to_string())?;
+    let out = match &args.out {
+        Some(path) => path.clone(),
+        None => scenario_dir(args.scenario.as_ref())
+            .unwrap_or_default()
+            .join(format!("{}-calibrated.toml", scenario.name)),
+    };
+    if out.exists() && !args.force {
+        return Err(format!(
+            "{}: exists; give --force to replace it, or --out another file",
+            out.display()
+        ));
+    }
+    let calibration = Calibration::new(scenario, targets).map_err(|e| e.to_string())?;
+    let options = SearchOptions {
+        starts: args.starts as usize,
+        iterations: args.iterations,
+        seed: args.seed,
+        ..SearchOptions::default()
+    };
+    let start = calibration
+        .evaluate(&calibration.initial_values())
+        .ok_or("the scenario's own values are rejected: see the warnings")?;
+    eprintln!(
+        "kneesim: calibrating {} free parameters of {} to {} targets of {} ({} starts, seed {})",
+        calibration.parameters.len(),
+        calibration.scenario().source,
+        calibration.targets.targets.len(),
+        calibration.targets.file,
+        options.starts,
+        options.seed
+    );
+    eprintln!("kneesim: starting cost {:.5}", start.cost);
+
+    let progress = Progress::default();
+    let began = std::time::Instant::now();
+    let done = std::sync::atomic::AtomicBool::new(false);
+    let result = std::thread::scope(|scope| {
+        let reporter = scope.spawn(|| report_progress(&progress, &done, began, options.starts));
+        let result = calibration.run(&options, &progress);
+        done.store(true, std::sync::atomic::Ordering::Relaxed);
+        let _ = reporter.join();
+        result
+    });
+    let elapsed = began.elapsed().as_secs_f64();
+
+    let fitted = calibration.rounded(&result.best);
+    let evaluation = calibration.evaluate(&fitted).ok_or(
+        "the fitted values are rejected by the scenario (a bound outside its valid range?)",
+    )?;
+    let source = args.targets.display().to_string();
+    let mut doc = calibration.fitted_document(&fitted, &source);
+    let base = calibration.scenario();
+    let name = args.name.clone().unwrap_or_else(|| base.name.clone());
+    let description = args.description.clone().unwrap_or_else(|| {
+        format!(
+            "{}; calibrated to {}",
+            base.description, calibration.targets.name
+        )
+    });
+    doc.set_string("scenario.name", &name)
+        .map_err(|e| e.to_string())?;
+    doc.set_string("scenario.description", &description)
+        .map_err(|e| e.to_string())?;
+    doc.prepend_comment(&[
+        format!(
+            "Written by `kneesim calibrate --scenario {}{} --targets {}{} --seed {} --starts {} --iterations {}`:",
+            base.source,
+            args.set.iter().map(|s| format!(" --set {s}")).collect::<String>(),
+            source,
+            args.name.as_ref().map(|n| format!(" --name {n}")).unwrap_or_default(),
+            options.seed,
+            options.starts,
+            options.iterations
+        ),
+        format!(
+            "the values commented `calibrated` were fitted to {}; everything else is as in {}.",
+            calibration.targets.name, base.source
+        ),
+        format!(
+            "Fit: cost {:.5} (started at {:.5}), {} evaluations.",
+            evaluation.cost, start.cost, result.evaluations
+        ),
+        String::new(),
+    ]);
+
+    println!(
+        "kneesim calibrate: {} → {} ({} evaluations, {elapsed:.1} s)",
+        base.source,
+        out.display(),
+        result.evaluations
+    );
+    println!();
+    print!("{}", calibrate::fit_table(&calibration, &evaluation));
+    println!();
+    print!("{}", calibrate::parameter_table(&calibration, &fitted));
+    std::fs::write(&out, doc.to_string())
+        .map_err(|e| format!("{}: cannot write: {e}", out.display()))?;
+    for c in &evaluation.study.conditions {
+        eprintln!("{}", summary_line(&evaluation.scenario, c));
+    }
+    Ok(())
+}
+
+/// Prints a progress line to standard error until `done`: every half second
+/// on a terminal (rewritten in place), every five seconds otherwise.
+fn report_progress(
+    progress: &Progress,
+    done: &std::sync::atomic::AtomicBool,
+    began: std::time::Instant,
+    starts: usize,
+) {
+    use std::io::IsTerminal;
+    let terminal = std::io::stderr().is_terminal();
+    let every = std::time::Duration::from_millis(if terminal { 500 } else { 5000 });
+    let tick = std::time::Duration::from_millis(50);
+    let mut last = std::time::Instant::now();
+    let line = || {
+        format!(
+            "kneesim: {} evaluations, best cost {}, {}/{starts} starts done, {:.1} s",
+            progress.evaluations(),
+            progress
+                .best()
+                .map_or("-".to_string(), |b| format!("{b:.5}")),
+            progress.starts_done(),
+            began.elapsed().as_secs_f64()
+        )
+    };
+    while !done.load(std::sync::atomic::Ordering::Relaxed) {
+        std::thread::sleep(tick);
+        if last.elapsed() >= every {
+            last = std::time::Instant::now();
+            if terminal {
+                eprint!("\r\x1b[2K{}", line());
+            } else {
+                eprintln!("{}", line());
+            }
+        }
+    }
+    if terminal {
+        eprintln!("\r\x1b[2K{}", line());
+    } else {
+        eprintln!("{}", line());
+    }
 }

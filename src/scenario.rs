@@ -11,6 +11,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use crate::activation::NormalActivation;
+use crate::calibrate::FreeParameter;
 use crate::error::{InputError, Location};
 use crate::gait::GaitCycle;
 use crate::geometry::{Ellipse, Vec2};
@@ -45,6 +46,9 @@ pub struct Scenario {
     pub normal_activation: NormalActivation,
     /// The study's conditions, in the file's order.
     pub conditions: Vec<Condition>,
+    /// The parameters a calibration may fit, with their bounds, in the file's
+    /// order (docs/model.md §10.2).
+    pub calibration: Vec<FreeParameter>,
     /// Things worth telling the user that do not stop the load.
     pub warnings: Vec<String>,
 }
@@ -81,6 +85,9 @@ struct RawScenario {
     ligaments: RawLigaments,
     activation: RawActivation,
     conditions: Vec<RawCondition>,
+    /// Free parameters of a calibration: dotted path → `[min, max]`.
+    #[serde(default)]
+    calibration: std::collections::BTreeMap<String, Point>,
 }
 
 #[derive(Deserialize)]
@@ -354,6 +361,58 @@ impl Checker<'_> {
 impl Checker<'_> {
     /// Validates the conditions: unique names, known ligaments, rules in range,
     /// compensation references that name uncompensated conditions.
+    /// The `[calibration]` table: every key a number of the scenario, every
+    /// value `[min, max]` with `min < max`; in the file's order.
+    fn calibration(
+        &self,
+        raw: &std::collections::BTreeMap<String, Point>,
+        warnings: &mut Vec<String>,
+    ) -> Result<Vec<FreeParameter>, InputError> {
+        if raw.is_empty() {
+            return Ok(Vec::new());
+        }
+        let mut doc = crate::edit::ScenarioDocument::parse(self.file, self.text)?;
+        let mut out = Vec::new();
+        for (path, bounds) in raw {
+            let field = format!("calibration.\"{path}\"");
+            let current = doc
+                .number(path)
+                .map_err(|e| self.error(bounds.span(), &field, e.to_string()))?;
+            if path.starts_with("calibration") {
+                return Err(self.error(
+                    bounds.span(),
+                    &field,
+                    "a calibration cannot fit its own bounds",
+                ));
+            }
+            let [min, max] = *bounds.get_ref();
+            if !(min.is_finite() && max.is_finite() && min < max) {
+                return Err(self.error(
+                    bounds.span(),
+                    &field,
+                    format!("expected [min, max] with min < max, found [{min}, {max}]"),
+                ));
+            }
+            if !(min..=max).contains(&current) {
+                warnings.push(format!(
+                    "{}: `{path}` = {current} is outside its calibration bounds [{min}, {max}]; a calibration starts from the nearest bound",
+                    Location::at_offset(self.file, self.text, bounds.span().start)
+                ));
+            }
+            out.push((
+                bounds.span().start,
+                FreeParameter {
+                    path: path.clone(),
+                    min,
+                    max,
+                    value: current,
+                },
+            ));
+        }
+        out.sort_by_key(|(offset, _)| *offset);
+        Ok(out.into_iter().map(|(_, p)| p).collect())
+    }
+
     fn conditions(&self, raw: &[RawCondition]) -> Result<Vec<Condition>, InputError> {
         if raw.is_empty() {
             return Err(InputError::new(
@@ -519,6 +578,22 @@ impl Scenario {
     /// Parses scenario text. `dir` is where relative gait paths are resolved;
     /// with `None` only the embedded gait data can be named.
     pub fn parse(file: &str, text: &str, dir: Option<&Path>) -> Result<Self, InputError> {
+        Self::parse_inner(file, text, dir, None)
+    }
+
+    /// Parses an edited version of this scenario's text that names the same
+    /// gait data, reusing the gait cycle already read (for a calibration's many
+    /// evaluations).
+    pub fn reparse(&self, text: &str) -> Result<Self, InputError> {
+        Self::parse_inner(&self.source, text, None, Some(self))
+    }
+
+    fn parse_inner(
+        file: &str,
+        text: &str,
+        dir: Option<&Path>,
+        same_gait_as: Option<&Scenario>,
+    ) -> Result<Self, InputError> {
         let raw: RawScenario = toml::from_str(text).map_err(|e| {
             let message = e.message().trim_end().to_string();
             match e.span() {
@@ -664,8 +739,19 @@ impl Scenario {
         }
 
         let conditions = ck.conditions(&raw.conditions)?;
+        let calibration = ck.calibration(&raw.calibration, &mut warnings)?;
         let gait_path = raw.scenario.gait.get_ref().clone();
-        let gait = load_gait(&ck, &raw.scenario.gait, dir)?;
+        let gait = match same_gait_as {
+            Some(base) if base.gait_path == gait_path => base.gait.clone(),
+            Some(_) => {
+                return Err(ck.error(
+                    raw.scenario.gait.span(),
+                    "scenario.gait",
+                    "an edited scenario must name the same gait data",
+                ));
+            }
+            None => load_gait(&ck, &raw.scenario.gait, dir)?,
+        };
 
         Ok(Self {
             name: raw.scenario.name,
@@ -677,6 +763,7 @@ impl Scenario {
             gait,
             normal_activation,
             conditions,
+            calibration,
             warnings,
         })
     }

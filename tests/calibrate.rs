@@ -1,0 +1,331 @@
+//! Calibration end to end: the fit recovers parameters it generated its own
+//! targets from, the command is reproducible, its errors are located, and the
+//! embedded default is exactly what the documented calibration writes.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use kneesim::calibrate::{Calibration, Penalties, Progress, SearchOptions, TargetKind, TargetSet};
+use kneesim::scenario::Scenario;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn kneesim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kneesim"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("kneesim runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The substitute scenario with `table` as its `[calibration]` table.
+fn substitute_with_calibration(table: &str) -> String {
+    let text = std::fs::read_to_string(root().join("scenarios/substitute.toml")).unwrap();
+    let head = text
+        .split("\n[calibration]")
+        .next()
+        .unwrap()
+        .trim_end_matches(|c| c != '\n');
+    // Drop the comment block that introduces the table.
+    let head = head
+        .rsplit_once("\n# The parameters a calibration may fit")
+        .map_or(head, |(h, _)| h);
+    format!("{head}\n[calibration]\n{table}")
+}
+
+fn published_targets() -> TargetSet {
+    TargetSet::load(&root().join("scenarios/targets/paper-healthy.toml")).unwrap()
+}
+
+#[test]
+fn the_fit_recovers_the_parameters_its_targets_came_from() {
+    let table = "\"condyle.centre-mm[0]\" = [0.0, 20.0]\n\
+                 \"ligaments.mcl.reference-strain\" = [-0.05, 0.08]\n\
+                 \"quadriceps.vasti.mif-n\" = [3000.0, 6000.0]\n";
+    let text = substitute_with_calibration(table);
+    let dir = root().join("scenarios");
+    let start = Scenario::parse("generated.toml", &text, Some(&dir)).unwrap();
+    assert_eq!(start.calibration.len(), 3);
+
+    // The "true" knee, and the targets it produces.
+    let truth = [11.0, 0.04, 4000.0];
+    let published = published_targets();
+    let generator = Calibration::new(start.clone(), published.clone()).unwrap();
+    let true_study = generator.evaluate(&truth).expect("valid values").study;
+    let mut targets = published.clone();
+    targets.targets = published
+        .targets
+        .iter()
+        .filter(|t| matches!(t.kind, TargetKind::Peak { .. }))
+        .filter_map(|t| t.measured_on(&true_study))
+        .collect();
+    assert!(
+        targets.targets.len() >= 6,
+        "{} targets",
+        targets.targets.len()
+    );
+    // Only the targets: the true knee's own infeasible samples are not errors.
+    targets.penalties = Penalties {
+        infeasible: 0.0,
+        unreachable: 0.0,
+    };
+
+    let calibration = Calibration::new(start, targets).unwrap();
+    let initial = calibration.initial_values();
+    assert_eq!(
+        initial,
+        vec![5.6, 0.0, 4723.0],
+        "starts from the substitute values"
+    );
+    assert!(calibration.cost(&initial) > 1e-2);
+    let options = SearchOptions {
+        starts: 2,
+        iterations: 300,
+        cost_tolerance: 1e-12,
+        ..SearchOptions::default()
+    };
+    let result = calibration.run(&options, &Progress::default());
+    assert!(result.cost < 1e-6, "cost {}", result.cost);
+    let tolerance = [0.05, 1e-3, 5.0];
+    for ((got, want), tol) in result.best.iter().zip(truth).zip(tolerance) {
+        assert!(
+            (got - want).abs() < tol,
+            "fitted {:?}, true {truth:?}",
+            result.best
+        );
+    }
+}
+
+/// A small calibration for the command-line tests: two free parameters, a
+/// short search.
+fn small_scenario(dir: &Path) -> PathBuf {
+    let text = substitute_with_calibration(
+        "\"condyle.centre-mm[0]\" = [0.0, 20.0]\n\"quadriceps.vasti.mif-n\" = [3000.0, 6000.0]\n",
+    )
+    .replace(
+        "gait = \"gait/winter-normal.csv\"",
+        &format!(
+            "gait = {:?}",
+            root()
+                .join("scenarios/gait/winter-normal.csv")
+                .display()
+                .to_string()
+        ),
+    );
+    let path = dir.join("small.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("kneesim-calibrate-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn calibrate_small(scenario: &Path, out: &Path, seed: &str) -> Output {
+    kneesim(&[
+        "calibrate",
+        "--scenario",
+        scenario.to_str().unwrap(),
+        "--targets",
+        "scenarios/targets/paper-healthy.toml",
+        "--out",
+        out.to_str().unwrap(),
+        "--seed",
+        seed,
+        "--starts",
+        "3",
+        "--iterations",
+        "25",
+    ])
+}
+
+#[test]
+fn the_same_seed_writes_the_same_fit() {
+    let dir = temp_dir("seed");
+    let scenario = small_scenario(&dir);
+    let (a, b, c) = (dir.join("a.toml"), dir.join("b.toml"), dir.join("c.toml"));
+    for (out, seed) in [(&a, "5"), (&b, "5"), (&c, "6")] {
+        let o = calibrate_small(&scenario, out, seed);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let read = |p: &Path| std::fs::read_to_string(p).unwrap();
+    assert_eq!(read(&a), read(&b));
+    // The fitted file loads, holds the fitted values with their comments and
+    // keeps the calibration table.
+    let fitted = Scenario::load(&a).unwrap();
+    assert_eq!(fitted.calibration.len(), 2);
+    assert!(read(&a).contains("calibrated within [0.0, 20.0], was 5.6"));
+    assert!(read(&a).contains("--seed 5"));
+    // Another seed starts elsewhere (its file's header says so at least).
+    assert_ne!(read(&a), read(&c));
+}
+
+#[test]
+fn the_command_prints_the_fit_table_and_keeps_existing_files() {
+    let dir = temp_dir("table");
+    let scenario = small_scenario(&dir);
+    let out = dir.join("fit.toml");
+    let o = calibrate_small(&scenario, &out, "1");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout.clone()).unwrap();
+    for target in published_targets().targets {
+        assert!(
+            text.contains(&target.name),
+            "no row for {}:\n{text}",
+            target.name
+        );
+    }
+    for needle in [
+        "published",
+        "fitted",
+        "error",
+        "condyle.centre-mm[0]",
+        "targets met within 15%",
+    ] {
+        assert!(text.contains(needle), "no {needle:?}:\n{text}");
+    }
+    assert!(
+        stderr(&o).contains("evaluations, best cost"),
+        "{}",
+        stderr(&o)
+    );
+    // A second run does not replace the file without --force.
+    let before = std::fs::read_to_string(&out).unwrap();
+    let again = calibrate_small(&scenario, &out, "2");
+    assert!(!again.status.success());
+    assert!(
+        stderr(&again).contains("exists; give --force"),
+        "{}",
+        stderr(&again)
+    );
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), before);
+}
+
+#[test]
+fn calibration_errors_name_the_file_and_field() {
+    let dir = temp_dir("errors");
+    // No [calibration] table.
+    let plain = dir.join("plain.toml");
+    let text = substitute_with_calibration("")
+        .replace("\n[calibration]\n", "\n")
+        .replace(
+            "gait = \"gait/winter-normal.csv\"",
+            &format!(
+                "gait = {:?}",
+                root()
+                    .join("scenarios/gait/winter-normal.csv")
+                    .display()
+                    .to_string()
+            ),
+        );
+    std::fs::write(&plain, text).unwrap();
+    let o = kneesim(&[
+        "calibrate",
+        "--scenario",
+        plain.to_str().unwrap(),
+        "--targets",
+        "scenarios/targets/paper-healthy.toml",
+        "--out",
+        dir.join("x.toml").to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("declares no free parameters"),
+        "{}",
+        stderr(&o)
+    );
+
+    // Targets naming a condition the scenario does not have, or an unknown
+    // output: the file, line and field.
+    let scenario = small_scenario(&dir);
+    let targets =
+        std::fs::read_to_string(root().join("scenarios/targets/paper-healthy.toml")).unwrap();
+    for (old, new, expect) in [
+        (
+            "condition = \"healthy\"\noutput = \"tf_contact_n\"",
+            "condition = \"intact\"\noutput = \"tf_contact_n\"",
+            ":76:13: `target[5].condition`: the scenario has no condition `intact`",
+        ),
+        (
+            "output = \"pf_contact_n\"",
+            "output = \"pf_force\"",
+            ":86:10: `target[6].output`: unknown output \"pf_force\"",
+        ),
+        (
+            "kind = \"range\"\nwindow-pct",
+            "kind = \"between\"\nwindow-pct",
+            "`target[10].kind`: unknown kind \"between\"",
+        ),
+    ] {
+        let bad = dir.join("bad-targets.toml");
+        let changed = targets.replacen(old, new, 1);
+        assert_ne!(changed, targets, "{old}");
+        std::fs::write(&bad, changed).unwrap();
+        let o = kneesim(&[
+            "calibrate",
+            "--scenario",
+            scenario.to_str().unwrap(),
+            "--targets",
+            bad.to_str().unwrap(),
+            "--out",
+            dir.join("y.toml").to_str().unwrap(),
+        ]);
+        assert!(!o.status.success());
+        assert!(
+            stderr(&o).contains("bad-targets.toml") && stderr(&o).contains(expect),
+            "expected {expect:?} in {}",
+            stderr(&o)
+        );
+    }
+}
+
+/// `scenarios/paper.toml`, the embedded default, is what the calibration its
+/// header names writes, byte for byte.
+#[test]
+fn the_published_study_is_the_documented_calibration() {
+    let paper = std::fs::read_to_string(root().join("scenarios/paper.toml")).unwrap();
+    let command = paper
+        .lines()
+        .find_map(|l| l.strip_prefix("# Written by `kneesim calibrate "))
+        .and_then(|l| l.split('`').next())
+        .expect("paper.toml names the calibration that wrote it");
+    let dir = temp_dir("paper");
+    let out = dir.join("paper.toml");
+    let mut args: Vec<String> = vec!["calibrate".into()];
+    args.extend(command.split_whitespace().map(str::to_string));
+    // The description holds spaces: it is passed as written in the file.
+    let description = paper
+        .lines()
+        .find_map(|l| l.strip_prefix("description = "))
+        .and_then(|d| d.split("  #").next())
+        .map(|d| d.trim().trim_matches('"').to_string())
+        .unwrap();
+    args.extend([
+        "--description".into(),
+        description,
+        "--out".into(),
+        out.display().to_string(),
+    ]);
+    let o = Command::new(env!("CARGO_BIN_EXE_kneesim"))
+        .args(&args)
+        .current_dir(root())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let written = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(
+        written, paper,
+        "scenarios/paper.toml differs from what the calibration writes"
+    );
+}
