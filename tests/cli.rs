@@ -28,7 +28,7 @@ fn stderr(o: &Output) -> String {
 
 #[test]
 fn solve_prints_seventy_rows_with_every_column() {
-    let out = kneesim(&["solve"]);
+    let out = kneesim(&["solve", "--scenario", "scenarios/substitute.toml"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let table = Table::parse(&stdout(&out));
     assert_eq!(table.rows.len(), 70);
@@ -69,7 +69,15 @@ fn solve_prints_seventy_rows_with_every_column() {
 
 #[test]
 fn solve_json_carries_the_same_fields() {
-    let out = kneesim(&["solve", "--condition", "acld", "--format", "json"]);
+    let out = kneesim(&[
+        "solve",
+        "--scenario",
+        "scenarios/substitute.toml",
+        "--condition",
+        "acld",
+        "--format",
+        "json",
+    ]);
     assert!(out.status.success(), "{}", stderr(&out));
     let v: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
     let samples = v["samples"].as_array().unwrap();

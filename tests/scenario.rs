@@ -97,9 +97,24 @@ fn substitute_holds_the_documented_defaults() {
 }
 
 #[test]
-fn the_published_study_starts_from_the_same_parameters() {
-    // paper.toml holds the substitute set.
-    assert_eq!(Scenario::embedded().model, substitute().model);
+fn the_published_study_differs_from_the_substitute_only_where_calibrated() {
+    // paper.toml is the substitute set with its free parameters fitted
+    // (docs/model.md §10.4): writing the substitute's values back into it
+    // gives the substitute's knee again.
+    let paper = Scenario::embedded();
+    let substitute = substitute();
+    assert_ne!(paper.model, substitute.model);
+    assert_eq!(paper.calibration.len(), substitute.calibration.len());
+    let mut doc = paper.document();
+    for p in &substitute.calibration {
+        doc.set_number(&p.path, p.value, None).unwrap();
+    }
+    doc.set_value("activation.normal.periodic", "false")
+        .unwrap();
+    let restored = doc.load(None).unwrap();
+    assert_eq!(restored.model, substitute.model);
+    assert_eq!(restored.normal_activation, substitute.normal_activation);
+    assert_eq!(restored.conditions, substitute.conditions);
 }
 
 #[test]
