@@ -274,29 +274,19 @@ impl ScenarioDocument {
         let table = self.doc.as_table_mut();
         // The file's leading comments belong to its first table's header.
         let first = table.iter().next().map(|(k, _)| k.to_string());
-        match first
-            .and_then(|k| table.get_mut(&k))
-            .and_then(Item::as_table_mut)
-        {
-            Some(t) => {
-                let own = t
-                    .decor()
-                    .prefix()
-                    .and_then(|p| p.as_str())
-                    .unwrap_or("")
-                    .to_string();
-                t.decor_mut().set_prefix(format!("{header}{own}"));
-            }
-            None => {
-                let own = table
-                    .decor()
-                    .prefix()
-                    .and_then(|p| p.as_str())
-                    .unwrap_or("")
-                    .to_string();
-                table.decor_mut().set_prefix(format!("{header}{own}"));
-            }
-        }
+        let decor = match first {
+            Some(k) => match table.get_mut(&k) {
+                Some(Item::Table(t)) => t.decor_mut(),
+                _ => table.decor_mut(),
+            },
+            None => table.decor_mut(),
+        };
+        let own = decor
+            .prefix()
+            .and_then(|p| p.as_str())
+            .unwrap_or("")
+            .to_string();
+        decor.set_prefix(format!("{header}{own}"));
     }
 
     /// Makes condition `index`'s knee the healthy knee with `cut` removed.

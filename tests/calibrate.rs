@@ -104,22 +104,22 @@ fn the_fit_recovers_the_parameters_its_targets_came_from() {
     }
 }
 
+/// A scenario's text naming the gait data by absolute path, so that it loads
+/// from a temporary folder.
+fn with_absolute_gait(text: &str) -> String {
+    let gait = root().join("scenarios/gait/winter-normal.csv");
+    text.replace(
+        "gait = \"gait/winter-normal.csv\"",
+        &format!("gait = {:?}", gait.display().to_string()),
+    )
+}
+
 /// A small calibration for the command-line tests: two free parameters, a
 /// short search.
 fn small_scenario(dir: &Path) -> PathBuf {
-    let text = substitute_with_calibration(
+    let text = with_absolute_gait(&substitute_with_calibration(
         "\"condyle.centre-mm[0]\" = [0.0, 20.0]\n\"quadriceps.vasti.mif-n\" = [3000.0, 6000.0]\n",
-    )
-    .replace(
-        "gait = \"gait/winter-normal.csv\"",
-        &format!(
-            "gait = {:?}",
-            root()
-                .join("scenarios/gait/winter-normal.csv")
-                .display()
-                .to_string()
-        ),
-    );
+    ));
     let path = dir.join("small.toml");
     std::fs::write(&path, text).unwrap();
     path
@@ -217,18 +217,8 @@ fn calibration_errors_name_the_file_and_field() {
     let dir = temp_dir("errors");
     // No [calibration] table.
     let plain = dir.join("plain.toml");
-    let text = substitute_with_calibration("")
-        .replace("\n[calibration]\n", "\n")
-        .replace(
-            "gait = \"gait/winter-normal.csv\"",
-            &format!(
-                "gait = {:?}",
-                root()
-                    .join("scenarios/gait/winter-normal.csv")
-                    .display()
-                    .to_string()
-            ),
-        );
+    let text =
+        with_absolute_gait(&substitute_with_calibration("").replace("\n[calibration]\n", "\n"));
     std::fs::write(&plain, text).unwrap();
     let o = kneesim(&[
         "calibrate",
