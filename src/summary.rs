@@ -65,9 +65,12 @@ pub fn summary_columns() -> Vec<Column> {
 }
 
 /// The peak of a column over the solved samples.
-pub fn peak(column: &Column, samples: &[SampleSolution]) -> Option<Peak> {
+pub fn peak<'s>(
+    column: &Column,
+    samples: impl IntoIterator<Item = &'s SampleSolution>,
+) -> Option<Peak> {
     samples
-        .iter()
+        .into_iter()
         .filter(|s| s.status == Status::Solved)
         .filter_map(|s| column.value(s).map(|value| Peak { value, pct: s.pct }))
         .fold(None, |best: Option<Peak>, p| match best {

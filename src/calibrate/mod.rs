@@ -31,8 +31,8 @@ pub struct FreeParameter {
     pub value: f64,
 }
 
-/// Writes the comment for a parameter given its new value.
-pub type CommentFn<'a> = dyn Fn(&FreeParameter, f64) -> String + 'a;
+/// Writes the comment for a parameter's line.
+pub type CommentFn<'a> = dyn Fn(&FreeParameter) -> String + 'a;
 
 /// The cost of a candidate the scenario rejects (a value its validation
 /// refuses): far above any cost a valid candidate can have.
@@ -112,7 +112,7 @@ impl Calibration {
     ) -> ScenarioDocument {
         let mut doc = self.document.clone();
         for (p, &v) in self.parameters.iter().zip(values) {
-            let note = comment.map(|c| c(p, v));
+            let note = comment.map(|c| c(p));
             doc.set_number(p.path.as_str(), v, note.as_deref())
                 .expect("free parameters are numbers of the scenario (checked at load)");
         }
@@ -152,7 +152,7 @@ impl Calibration {
                 crate::report::format_number(p.value)
             )
         };
-        let comment = |p: &FreeParameter, _: f64| {
+        let comment = |p: &FreeParameter| {
             let line = line_of(&p.path);
             let notes: Vec<String> = self
                 .parameters

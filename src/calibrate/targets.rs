@@ -21,6 +21,7 @@ use crate::error::{InputError, Location};
 use crate::report::{self, Column};
 use crate::solver::{SampleSolution, Status};
 use crate::study::StudyResult;
+use crate::summary::peak;
 
 /// A set of targets, with the weights of the penalties a fit pays for
 /// infeasible and unreachable samples.
@@ -175,7 +176,7 @@ impl Target {
                 scale,
                 window,
             } => match peak(&column, samples.iter().filter(within(window))) {
-                Some((v, _)) => relative(v.abs(), value, scale),
+                Some(p) => relative(p.value.abs(), value, scale),
                 None => undefined,
             },
             TargetKind::PeakPct {
@@ -183,7 +184,7 @@ impl Target {
                 scale,
                 window,
             } => match peak(&column, samples.iter().filter(within(window))) {
-                Some((_, pct)) => relative(pct, value, scale),
+                Some(p) => relative(p.pct, value, scale),
                 None => undefined,
             },
             TargetKind::At { value, scale, pct } => {
@@ -205,12 +206,10 @@ impl Target {
                 // The value furthest outside the range, or nearest its edge.
                 let mut worst: Option<(f64, f64)> = None;
                 for s in &in_window {
-                    let value = (s.status == Status::Solved)
-                        .then(|| column.value(s))
-                        .flatten()
-                        // An output the sample leaves undefined (no minimum
-                        // activation where none is needed) counts as 0.
-                        .or((s.status == Status::Solved).then_some(0.0));
+                    // An output a solved sample leaves undefined (no minimum
+                    // activation where none is needed) counts as 0.
+                    let value =
+                        (s.status == Status::Solved).then(|| column.value(s).unwrap_or(0.0));
                     match value {
                         Some(v) => {
                             let excess = (min - v).max(v - max);
@@ -277,20 +276,6 @@ fn kind_scale_ok(kind: &TargetKind) -> bool {
 
 fn column(name: &str) -> Option<Column> {
     report::columns().into_iter().find(|c| c.name == name)
-}
-
-/// The largest-magnitude value over solved samples, and its % of cycle.
-fn peak<'s>(
-    column: &Column,
-    samples: impl Iterator<Item = &'s SampleSolution>,
-) -> Option<(f64, f64)> {
-    samples
-        .filter(|s| s.status == Status::Solved)
-        .filter_map(|s| column.value(s).map(|v| (v, s.pct)))
-        .fold(None, |best: Option<(f64, f64)>, p| match best {
-            Some(b) if b.0.abs() >= p.0.abs() => Some(b),
-            _ => Some(p),
-        })
 }
 
 type Num = Spanned<f64>;
