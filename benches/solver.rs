@@ -56,12 +56,12 @@ fn whole_study(c: &mut Criterion) {
 /// What the interface does on a keypress: re-solve the whole study and draw a
 /// 160×48 frame.
 fn resolve_and_frame(c: &mut Criterion) {
-    use kneesim::tui::app::App;
+    use kneesim::tui::app::{App, Control};
     use kneesim::tui::keymap::Action;
     use kneesim::tui::render_text;
     use kneesim::tui::view::Theme;
     let mut app = App::new(Scenario::embedded(), None);
-    app.control = 7; // the plateau slope
+    app.select_control(Control::Slope);
     let theme = Theme {
         color: true,
         ascii: false,

@@ -51,6 +51,14 @@ impl Ligament {
         }
     }
 
+    /// The name where room is scarce (a plot's legend, a narrow readout).
+    pub fn short_label(self) -> &'static str {
+        match self {
+            Ligament::Capsule => "capsule",
+            other => other.label(),
+        }
+    }
+
     pub fn index(self) -> usize {
         self as usize
     }

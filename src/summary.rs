@@ -6,25 +6,13 @@ use std::fmt::Write as _;
 
 use serde_json::{Map, Value, json};
 
-use crate::report::{self, Column};
+use crate::outputs::{self, Output};
+use crate::report;
 use crate::solver::{SampleSolution, Status};
 use crate::study::StudyResult;
 
 /// The condition peaks are compared against.
 pub const BASELINE: &str = "healthy";
-
-/// The published study's headline quantities, first in the table.
-const HEADLINE: [&str; 9] = [
-    "att_mm",
-    "hamstring_activation",
-    "quadriceps_activation",
-    "tf_contact_n",
-    "pf_contact_n",
-    "aacl_ap_n",
-    "pacl_ap_n",
-    "aacl_n",
-    "pacl_n",
-];
 
 /// The largest-magnitude value of an output, sign kept, and where it occurs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,25 +36,9 @@ pub struct ConditionSummary {
     pub change_pct: Vec<(String, Option<f64>)>,
 }
 
-/// The summarised columns: every output but `pct` and `residual`, headline
-/// quantities first.
-pub fn summary_columns() -> Vec<Column> {
-    let mut cols: Vec<Column> = report::columns()
-        .into_iter()
-        .filter(|c| c.name != "pct" && c.name != "residual")
-        .collect();
-    cols.sort_by_key(|c| {
-        HEADLINE
-            .iter()
-            .position(|h| *h == c.name)
-            .unwrap_or(HEADLINE.len())
-    });
-    cols
-}
-
-/// The peak of a column over the solved samples.
+/// The peak of an output over the solved samples.
 pub fn peak<'s>(
-    column: &Column,
+    column: &Output,
     samples: impl IntoIterator<Item = &'s SampleSolution>,
 ) -> Option<Peak> {
     samples
@@ -86,7 +58,7 @@ pub fn change_pct(peak: Option<Peak>, baseline: Option<Peak>) -> Option<f64> {
 }
 
 pub fn summarise(study: &StudyResult) -> Vec<ConditionSummary> {
-    let cols = summary_columns();
+    let cols = outputs::summarised();
     let baseline = study.condition(BASELINE);
     study
         .conditions
@@ -94,14 +66,14 @@ pub fn summarise(study: &StudyResult) -> Vec<ConditionSummary> {
         .map(|c| {
             let peaks: Vec<(String, Option<Peak>)> = cols
                 .iter()
-                .map(|col| (col.name.clone(), peak(col, &c.samples)))
+                .map(|col| (col.key.clone(), peak(col, &c.samples)))
                 .collect();
             let change_pct = cols
                 .iter()
                 .zip(&peaks)
                 .map(|(col, (_, p))| {
                     (
-                        col.name.clone(),
+                        col.key.clone(),
                         change_pct(*p, baseline.and_then(|b| peak(col, &b.samples))),
                     )
                 })
@@ -163,7 +135,8 @@ pub fn write_csv(out: impl std::io::Write, summaries: &[ConditionSummary]) -> st
         "peak",
         "peak_pct",
         "change_pct",
-    ])?;
+    ])
+    .map_err(report::csv_io)?;
     for s in summaries {
         for ((name, p), (_, c)) in s.peaks.iter().zip(&s.change_pct) {
             let num = |v: Option<f64>| v.map(report::format_number).unwrap_or_default();
@@ -176,70 +149,12 @@ pub fn write_csv(out: impl std::io::Write, summaries: &[ConditionSummary]) -> st
                 num(p.map(|p| p.value)),
                 num(p.map(|p| p.pct)),
                 num(*c),
-            ])?;
+            ])
+            .map_err(report::csv_io)?;
         }
     }
     w.flush()?;
     Ok(())
-}
-
-/// What a column is called in the table, with its unit.
-pub fn label(column: &str) -> String {
-    let known = [
-        ("att_mm", "ATT (mm)"),
-        ("att_target_mm", "ATT target (mm)"),
-        ("hamstring_activation", "hamstring activation (MIF)"),
-        (
-            "min_hamstring_activation",
-            "minimum hamstring activation (MIF)",
-        ),
-        ("hamstring_force_n", "hamstring force (N)"),
-        ("quadriceps_activation", "quadriceps activation (MIF)"),
-        ("quadriceps_force_n", "quadriceps force (N)"),
-        ("patellar_tendon_n", "patellar tendon (N)"),
-        ("tf_contact_n", "TF contact (N)"),
-        ("pf_contact_n", "PF contact (N)"),
-        ("knee_angle_deg", "knee angle (°)"),
-        ("x0_mm", "X0 (mm)"),
-        ("y0_mm", "Y0 (mm)"),
-        ("tf_contact_x_mm", "TF contact x (mm)"),
-        ("tf_contact_y_mm", "TF contact y (mm)"),
-        ("pf_contact_x_mm", "PF contact x (mm)"),
-        ("pf_contact_y_mm", "PF contact y (mm)"),
-        ("hamstring_angle_deg", "hamstring line vs tibia (°)"),
-        ("tendon_angle_deg", "patellar tendon vs tibia (°)"),
-    ];
-    if let Some((_, l)) = known.iter().find(|(k, _)| *k == column) {
-        return l.to_string();
-    }
-    for lig in crate::ligament::Ligament::ALL {
-        if column == format!("{}_ap_n", lig.key()) {
-            return format!("{} AP (N)", lig.label());
-        }
-        if column == format!("{}_n", lig.key()) {
-            return format!("{} (N)", lig.label());
-        }
-    }
-    column.to_string()
-}
-
-/// A value with as many decimals as its unit deserves.
-fn format_value(column: &str, v: f64) -> String {
-    let decimals = if column.ends_with("_n") {
-        0
-    } else if column.contains("activation") {
-        3
-    } else if column.ends_with("_deg") {
-        1
-    } else {
-        2
-    };
-    let text = format!("{v:.decimals$}");
-    // A value that rounds to zero is shown without a sign.
-    match text.strip_prefix('-') {
-        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
-        _ => text,
-    }
 }
 
 /// A change in whole percent with its sign; one that rounds to zero is `+0%`.
@@ -282,12 +197,13 @@ pub fn table(summaries: &[ConditionSummary]) -> String {
         return String::new();
     };
     for (k, (column, _)) in first.peaks.iter().enumerate() {
-        let mut row = vec![label(column)];
+        let output = outputs::find(column).expect("summaries hold catalogue outputs");
+        let mut row = vec![output.label_with_unit()];
         for s in summaries {
             let cell = match s.peaks[k].1 {
                 None => "—".to_string(),
                 Some(p) => {
-                    let mut cell = format!("{} ({:.0}%)", format_value(column, p.value), p.pct);
+                    let mut cell = format!("{} ({:.0}%)", output.format(p.value), p.pct);
                     if s.name != BASELINE {
                         match s.change_pct[k].1 {
                             Some(c) => write!(cell, " [{}]", signed_percent(c)).unwrap(),
@@ -329,12 +245,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn values_keep_the_precision_of_their_unit() {
-        assert_eq!(format_value("tf_contact_n", 3089.96), "3090");
-        assert_eq!(format_value("att_mm", 9.6767), "9.68");
-        assert_eq!(format_value("hamstring_activation", 0.6), "0.600");
-        assert_eq!(format_value("mcl_ap_n", -0.4), "0");
-        assert_eq!(format_value("att_mm", -0.001), "0.00");
+    fn changes_are_whole_percents_with_a_sign() {
         assert_eq!(signed_percent(-0.2), "+0%");
         assert_eq!(signed_percent(93.6), "+94%");
         assert_eq!(signed_percent(-100.0), "-100%");
@@ -347,12 +258,5 @@ mod tests {
         assert_eq!(change_pct(p(0.0), p(-248.0)), Some(100.0));
         assert_eq!(change_pct(p(1.0), p(0.0)), None);
         assert_eq!(change_pct(None, p(1.0)), None);
-    }
-
-    #[test]
-    fn labels_carry_units() {
-        assert_eq!(label("att_mm"), "ATT (mm)");
-        assert_eq!(label("aacl_ap_n"), "aACL AP (N)");
-        assert_eq!(label("capsule_n"), "medial capsule (N)");
     }
 }

@@ -245,7 +245,7 @@ fn calibration_errors_name_the_file_and_field() {
         (
             "condition = \"healthy\"\noutput = \"tf_contact_n\"",
             "condition = \"intact\"\noutput = \"tf_contact_n\"",
-            ":76:13: `target[5].condition`: the scenario has no condition `intact`",
+            ":76:13: `target[5].condition`: no condition named \"intact\": expected one of healthy, acld, comp50, comp100",
         ),
         (
             "output = \"pf_contact_n\"",

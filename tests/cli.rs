@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use common::Table;
-use kneesim::report;
+use kneesim::outputs::catalogue;
 
 fn kneesim(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_kneesim"))
@@ -82,8 +82,8 @@ fn solve_json_carries_the_same_fields() {
     let v: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
     let samples = v["samples"].as_array().unwrap();
     assert_eq!(samples.len(), 70);
-    for c in report::columns() {
-        assert!(samples[10].get(&c.name).is_some(), "no field {}", c.name);
+    for c in catalogue() {
+        assert!(samples[10].get(&c.key).is_some(), "no field {}", c.key);
     }
     assert_eq!(samples[0]["status"], "infeasible");
     assert!(samples[0]["x0_mm"].is_null());
@@ -171,5 +171,86 @@ fn every_bad_scenario_is_reported_with_file_line_and_field() {
                 path.display()
             );
         }
+    }
+}
+
+/// A reader that stops early ends the program quietly, whichever stream it
+/// closes: no panic, no "Broken pipe" line, exit status 0.
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    use std::process::Stdio;
+    for command in ["solve", "study"] {
+        // Standard output closed before anything is written.
+        let mut child = Command::new(env!("CARGO_BIN_EXE_kneesim"))
+            .arg(command)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        let err = stderr(&out);
+        assert!(out.status.success(), "{command}: {:?} {err}", out.status);
+        assert!(
+            !err.contains("panicked") && !err.contains("Broken pipe"),
+            "{err}"
+        );
+        // Both closed.
+        let mut child = Command::new(env!("CARGO_BIN_EXE_kneesim"))
+            .arg(command)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        drop(child.stderr.take());
+        assert!(
+            child.wait().unwrap().success(),
+            "{command} with both closed"
+        );
+    }
+    // As a shell user writes it.
+    let bin = env!("CARGO_BIN_EXE_kneesim");
+    for pipe in ["| head -1", "2>&1 | head -1"] {
+        let out = Command::new("bash")
+            .arg("-c")
+            .arg(format!(
+                "'{bin}' solve {pipe}; echo \"status=${{PIPESTATUS[0]}}\""
+            ))
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        let text = stdout(&out) + &stderr(&out);
+        assert!(text.starts_with("pct,"), "{pipe}: {text}");
+        assert!(text.contains("status=0"), "{pipe}: {text}");
+        assert!(
+            !text.contains("panicked") && !text.contains("Broken pipe"),
+            "{text}"
+        );
+    }
+}
+
+/// Without a terminal the interface says so in one line, points at the
+/// headless commands, and exits with status 2.
+#[test]
+fn without_a_terminal_the_interface_says_what_to_run_instead() {
+    for args in [&[][..], &["tui"][..]] {
+        let out = Command::new(env!("CARGO_BIN_EXE_kneesim"))
+            .args(args)
+            .stdin(std::process::Stdio::null())
+            .output()
+            .unwrap();
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(
+            err.contains("needs a terminal")
+                && err.contains("kneesim render")
+                && err.contains("kneesim study"),
+            "{err}"
+        );
+        assert!(!err.contains("panicked"), "{err}");
     }
 }

@@ -6,8 +6,8 @@ mod common;
 use common::substitute;
 use kneesim::geometry::Vec2;
 use kneesim::ligament::{Ligament, LigamentSet};
+use kneesim::outputs::catalogue;
 use kneesim::params::KneeModel;
-use kneesim::report;
 use kneesim::solver::{Status, solve_cycle};
 use proptest::prelude::*;
 
@@ -94,11 +94,10 @@ proptest! {
         let loads = scenario.loads();
         let cycle = solve_cycle(&model, &loads, &vec![p.activation; loads.len()], cut);
         prop_assert_eq!(cycle.samples.len(), loads.len());
-        let columns = report::columns();
         for s in &cycle.samples {
-            for c in &columns {
+            for c in catalogue() {
                 if let Some(v) = c.value(s) {
-                    prop_assert!(v.is_finite(), "{} at {}%", c.name, s.pct);
+                    prop_assert!(v.is_finite(), "{} at {}%", c.key, s.pct);
                 }
             }
             match (s.status, s.equilibrium) {

@@ -9,6 +9,7 @@ mod common;
 
 use common::{Table, substitute};
 use kneesim::ligament::LigamentSet;
+use kneesim::outputs::catalogue;
 use kneesim::report;
 use kneesim::solver::solve_cycle;
 use kneesim::study::StudyResult;
@@ -55,7 +56,7 @@ fn compare(reference_file: &str, cut: LigamentSet) {
     assert_same_statuses(&ours, &reference, reference_file);
     let mut compared = 0;
     for row in 0..reference.rows.len() {
-        for column in report::columns().iter().map(|c| c.name.as_str()) {
+        for column in catalogue().iter().map(|c| c.key.as_str()) {
             // The activation searches' columns are compared below.
             // The diagnostics (docs/model.md §7) are kneesim's own, not the
             // reference's.

@@ -6,7 +6,7 @@ mod common;
 use common::substitute;
 use kneesim::geometry::Vec2;
 use kneesim::ligament::Ligament;
-use kneesim::scenario::{EMBEDDED_SCENARIO, Scenario};
+use kneesim::scenario::{Scenario, builtin};
 use kneesim::study::ActivationRule;
 
 #[test]
@@ -20,7 +20,7 @@ fn embedded_study_loads_from_anywhere() {
     // The embedded copy stands in for the gait file when no file is beside it.
     let elsewhere = Scenario::parse(
         "/nowhere/paper.toml",
-        EMBEDDED_SCENARIO,
+        builtin::default_builtin().text,
         Some(std::path::Path::new("/nowhere")),
     );
     assert_eq!(elsewhere.unwrap().gait, s.gait);
@@ -111,7 +111,7 @@ fn the_published_study_differs_from_the_substitute_only_where_calibrated() {
     }
     doc.set_value("activation.normal.periodic", "false")
         .unwrap();
-    let restored = doc.load(None).unwrap();
+    let restored = Scenario::from_document(&doc, None).unwrap();
     assert_eq!(restored.model, substitute.model);
     assert_eq!(restored.normal_activation, substitute.normal_activation);
     assert_eq!(restored.conditions, substitute.conditions);

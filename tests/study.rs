@@ -8,11 +8,10 @@ use std::process::Command;
 
 use common::{Table, substitute};
 use kneesim::ligament::LigamentSet;
-use kneesim::report;
+use kneesim::outputs::{self, catalogue};
 use kneesim::scenario::Scenario;
 use kneesim::solver::{SampleProblem, Status, WarmStart};
 use kneesim::study::{ActivationRule, Compensation, Condition, REACH_TOLERANCE_MM};
-use kneesim::summary;
 
 fn with_conditions(extra: &str) -> Scenario {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
@@ -261,7 +260,7 @@ fn peaks_are_the_largest_magnitudes_of_the_per_sample_results() {
         assert_eq!(c["infeasible"], count("infeasible"), "{name}");
         assert_eq!(c["unreachable"], count("unreachable"), "{name}");
         let mut checked = 0;
-        for column in summary::summary_columns().iter().map(|c| c.name.clone()) {
+        for column in outputs::summarised().iter().map(|c| c.key.clone()) {
             let peak = &c["peaks"][&column];
             match peak_of(&table, &column) {
                 None => assert!(peak.is_null(), "{name} {column}"),
@@ -305,8 +304,8 @@ fn study_runs_from_anywhere_with_the_embedded_defaults() {
         "acld",
         "comp50",
         "comp100",
-        "ATT (mm)",
-        "TF contact (N)",
+        "anterior tibial translation (mm)",
+        "tibiofemoral contact force (N)",
         "unreachable samples",
     ] {
         assert!(text.contains(expected), "{expected} missing from\n{text}");
@@ -359,9 +358,9 @@ activation = "minimum"
     );
     let _: &Condition = comp;
     assert_eq!(
-        report::columns()
+        catalogue()
             .iter()
-            .filter(|c| c.name == "att_target_mm")
+            .filter(|c| c.key == "att_target_mm")
             .count(),
         1
     );

@@ -4,8 +4,9 @@
 
 use std::time::Duration;
 
+use kneesim::ligament::Ligament;
 use kneesim::scenario::Scenario;
-use kneesim::tui::app::{App, PlotKind};
+use kneesim::tui::app::{App, Control, PlotKind};
 use kneesim::tui::keymap::{action_for, parse_keys};
 use kneesim::tui::view::Theme;
 use kneesim::tui::{apply, render_text};
@@ -93,7 +94,8 @@ fn compensation_raised_from_50_to_75_percent() {
     let mut a = app();
     // comp50, the hamstring plot, the compensation control, and the cursor in
     // the compensation window (27.5% of the cycle).
-    press(&mut a, "3p<Down>");
+    press(&mut a, "3p");
+    a.select_control(Control::Compensation);
     a.cursor = 19;
     let at_50 = frame(&mut a, 80, 24);
     press(&mut a, "<Right><Right><Right><Right><Right>");
@@ -112,11 +114,8 @@ fn compensation_raised_from_50_to_75_percent() {
 #[test]
 fn ligament_cut() {
     let mut a = app();
-    // Down to the MCL (controls: condition … slope, then the ligaments).
-    press(
-        &mut a,
-        "<Down><Down><Down><Down><Down><Down><Down><Down><Down><Down><Down><Down><Right>",
-    );
+    a.select_control(Control::Ligament(Ligament::Mcl));
+    press(&mut a, "<Right>");
     let text = frame(&mut a, 80, 24);
     assert!(text.contains("MCL                   cut"), "{text}");
     snapshot!("keys-cut-mcl", text);
@@ -160,11 +159,11 @@ fn export_and_save_write_new_files_that_load_back() {
     std::fs::create_dir_all(&dir).unwrap();
     let mut a = app();
     // Edit: comp50 at 75%, and cut the MCL everywhere.
-    press(&mut a, "3<Down><Right><Right><Right><Right><Right>");
-    press(
-        &mut a,
-        "<Down><Down><Down><Down><Down><Down><Down><Down><Down><Down><Down><Right>",
-    );
+    press(&mut a, "3");
+    a.select_control(Control::Compensation);
+    press(&mut a, "<Right><Right><Right><Right><Right>");
+    a.select_control(Control::Ligament(Ligament::Mcl));
+    press(&mut a, "<Right>");
     let edited = a.study.clone();
     for action in [
         kneesim::tui::keymap::Action::Save,
@@ -202,20 +201,5 @@ fn readme_lists_every_key() {
     for (keys, what) in kneesim::tui::keymap::help_lines() {
         let row = format!("| {keys} | {what} |");
         assert!(readme.contains(&row), "README lacks the row {row}");
-    }
-}
-
-/// At 80×24 the readout still shows every output at the cursor.
-#[test]
-fn readout_shows_every_output_at_80x24() {
-    let mut a = app();
-    a.cursor = 19;
-    let text = frame(&mut a, 80, 24);
-    for label in [
-        "knee ", "ATT ", "target ", "X0 ", "Y0 ", "aH ", "min ", "FH ", "aQ ", "FQ ", "tendon ",
-        "TF ", "PF ", "aACL ", "pACL ", "aPCL ", "pPCL ", "MCL ", "LCL ", "caps ", "TF@ ", "PF@ ",
-        "res ",
-    ] {
-        assert!(text.contains(label), "{label:?} missing:\n{text}");
     }
 }

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use super::{Calibration, Evaluation};
+use super::calibration::{Calibration, Evaluation};
 use crate::report::format_number;
 
 /// Rows of cells as aligned columns (the first left-aligned, the rest right).

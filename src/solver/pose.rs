@@ -10,7 +10,10 @@ use crate::loads::KneeLoads;
 use crate::params::KneeModel;
 
 use super::patella::{PatellaHint, PatellaProblem, PatellaState};
-use super::sample::SCAN_STEP_MM;
+
+/// The spacing (mm) of the scan of the X0 range that the fallback search and
+/// the proof of infeasibility use (docs/model.md §5.4).
+pub(super) const SCAN_STEP_MM: f64 = 1.0;
 
 /// Everything about one sample that depends on no ligament: shared by the
 /// problems of every knee at that sample, with the knee-independent part of the

@@ -37,9 +37,6 @@ const SLOPE_STEP_MM: f64 = 1e-4;
 /// Newton and secant steps tried from a warm start with known slopes.
 const SECANT_ITERATIONS: usize = 8;
 
-/// The fallback scan's spacing (mm).
-pub(super) const SCAN_STEP_MM: f64 = 1.0;
-
 /// The brute-force scan's spacing (mm).
 const EXHAUSTIVE_SCAN_STEP_MM: f64 = 0.25;
 

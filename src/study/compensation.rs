@@ -2,8 +2,8 @@
 //! cycle, the smallest hamstring activation at or above the normal one that
 //! brings ATT down by a fraction of its excess over the healthy knee.
 
+use super::condition::{Compensation, ConditionResult};
 use super::minimum::bisect;
-use super::{Compensation, ConditionResult};
 use crate::solver::{SampleProblem, SampleSolution, Status, WarmStart};
 
 /// The deficient ATT must exceed the healthy one by more than this (mm) for a
@@ -47,8 +47,7 @@ fn target_att(
     deficient: &SampleSolution,
     healthy: &SampleSolution,
 ) -> Option<f64> {
-    let (start, end) = comp.window_pct;
-    if !(start..=end).contains(&pct) {
+    if !comp.in_window(pct) {
         return None;
     }
     let (d, h) = (deficient.equilibrium?, healthy.equilibrium?);

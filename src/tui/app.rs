@@ -5,9 +5,9 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use crate::edit::ScenarioDocument;
 use crate::ligament::{Ligament, LigamentSet};
-use crate::scenario::Scenario;
+use crate::outputs::{self, Output};
+use crate::scenario::{Scenario, ScenarioDocument};
 use crate::study::{ActivationRule, StudyResult};
 use crate::summary::{self, ConditionSummary};
 
@@ -35,14 +35,24 @@ impl PlotKind {
         PlotKind::Ligaments,
     ];
 
-    pub fn title(self) -> &'static str {
-        match self {
-            PlotKind::Att => "anterior tibial translation (mm)",
-            PlotKind::Hamstring => "hamstring activation (MIF)",
-            PlotKind::Quadriceps => "quadriceps activation (MIF)",
-            PlotKind::TfContact => "tibiofemoral contact force (N)",
-            PlotKind::PfContact => "patellofemoral contact force (N)",
-            PlotKind::Ligaments => "ligament forces, AP component (N)",
+    /// The output it plots (the ligament plot shows every ligament's AP
+    /// force).
+    pub fn output(self) -> Option<&'static Output> {
+        let key = match self {
+            PlotKind::Att => "att_mm",
+            PlotKind::Hamstring => "hamstring_activation",
+            PlotKind::Quadriceps => "quadriceps_activation",
+            PlotKind::TfContact => "tf_contact_n",
+            PlotKind::PfContact => "pf_contact_n",
+            PlotKind::Ligaments => return None,
+        };
+        outputs::find(key)
+    }
+
+    pub fn title(self) -> String {
+        match self.output() {
+            Some(o) => o.label_with_unit(),
+            None => "ligament AP forces (N)".to_string(),
         }
     }
 
@@ -122,8 +132,8 @@ impl Control {
         }
     }
 
-    /// The dotted path(s) of the number this control edits, its small and big
-    /// steps, and how it is shown.
+    /// The dotted path of the number a scenario-wide control edits, with its
+    /// small and big steps.
     fn number(self) -> Option<(&'static str, f64, f64)> {
         Some(match self {
             Control::Peak => ("activation.normal.peak", 0.01, 0.1),
@@ -247,6 +257,13 @@ impl App {
         Some(self.condition)
             .filter(is_comp)
             .or_else(|| (0..self.scenario.conditions.len()).find(is_comp))
+    }
+
+    /// Moves the controls' selection to `control`.
+    pub fn select_control(&mut self, control: Control) {
+        if let Some(i) = Control::all().iter().position(|c| *c == control) {
+            self.control = i;
+        }
     }
 
     /// The focused control's value, as shown.
@@ -432,7 +449,7 @@ impl App {
                 return;
             }
         }
-        match self.doc.load(self.dir.as_deref()) {
+        match Scenario::from_document(&self.doc, self.dir.as_deref()) {
             Ok(scenario) => {
                 self.unsaved = true;
                 self.solve(scenario);
@@ -446,7 +463,7 @@ impl App {
 
     /// Re-reads the edited document and re-solves the whole study.
     fn reload(&mut self) {
-        if let Ok(scenario) = self.doc.load(self.dir.as_deref()) {
+        if let Ok(scenario) = Scenario::from_document(&self.doc, self.dir.as_deref()) {
             self.solve(scenario);
         }
     }
@@ -485,9 +502,7 @@ mod tests {
         let att = |a: &App| a.study.conditions[1].samples[10].equilibrium.unwrap().att;
         let before = att(&app);
         // Focus the plateau slope and raise it.
-        while Control::all()[app.control] != Control::Slope {
-            app.update(Action::Down);
-        }
+        app.select_control(Control::Slope);
         app.update(Action::IncreaseMore);
         assert_eq!(app.control_value(Control::Slope), "10.0°");
         assert_ne!(att(&app), before);
@@ -499,7 +514,7 @@ mod tests {
     fn compensation_steps_and_limits() {
         let mut app = app();
         app.update(Action::SelectCondition(2));
-        app.control = 1;
+        app.select_control(Control::Compensation);
         app.update(Action::Increase);
         assert_eq!(app.control_value(Control::Compensation), "55 %");
         for _ in 0..20 {
@@ -513,10 +528,7 @@ mod tests {
     #[test]
     fn cutting_a_ligament_applies_to_every_condition() {
         let mut app = app();
-        app.control = Control::all()
-            .iter()
-            .position(|c| *c == Control::Ligament(Ligament::Mcl))
-            .unwrap();
+        app.select_control(Control::Ligament(Ligament::Mcl));
         app.update(Action::Increase);
         assert_eq!(app.control_value(Control::Ligament(Ligament::Mcl)), "cut");
         for c in &app.study.conditions {
@@ -536,7 +548,7 @@ mod tests {
         let mut bg = app();
         bg.solve_in_background();
         for a in [&mut fg, &mut bg] {
-            a.control = 7; // plateau slope
+            a.select_control(Control::Slope);
             a.update(Action::Increase);
             a.update(Action::Increase);
         }
@@ -560,14 +572,14 @@ mod tests {
         a.update(Action::Quit);
         assert!(a.quit, "nothing to lose: quits at once");
         let mut a = app();
-        a.control = 7;
+        a.select_control(Control::Slope);
         a.update(Action::Increase);
         a.update(Action::Quit);
         assert!(!a.quit && a.message.as_deref().is_some_and(|m| m.contains("unsaved")));
         a.update(Action::Quit);
         assert!(a.quit);
         let mut a = app();
-        a.control = 7;
+        a.select_control(Control::Slope);
         a.update(Action::Increase);
         a.update(Action::ForceQuit);
         assert!(a.quit, "Ctrl-C quits at once");

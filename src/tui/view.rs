@@ -9,9 +9,10 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::canvas::{Canvas, Circle, Line as CanvasLine};
 use ratatui::widgets::{Axis, Block, Chart, Clear, Dataset, GraphType, Paragraph, Wrap};
 
-use crate::geometry::{Rotation, Vec2, perp};
+use crate::geometry::Vec2;
 use crate::ligament::Ligament;
-use crate::report;
+use crate::outputs::{Output, catalogue};
+use crate::schematic::{ForceKind, schematic};
 use crate::solver::{SampleSolution, Status};
 use crate::summary;
 
@@ -152,17 +153,11 @@ struct Series {
     points: Vec<(f64, f64)>,
 }
 
-/// The value a plot shows for a sample, where it is defined.
+/// The value a plot shows for a sample, where it is defined (a solved or
+/// unreachable sample).
 fn plot_value(plot: PlotKind, s: &SampleSolution) -> Option<f64> {
-    let eq = s.equilibrium?;
-    Some(match plot {
-        PlotKind::Att => eq.att,
-        PlotKind::Hamstring => s.activation,
-        PlotKind::Quadriceps => eq.quadriceps_activation,
-        PlotKind::TfContact => eq.tf_contact_force,
-        PlotKind::PfContact => eq.pf_contact_force,
-        PlotKind::Ligaments => return None,
-    })
+    s.equilibrium?;
+    plot.output()?.value(s)
 }
 
 fn series(app: &App) -> Vec<Series> {
@@ -184,11 +179,7 @@ fn series(app: &App) -> Vec<Series> {
         let c = &app.study.conditions[app.condition];
         for l in Ligament::ALL.into_iter().filter(|l| !c.cut.contains(*l)) {
             out.push(Series {
-                name: if l == Ligament::Capsule {
-                    "capsule".to_string()
-                } else {
-                    l.label().to_string()
-                },
+                name: l.short_label().to_string(),
                 points: curve(&c.samples, &|s| {
                     s.equilibrium.map(|e| e.ligament_forces[l.index()].x)
                 }),
@@ -364,126 +355,72 @@ fn selected_sample(app: &App) -> &SampleSolution {
 
 fn draw_readout(frame: &mut Frame, area: Rect, app: &App) {
     let s = selected_sample(app);
-    let status = match s.status {
-        Status::Solved => "solved".to_string(),
-        Status::Unreachable => "unreachable (lowest-ATT solution shown)".to_string(),
-        Status::Infeasible => match s.infeasibility {
-            Some(why) => format!("infeasible: {why}"),
-            None => "infeasible".to_string(),
-        },
-    };
     let title = format!(
-        " {} at sample {} (v: next panel) ",
+        " {} at {:.1}% of cycle (sample {}) ",
         app.study.conditions[app.condition].name,
+        s.pct,
         app.cursor + 1
     );
-    let inner = (
+    let lines: Vec<Line> = readout_lines(
+        app,
         area.width.saturating_sub(2) as usize,
         area.height.saturating_sub(2) as usize,
-    );
-    let columns = report::columns();
-    let shown: Vec<_> = columns.iter().filter(|c| c.name != "pct").collect();
-    let text = |c: &report::Column| {
-        c.value(s).map_or("—".to_string(), |v| {
-            if c.name == "residual" {
-                format!("{v:.1e}")
-            } else {
-                format!("{v:.2}")
-            }
-        })
+    )
+    .into_iter()
+    .map(Line::from)
+    .collect();
+    frame.render_widget(Paragraph::new(lines).block(pane(title, false)), area);
+}
+
+/// The readout's text for a panel `width × height` inside its border: every
+/// output at the cursor's sample, labelled (label and unit, or the short
+/// label where the label does not fit) one to a cell where there is room, else
+/// in short form, several to a line, so that nothing is left out at 80×24.
+pub fn readout_lines(app: &App, width: usize, height: usize) -> Vec<String> {
+    let s = selected_sample(app);
+    // A solved sample needs no word; the others say what they are.
+    let status = match s.status {
+        Status::Solved => None,
+        Status::Unreachable => Some("unreachable: the lowest-ATT solution found".to_string()),
+        Status::Infeasible => Some(match s.infeasibility {
+            Some(why) => format!("infeasible: {why}"),
+            None => "infeasible".to_string(),
+        }),
     };
-    let mut lines = vec![Line::from(format!("{}% of cycle · {status}", s.pct))];
-    // One labelled value per cell where there is room for them all; else every
-    // value in a compact form (column names, several to a line), so nothing is
-    // left out at 80×24.
-    let label_width = inner.0.saturating_sub(11).min(34);
-    let per_line = (inner.0 / (label_width + 13)).max(1);
-    if shown.len().div_ceil(per_line) < inner.1 {
+    let shown: Vec<&Output> = catalogue().iter().filter(|o| o.key != "pct").collect();
+    let value = |o: &Output| o.value(s).map_or("—".to_string(), |v| o.format(v));
+    let mut lines: Vec<String> = status.into_iter().collect();
+    let label_width = width.saturating_sub(11).min(34);
+    let per_line = (width / (label_width + 13)).max(1);
+    if shown.len().div_ceil(per_line) + lines.len() <= height {
         let cells: Vec<String> = shown
             .iter()
-            .map(|c| {
-                let label: String = summary::label(&c.name).chars().take(label_width).collect();
-                format!("{label:<label_width$} {:>10}", text(c))
+            .map(|o| {
+                let long = o.label_with_unit();
+                let label = if long.chars().count() <= label_width {
+                    long
+                } else {
+                    o.short_with_unit()
+                };
+                format!("{label:<label_width$} {:>10}", value(o))
             })
             .collect();
-        lines.extend(
-            cells
-                .chunks(per_line)
-                .map(|chunk| Line::from(chunk.join("  "))),
-        );
+        lines.extend(cells.chunks(per_line).map(|chunk| chunk.join("  ")));
     } else {
         let mut line = String::new();
-        for cell in compact_cells(s) {
-            if !line.is_empty() && line.chars().count() + 2 + cell.chars().count() > inner.0 {
-                lines.push(Line::from(std::mem::take(&mut line)));
+        for o in &shown {
+            let cell = format!("{} {}", o.short, value(o));
+            if !line.is_empty() && line.chars().count() + 2 + cell.chars().count() > width {
+                lines.push(std::mem::take(&mut line));
             }
             if !line.is_empty() {
                 line.push_str("  ");
             }
             line.push_str(&cell);
         }
-        lines.push(Line::from(line));
+        lines.push(line);
     }
-    frame.render_widget(Paragraph::new(lines).block(pane(title, false)), area);
-}
-
-/// Every output at a sample in short form: `ATT 7.99`, `aACL 356/-115` (tension
-/// and AP component), `TF@ 3.7,0.5` (contact point, mm).
-fn compact_cells(s: &SampleSolution) -> Vec<String> {
-    let num = |v: Option<f64>, decimals: usize| {
-        v.filter(|v| v.is_finite())
-            .map_or("—".to_string(), |v| format!("{v:.decimals$}"))
-    };
-    let eq = s.equilibrium;
-    let get = |f: &dyn Fn(&crate::solver::Equilibrium) -> f64| eq.as_ref().map(f);
-    let mut cells = vec![
-        format!("knee {}°", num(Some(s.flexion_deg), 1)),
-        format!("ATT {} mm", num(get(&|e| e.att), 2)),
-        format!("target {}", num(s.att_target, 2)),
-        format!("X0 {}", num(get(&|e| e.x0), 2)),
-        format!("Y0 {}", num(get(&|e| e.y0), 2)),
-        format!("aH {}", num(Some(s.activation), 3)),
-        format!("min {}", num(s.min_activation, 3)),
-        format!("FH {} N", num(get(&|e| e.hamstring_force), 0)),
-        format!("aQ {}", num(get(&|e| e.quadriceps_activation), 3)),
-        format!("FQ {} N", num(get(&|e| e.quadriceps_force), 0)),
-        format!("tendon {} N", num(get(&|e| e.tendon_tension), 0)),
-        format!("TF {} N", num(get(&|e| e.tf_contact_force), 0)),
-        format!("PF {} N", num(get(&|e| e.pf_contact_force), 0)),
-    ];
-    for l in Ligament::ALL {
-        let i = l.index();
-        let name = if l == Ligament::Capsule {
-            "caps"
-        } else {
-            l.label()
-        };
-        cells.push(format!(
-            "{name} {}/{}",
-            num(get(&|e| e.ligament_tensions[i]), 0),
-            num(get(&|e| e.ligament_forces[i].x), 0)
-        ));
-    }
-    cells.push(format!(
-        "TF@ {},{}",
-        num(get(&|e| e.tf_contact_point.x), 1),
-        num(get(&|e| e.tf_contact_point.y), 1)
-    ));
-    cells.push(format!(
-        "PF@ {},{}",
-        num(get(&|e| e.patella.contact.x), 1),
-        num(get(&|e| e.patella.contact.y), 1)
-    ));
-    cells.push(format!(
-        "ham∠ {}°",
-        num(get(&|e| e.hamstring_angle_deg()), 0)
-    ));
-    cells.push(format!("PT∠ {}°", num(get(&|e| e.tendon_angle_deg()), 0)));
-    cells.push(format!(
-        "res {}",
-        eq.map_or("—".to_string(), |e| format!("{:.0e}", e.residual()))
-    ));
-    cells
+    lines
 }
 
 fn draw_peaks(frame: &mut Frame, area: Rect, app: &App) {
@@ -494,7 +431,8 @@ fn draw_peaks(frame: &mut Frame, area: Rect, app: &App) {
     );
 }
 
-/// The knee at the cursor's sample, in the tibial frame (mm).
+/// The knee at the cursor's sample, in the tibial frame (mm), as the library
+/// draws it (`schematic`).
 fn draw_knee(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
     let s = selected_sample(app);
     let title = format!(" knee at {}% ", s.pct);
@@ -503,17 +441,8 @@ fn draw_knee(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
         frame.render_widget(Paragraph::new(text).block(pane(title, false)), area);
         return;
     };
-    let p = &app.scenario.model.params;
-    let rot = Rotation::new(s.flexion_deg.to_radians());
-    let origin = Vec2::new(eq.x0, eq.y0);
-    let to_t = |q: Vec2| rot.apply(q) + origin;
-    let slope = app.scenario.model.plateau;
-    let t = Vec2::new(slope.normal.y, -slope.normal.x);
     let cut = app.study.conditions[app.condition].cut;
-    let most_loaded = Ligament::ALL
-        .into_iter()
-        .filter(|l| eq.ligament_tensions[l.index()] > 0.0)
-        .max_by(|a, b| eq.ligament_tensions[a.index()].total_cmp(&eq.ligament_tensions[b.index()]));
+    let knee = schematic(&app.scenario.model, cut, s.flexion_deg.to_radians(), &eq);
     let marker = if theme.ascii {
         Marker::Custom('.')
     } else {
@@ -533,72 +462,49 @@ fn draw_knee(frame: &mut Frame, area: Rect, app: &App, theme: Theme) {
         .y_bounds([y_lo, y_hi])
         .paint(move |ctx| {
             let line = |a: Vec2, b: Vec2, color: Color| CanvasLine::new(a.x, a.y, b.x, b.y, color);
-            // Plateau, condyle and groove.
-            ctx.draw(&line(-40.0 * t, 40.0 * t, Color::White));
-            let tilt = Rotation::new(s.flexion_deg.to_radians() + p.condyle.tilt_rad);
-            let centre = to_t(p.condyle.centre);
-            let point = |k: usize| {
-                let th = k as f64 / 48.0 * std::f64::consts::TAU;
-                centre + tilt.apply(Vec2::new(p.condyle.a * th.cos(), p.condyle.b * th.sin()))
-            };
-            for k in 0..48 {
-                ctx.draw(&line(point(k), point(k + 1), Color::White));
+            ctx.draw(&line(knee.plateau.from, knee.plateau.to, Color::White));
+            for pair in knee.condyle.windows(2) {
+                ctx.draw(&line(pair[0], pair[1], Color::White));
             }
-            let g = to_t(p.groove.centre);
+            let (g, r) = knee.groove;
             ctx.draw(&Circle {
                 x: g.x,
                 y: g.y,
-                radius: p.groove.radius,
+                radius: r,
                 color: Color::DarkGray,
             });
-            // Patella, tendon, quadriceps.
-            let pat = eq.patella;
-            let e_l = -perp(pat.face_normal);
-            let corners = [
-                pat.apex,
-                pat.apex + p.patella_thickness * pat.face_normal,
-                pat.apex + p.patella_thickness * pat.face_normal + p.patella_height * e_l,
-                pat.apex + p.patella_height * e_l,
-            ];
             for k in 0..4 {
-                ctx.draw(&line(corners[k], corners[(k + 1) % 4], Color::Yellow));
-            }
-            ctx.draw(&line(p.tuberosity, pat.apex, Color::Yellow));
-            ctx.draw(&line(
-                pat.base,
-                pat.base + 40.0 * pat.quadriceps_dir.normalize(),
-                Color::Red,
-            ));
-            // Hamstrings.
-            for (unit, path) in p.hamstrings.iter().zip(eq.hamstring_paths) {
                 ctx.draw(&line(
-                    unit.insertion,
-                    unit.insertion + 45.0 * path.direction(),
-                    Color::Magenta,
+                    knee.patella[k],
+                    knee.patella[(k + 1) % 4],
+                    Color::Yellow,
                 ));
+            }
+            ctx.draw(&line(knee.tendon.from, knee.tendon.to, Color::Yellow));
+            for arrow in &knee.arrows {
+                let (length, color) = match arrow.force {
+                    ForceKind::Quadriceps => (40.0, Color::Red),
+                    ForceKind::Hamstrings => (45.0, Color::Magenta),
+                    _ => continue,
+                };
+                ctx.draw(&line(arrow.at, arrow.at + length * arrow.direction, color));
             }
             // Ligaments: loaded ones bright, slack ones dim, cut ones absent.
             ctx.layer();
-            for l in Ligament::ALL.into_iter().filter(|l| !cut.contains(*l)) {
-                let lp = &p.ligaments[l.index()];
-                let color = if eq.ligament_tensions[l.index()] > 0.0 {
+            for l in &knee.ligaments {
+                let color = if l.tension > 0.0 {
                     Color::Cyan
                 } else {
                     Color::DarkGray
                 };
-                ctx.draw(&line(to_t(lp.femoral), lp.tibial, color));
+                ctx.draw(&line(l.segment.from, l.segment.to, color));
             }
-            if let Some(l) = most_loaded {
-                let lp = &p.ligaments[l.index()];
-                let mid = 0.5 * (to_t(lp.femoral) + lp.tibial);
+            if let Some(l) = knee.most_loaded() {
+                let mid = 0.5 * (l.segment.from + l.segment.to);
                 ctx.print(
                     mid.x + 4.0,
                     mid.y,
-                    Span::raw(format!(
-                        "{} {:.0} N",
-                        l.label(),
-                        eq.ligament_tensions[l.index()]
-                    )),
+                    Span::raw(format!("{} {:.0} N", l.ligament.label(), l.tension)),
                 );
             }
         });

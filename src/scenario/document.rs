@@ -1,15 +1,13 @@
-//! Editing a scenario file in place: numbers addressed by dotted paths
-//! (`plateau.slope-deg`, `condyle.centre-mm[0]`,
+//! The scenario document editor: a scenario file edited in place. Numbers
+//! addressed by dotted paths (`plateau.slope-deg`, `condyle.centre-mm[0]`,
 //! `conditions[2].activation.compensate.fraction`) are read and replaced, and
 //! everything else — comments, layout, key order — stays as written. Saving an
-//! edited scenario gives a file that loads back to the edited values.
-
-use std::path::Path;
+//! edited scenario gives a file that loads back to the edited values. The
+//! editor knows the file's syntax only; loading it is `Scenario`'s job.
 
 use toml_edit::{DocumentMut, Item, Table, Value};
 
 use crate::error::{InputError, Location};
-use crate::scenario::Scenario;
 
 /// A scenario file's text, parsed for editing.
 #[derive(Debug, Clone)]
@@ -309,9 +307,9 @@ impl ScenarioDocument {
         Ok(())
     }
 
-    /// Loads the edited scenario as if it were a file in `dir`.
-    pub fn load(&self, dir: Option<&Path>) -> Result<Scenario, InputError> {
-        Scenario::parse(&self.file, &self.to_string(), dir)
+    /// The name of the file it was read from, for messages.
+    pub fn file(&self) -> &str {
+        &self.file
     }
 }
 

@@ -1,0 +1,118 @@
+//! How a fitted scenario was made: the changes made before fitting (`--set`),
+//! the command that reproduces the fit, and the fitted file with its name,
+//! description and a header that records both (docs/model.md §10.3).
+
+use std::path::{Path, PathBuf};
+
+use super::calibration::{Calibration, Evaluation};
+use crate::scenario::{Scenario, ScenarioDocument};
+
+/// What a calibration was run with, as the command line gave it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Provenance {
+    /// `PATH=VALUE` changes made before fitting, as given.
+    pub sets: Vec<String>,
+    /// The target file, as given.
+    pub targets: String,
+    /// The fitted scenario's name, where one was given.
+    pub name: Option<String>,
+    /// Its description, where one was given.
+    pub description: Option<String>,
+    pub seed: u64,
+    pub starts: usize,
+    pub iterations: u64,
+}
+
+impl Provenance {
+    /// The scenario with the `--set` changes made, each line commented with
+    /// the change.
+    pub fn apply_sets(&self, scenario: Scenario) -> Result<Scenario, String> {
+        if self.sets.is_empty() {
+            return Ok(scenario);
+        }
+        let mut doc = scenario.document();
+        for change in &self.sets {
+            let (path, value) = change
+                .split_once('=')
+                .ok_or_else(|| format!("--set {change:?}: expected PATH=VALUE"))?;
+            let path = path.trim();
+            doc.set_value(path, value)
+                .and_then(|()| {
+                    doc.set_comment(
+                        path,
+                        &format!("set for this calibration (--set {path}={})", value.trim()),
+                    )
+                })
+                .map_err(|e| format!("--set: {e}"))?;
+        }
+        scenario
+            .reparse(&doc.to_string())
+            .map_err(|e| format!("after --set: {e}"))
+    }
+
+    /// The command that writes the same file (the description aside, which
+    /// the file holds itself).
+    pub fn command(&self, scenario_source: &str) -> String {
+        format!(
+            "kneesim calibrate --scenario {scenario_source}{} --targets {}{} --seed {} --starts {} --iterations {}",
+            self.sets
+                .iter()
+                .map(|s| format!(" --set {s}"))
+                .collect::<String>(),
+            self.targets,
+            self.name
+                .as_ref()
+                .map(|n| format!(" --name {n}"))
+                .unwrap_or_default(),
+            self.seed,
+            self.starts,
+            self.iterations
+        )
+    }
+
+    /// The fitted scenario: the fitted values (each commented with its bounds
+    /// and its value before), the name and description, and a header naming
+    /// the command, what was fitted and the fit's cost.
+    pub fn fitted_scenario(
+        &self,
+        calibration: &Calibration,
+        evaluation: &Evaluation,
+        start_cost: f64,
+        evaluations: usize,
+    ) -> Result<ScenarioDocument, String> {
+        let base = calibration.scenario();
+        let targets = &calibration.targets;
+        let mut doc = calibration.fitted_document(&evaluation.values, &self.targets);
+        let name = self.name.clone().unwrap_or_else(|| base.name.clone());
+        let description = self
+            .description
+            .clone()
+            .unwrap_or_else(|| format!("{}; calibrated to {}", base.description, targets.name));
+        doc.set_string("scenario.name", &name)
+            .and_then(|()| doc.set_string("scenario.description", &description))
+            .map_err(|e| e.to_string())?;
+        doc.prepend_comment(&[
+            format!("Written by `{}`:", self.command(&base.source)),
+            format!(
+                "the values commented `calibrated` were fitted to {}; everything else is as in {}.",
+                targets.name, base.source
+            ),
+            format!(
+                "Fit: cost {:.5} (started at {start_cost:.5}), {evaluations} evaluations.",
+                evaluation.cost
+            ),
+            String::new(),
+        ]);
+        Ok(doc)
+    }
+}
+
+/// Where a fitted scenario goes by default: beside the scenario file (or in
+/// the current folder for a built-in one), named `NAME-calibrated.toml`.
+pub fn default_output(scenario_file: Option<&Path>, name: &str) -> PathBuf {
+    scenario_file
+        .and_then(Path::parent)
+        .map(Path::to_path_buf)
+        .unwrap_or_default()
+        .join(format!("{name}-calibrated.toml"))
+}

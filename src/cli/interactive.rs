@@ -1,0 +1,35 @@
+//! `kneesim` and `kneesim tui`: the interactive interface, in a terminal.
+
+use std::io::IsTerminal;
+
+use kneesim::tui::{self, app::App};
+
+use super::{Failure, Outcome, open_scenario, theme};
+
+/// The exit status when there is no terminal to draw in.
+pub const NO_TERMINAL: u8 = 2;
+
+#[derive(clap::Args, Default)]
+pub struct Args {
+    /// Scenario: a TOML file, or a built-in scenario's name; default: the
+    /// built-in published study.
+    #[arg(long, value_name = "FILE|NAME")]
+    pub scenario: Option<String>,
+    /// Plain-character plot markers, for fonts without Braille.
+    #[arg(long)]
+    pub ascii: bool,
+}
+
+pub fn run(args: &Args) -> Outcome {
+    if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
+        return Err(Failure::with_status(
+            NO_TERMINAL,
+            "the interface needs a terminal (over SSH, `ssh -t`); without one, `kneesim render` draws it as text and `kneesim study` prints the results",
+        ));
+    }
+    let (scenario, dir) = open_scenario(args.scenario.as_deref())?;
+    let app = App::new(scenario, dir.as_deref());
+    let here =
+        std::env::current_dir().map_err(|e| format!("cannot find the current folder: {e}"))?;
+    tui::run(app, theme(args.ascii), &here).map_err(|e| Failure::from(format!("terminal: {e}")))
+}

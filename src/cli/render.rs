@@ -1,0 +1,89 @@
+//! `kneesim render`: the interface drawn into a text buffer after an optional
+//! key sequence, and printed (headless).
+
+use kneesim::tui::app::{App, PlotKind};
+use kneesim::tui::{self, keymap};
+
+use super::{Outcome, emit, open_scenario, theme};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Scenario: a TOML file, or a built-in scenario's name; default: the
+    /// built-in published study.
+    #[arg(long, value_name = "FILE|NAME")]
+    pub scenario: Option<String>,
+    /// The condition to select.
+    #[arg(long, value_name = "NAME")]
+    pub condition: Option<String>,
+    /// The plot: att, hamstring, quadriceps, tf, pf or ligaments.
+    #[arg(long, value_name = "NAME", default_value = "att")]
+    pub plot: String,
+    /// The cursor's sample (1-based).
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub sample: usize,
+    /// The buffer's size.
+    #[arg(long, value_name = "WxH", default_value = "80x24", value_parser = parse_size)]
+    pub size: (u16, u16),
+    /// Keys to press first: characters, and <Tab>, <S-Tab>, <Left>, <Right>,
+    /// <Up>, <Down>, <S-Left>, <S-Right>, <Space>, <Esc>, <C-c>.
+    #[arg(long, value_name = "KEYS", default_value = "")]
+    pub keys: String,
+    /// Plain-character plot markers.
+    #[arg(long)]
+    pub ascii: bool,
+}
+
+fn parse_size(s: &str) -> Result<(u16, u16), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("expected WxH, such as 80x24, found {s:?}"))?;
+    let parse = |v: &str| {
+        v.trim()
+            .parse::<u16>()
+            .ok()
+            .filter(|n| (1..=1000).contains(n))
+    };
+    match (parse(w), parse(h)) {
+        (Some(w), Some(h)) => Ok((w, h)),
+        _ => Err(format!(
+            "expected a width and height from 1 to 1000, such as 80x24, found {s:?}"
+        )),
+    }
+}
+
+pub fn run(args: &Args) -> Outcome {
+    let (scenario, dir) = open_scenario(args.scenario.as_deref())?;
+    let plot = PlotKind::from_key(&args.plot).ok_or_else(|| {
+        let names: Vec<&str> = PlotKind::ALL.iter().map(|p| p.key()).collect();
+        format!(
+            "no plot named {:?}: expected one of {}",
+            args.plot,
+            names.join(", ")
+        )
+    })?;
+    let samples = scenario.gait.len();
+    if !(1..=samples).contains(&args.sample) {
+        return Err(format!(
+            "--sample {}: expected a sample from 1 to {samples}",
+            args.sample
+        )
+        .into());
+    }
+    let condition = match &args.condition {
+        None => 0,
+        Some(name) => scenario.condition_index(name).map_err(|e| e.to_string())?,
+    };
+    let keys = keymap::parse_keys(&args.keys).map_err(|e| format!("--keys: {e}"))?;
+    let mut app = App::new(scenario, dir.as_deref());
+    app.condition = condition;
+    app.plot = plot;
+    app.cursor = args.sample - 1;
+    for key in keys {
+        if let Some(action) = keymap::action_for(key) {
+            tui::apply(&mut app, action, None);
+        }
+    }
+    let (w, h) = args.size;
+    let text = tui::render_text(&app, w, h, theme(args.ascii));
+    emit(None, |out| write!(out, "{text}"))
+}

@@ -1,0 +1,47 @@
+//! The scenarios and the gait data built into the binary, so that kneesim
+//! runs from any folder without its checkout.
+
+/// A scenario built into the binary.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Builtin {
+    /// The name `--scenario` takes.
+    pub name: &'static str,
+    /// Where it lives in a checkout.
+    pub file: &'static str,
+    /// What it is, in a line.
+    pub summary: &'static str,
+    pub text: &'static str,
+}
+
+impl Builtin {
+    /// How messages name it.
+    pub fn source(&self) -> String {
+        format!("{} (built in)", self.file)
+    }
+}
+
+/// Every built-in scenario; the first is the default.
+pub const BUILTINS: &[Builtin] = &[Builtin {
+    name: "paper",
+    file: "scenarios/paper.toml",
+    summary: "the published study: the substitute knee calibrated to the published healthy knee",
+    text: include_str!("../../scenarios/paper.toml"),
+}];
+
+/// The built-in scenario named `name`.
+pub fn builtin(name: &str) -> Option<&'static Builtin> {
+    BUILTINS.iter().find(|b| b.name == name)
+}
+
+/// The default scenario: the published study.
+pub fn default_builtin() -> &'static Builtin {
+    &BUILTINS[0]
+}
+
+/// The gait data the built-in scenarios name, built in too.
+pub const GAIT: &str = include_str!("../../scenarios/gait/winter-normal.csv");
+/// The `gait` value that names the built-in gait data: it is used when no
+/// such file exists beside the scenario.
+pub const GAIT_PATH: &str = "gait/winter-normal.csv";
+/// How messages name the built-in gait data.
+pub const GAIT_SOURCE: &str = "scenarios/gait/winter-normal.csv (built in)";

@@ -1,0 +1,356 @@
+//! Checking input files (scenarios, calibration targets, claims): reading TOML
+//! with every error located at its file, line, column and dotted field, and
+//! the rules a value must meet, with a hint where a value is far outside its
+//! plausible range (a length in metres, a stiffness in N/m).
+
+use std::ops::Range;
+
+use serde::de::DeserializeOwned;
+use toml::Spanned;
+
+use crate::error::{InputError, Location, char_boundary_at_or_before};
+use crate::geometry::Vec2;
+
+/// A number as read, with where it was written.
+pub type Num = Spanned<f64>;
+/// A 2D point (or a `[min, max]` pair) as read.
+pub type Point = Spanned<[f64; 2]>;
+
+/// What a value must be.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Rule {
+    Finite,
+    Positive,
+    NonNegative,
+    /// Inclusive.
+    Within(f64, f64),
+    /// Strictly inside.
+    Between(f64, f64),
+}
+
+impl Rule {
+    pub fn check(self, v: f64) -> Result<(), String> {
+        let ok = v.is_finite()
+            && match self {
+                Rule::Finite => true,
+                Rule::Positive => v > 0.0,
+                Rule::NonNegative => v >= 0.0,
+                Rule::Within(lo, hi) => (lo..=hi).contains(&v),
+                Rule::Between(lo, hi) => v > lo && v < hi,
+            };
+        if ok {
+            return Ok(());
+        }
+        let expected = match self {
+            Rule::Finite => "a finite number".to_string(),
+            Rule::Positive => "a finite number > 0".to_string(),
+            Rule::NonNegative => "a finite number ≥ 0".to_string(),
+            Rule::Within(lo, hi) => format!("a number from {lo} to {hi}"),
+            Rule::Between(lo, hi) => format!("a number strictly between {lo} and {hi}"),
+        };
+        Err(format!("expected {expected}, found {v}"))
+    }
+}
+
+/// The range a valid value is expected in for a real knee: a value far
+/// outside it is almost always a unit slip, and would only give a study of
+/// infeasible samples, so it is refused before any solve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plausible {
+    pub min: f64,
+    pub max: f64,
+    /// The unit the key is in (`mm`, `N/mm`, `N`, `kg`, `kg·m²`).
+    pub unit: &'static str,
+    /// What the value is, for the message (`a length`, `a stiffness`).
+    pub what: &'static str,
+}
+
+impl Plausible {
+    pub const fn new(min: f64, max: f64, unit: &'static str, what: &'static str) -> Self {
+        Self {
+            min,
+            max,
+            unit,
+            what,
+        }
+    }
+
+    /// `Err` with the range and a hint where `v` is outside.
+    pub fn check(&self, v: f64) -> Result<(), String> {
+        if (self.min..=self.max).contains(&v) {
+            return Ok(());
+        }
+        let mut message = format!(
+            "{v} {} is far outside the plausible range of {} here, {} to {} {}",
+            self.unit, self.what, self.min, self.max, self.unit
+        );
+        if let Some(hint) = self.hint(v) {
+            message.push_str("; ");
+            message.push_str(&hint);
+        }
+        Err(message)
+    }
+
+    /// A likely unit slip: the value scaled by a common factor lands in range.
+    fn hint(&self, v: f64) -> Option<String> {
+        let slips: &[(f64, &str)] = match self.unit {
+            "mm" => &[(1000.0, "metres"), (10.0, "centimetres")],
+            "N/mm" => &[(1e-3, "N/m"), (1e3, "kN/mm")],
+            "N/mm²" => &[(1e-6, "N/m²")],
+            "N" => &[(1e3, "kN")],
+            "kg" => &[(1e-3, "grams")],
+            "kg·m²" => &[(1e-6, "kg·mm²"), (1e-4, "kg·cm²")],
+            _ => &[],
+        };
+        slips.iter().find_map(|&(factor, unit)| {
+            let scaled = v * factor;
+            (self.min..=self.max).contains(&scaled).then(|| {
+                format!(
+                    "is it in {unit}? the key is in {}, so write {}",
+                    self.unit,
+                    crate::report::format_number(round_sig(scaled))
+                )
+            })
+        })
+    }
+}
+
+/// `v` to 6 significant digits, for a suggested value.
+fn round_sig(v: f64) -> f64 {
+    format!("{v:.5e}").parse().unwrap_or(v)
+}
+
+/// Reads TOML into `T`, locating a syntax or type error at its line and
+/// column and naming its dotted field; type errors speak of numbers, tables
+/// and arrays, not of Rust types.
+pub fn parse_toml<T: DeserializeOwned>(file: &str, text: &str) -> Result<T, InputError> {
+    toml::from_str(text).map_err(|e| {
+        let message = humanise(e.message().trim_end());
+        match e.span() {
+            Some(span) => InputError::new(
+                Location::at_offset(file, text, span.start),
+                field_at(text, span.start, &message).as_deref(),
+                message,
+            ),
+            None => InputError::new(Location::file(file), None, message),
+        }
+    })
+}
+
+/// serde's `invalid type: string "34", expected f64` as a person reads it:
+/// `expected a number, found the string "34"`.
+fn humanise(message: &str) -> String {
+    let Some(rest) = message.strip_prefix("invalid type: ") else {
+        return message.to_string();
+    };
+    let Some((found, expected)) = rest.split_once(", expected ") else {
+        return message.to_string();
+    };
+    let expected = match expected {
+        "f64" | "i64" | "u64" | "f32" => "a number".to_string(),
+        "a boolean" => "true or false".to_string(),
+        "a sequence" => "an array".to_string(),
+        e if e.starts_with("struct ") || e == "a map" => "a table".to_string(),
+        e if e.starts_with("an array of length") => e.to_string(),
+        e => e.replace("f64", "number"),
+    };
+    let found = if let Some(v) = found.strip_prefix("string ") {
+        format!("the string {v}")
+    } else if let Some(v) = found.strip_prefix("integer ") {
+        format!("the number {}", v.trim_matches('`'))
+    } else if let Some(v) = found.strip_prefix("floating point ") {
+        format!("the number {}", v.trim_matches('`'))
+    } else if let Some(v) = found.strip_prefix("boolean ") {
+        v.trim_matches('`').to_string()
+    } else {
+        match found {
+            "sequence" => "an array".to_string(),
+            "map" => "a table".to_string(),
+            other => other.to_string(),
+        }
+    };
+    format!("expected {expected}, found {found}")
+}
+
+/// The dotted name of the key at byte `offset` of a TOML text, for the errors
+/// the TOML reader reports by position only: the last table header before it
+/// (with its index, for an array of tables: `conditions[2]`), and the key on
+/// its line (or, for a missing field, the key the message names).
+pub fn field_at(text: &str, offset: usize, message: &str) -> Option<String> {
+    let before = &text[..char_boundary_at_or_before(text, offset)];
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[line_start..]
+        .find('\n')
+        .map_or(text.len(), |i| line_start + i);
+    let line = text[line_start..line_end].trim();
+    // The header in force at the offset, and the text that leads to it.
+    let (header, upto) = if line.starts_with('[') {
+        (Some(line), &text[..line_end])
+    } else {
+        let header = before[..line_start]
+            .lines()
+            .rev()
+            .map(str::trim)
+            .find(|l| l.starts_with('['));
+        (header, before)
+    };
+    let table = header.and_then(|h| table_name(h, upto));
+    let key = match message.strip_prefix("missing field `") {
+        Some(rest) => rest.split('`').next().map(str::to_string),
+        None if !line.starts_with('[') => line.split('=').next().map(|k| k.trim().to_string()),
+        None => None,
+    };
+    match (table, key) {
+        (Some(t), Some(k)) if !k.is_empty() => Some(format!("{t}.{k}")),
+        (Some(t), _) => Some(t),
+        (None, Some(k)) if !k.is_empty() => Some(k),
+        _ => None,
+    }
+}
+
+/// A header's table name; for an array of tables, with the index of this
+/// entry among those in `upto` (the text up to and including the header).
+fn table_name(header: &str, upto: &str) -> Option<String> {
+    if let Some(inner) = header.strip_prefix("[[") {
+        let name = inner.split("]]").next()?.trim();
+        let index = upto
+            .lines()
+            .filter(|l| {
+                l.trim()
+                    .strip_prefix("[[")
+                    .and_then(|r| r.split("]]").next())
+                    .is_some_and(|n| n.trim() == name)
+            })
+            .count()
+            .checked_sub(1)?;
+        return Some(format!("{name}[{index}]"));
+    }
+    header
+        .trim_start_matches('[')
+        .split(']')
+        .next()
+        .map(|t| t.trim().to_string())
+}
+
+/// Checks values against their rules, locating failures in the source text.
+#[derive(Debug, Clone, Copy)]
+pub struct Checker<'a> {
+    pub file: &'a str,
+    pub text: &'a str,
+}
+
+impl<'a> Checker<'a> {
+    pub fn new(file: &'a str, text: &'a str) -> Self {
+        Self { file, text }
+    }
+
+    /// An error at `span`, naming `field`.
+    pub fn error(&self, span: Range<usize>, field: &str, message: impl Into<String>) -> InputError {
+        InputError::new(self.location(span), Some(field), message)
+    }
+
+    /// An error about the file as a whole, or a field it lacks.
+    pub fn file_error(&self, field: Option<&str>, message: impl Into<String>) -> InputError {
+        InputError::new(Location::file(self.file), field, message)
+    }
+
+    pub fn location(&self, span: Range<usize>) -> Location {
+        Location::at_offset(self.file, self.text, span.start)
+    }
+
+    /// A number that meets `rule`.
+    pub fn num(&self, v: &Num, field: &str, rule: Rule) -> Result<f64, InputError> {
+        let value = *v.get_ref();
+        rule.check(value)
+            .map_err(|m| self.error(v.span(), field, m))?;
+        Ok(value)
+    }
+
+    /// A number that meets `rule` and lies in the plausible range.
+    pub fn plausible(
+        &self,
+        v: &Num,
+        field: &str,
+        rule: Rule,
+        plausible: Plausible,
+    ) -> Result<f64, InputError> {
+        let value = self.num(v, field, rule)?;
+        plausible
+            .check(value)
+            .map_err(|m| self.error(v.span(), field, m))?;
+        Ok(value)
+    }
+
+    /// An optional number that meets `rule` where it is given.
+    pub fn optional(
+        &self,
+        v: Option<&Num>,
+        field: &str,
+        rule: Rule,
+    ) -> Result<Option<f64>, InputError> {
+        v.map(|v| self.num(v, field, rule)).transpose()
+    }
+
+    /// A point whose coordinates are finite and plausible.
+    pub fn point(&self, v: &Point, field: &str, plausible: Plausible) -> Result<Vec2, InputError> {
+        let [x, y] = *v.get_ref();
+        for c in [x, y] {
+            Rule::Finite
+                .check(c)
+                .and_then(|()| plausible.check(c))
+                .map_err(|m| self.error(v.span(), field, m))?;
+        }
+        Ok(Vec2::new(x, y))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn type_errors_speak_of_numbers() {
+        assert_eq!(
+            humanise("invalid type: string \"34\", expected f64"),
+            "expected a number, found the string \"34\""
+        );
+        assert_eq!(
+            humanise("invalid type: string \"yes\", expected a boolean"),
+            "expected true or false, found the string \"yes\""
+        );
+        assert_eq!(
+            humanise("invalid type: integer `3`, expected struct RawPatella"),
+            "expected a table, found the number 3"
+        );
+        assert_eq!(humanise("unknown field `x`"), "unknown field `x`");
+    }
+
+    #[test]
+    fn fields_in_arrays_of_tables_carry_their_index() {
+        let text = "[a]\nx = 1\n\n[[c]]\nname = \"p\"\n\n[[c]]\nname = \"q\"\nknee = 3\n";
+        let at = text.find("knee").unwrap();
+        assert_eq!(field_at(text, at, "invalid").as_deref(), Some("c[1].knee"));
+        let at = text.find("x = 1").unwrap();
+        assert_eq!(field_at(text, at, "invalid").as_deref(), Some("a.x"));
+        let at = text.find("name = \"p\"").unwrap();
+        assert_eq!(field_at(text, at, "invalid").as_deref(), Some("c[0].name"));
+    }
+
+    #[test]
+    fn implausible_values_get_a_hint() {
+        let length = Plausible::new(10.0, 80.0, "mm", "a patella's height");
+        let m = length.check(0.034).unwrap_err();
+        assert!(m.contains("10 to 80 mm"), "{m}");
+        assert!(
+            m.contains("is it in metres? the key is in mm, so write 34"),
+            "{m}"
+        );
+        let stiffness = Plausible::new(1.0, 2000.0, "N/mm", "a ligament's stiffness");
+        let m = stiffness.check(83150.0).unwrap_err();
+        assert!(m.contains("is it in N/m?"), "{m}");
+        assert!(m.contains("write 83.15"), "{m}");
+        assert!(length.check(34.0).is_ok());
+        let m = length.check(500.0).unwrap_err();
+        assert!(!m.contains("is it in"), "no slip explains it: {m}");
+    }
+}

@@ -1,0 +1,109 @@
+//! What a study is made of: conditions (a knee and a hamstring activation
+//! rule) and their results (docs/model.md §6).
+
+use crate::ligament::LigamentSet;
+use crate::solver::{SampleSolution, Status};
+
+/// How the hamstring activation of a condition is chosen at each sample.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ActivationRule {
+    /// The scenario's normal activation curve.
+    Normal,
+    /// The knee's minimum activation (docs/model.md §6).
+    Minimum,
+    /// The same activation on every sample.
+    Constant(f64),
+    /// Compensation of a deficient knee toward a healthy one.
+    Compensate(Compensation),
+}
+
+/// Compensation by a fraction of the extra ATT, in a window of the cycle
+/// (docs/model.md §6).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Compensation {
+    /// `c`: 0 leaves the deficient ATT, 1 brings it back to the healthy one.
+    pub fraction: f64,
+    /// Start and end of the window (% of cycle), inclusive.
+    pub window_pct: (f64, f64),
+    /// The condition whose ATT is the goal.
+    pub healthy: String,
+    /// The uncompensated condition whose ATT is to be reduced.
+    pub deficient: String,
+    /// The highest activation tried.
+    pub cap: f64,
+}
+
+/// The default activation cap of a compensation search.
+pub const DEFAULT_CAP: f64 = 3.0;
+
+/// One condition of a study: a named knee and activation rule.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Condition {
+    pub name: String,
+    /// The ligaments cut in this knee.
+    pub cut: LigamentSet,
+    pub rule: ActivationRule,
+}
+
+/// One condition's results over the cycle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConditionResult {
+    pub name: String,
+    pub cut: LigamentSet,
+    pub samples: Vec<SampleSolution>,
+}
+
+impl ConditionResult {
+    pub fn count(&self, status: Status) -> usize {
+        self.samples.iter().filter(|s| s.status == status).count()
+    }
+}
+
+impl Compensation {
+    /// Whether a sample at `pct` of the cycle lies in the window (inclusive):
+    /// the one test of "in the window" for the search and for whatever counts
+    /// its samples.
+    pub fn in_window(&self, pct: f64) -> bool {
+        (self.window_pct.0..=self.window_pct.1).contains(&pct)
+    }
+}
+
+/// A study's results, in the order of its conditions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyResult {
+    pub conditions: Vec<ConditionResult>,
+    /// What a user should know: samples where the normal activation is below
+    /// the minimum, geometry errors.
+    pub warnings: Vec<String>,
+}
+
+impl StudyResult {
+    pub fn condition(&self, name: &str) -> Option<&ConditionResult> {
+        self.conditions.iter().find(|c| c.name == name)
+    }
+}
+
+/// A name that is none of a study's conditions.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("no condition named {name:?}: expected one of {}", known.join(", "))]
+pub struct UnknownCondition {
+    pub name: String,
+    pub known: Vec<String>,
+}
+
+impl UnknownCondition {
+    pub fn new<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> Self {
+        Self {
+            name: name.to_string(),
+            known: known.into_iter().map(str::to_string).collect(),
+        }
+    }
+}
+
+/// The position of the condition named `name` among `conditions`.
+pub fn condition_index(conditions: &[Condition], name: &str) -> Result<usize, UnknownCondition> {
+    conditions
+        .iter()
+        .position(|c| c.name == name)
+        .ok_or_else(|| UnknownCondition::new(name, conditions.iter().map(|c| c.name.as_str())))
+}
