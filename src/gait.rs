@@ -31,6 +31,9 @@ pub struct GaitSample {
     /// The data set's own knee reaction on the shank (N, N·m about the knee
     /// marker), where the file carries it: a check of the loads, not an input.
     pub knee_reaction: Option<(Vec2, f64)>,
+    /// The heel marker (m), where the file carries it: the gastrocnemius'
+    /// calcaneal insertion is placed from it (docs/model.md §4.1).
+    pub heel_marker: Option<Vec2>,
 }
 
 /// A whole gait cycle, with % of cycle strictly increasing.
@@ -39,6 +42,10 @@ pub struct GaitCycle {
     pub samples: Vec<GaitSample>,
     /// % of cycle at toe-off, where an optional `event` column marks it `TOR`.
     pub toe_off_pct: Option<f64>,
+    /// The file the cycle was read from, as errors name it.
+    pub file: String,
+    /// The 1-based line of the file's header.
+    pub header_line: usize,
 }
 
 /// The columns a gait file must have, with what each is.
@@ -72,6 +79,13 @@ pub const REQUIRED_COLUMNS: [(&str, &str); 15] = [
 /// Optional columns: the data set's own knee reaction on the shank.
 pub const CHECK_COLUMNS: [&str; 3] = ["leg_knee_rx_N", "leg_knee_ry_N", "leg_knee_moment_Nm"];
 
+/// Optional columns, both or neither: the heel marker, which a model with a
+/// gastrocnemius needs (docs/model.md §4.1).
+pub const HEEL_COLUMNS: [(&str, &str); 2] = [
+    ("heel_x_m", "heel marker X (m)"),
+    ("heel_y_m", "heel marker Y (m)"),
+];
+
 /// The fewest samples a cycle may have.
 pub const MIN_SAMPLES: usize = 3;
 
@@ -89,21 +103,41 @@ impl GaitCycle {
             .position(|l| !l.trim_start().starts_with('#'))
             .map_or(1, |i| i + 1);
         let find = |name: &str| headers.iter().position(|h| h == name);
+        let header_location = Location {
+            file: file.to_string(),
+            line: Some(header_line),
+            column: None,
+        };
         let mut required = [0usize; 15];
         for (slot, (name, what)) in required.iter_mut().zip(REQUIRED_COLUMNS) {
             *slot = find(name).ok_or_else(|| {
                 InputError::new(
-                    Location {
-                        file: file.to_string(),
-                        line: Some(header_line),
-                        column: None,
-                    },
+                    header_location.clone(),
                     Some(name),
                     format!("missing column: expected a column `{name}` ({what}) in the header"),
                 )
             })?;
         }
         let check: Vec<Option<usize>> = CHECK_COLUMNS.iter().map(|n| find(n)).collect();
+        let heel = match HEEL_COLUMNS.map(|(name, _)| find(name)) {
+            [Some(x), Some(y)] => Some((x, y)),
+            [None, None] => None,
+            [x, _] => {
+                let (given, (missing, what)) = if x.is_some() {
+                    (HEEL_COLUMNS[0].0, HEEL_COLUMNS[1])
+                } else {
+                    (HEEL_COLUMNS[1].0, HEEL_COLUMNS[0])
+                };
+                return Err(InputError::new(
+                    header_location,
+                    Some(missing),
+                    format!(
+                        "missing column: the header has `{given}` but no `{missing}` ({what}); \
+                         the heel marker needs both columns, or neither"
+                    ),
+                ));
+            }
+        };
         let event_column = find("event");
         let mut toe_off_pct = None;
         let has_check = check.iter().all(Option::is_some);
@@ -150,6 +184,10 @@ impl GaitCycle {
             } else {
                 None
             };
+            let heel_marker = match heel {
+                Some((x, y)) => Some(Vec2::new(cell(x)?, cell(y)?)),
+                None => None,
+            };
             let sample = GaitSample {
                 pct: v[0],
                 knee_angle_deg: v[1],
@@ -162,6 +200,7 @@ impl GaitCycle {
                 ankle_force: Vec2::new(v[12], v[13]),
                 ankle_moment: v[14],
                 knee_reaction,
+                heel_marker,
             };
             if let Some(previous) = samples.last()
                 && sample.pct <= previous.pct
@@ -208,7 +247,31 @@ impl GaitCycle {
         Ok(Self {
             samples,
             toe_off_pct,
+            file: file.to_string(),
+            header_line,
         })
+    }
+
+    /// Checks that every sample has the heel marker, which a model with a
+    /// gastrocnemius needs (docs/model.md §4.1); the error names the gait file,
+    /// its header line and the missing column.
+    pub fn require_heel_marker(&self) -> Result<(), InputError> {
+        if self.samples.iter().all(|s| s.heel_marker.is_some()) {
+            return Ok(());
+        }
+        let [(x, what_x), (y, what_y)] = HEEL_COLUMNS;
+        Err(InputError::new(
+            Location {
+                file: self.file.clone(),
+                line: Some(self.header_line),
+                column: None,
+            },
+            Some(x),
+            format!(
+                "missing column: the gastrocnemius needs the heel marker, columns `{x}` \
+                 ({what_x}) and `{y}` ({what_y}), in the gait file"
+            ),
+        ))
     }
 
     pub fn len(&self) -> usize {
@@ -316,5 +379,66 @@ mod tests {
         let text = format!("{}\n{}\n1,2\n{}\n", header(), row(0.0), row(2.0));
         let e = GaitCycle::parse("g.csv", &text).unwrap_err();
         assert_eq!(e.location.line, Some(3));
+    }
+
+    #[test]
+    fn heel_marker_is_optional() {
+        let text = format!(
+            "# c\n{},heel_y_m,heel_x_m\n{},0.04,1.2\n{},0.05,1.3\n{},0.06,1.4\n",
+            header(),
+            row(0.0),
+            row(1.0),
+            row(2.0)
+        );
+        let cycle = GaitCycle::parse("g.csv", &text).unwrap();
+        assert_eq!(cycle.samples[1].heel_marker, Some(Vec2::new(1.3, 0.05)));
+        assert_eq!(cycle.require_heel_marker(), Ok(()));
+        assert_eq!((cycle.file.as_str(), cycle.header_line), ("g.csv", 2));
+
+        let without = format!("{}\n{}\n{}\n{}\n", header(), row(0.0), row(1.0), row(2.0));
+        let cycle = GaitCycle::parse("g.csv", &without).unwrap();
+        assert_eq!(cycle.samples[0].heel_marker, None);
+        let e = cycle.require_heel_marker().unwrap_err();
+        assert_eq!(e.location.file, "g.csv");
+        assert_eq!(e.location.line, Some(1));
+        assert_eq!(e.field.as_deref(), Some("heel_x_m"));
+        assert!(
+            e.to_string()
+                .starts_with("g.csv:1: `heel_x_m`: missing column"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn heel_marker_needs_both_columns() {
+        for (given, missing) in [("heel_x_m", "heel_y_m"), ("heel_y_m", "heel_x_m")] {
+            let text = format!(
+                "# c\n# c\n{},{given}\n{},1\n{},1\n{},1\n",
+                header(),
+                row(0.0),
+                row(1.0),
+                row(2.0)
+            );
+            let e = GaitCycle::parse("g.csv", &text).unwrap_err();
+            assert_eq!(e.location.file, "g.csv");
+            assert_eq!(e.location.line, Some(3));
+            assert_eq!(e.field.as_deref(), Some(missing));
+            assert!(e.message.contains(&format!("`{given}`")), "{e}");
+        }
+    }
+
+    #[test]
+    fn heel_marker_cells_are_checked() {
+        let text = format!(
+            "{},heel_x_m,heel_y_m\n{},1.2,0.04\n{},1.3,x\n{},1.4,0.06\n",
+            header(),
+            row(0.0),
+            row(1.0),
+            row(2.0)
+        );
+        let e = GaitCycle::parse("g.csv", &text).unwrap_err();
+        assert_eq!(e.location.line, Some(3));
+        assert_eq!(e.location.column, Some(17));
+        assert_eq!(e.field.as_deref(), Some("heel_y_m"));
     }
 }
