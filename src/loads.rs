@@ -1,10 +1,12 @@
 //! Loads on the tibia from the gait data (docs/model.md §4): the shank's
 //! Newton–Euler equilibrium gives the resultant force and moment about P of
-//! everything that crosses the knee, in the tibial frame.
+//! everything that crosses the knee, in the tibial frame. With a gastrocnemius
+//! (docs/model.md §4.1) the shank also gets that muscle's pull at the
+//! calcaneus back from the foot's net load.
 
 use crate::gait::GaitSample;
-use crate::geometry::{Rotation, Vec2, cross};
-use crate::params::ShankParams;
+use crate::geometry::{CondyleTangency, Rotation, Vec2, cross};
+use crate::params::{GastrocnemiusParams, KneeModel, ShankParams};
 
 /// Gravity (m/s²), acting along −Y of the gait data's frame.
 pub const GRAVITY: f64 = 9.81;
@@ -21,6 +23,10 @@ pub struct KneeLoads {
     pub force: Vec2,
     /// Its moment about P, CCW positive (N·mm).
     pub moment_p: f64,
+    /// The gastrocnemius force `F_G` (N) included in the loads; `None` for a
+    /// model without a gastrocnemius, 0 where the ankle moment is dorsiflexor
+    /// (docs/model.md §4.1).
+    pub gastrocnemius_force_n: Option<f64>,
 }
 
 /// The knee resultant in the gait data's global frame G (SI units), about a
@@ -41,6 +47,11 @@ fn shank_direction(sample: &GaitSample) -> Vec2 {
     Vec2::new(theta.cos(), theta.sin())
 }
 
+/// The point of the shank line `knee_to_p_m` distal to the knee marker, in G (m).
+fn point_on_shank(sample: &GaitSample, knee_to_p_m: f64) -> Vec2 {
+    sample.knee_marker - knee_to_p_m * shank_direction(sample)
+}
+
 /// Exact Newton–Euler for the shank (docs/model.md §4), about P placed
 /// `knee_to_p_m` distal to the knee marker on the shank line:
 ///
@@ -53,7 +64,7 @@ pub fn knee_resultant(
 ) -> GlobalKneeResultant {
     let m = shank.mass_kg;
     let gravity = Vec2::new(0.0, -GRAVITY);
-    let p = sample.knee_marker - knee_to_p_m * shank_direction(sample);
+    let p = point_on_shank(sample, knee_to_p_m);
     let inertial = m * sample.com_acceleration;
     let force = inertial - sample.ankle_force - m * gravity;
     let c = sample.com - p;
@@ -68,10 +79,98 @@ pub fn knee_resultant(
     }
 }
 
+/// The gastrocnemius at one sample (docs/model.md §4.1), in the gait data's
+/// global frame G and SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GastrocnemiusPull {
+    /// The calcaneal insertion `C` (m).
+    pub insertion: Vec2,
+    /// The via point `Q` (m), placed with the femur at `X0 = X_ref` on the
+    /// plateau at the sample's flexion.
+    pub via_point: Vec2,
+    /// `e = (Q − C)/|Q − C|`, the direction of the pull on the calcaneus.
+    pub direction: Vec2,
+    /// `r = |(C − A) × e|` (m), the moment arm about the ankle marker A.
+    pub moment_arm_m: f64,
+    /// `F_G = s · max(0, M_ankle) / r` (N).
+    pub force_n: f64,
+}
+
+/// Where the gastrocnemius runs at a sample and how hard it pulls
+/// (docs/model.md §4.1).
+///
+/// - `C = H + d_c (A − H)/|A − H|`, from the heel marker H toward the ankle
+///   marker A.
+/// - `Q_T = R(α) q_F + (X_ref, Y0(X_ref, α))`: the via point with the femur
+///   resting on the plateau (§2's tangency) at `X0 = X_ref`, so that the pull
+///   is known before the solve; then to G like any point of T, whose origin is
+///   P and whose axes are turned by `θ_leg − 90°` from G's (§4).
+/// - `F_G = s · max(0, M_ankle) / r`: the muscle's share of the plantarflexor
+///   moment the foot exerts on the shank (`M_ankle > 0`), 0 where it is
+///   dorsiflexor.
+///
+/// # Panics
+///
+/// If the sample has no heel marker: a gait cycle used with a gastrocnemius is
+/// checked by [`crate::gait::GaitCycle::require_heel_marker`] first.
+pub fn gastrocnemius_pull(
+    sample: &GaitSample,
+    model: &KneeModel,
+    gastrocnemius: &GastrocnemiusParams,
+) -> GastrocnemiusPull {
+    let heel = sample
+        .heel_marker
+        .expect("a gait cycle used with a gastrocnemius has the heel marker");
+    let ankle = sample.ankle_marker;
+    let insertion = heel + gastrocnemius.calcaneus_mm / 1000.0 * (ankle - heel).normalize();
+
+    let params = &model.params;
+    let flexion = sample.knee_angle_deg.to_radians();
+    let tangency = CondyleTangency::new(&params.condyle, &model.plateau, flexion);
+    let femur_origin = Vec2::new(params.x_ref, tangency.y0(params.x_ref));
+    let via_point_t = Rotation::new(flexion).apply(gastrocnemius.via_point) + femur_origin;
+    // v_T = R(90° − θ_leg) v_G, so v_G = R(θ_leg − 90°) v_T, from P (mm to m).
+    let to_global = Rotation::new((sample.leg_angle_deg - 90.0).to_radians());
+    let p = point_on_shank(sample, params.shank.knee_to_p_mm / 1000.0);
+    let via_point = p + to_global.apply(via_point_t) / 1000.0;
+
+    let direction = (via_point - insertion).normalize();
+    let moment_arm_m = cross(insertion - ankle, direction).abs();
+    let force_n = gastrocnemius.share * sample.ankle_moment.max(0.0) / moment_arm_m;
+    GastrocnemiusPull {
+        insertion,
+        via_point,
+        direction,
+        moment_arm_m,
+        force_n,
+    }
+}
+
 /// The loads of one sample in the tibial frame and solver units: `v_T =
-/// R(90° − θ_leg) v_G`, forces in N and moments in N·mm about P.
-pub fn knee_loads(sample: &GaitSample, shank: &ShankParams) -> KneeLoads {
-    let g = knee_resultant(sample, shank, shank.knee_to_p_mm / 1000.0);
+/// R(90° − θ_leg) v_G`, forces in N and moments in N·mm about P
+/// (docs/model.md §4). A model with a gastrocnemius adds its pull `F_G e` at
+/// the calcaneal insertion C to the shank's free body (docs/model.md §4.1):
+///
+/// `F_knee = (§4's F_knee) − F_G e`,
+/// `M_knee,P = (§4's M_knee,P) − (C − P) × F_G e`.
+///
+/// # Panics
+///
+/// If the model has a gastrocnemius and the sample no heel marker (see
+/// [`gastrocnemius_pull`]).
+pub fn knee_loads(sample: &GaitSample, model: &KneeModel) -> KneeLoads {
+    let shank = &model.params.shank;
+    let mut g = knee_resultant(sample, shank, shank.knee_to_p_mm / 1000.0);
+    let gastrocnemius_force_n = model.params.gastrocnemius.map(|params| {
+        let pull = gastrocnemius_pull(sample, model, &params);
+        // A slack muscle adds nothing: the loads stay exactly those of §4.
+        if pull.force_n > 0.0 {
+            let force = pull.force_n * pull.direction;
+            g.force -= force;
+            g.moment -= cross(pull.insertion - g.point, force);
+        }
+        pull.force_n
+    });
     let to_tibia = Rotation::new((90.0 - sample.leg_angle_deg).to_radians());
     KneeLoads {
         pct: sample.pct,
@@ -79,5 +178,41 @@ pub fn knee_loads(sample: &GaitSample, shank: &ShankParams) -> KneeLoads {
         flexion_rad: sample.knee_angle_deg.to_radians(),
         force: to_tibia.apply(g.force),
         moment_p: g.moment * 1000.0,
+        gastrocnemius_force_n,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::GastrocnemiusParams;
+    use crate::scenario::Scenario;
+
+    #[test]
+    fn without_a_gastrocnemius_the_loads_are_those_of_section_4() {
+        let scenario = Scenario::embedded();
+        assert_eq!(scenario.model.params.gastrocnemius, None);
+        let g = &scenario.gait.samples[31];
+        let loads = knee_loads(g, &scenario.model);
+        let shank = &scenario.model.params.shank;
+        let r = knee_resultant(g, shank, shank.knee_to_p_mm / 1000.0);
+        assert_eq!(loads.gastrocnemius_force_n, None);
+        assert_eq!(loads.moment_p, r.moment * 1000.0);
+        assert_eq!(
+            loads.force,
+            Rotation::new((90.0 - g.leg_angle_deg).to_radians()).apply(r.force)
+        );
+    }
+
+    #[test]
+    #[should_panic(expected = "heel marker")]
+    fn a_gastrocnemius_needs_the_heel_marker() {
+        let mut scenario = Scenario::embedded();
+        scenario.model.params.gastrocnemius = Some(GastrocnemiusParams::DEFAULT);
+        let sample = GaitSample {
+            heel_marker: None,
+            ..scenario.gait.samples[31]
+        };
+        knee_loads(&sample, &scenario.model);
     }
 }

@@ -52,6 +52,32 @@ pub struct ShankParams {
     pub knee_to_p_mm: f64,
 }
 
+/// The gastrocnemius (docs/model.md §4.1), an extension of the published
+/// model: it pulls the calcaneus toward a via point behind the femoral
+/// condyles, carrying a share of the plantarflexor ankle moment.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GastrocnemiusParams {
+    /// Its share `s` of the plantarflexor moment at the ankle (a fraction).
+    pub share: f64,
+    /// The via point `q_F` in F (mm).
+    pub via_point: Vec2,
+    /// `d_c` (mm): the calcaneal insertion's distance from the heel marker
+    /// toward the ankle marker.
+    pub calcaneus_mm: f64,
+}
+
+impl GastrocnemiusParams {
+    /// The defaults of docs/model.md §4.1: the share of the gastrocnemius in
+    /// the triceps surae's maximal isometric force in the gait2392 OpenSim
+    /// model (2241 of 5790 N), a via point behind the condyles and the
+    /// insertion 25 mm from the heel marker.
+    pub const DEFAULT: Self = Self {
+        share: 0.39,
+        via_point: Vec2::new(-28.0, 5.0),
+        calcaneus_mm: 25.0,
+    };
+}
+
 /// Every parameter of the knee model (docs/model.md §9).
 #[derive(Debug, Clone, PartialEq)]
 pub struct KneeParams {
@@ -75,6 +101,8 @@ pub struct KneeParams {
     pub linear_strain: f64,
     /// Indexed by [`Ligament::index`].
     pub ligaments: [LigamentParams; 7],
+    /// `None` for the published model, without a gastrocnemius.
+    pub gastrocnemius: Option<GastrocnemiusParams>,
 }
 
 /// Parameters that describe no knee the model can stand.

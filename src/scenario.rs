@@ -696,6 +696,7 @@ impl Scenario {
                 Rule::Between(0.0, 0.5),
             )?,
             ligaments,
+            gastrocnemius: None,
         };
         let normal = &raw.activation.normal;
         let normal_activation = NormalActivation {
@@ -853,7 +854,7 @@ impl Scenario {
         self.gait
             .samples
             .iter()
-            .map(|g| crate::loads::knee_loads(g, &self.model.params.shank))
+            .map(|g| crate::loads::knee_loads(g, &self.model))
             .collect()
     }
 

@@ -573,6 +573,7 @@ impl<'a> SampleProblem<'a> {
             insertion_inside_circle: false,
             min_activation: None,
             att_target: None,
+            gastrocnemius_force: self.geometry.loads.gastrocnemius_force_n,
             slopes: None,
         }
     }

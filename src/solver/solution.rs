@@ -172,6 +172,9 @@ pub struct SampleSolution {
     pub min_activation: Option<f64>,
     /// The compensation target for ATT (mm), where the condition has one.
     pub att_target: Option<f64>,
+    /// The gastrocnemius force of the sample's loads (N), where the model has
+    /// one (docs/model.md §4.1).
+    pub gastrocnemius_force: Option<f64>,
     /// `(dH0/dX0, dH1/dX0)` at the solution, where the search measured them: a
     /// warm start for neighbouring activations and samples.
     pub slopes: Option<(f64, f64)>,
