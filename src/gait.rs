@@ -36,8 +36,9 @@ pub struct GaitSample {
     pub heel_marker: Option<Vec2>,
 }
 
-/// A whole gait cycle, with % of cycle strictly increasing.
-#[derive(Debug, Clone, PartialEq)]
+/// A whole gait cycle, with % of cycle strictly increasing. Two cycles are
+/// equal when their data are, wherever they were read from.
+#[derive(Debug, Clone)]
 pub struct GaitCycle {
     pub samples: Vec<GaitSample>,
     /// % of cycle at toe-off, where an optional `event` column marks it `TOR`.
@@ -88,6 +89,12 @@ pub const HEEL_COLUMNS: [(&str, &str); 2] = [
 
 /// The fewest samples a cycle may have.
 pub const MIN_SAMPLES: usize = 3;
+
+impl PartialEq for GaitCycle {
+    fn eq(&self, other: &Self) -> bool {
+        self.samples == other.samples && self.toe_off_pct == other.toe_off_pct
+    }
+}
 
 impl GaitCycle {
     /// Parses a gait file's text; `file` names it in errors.
@@ -407,6 +414,18 @@ mod tests {
                 .starts_with("g.csv:1: `heel_x_m`: missing column"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn cycles_compare_by_their_data() {
+        let text = format!("{}\n{}\n{}\n{}\n", header(), row(0.0), row(1.0), row(2.0));
+        let a = GaitCycle::parse("a.csv", &text).unwrap();
+        assert_eq!(
+            a,
+            GaitCycle::parse("b.csv", &format!("# c\n{text}")).unwrap()
+        );
+        let other = text.replacen("\n1,", "\n1.5,", 1);
+        assert_ne!(a, GaitCycle::parse("a.csv", &other).unwrap());
     }
 
     #[test]
