@@ -26,6 +26,15 @@ enum Read {
     Ap(Ligament),
 }
 
+/// Which studies an output belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Presence {
+    /// Every study.
+    Always,
+    /// Only studies of a knee with a gastrocnemius (docs/model.md §4.1).
+    WithGastrocnemius,
+}
+
 /// How many digits a value is shown with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Precision {
@@ -54,6 +63,7 @@ pub struct Output {
     /// Whether a study summary reports its peak (not for % of cycle and the
     /// residual).
     pub summarised: bool,
+    pub presence: Presence,
     read: Read,
 }
 
@@ -73,6 +83,7 @@ impl Output {
             precision,
             headline: None,
             summarised: true,
+            presence: Presence::Always,
             read,
         }
     }
@@ -84,6 +95,11 @@ impl Output {
 
     fn not_summarised(mut self) -> Self {
         self.summarised = false;
+        self
+    }
+
+    fn with_gastrocnemius(mut self) -> Self {
+        self.presence = Presence::WithGastrocnemius;
         self
     }
 
@@ -163,10 +179,29 @@ pub fn find(key: &str) -> Option<&'static Output> {
     catalogue().iter().find(|o| o.key == key)
 }
 
-/// The outputs a study summary reports, headline quantities first (in their
-/// rank), then the rest in catalogue order.
-pub fn summarised() -> Vec<&'static Output> {
-    let mut out: Vec<&Output> = catalogue().iter().filter(|o| o.summarised).collect();
+/// The outputs of results made of these samples, in catalogue order: all
+/// but those of a model they were not solved with (the gastrocnemius force
+/// belongs to a knee with a gastrocnemius only).
+pub fn present<'s>(samples: impl IntoIterator<Item = &'s SampleSolution>) -> Vec<&'static Output> {
+    let gastrocnemius = samples.into_iter().any(|s| s.gastrocnemius_force.is_some());
+    catalogue()
+        .iter()
+        .filter(|o| match o.presence {
+            Presence::Always => true,
+            Presence::WithGastrocnemius => gastrocnemius,
+        })
+        .collect()
+}
+
+/// The outputs a study summary reports for these samples, headline
+/// quantities first (in their rank), then the rest in catalogue order.
+pub fn summarised<'s>(
+    samples: impl IntoIterator<Item = &'s SampleSolution>,
+) -> Vec<&'static Output> {
+    let mut out: Vec<&Output> = present(samples)
+        .into_iter()
+        .filter(|o| o.summarised)
+        .collect();
     out.sort_by_key(|o| o.headline.unwrap_or(usize::MAX));
     out
 }
@@ -259,6 +294,14 @@ fn build() -> Vec<Output> {
             Solved(|e| e.pf_contact_force),
         )
         .headline(4),
+        Output::new(
+            "gastrocnemius_force_n",
+            "gastrocnemius force",
+            "gastroc",
+            "N",
+            Optional(|s| s.gastrocnemius_force),
+        )
+        .with_gastrocnemius(),
     ];
     // The ACL bundles' AP components, then their tensions, lead the ligaments
     // among the headline quantities (the published figures are AP).
@@ -363,7 +406,7 @@ mod tests {
         let mut ranks: Vec<usize> = catalogue().iter().filter_map(|o| o.headline).collect();
         ranks.sort();
         assert_eq!(ranks, (0..9).collect::<Vec<_>>());
-        let first: Vec<&str> = summarised()[..3].iter().map(|o| o.key.as_str()).collect();
+        let first: Vec<&str> = summarised([])[..3].iter().map(|o| o.key.as_str()).collect();
         assert_eq!(
             first,
             ["att_mm", "hamstring_activation", "quadriceps_activation"]

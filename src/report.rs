@@ -6,10 +6,11 @@ use std::io::Write;
 
 use serde_json::{Map, Value};
 
-use crate::outputs::catalogue;
+use crate::outputs::present;
 use crate::solver::SampleSolution;
 
-/// Writes the samples as CSV: a header row, then one row per sample.
+/// Writes the samples as CSV: a header row of the outputs they have (the
+/// catalogue's, docs/model.md §7), then one row per sample.
 pub fn write_csv(out: impl Write, samples: &[SampleSolution]) -> std::io::Result<()> {
     write_rows(out, None, &[("", samples)])
 }
@@ -30,7 +31,7 @@ fn write_rows(
     label: Option<&str>,
     groups: &[(&str, &[SampleSolution])],
 ) -> std::io::Result<()> {
-    let cols = catalogue();
+    let cols = present(groups.iter().flat_map(|(_, samples)| samples.iter()));
     let mut w = csv::Writer::from_writer(out);
     let mut header: Vec<&str> = label.into_iter().collect();
     header.extend(cols.iter().map(|c| c.key.as_str()));
@@ -68,11 +69,12 @@ pub fn format_number(v: f64) -> String {
 
 /// The samples as JSON: `{"samples": [{COLUMN: number|null, …, "status": …}]}`.
 pub fn to_json(samples: &[SampleSolution]) -> Value {
+    let cols = present(samples);
     let rows: Vec<Value> = samples
         .iter()
         .map(|s| {
             let mut m = Map::new();
-            for c in catalogue() {
+            for c in &cols {
                 m.insert(c.key.clone(), c.value(s).map_or(Value::Null, Value::from));
             }
             m.insert("status".into(), Value::from(s.status.name()));

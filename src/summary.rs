@@ -58,7 +58,7 @@ pub fn change_pct(peak: Option<Peak>, baseline: Option<Peak>) -> Option<f64> {
 }
 
 pub fn summarise(study: &StudyResult) -> Vec<ConditionSummary> {
-    let cols = outputs::summarised();
+    let cols = outputs::summarised(study.conditions.iter().flat_map(|c| &c.samples));
     let baseline = study.condition(BASELINE);
     study
         .conditions

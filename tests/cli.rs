@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use common::Table;
-use kneesim::outputs::catalogue;
+use kneesim::outputs::{Presence, catalogue};
 
 fn kneesim(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_kneesim"))
@@ -82,9 +82,16 @@ fn solve_json_carries_the_same_fields() {
     let v: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
     let samples = v["samples"].as_array().unwrap();
     assert_eq!(samples.len(), 70);
-    for c in catalogue() {
+    for c in catalogue()
+        .iter()
+        .filter(|c| c.presence == Presence::Always)
+    {
         assert!(samples[10].get(&c.key).is_some(), "no field {}", c.key);
     }
+    assert!(
+        samples[10].get("gastrocnemius_force_n").is_none(),
+        "no gastrocnemius, no gastrocnemius force"
+    );
     assert_eq!(samples[0]["status"], "infeasible");
     assert!(samples[0]["x0_mm"].is_null());
     assert_eq!(samples[10]["aacl_n"], 0.0);

@@ -4,9 +4,10 @@
 //! appears there under another name.
 
 use std::collections::BTreeSet;
+use std::path::Path;
 use std::process::Command;
 
-use kneesim::outputs::{self, catalogue};
+use kneesim::outputs::{self, Presence, catalogue};
 use kneesim::scenario::Scenario;
 use kneesim::summary;
 use kneesim::tui::app::App;
@@ -29,26 +30,53 @@ fn keys() -> Vec<String> {
     catalogue().iter().map(|o| o.key.clone()).collect()
 }
 
+/// The catalogue's keys, without those of a gastrocnemius where the knee has
+/// none.
+fn keys_for(gastrocnemius: bool) -> Vec<String> {
+    catalogue()
+        .iter()
+        .filter(|o| gastrocnemius || o.presence == Presence::Always)
+        .map(|o| o.key.clone())
+        .collect()
+}
+
+const GASTROCNEMIUS: &str = "scenarios/substitute-gastrocnemius.toml";
+
+fn gastrocnemius_scenario() -> Scenario {
+    Scenario::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join(GASTROCNEMIUS)).unwrap()
+}
+
 #[test]
 fn solve_writes_exactly_the_catalogue() {
-    let csv = kneesim(&["solve"]);
-    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
-    let mut expected = keys();
-    expected.push("status".into());
-    assert_eq!(header, expected);
+    let scenario = Path::new(env!("CARGO_MANIFEST_DIR")).join(GASTROCNEMIUS);
+    for (args, gastrocnemius) in [
+        (vec!["solve"], false),
+        (
+            vec!["solve", "--scenario", scenario.to_str().unwrap()],
+            true,
+        ),
+    ] {
+        let csv = kneesim(&args);
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        let mut expected = keys_for(gastrocnemius);
+        expected.push("status".into());
+        assert_eq!(header, expected);
 
-    let json: serde_json::Value =
-        serde_json::from_str(&kneesim(&["solve", "--format", "json"])).unwrap();
-    for sample in json["samples"].as_array().unwrap() {
-        let fields: Vec<&String> = sample.as_object().unwrap().keys().collect();
-        let expected: Vec<&String> = expected.iter().collect();
-        assert_eq!(fields, expected);
+        let json_args: Vec<&str> = args.iter().copied().chain(["--format", "json"]).collect();
+        let json: serde_json::Value = serde_json::from_str(&kneesim(&json_args)).unwrap();
+        for sample in json["samples"].as_array().unwrap() {
+            let fields: Vec<&String> = sample.as_object().unwrap().keys().collect();
+            let expected: Vec<&String> = expected.iter().collect();
+            assert_eq!(fields, expected);
+        }
     }
+    assert_eq!(keys_for(true), keys(), "every output is in one of the two");
 }
 
 #[test]
 fn the_summary_reports_every_summarised_output_by_its_label() {
-    let summarised = outputs::summarised();
+    let study = gastrocnemius_scenario().run_study();
+    let summarised = outputs::summarised(study.conditions.iter().flat_map(|c| &c.samples));
     assert_eq!(
         summarised.len(),
         catalogue()
@@ -56,8 +84,7 @@ fn the_summary_reports_every_summarised_output_by_its_label() {
             .filter(|o| o.key != "pct" && o.key != "residual")
             .count()
     );
-    let json: serde_json::Value =
-        serde_json::from_str(&kneesim(&["study", "--format", "json"])).unwrap();
+    let json = summary::to_json(&summary::summarise(&study));
     for condition in json["conditions"].as_array().unwrap() {
         let peaks: Vec<&String> = condition["peaks"].as_object().unwrap().keys().collect();
         let expected: Vec<&String> = summarised.iter().map(|o| &o.key).collect();
@@ -65,7 +92,6 @@ fn the_summary_reports_every_summarised_output_by_its_label() {
     }
     // The table's rows: the sample counts, then each output's label and unit,
     // headline quantities first.
-    let study = Scenario::embedded().run_study();
     let table = summary::table(&summary::summarise(&study));
     let rows: Vec<String> = table
         .lines()
@@ -80,6 +106,9 @@ fn the_summary_reports_every_summarised_output_by_its_label() {
     ];
     expected.extend(summarised.iter().map(|o| o.label_with_unit()));
     assert_eq!(rows, expected);
+    // `kneesim study` prints the same table.
+    let printed = kneesim(&["study", "--scenario", GASTROCNEMIUS]);
+    assert!(printed.contains(&table), "{printed}");
 }
 
 /// A readout's lines as `(label, value)` cells. Cells are two or more spaces
@@ -111,7 +140,7 @@ fn looks_like_value(v: &str) -> bool {
 
 #[test]
 fn the_readout_names_every_output_by_its_catalogue_label_and_no_other() {
-    let mut app = App::new(Scenario::embedded(), None);
+    let mut app = App::new(gastrocnemius_scenario(), None);
     app.cursor = 19;
     let shown: Vec<_> = catalogue().iter().filter(|o| o.key != "pct").collect();
     // The 80×24 readout (48 × 9 inside its border) and a roomy one.

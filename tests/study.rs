@@ -260,7 +260,7 @@ fn peaks_are_the_largest_magnitudes_of_the_per_sample_results() {
         assert_eq!(c["infeasible"], count("infeasible"), "{name}");
         assert_eq!(c["unreachable"], count("unreachable"), "{name}");
         let mut checked = 0;
-        for column in outputs::summarised().iter().map(|c| c.key.clone()) {
+        for column in outputs::summarised([]).iter().map(|c| c.key.clone()) {
             let peak = &c["peaks"][&column];
             match peak_of(&table, &column) {
                 None => assert!(peak.is_null(), "{name} {column}"),

@@ -4,14 +4,18 @@
 
 use super::checks::{Checker, Num, Plausible, Rule};
 use super::schema::{
-    RawCircle, RawHamstringUnit, RawLigament, RawNormalActivation, RawQuadricepsUnit, RawScenario,
+    RawCircle, RawGastrocnemius, RawHamstringUnit, RawLigament, RawNormalActivation,
+    RawQuadricepsUnit, RawScenario,
 };
 use crate::activation::NormalActivation;
 use crate::error::InputError;
+use crate::gait::GaitCycle;
 use crate::geometry::{Ellipse, Vec2};
 use crate::ligament::{Ligament, LigamentLaw};
+use crate::loads::gastrocnemius_pull;
 use crate::params::{
-    Circle, HamstringUnit, KneeModel, KneeParams, LigamentParams, QuadricepsUnit, ShankParams,
+    Circle, GastrocnemiusParams, HamstringUnit, KneeModel, KneeParams, LigamentParams,
+    QuadricepsUnit, ShankParams,
 };
 
 /// Coordinates of points in the femoral or tibial frame (mm): the muscles'
@@ -29,6 +33,9 @@ const TOE_STIFFNESS: Plausible =
     Plausible::new(0.1, 500.0, "N/mm²", "a ligament's toe-region coefficient");
 const SHANK_MASS: Plausible = Plausible::new(0.5, 20.0, "kg", "a shank's mass");
 const SHANK_INERTIA: Plausible = Plausible::new(0.001, 1.0, "kg·m²", "a shank's inertia");
+/// The calcaneal insertion's distance from the heel marker toward the ankle
+/// marker: Winter's two markers are about 74 mm apart.
+const CALCANEUS: Plausible = Plausible::new(0.0, 60.0, "mm", "the heel-to-insertion distance");
 
 /// The knee model and the warnings worth telling (a ligament law that jumps).
 pub fn knee(
@@ -145,6 +152,11 @@ pub fn knee(
             Rule::Between(0.0, 0.5),
         )?,
         ligaments,
+        gastrocnemius: raw
+            .gastrocnemius
+            .as_ref()
+            .map(|g| gastrocnemius(ck, g))
+            .transpose()?,
     };
     let model = KneeModel::new(params).map_err(|e| ck.file_error(None, e.to_string()))?;
     law_warnings(ck.file, raw, &model, warnings);
@@ -174,6 +186,59 @@ pub fn normal_activation(
         )?,
         periodic: normal.periodic,
     })
+}
+
+/// The gastrocnemius (docs/model.md §4.1): its share of the plantarflexor
+/// moment, its via point behind the condyles (in F) and its insertion on the
+/// calcaneus.
+fn gastrocnemius(
+    ck: &Checker<'_>,
+    g: &RawGastrocnemius,
+) -> Result<GastrocnemiusParams, InputError> {
+    Ok(GastrocnemiusParams {
+        share: ck.num(&g.share, "gastrocnemius.share", Rule::Within(0.0, 1.0))?,
+        via_point: ck.point(&g.via_point_mm, "gastrocnemius.via-point-mm", COORDINATE)?,
+        calcaneus_mm: ck.plausible(
+            &g.calcaneus_mm,
+            "gastrocnemius.calcaneus-mm",
+            Rule::NonNegative,
+            CALCANEUS,
+        )?,
+    })
+}
+
+/// The least moment arm (m) of the gastrocnemius about the ankle that a
+/// scenario may give: a line through the ankle would ask an unbounded force.
+const LEAST_MOMENT_ARM_M: f64 = 0.002;
+
+/// With a gastrocnemius, the gait data must carry the heel marker, and the
+/// muscle's line must pass clear of the ankle on every sample.
+pub fn check_gastrocnemius(
+    ck: &Checker<'_>,
+    raw: &RawScenario,
+    model: &KneeModel,
+    gait: &GaitCycle,
+) -> Result<(), InputError> {
+    let (Some(params), Some(g)) = (model.params.gastrocnemius, raw.gastrocnemius.as_ref()) else {
+        return Ok(());
+    };
+    gait.require_heel_marker()?;
+    for sample in &gait.samples {
+        let pull = gastrocnemius_pull(sample, model, &params);
+        if !pull.moment_arm_m.is_finite() || pull.moment_arm_m < LEAST_MOMENT_ARM_M {
+            return Err(ck.error(
+                g.via_point_mm.span(),
+                "gastrocnemius.via-point-mm",
+                format!(
+                    "the gastrocnemius' line passes {:.1} mm from the ankle at {}% of the cycle (at least {} mm is needed)",
+                    pull.moment_arm_m * 1000.0,
+                    sample.pct,
+                    LEAST_MOMENT_ARM_M * 1000.0
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// A positive length in its plausible range.

@@ -156,6 +156,7 @@ impl Scenario {
             }
             None => gait_data::load(&ck, &raw.scenario.gait, dir)?,
         };
+        knee::check_gastrocnemius(&ck, &raw, &model, &gait)?;
         Ok(Self {
             name: raw.scenario.name,
             description: raw.scenario.description,

@@ -11,7 +11,7 @@ impl Scenario {
         self.gait
             .samples
             .iter()
-            .map(|g| knee_loads(g, &self.model.params.shank))
+            .map(|g| knee_loads(g, &self.model))
             .collect()
     }
 

@@ -27,6 +27,10 @@ pub struct RawScenario {
     pub ligaments: RawLigaments,
     pub activation: RawActivation,
     pub conditions: Vec<RawCondition>,
+    /// The gastrocnemius, an extension of the published model
+    /// (docs/model.md §4.1); absent, the published model.
+    #[serde(default)]
+    pub gastrocnemius: Option<RawGastrocnemius>,
     /// Free parameters of a calibration: dotted path → `[min, max]`.
     #[serde(default)]
     pub calibration: BTreeMap<String, Point>,
@@ -174,6 +178,14 @@ pub struct RawLigament {
     #[serde(default)]
     pub k_quadratic_n_per_mm2: Option<Num>,
     pub reference_strain: Num,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct RawGastrocnemius {
+    pub share: Num,
+    pub via_point_mm: Point,
+    pub calcaneus_mm: Num,
 }
 
 #[derive(Deserialize)]

@@ -11,7 +11,7 @@ use ratatui::widgets::{Axis, Block, Chart, Clear, Dataset, GraphType, Paragraph,
 
 use crate::geometry::Vec2;
 use crate::ligament::Ligament;
-use crate::outputs::{Output, catalogue};
+use crate::outputs::{Output, present};
 use crate::schematic::{ForceKind, schematic};
 use crate::solver::{SampleSolution, Status};
 use crate::summary;
@@ -387,7 +387,10 @@ pub fn readout_lines(app: &App, width: usize, height: usize) -> Vec<String> {
             None => "infeasible".to_string(),
         }),
     };
-    let shown: Vec<&Output> = catalogue().iter().filter(|o| o.key != "pct").collect();
+    let shown: Vec<&Output> = present(&app.study.conditions[app.condition].samples)
+        .into_iter()
+        .filter(|o| o.key != "pct")
+        .collect();
     let value = |o: &Output| o.value(s).map_or("—".to_string(), |v| o.format(v));
     let mut lines: Vec<String> = status.into_iter().collect();
     let label_width = width.saturating_sub(11).min(34);
