@@ -8,8 +8,8 @@
 //! loads from gait data (`gait`, `loads`), scenario files (`scenario`), the
 //! per-sample solver and the cycle (`solver`), studies (`study`), the output
 //! catalogue and what reads it (`outputs`, `report`, `summary`), the knee
-//! drawn at a solved pose (`schematic`), and fitting parameters to published
-//! figures (`calibrate`).
+//! drawn at a solved pose (`schematic`), studies over a grid of parameters
+//! (`sweep`), and fitting parameters to published figures (`calibrate`).
 //!
 //! The terminal interface (`tui`, the `tui` feature, on by default) is a
 //! front end built on the science; nothing in the science depends on it, and
@@ -30,5 +30,6 @@ pub mod schematic;
 pub mod solver;
 pub mod study;
 pub mod summary;
+pub mod sweep;
 #[cfg(feature = "tui")]
 pub mod tui;
