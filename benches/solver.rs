@@ -56,24 +56,29 @@ fn whole_study(c: &mut Criterion) {
 /// What the interface does on a keypress: re-solve the whole study and draw a
 /// 160×48 frame.
 fn resolve_and_frame(c: &mut Criterion) {
-    use kneesim::tui::app::{App, Control};
+    use kneesim::tui::app::{App, Control, Focus};
     use kneesim::tui::keymap::Action;
     use kneesim::tui::render_text;
-    use kneesim::tui::view::Theme;
+    use kneesim::tui::theme::Theme;
     let mut app = App::new(Scenario::embedded(), None);
+    app.focus = Focus::Controls;
     app.select_control(Control::Slope);
     let theme = Theme {
         color: true,
-        ascii: false,
+        ..Theme::PLAIN
     };
     let mut up = true;
     c.bench_function("interface/re-solve-and-frame-160x48", |b| {
         b.iter(|| {
-            app.update(if up {
-                Action::Increase
-            } else {
-                Action::Decrease
-            });
+            kneesim::tui::press(
+                &mut app,
+                if up {
+                    Action::Increase
+                } else {
+                    Action::Decrease
+                },
+                None,
+            );
             up = !up;
             black_box(render_text(&app, 160, 48, theme))
         })

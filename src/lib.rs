@@ -31,5 +31,6 @@ pub mod solver;
 pub mod study;
 pub mod summary;
 pub mod sweep;
+pub mod tradeoff;
 #[cfg(feature = "tui")]
 pub mod tui;

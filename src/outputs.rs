@@ -237,7 +237,7 @@ fn build() -> Vec<Output> {
         Output::new(
             "hamstring_activation",
             "hamstring activation",
-            "ham act",
+            "ham",
             "MIF",
             Sample(|s| s.activation),
         )
@@ -245,7 +245,7 @@ fn build() -> Vec<Output> {
         Output::new(
             "min_hamstring_activation",
             "minimum hamstring activation",
-            "min act",
+            "min ham",
             "MIF",
             Optional(|s| s.min_activation),
         ),
@@ -259,7 +259,7 @@ fn build() -> Vec<Output> {
         Output::new(
             "quadriceps_activation",
             "quadriceps activation",
-            "quad act",
+            "quad",
             "MIF",
             Solved(|e| e.quadriceps_activation),
         )
@@ -295,6 +295,17 @@ fn build() -> Vec<Output> {
         )
         .headline(4),
         Output::new(
+            "acl_n",
+            "ACL tension (both bundles)",
+            "ACL",
+            "N",
+            Solved(|e| {
+                e.ligament_tensions[Ligament::Aacl.index()]
+                    + e.ligament_tensions[Ligament::Pacl.index()]
+            }),
+        )
+        .headline(5),
+        Output::new(
             "gastrocnemius_force_n",
             "gastrocnemius force",
             "gastroc",
@@ -307,8 +318,8 @@ fn build() -> Vec<Output> {
     // among the headline quantities (the published figures are AP).
     for l in Ligament::ALL {
         let rank = |offset: usize| match l {
-            Ligament::Aacl => Some(5 + offset),
-            Ligament::Pacl => Some(6 + offset),
+            Ligament::Aacl => Some(6 + offset),
+            Ligament::Pacl => Some(7 + offset),
             _ => None,
         };
         let mut tension = Output::new(
@@ -405,7 +416,7 @@ mod tests {
     fn headline_ranks_are_contiguous() {
         let mut ranks: Vec<usize> = catalogue().iter().filter_map(|o| o.headline).collect();
         ranks.sort();
-        assert_eq!(ranks, (0..9).collect::<Vec<_>>());
+        assert_eq!(ranks, (0..10).collect::<Vec<_>>());
         let first: Vec<&str> = summarised([])[..3].iter().map(|o| o.key.as_str()).collect();
         assert_eq!(
             first,

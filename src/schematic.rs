@@ -249,7 +249,7 @@ pub fn schematic(
         tendon_tension: eq.tendon_tension,
         ligaments,
         arrows,
-        femur_label: to_t(p.condyle.centre + Vec2::new(0.0, 0.6 * FEMUR_SHAFT_MM)),
+        femur_label: to_t(p.condyle.centre + Vec2::new(0.0, 0.28 * FEMUR_SHAFT_MM)),
         tibia_label: Vec2::new(0.0, -0.6 * TIBIA_SHAFT_MM),
         patella_label: 0.25 * patella.iter().sum::<Vec2>(),
         anterior: Vec2::new(1.0, 0.0),

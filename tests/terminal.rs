@@ -41,6 +41,24 @@ impl Tmux {
     }
 }
 
+impl Tmux {
+    /// Waits until the screen no longer shows `text`.
+    fn wait_for_absence(&self, text: &str) -> String {
+        let started = Instant::now();
+        loop {
+            let screen = self.screen();
+            if !screen.contains(text) {
+                return screen;
+            }
+            assert!(
+                started.elapsed() < Duration::from_secs(30),
+                "{text:?} never went; the screen:\n{screen}"
+            );
+            sleep(Duration::from_millis(100));
+        }
+    }
+}
+
 impl Drop for Tmux {
     fn drop(&mut self) {
         self.run(&["kill-server"]);
@@ -71,18 +89,50 @@ fn interface_runs_in_a_terminal_and_restores_it() {
         &script,
     ]);
 
+    // The study's story, key by key: the healthy knee alone, then the torn
+    // ACL beside it, then compensation raised, its trade-off, and quit.
+    let send = |keys: &[&str]| {
+        let mut args = vec!["send-keys", "-t", "kneesim"];
+        args.extend_from_slice(keys);
+        tmux.run(&args);
+    };
     let first = tmux.wait_for("controls");
     assert!(
         first.contains("anterior tibial translation (mm)"),
         "{first}"
     );
-    tmux.run(&["send-keys", "-t", "kneesim", "p"]);
-    tmux.wait_for("hamstring activation (MIF) — healthy");
-    tmux.run(&["send-keys", "-t", "kneesim", "2"]);
-    tmux.wait_for("— acld");
-    tmux.run(&["send-keys", "-t", "kneesim", "?"]);
-    tmux.wait_for("keys (? to close)");
-    tmux.run(&["send-keys", "-t", "kneesim", "?", "q"]);
+    assert!(
+        first.contains("● healthy") && first.contains("▲ comp100"),
+        "{first}"
+    );
+    send(&["o"]);
+    let alone = tmux.wait_for("● healthy  ");
+    assert!(
+        !alone.contains("◆ acld  "),
+        "only the healthy knee:\n{alone}"
+    );
+    send(&["2"]);
+    tmux.wait_for("◆ acld");
+    send(&["3", "p"]);
+    tmux.wait_for("hamstring activation (MIF)");
+    // Focus the controls, pick the compensation and raise it to 75 %.
+    send(&["Tab", "Down", "Right", "Right", "Right", "Right", "Right"]);
+    tmux.wait_for("comp50 [75%]");
+    send(&["t"]);
+    tmux.wait_for("trade-off of comp50");
+    tmux.wait_for("peak hamstring activation");
+    send(&["?"]);
+    tmux.wait_for("keys (? or Esc closes)");
+    send(&["Escape"]);
+    let closed = tmux.wait_for_absence("keys (? or Esc closes)");
+    assert!(
+        closed.contains("trade-off of comp50"),
+        "Esc closed the help only:\n{closed}"
+    );
+    // Unsaved edits: q asks once, q again quits.
+    send(&["q"]);
+    tmux.wait_for("unsaved edits");
+    send(&["q"]);
     let after = tmux.wait_for("exit=");
     assert!(after.contains("exit=0"), "{after}");
     assert!(

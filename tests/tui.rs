@@ -1,20 +1,41 @@
 //! The interface, headless: frames drawn into ratatui's `TestBackend` and
-//! snapshotted with insta under snapshots/, every terminal size, and random
-//! key sequences.
+//! snapshotted with insta under snapshots/ (text, and for colour frames the
+//! colour of every run of cells), every terminal size, random key sequences,
+//! and what the plots promise: no unsolved sample drawn as solved, the same
+//! maxima as the peaks, controls on their grid.
 
+use std::fmt::Write as _;
 use std::time::Duration;
 
 use kneesim::ligament::Ligament;
+use kneesim::outputs;
 use kneesim::scenario::Scenario;
-use kneesim::tui::app::{App, Control, PlotKind};
-use kneesim::tui::keymap::{action_for, parse_keys};
-use kneesim::tui::view::Theme;
-use kneesim::tui::{apply, render_text};
+use kneesim::solver::Status;
+use kneesim::summary;
+use kneesim::tui::app::{App, Control, Focus, Panel, PlotKind, PlotMode};
+use kneesim::tui::keymap::{Action, action_for, parse_keys};
+use kneesim::tui::theme::{Palette, Theme};
+use kneesim::tui::view::plot::{SeriesKind, series};
+use kneesim::tui::{apply, press, render_buffer, render_text};
 use proptest::prelude::*;
+use ratatui::buffer::Buffer;
+use ratatui::style::{Color, Modifier};
 
-const THEME: Theme = Theme {
-    color: false,
+const PLAIN: Theme = Theme::PLAIN;
+const COLOUR: Theme = Theme {
+    color: true,
     ascii: false,
+    palette: Palette::Dark,
+};
+const LIGHT: Theme = Theme {
+    color: true,
+    ascii: false,
+    palette: Palette::Light,
+};
+const ASCII: Theme = Theme {
+    color: false,
+    ascii: true,
+    palette: Palette::Dark,
 };
 
 fn app() -> App {
@@ -22,18 +43,79 @@ fn app() -> App {
 }
 
 /// Presses keys as `kneesim render --keys` does.
-fn press(app: &mut App, keys: &str) {
+fn keys(app: &mut App, keys: &str) {
     for key in parse_keys(keys).unwrap() {
         if let Some(action) = action_for(key) {
-            apply(app, action, None);
+            press(app, action, None);
         }
     }
 }
 
-/// A frame, with the solve time (which varies from run to run) fixed.
-fn frame(app: &mut App, width: u16, height: u16) -> String {
+/// A frame's text, with the solve time (which varies from run to run) fixed.
+fn frame(app: &mut App, width: u16, height: u16, theme: Theme) -> String {
     app.solve_time = Duration::from_micros(4900);
-    render_text(app, width, height, THEME)
+    render_text(app, width, height, theme)
+}
+
+/// A frame's text and, under it, each row's runs of styled cells: `row 3:
+/// 5–12 fg cyan; 20 reversed`. What a colour frame shows, in text.
+fn coloured(app: &mut App, width: u16, height: u16, theme: Theme) -> String {
+    app.solve_time = Duration::from_micros(4900);
+    let buffer = render_buffer(app, width, height, theme);
+    let mut out = kneesim::tui::buffer_text(&buffer);
+    out.push_str("── styles ──\n");
+    out.push_str(&style_runs(&buffer));
+    out
+}
+
+fn style_runs(buffer: &Buffer) -> String {
+    let name = |c: Color| format!("{c:?}").to_lowercase();
+    let describe = |x: u16, y: u16| {
+        let cell = &buffer[(x, y)];
+        let mut parts = Vec::new();
+        if cell.fg != Color::Reset {
+            parts.push(format!("fg {}", name(cell.fg)));
+        }
+        if cell.bg != Color::Reset {
+            parts.push(format!("bg {}", name(cell.bg)));
+        }
+        for (m, word) in [
+            (Modifier::BOLD, "bold"),
+            (Modifier::REVERSED, "reversed"),
+            (Modifier::UNDERLINED, "underlined"),
+        ] {
+            if cell.modifier.contains(m) {
+                parts.push(word.to_string());
+            }
+        }
+        parts.join(" ")
+    };
+    let mut out = String::new();
+    for y in 0..buffer.area.height {
+        let mut runs: Vec<(u16, u16, String)> = Vec::new();
+        for x in 0..buffer.area.width {
+            let d = describe(x, y);
+            match runs.last_mut() {
+                Some((_, end, style)) if *style == d && *end + 1 == x => *end = x,
+                _ => runs.push((x, x, d)),
+            }
+        }
+        let runs: Vec<String> = runs
+            .into_iter()
+            .filter(|(_, _, s)| !s.is_empty())
+            .map(|(a, b, s)| {
+                if a == b {
+                    format!("{a} {s}")
+                } else {
+                    format!("{a}–{b} {s}")
+                }
+            })
+            .collect();
+        if !runs.is_empty() {
+            let _ = writeln!(out, "row {y}: {}", runs.join("; "));
+        }
+    }
+    out
 }
 
 macro_rules! snapshot {
@@ -44,25 +126,183 @@ macro_rules! snapshot {
     };
 }
 
+/// Every plot with the four conditions on it, at 80×24 and 160×48, without
+/// colour and with it; each condition's glyph stands in its legend entry.
 #[test]
-fn every_plot_at_80x24_and_160x48() {
+fn every_plot_with_the_four_conditions() {
     for plot in PlotKind::ALL {
         let mut a = app();
         a.plot = plot;
         a.cursor = 20;
-        snapshot!(format!("plot-{}-80x24", plot.key()), frame(&mut a, 80, 24));
-        snapshot!(
-            format!("plot-{}-160x48", plot.key()),
-            frame(&mut a, 160, 48)
-        );
+        for (w, h) in [(80, 24), (160, 48)] {
+            let text = frame(&mut a, w, h, PLAIN);
+            if plot != PlotKind::Ligaments {
+                for (i, c) in a.scenario.conditions.iter().enumerate() {
+                    let entry = format!("{} {}", PLAIN.glyph(i), c.name);
+                    assert!(text.contains(&entry), "{entry:?} not in the legend\n{text}");
+                }
+            }
+            snapshot!(format!("plot-{}-{w}x{h}", plot.key()), text);
+            snapshot!(
+                format!("plot-{}-{w}x{h}-colour", plot.key()),
+                coloured(&mut a, w, h, COLOUR)
+            );
+        }
+    }
+}
+
+/// comp50's TF contact at 80×24: its unreachable samples are marked under
+/// the plot and not drawn as solved.
+#[test]
+fn unreachable_samples_are_marked_not_drawn() {
+    let mut a = app();
+    keys(&mut a, "3ppp");
+    a.cursor = 21;
+    assert_eq!(a.plot, PlotKind::TfContact);
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("■ comp50 (4!)"), "{text}");
+    // The rug of comp50: its glyph in the gutter, a mark under each sample
+    // (at 80×24 two samples can share a column; the legend counts them all).
+    let rug = |text: &str| -> usize {
+        text.lines()
+            .find(|l| {
+                l.split(['║', '│'])
+                    .any(|inside| inside.trim_start().starts_with('■') && inside.contains('!'))
+            })
+            .unwrap_or_else(|| panic!("no marks for comp50:\n{text}"))
+            .matches('!')
+            .count()
+    };
+    assert!((3..=4).contains(&rug(&text)), "{text}");
+    let wide = frame(&mut a, 160, 48, PLAIN);
+    assert_eq!(rug(&wide), 4, "{wide}");
+    snapshot!("tf-comp50-unreachable-80x24", text);
+}
+
+/// For every plot and condition: a sample that did not solve has no value
+/// drawn, and is marked; the plot's largest magnitude is the peak the peaks
+/// table reports.
+#[test]
+fn plots_draw_only_solved_samples_and_agree_with_the_peaks() {
+    let mut a = app();
+    for plot in PlotKind::ALL {
+        a.plot = plot;
+        for (k, condition) in a.study.conditions.iter().enumerate() {
+            a.condition = k;
+            for s in series(&a, &PLAIN) {
+                for (i, v) in s.values.iter().enumerate() {
+                    let sample = match s.kind {
+                        SeriesKind::Condition(c) | SeriesKind::Minimum(c) => {
+                            &a.study.conditions[c].samples[i]
+                        }
+                        SeriesKind::Ligament(_) => &condition.samples[i],
+                    };
+                    if sample.status != Status::Solved && !matches!(s.kind, SeriesKind::Minimum(_))
+                    {
+                        assert!(
+                            v.is_none(),
+                            "{} {plot:?} {i}: an unsolved sample drawn",
+                            s.label
+                        );
+                        assert_eq!(s.unsolved[i], Some(sample.status));
+                    }
+                }
+                let (SeriesKind::Condition(c), Some(output)) = (s.kind, plot.output()) else {
+                    continue;
+                };
+                let largest = s
+                    .values
+                    .iter()
+                    .flatten()
+                    .copied()
+                    .fold(None, |m: Option<f64>, v| match m {
+                        Some(m) if m.abs() >= v.abs() => Some(m),
+                        _ => Some(v),
+                    });
+                let peak = summary::peak(output, &a.study.conditions[c].samples).map(|p| p.value);
+                assert_eq!(largest, peak, "{plot:?} {}", s.label);
+            }
+        }
     }
 }
 
 #[test]
-fn help_overlay() {
+fn small_multiples_and_differences() {
     let mut a = app();
-    press(&mut a, "?");
-    snapshot!("help-80x24", frame(&mut a, 80, 24));
+    a.cursor = 20;
+    keys(&mut a, "m");
+    assert_eq!(a.mode, PlotMode::Strips);
+    snapshot!("plot-att-strips-160x48", frame(&mut a, 160, 48, PLAIN));
+    keys(&mut a, "m");
+    assert_eq!(a.mode, PlotMode::Difference);
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("difference from healthy"), "{text}");
+    let legend = text.lines().nth(1).unwrap();
+    assert!(
+        legend.contains("◆ acld") && !legend.contains("● healthy"),
+        "the healthy knee is the baseline, not a line: {legend}"
+    );
+    snapshot!("plot-att-difference-80x24", text);
+}
+
+#[test]
+fn the_comparison_readout() {
+    let mut a = app();
+    a.cursor = 14;
+    let text = frame(&mut a, 80, 24, PLAIN);
+    for c in ["● healthy", "◆ acld", "■ comp50", "▲ comp100", "vs ●"] {
+        assert!(text.contains(c), "{c:?}\n{text}");
+    }
+    for o in kneesim::tui::view::readout::COMPARED {
+        assert!(
+            text.contains(&outputs::find(o).unwrap().short),
+            "{o}\n{text}"
+        );
+    }
+    snapshot!("readout-compare-80x24", text);
+    keys(&mut a, "v");
+    assert_eq!(a.panel, Panel::Detail);
+    snapshot!("readout-detail-80x24", frame(&mut a, 80, 24, PLAIN));
+}
+
+#[test]
+fn the_peaks_show_every_condition() {
+    let mut a = app();
+    a.panel = Panel::Peaks;
+    for (w, h) in [(80, 24), (120, 36)] {
+        let text = frame(&mut a, w, h, PLAIN);
+        for (i, c) in a.scenario.conditions.iter().enumerate() {
+            let header = format!("{} {}", PLAIN.glyph(i), c.name);
+            assert!(text.contains(&header), "{w}x{h}: {header:?}\n{text}");
+        }
+        snapshot!(format!("peaks-{w}x{h}"), text);
+    }
+    // Focused, the peaks scroll past the headline rows.
+    let before = frame(&mut a, 80, 24, PLAIN);
+    a.focus = Focus::Peaks;
+    for _ in 0..5 {
+        press(&mut a, Action::Down, None);
+    }
+    let after = frame(&mut a, 80, 24, PLAIN);
+    assert_ne!(before, after);
+    assert!(after.contains("6–"), "{after}");
+}
+
+#[test]
+fn the_trade_off() {
+    let mut a = app();
+    keys(&mut a, "3t");
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("trade-off of comp50"), "{text}");
+    for label in [
+        "peak hamstring activation",
+        "peak tibiofemoral contact force",
+        "extra ATT taken back",
+    ] {
+        assert!(text.contains(label), "{label}\n{text}");
+    }
+    snapshot!("tradeoff-comp50-80x24", text);
+    snapshot!("tradeoff-comp50-160x48", frame(&mut a, 160, 48, PLAIN));
 }
 
 #[test]
@@ -70,23 +310,76 @@ fn knee_schematic_at_three_samples() {
     for sample in [2usize, 30, 55] {
         let mut a = app();
         a.cursor = sample - 1;
-        // At 160×48 the knee has a panel of its own.
-        snapshot!(format!("knee-sample-{sample}"), frame(&mut a, 160, 48));
+        a.panel = Panel::Knee;
+        let text = frame(&mut a, 80, 24, PLAIN);
+        for word in [
+            "femur",
+            "tibia",
+            "patella",
+            "anterior",
+            "quadriceps",
+            "TF contact",
+        ] {
+            assert!(text.contains(word), "{word}\n{text}");
+        }
+        snapshot!(format!("knee-sample-{sample}-80x24"), text);
+        snapshot!(
+            format!("knee-sample-{sample}-160x48"),
+            frame(&mut a, 160, 48, PLAIN)
+        );
     }
+    let mut a = app();
+    a.panel = Panel::Knee;
+    a.cursor = 19;
+    snapshot!("knee-sample-20-ascii", frame(&mut a, 80, 24, ASCII));
+}
+
+#[test]
+fn the_light_theme() {
+    let mut a = app();
+    a.cursor = 20;
+    let text = coloured(&mut a, 80, 24, LIGHT);
+    assert!(
+        text.contains("bg white"),
+        "the light theme paints a white ground"
+    );
+    snapshot!("theme-light-80x24", text);
+}
+
+#[test]
+fn presentation_layout() {
+    let mut a = app();
+    a.cursor = 20;
+    keys(&mut a, "fp");
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(!text.contains("controls"), "{text}");
+    snapshot!("presentation-hamstring-80x24", text);
+}
+
+#[test]
+fn help_overlay() {
+    let mut a = app();
+    keys(&mut a, "?");
+    snapshot!("help-80x24", frame(&mut a, 80, 24, PLAIN));
+    keys(&mut a, &"<Down>".repeat(40));
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(
+        text.contains("toe-off"),
+        "the help scrolls to its glossary\n{text}"
+    );
+    assert!(a.help);
+    keys(&mut a, "<Esc>");
+    assert!(
+        !a.help && !a.quit,
+        "Esc closes the help and the program goes on"
+    );
 }
 
 #[test]
 fn too_small_terminal_says_what_it_needs() {
-    let text = frame(&mut app(), 60, 20);
+    let text = frame(&mut app(), 60, 20, PLAIN);
     assert!(text.contains("at least 80×24"), "{text}");
     snapshot!("too-small-60x20", text);
-}
-
-#[test]
-fn condition_change() {
-    let mut a = app();
-    press(&mut a, "2");
-    snapshot!("keys-condition-acld", frame(&mut a, 80, 24));
 }
 
 #[test]
@@ -94,14 +387,19 @@ fn compensation_raised_from_50_to_75_percent() {
     let mut a = app();
     // comp50, the hamstring plot, the compensation control, and the cursor in
     // the compensation window (27.5% of the cycle).
-    press(&mut a, "3p");
+    keys(&mut a, "3p");
+    a.focus = Focus::Controls;
     a.select_control(Control::Compensation);
     a.cursor = 19;
-    let at_50 = frame(&mut a, 80, 24);
-    press(&mut a, "<Right><Right><Right><Right><Right>");
-    let at_75 = frame(&mut a, 80, 24);
-    assert!(at_50.contains("compensation         50 %"), "{at_50}");
-    assert!(at_75.contains("compensation         75 %"), "{at_75}");
+    let at_50 = frame(&mut a, 80, 24, PLAIN);
+    keys(&mut a, "<Right><Right><Right><Right><Right>");
+    let at_75 = frame(&mut a, 80, 24, PLAIN);
+    assert!(at_50.contains("fraction           50 %"), "{at_50}");
+    assert!(at_75.contains("fraction           75 %"), "{at_75}");
+    assert!(
+        at_75.contains("comp50 [75%]"),
+        "an edited condition says its value\n{at_75}"
+    );
     assert_ne!(
         at_50.replace("50 %", "75 %"),
         at_75,
@@ -114,11 +412,69 @@ fn compensation_raised_from_50_to_75_percent() {
 #[test]
 fn ligament_cut() {
     let mut a = app();
+    a.focus = Focus::Controls;
     a.select_control(Control::Ligament(Ligament::Mcl));
-    press(&mut a, "<Right>");
-    let text = frame(&mut a, 80, 24);
-    assert!(text.contains("MCL                   cut"), "{text}");
+    keys(&mut a, "<Right>");
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("MCL                 cut"), "{text}");
     snapshot!("keys-cut-mcl", text);
+}
+
+/// Every control, after any number of big steps either way, is on its
+/// grid and within its bounds, and nothing reports a refused value.
+#[test]
+fn big_steps_land_on_the_grid_and_clamp() {
+    let mut a = app();
+    a.focus = Focus::Controls;
+    for control in Control::all() {
+        let Some(spec) = control.number() else {
+            continue;
+        };
+        a.select_control(control);
+        for action in [Action::IncreaseMore, Action::DecreaseMore] {
+            for _ in 0..60 {
+                press(&mut a, action, None);
+                let m = a.message.clone().unwrap_or_default();
+                assert!(
+                    !m.contains("not applied") && !m.contains("expected"),
+                    "{control:?}: {m}"
+                );
+                let v = number_of(&a, control);
+                let steps = v / spec.small;
+                assert!(
+                    (steps - steps.round()).abs() < 1e-9,
+                    "{control:?} off its grid: {v}"
+                );
+                assert!(
+                    (spec.min..=spec.max).contains(&v),
+                    "{control:?} out of bounds: {v}"
+                );
+            }
+        }
+    }
+}
+
+/// A control's number, from the edited scenario.
+fn number_of(a: &App, control: Control) -> f64 {
+    let mut doc = a.document();
+    let path = match control {
+        Control::Compensation => "conditions[2].activation.compensate.fraction".to_string(),
+        Control::WindowStart => "conditions[2].activation.compensate.window-pct[0]".to_string(),
+        Control::WindowEnd => "conditions[2].activation.compensate.window-pct[1]".to_string(),
+        other => other.scenario_path().unwrap().to_string(),
+    };
+    doc.number(&path).unwrap()
+}
+
+#[test]
+fn control_c_quits_at_once_even_with_unsaved_edits() {
+    let mut a = app();
+    a.focus = Focus::Controls;
+    a.select_control(Control::Slope);
+    keys(&mut a, "<Right>");
+    assert!(a.unsaved);
+    keys(&mut a, "<C-c>");
+    assert!(a.quit);
 }
 
 /// Every size from 1×1 to 300×100 draws without panicking.
@@ -127,10 +483,20 @@ fn no_size_panics() {
     use rayon::prelude::*;
     (1..=300u16).into_par_iter().for_each_init(app, |a, width| {
         for height in 1..=100u16 {
-            let text = render_text(a, width, height, THEME);
+            let text = render_text(a, width, height, PLAIN);
             assert_eq!(text.lines().count(), height as usize);
         }
     });
+    // The other panels too, at the sizes around the smallest.
+    for panel in Panel::ALL {
+        let mut a = app();
+        a.panel = panel;
+        for (w, h) in [(80, 24), (81, 25), (139, 39), (140, 40), (300, 100)] {
+            render_text(&a, w, h, ASCII);
+        }
+        keys(&mut a, "3t");
+        render_text(&a, 80, 24, ASCII);
+    }
 }
 
 proptest! {
@@ -138,15 +504,16 @@ proptest! {
 
     /// Random key sequences never panic and never put a NaN on screen.
     #[test]
-    fn random_keys_are_safe(keys in proptest::collection::vec(prop_oneof![
+    fn random_keys_are_safe(keys_pressed in proptest::collection::vec(prop_oneof![
         Just("<Left>"), Just("<Right>"), Just("<Up>"), Just("<Down>"), Just("<S-Left>"), Just("<S-Right>"),
         Just("<Tab>"), Just("<S-Tab>"), Just("<Space>"), Just("1"), Just("2"), Just("3"), Just("4"), Just("9"),
-        Just("a"), Just("p"), Just("P"), Just("v"), Just("r"), Just("?"), Just("e"), Just("s"), Just("H"), Just("L"),
+        Just("a"), Just("c"), Just("o"), Just("m"), Just("t"), Just("f"), Just("p"), Just("P"), Just("v"),
+        Just("r"), Just("?"), Just("e"), Just("s"), Just("H"), Just("L"), Just(","), Just("."), Just("["), Just("]"),
     ], 0..40)) {
         let mut a = app();
-        press(&mut a, &keys.concat());
+        keys(&mut a, &keys_pressed.concat());
         for (w, h) in [(80, 24), (160, 48)] {
-            let text = frame(&mut a, w, h);
+            let text = frame(&mut a, w, h, PLAIN);
             let bad = text.split(|c: char| c.is_whitespace() || c == '│').any(|t| matches!(t, "NaN" | "inf" | "-inf"));
             prop_assert!(!bad, "{}", text);
         }
@@ -159,17 +526,14 @@ fn export_and_save_write_new_files_that_load_back() {
     std::fs::create_dir_all(&dir).unwrap();
     let mut a = app();
     // Edit: comp50 at 75%, and cut the MCL everywhere.
-    press(&mut a, "3");
+    keys(&mut a, "3");
+    a.focus = Focus::Controls;
     a.select_control(Control::Compensation);
-    press(&mut a, "<Right><Right><Right><Right><Right>");
+    keys(&mut a, "<Right><Right><Right><Right><Right>");
     a.select_control(Control::Ligament(Ligament::Mcl));
-    press(&mut a, "<Right>");
+    keys(&mut a, "<Right>");
     let edited = a.study.clone();
-    for action in [
-        kneesim::tui::keymap::Action::Save,
-        kneesim::tui::keymap::Action::Save,
-        kneesim::tui::keymap::Action::Export,
-    ] {
+    for action in [Action::Save, Action::Save, Action::Export] {
         apply(&mut a, action, Some(&dir));
         assert!(
             a.message
@@ -191,6 +555,19 @@ fn export_and_save_write_new_files_that_load_back() {
     assert_eq!(csv.lines().count(), 1 + 4 * 70);
     assert!(csv.starts_with("condition,pct,"));
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A message too long for the status line opens lines of its own.
+#[test]
+fn long_messages_wrap() {
+    let mut a = app();
+    a.message = Some(format!(
+        "scenario written to /{}/kneesim-edited.toml",
+        "a-long-folder".repeat(8)
+    ));
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("message (Esc closes)"), "{text}");
+    assert!(text.contains("kneesim-edited.toml"), "{text}");
 }
 
 /// The README's keys table is the key map's help, line for line.

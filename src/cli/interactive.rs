@@ -4,7 +4,9 @@ use std::io::IsTerminal;
 
 use kneesim::tui::{self, app::App};
 
-use super::{Failure, Outcome, open_scenario, theme};
+use kneesim::tui::theme::Palette;
+
+use super::{Failure, Outcome, open_scenario, parse_palette, theme};
 
 /// The exit status when there is no terminal to draw in.
 pub const NO_TERMINAL: u8 = 2;
@@ -15,9 +17,12 @@ pub struct Args {
     /// built-in published study.
     #[arg(long, value_name = "FILE|NAME")]
     pub scenario: Option<String>,
-    /// Plain-character plot markers, for fonts without Braille.
+    /// Plain characters only, for fonts without Braille and symbols.
     #[arg(long)]
     pub ascii: bool,
+    /// The palette: dark, or light (dark ink on white, for a projector).
+    #[arg(long, value_name = "dark|light", default_value = "dark", value_parser = parse_palette)]
+    pub theme: Palette,
 }
 
 pub fn run(args: &Args) -> Outcome {
@@ -31,5 +36,6 @@ pub fn run(args: &Args) -> Outcome {
     let app = App::new(scenario, dir.as_deref());
     let here =
         std::env::current_dir().map_err(|e| format!("cannot find the current folder: {e}"))?;
-    tui::run(app, theme(args.ascii), &here).map_err(|e| Failure::from(format!("terminal: {e}")))
+    tui::run(app, theme(args.ascii, args.theme), &here)
+        .map_err(|e| Failure::from(format!("terminal: {e}")))
 }

@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 use kneesim::scenario::Scenario;
 use kneesim::solver::Status;
 use kneesim::study::{ConditionResult, StudyResult};
-use kneesim::tui::view::Theme;
+use kneesim::tui::theme::{Palette, Theme};
 
 /// Why a command stopped: what to tell the user, and the exit status.
 #[derive(Debug)]
@@ -106,12 +106,19 @@ pub fn print_warnings(study: &StudyResult) {
     }
 }
 
-/// Colours unless `NO_COLOR` is set; ASCII markers on request.
-pub fn theme(ascii: bool) -> Theme {
+/// Colours unless `NO_COLOR` is set; ASCII marks on request; the palette by
+/// name.
+pub fn theme(ascii: bool, palette: Palette) -> Theme {
     Theme {
         color: std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()),
         ascii,
+        palette,
     }
+}
+
+/// `--theme`'s value.
+pub fn parse_palette(s: &str) -> Result<Palette, String> {
+    Palette::from_name(s).ok_or_else(|| format!("expected dark or light, found {s:?}"))
 }
 
 /// Whether standard error is a terminal (progress is drawn in place there).

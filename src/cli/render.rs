@@ -4,7 +4,9 @@
 use kneesim::tui::app::{App, PlotKind};
 use kneesim::tui::{self, keymap};
 
-use super::{Outcome, emit, open_scenario, theme};
+use kneesim::tui::theme::Palette;
+
+use super::{Outcome, emit, open_scenario, parse_palette, theme};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -25,12 +27,15 @@ pub struct Args {
     #[arg(long, value_name = "WxH", default_value = "80x24", value_parser = parse_size)]
     pub size: (u16, u16),
     /// Keys to press first: characters, and <Tab>, <S-Tab>, <Left>, <Right>,
-    /// <Up>, <Down>, <S-Left>, <S-Right>, <Space>, <Esc>, <C-c>.
+    /// <Up>, <Down>, <S-Left>, <S-Right>, <Space>, <Esc>, <C-c>, <lt> (for <).
     #[arg(long, value_name = "KEYS", default_value = "")]
     pub keys: String,
-    /// Plain-character plot markers.
+    /// Plain characters only, for fonts without Braille and symbols.
     #[arg(long)]
     pub ascii: bool,
+    /// The palette: dark, or light (dark ink on white, for a projector).
+    #[arg(long, value_name = "dark|light", default_value = "dark", value_parser = parse_palette)]
+    pub theme: Palette,
 }
 
 fn parse_size(s: &str) -> Result<(u16, u16), String> {
@@ -80,10 +85,10 @@ pub fn run(args: &Args) -> Outcome {
     app.cursor = args.sample - 1;
     for key in keys {
         if let Some(action) = keymap::action_for(key) {
-            tui::apply(&mut app, action, None);
+            tui::press(&mut app, action, None);
         }
     }
     let (w, h) = args.size;
-    let text = tui::render_text(&app, w, h, theme(args.ascii));
+    let text = tui::render_text(&app, w, h, theme(args.ascii, args.theme));
     emit(None, |out| write!(out, "{text}"))
 }

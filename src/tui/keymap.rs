@@ -8,25 +8,42 @@ use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 pub enum Action {
     /// Quit, asking once first if there are unsaved edits.
     Quit,
+    /// Close the help or a message; with neither open, quit.
+    Escape,
     /// Quit at once.
     ForceQuit,
     ToggleHelp,
     FocusNext,
     FocusPrevious,
+    /// Up/down: the previous/next control, plot or peaks row, by focus.
     Up,
     Down,
-    /// Left/right: move the cursor (plot) or adjust the focused control.
+    /// Left/right: adjust the focused control, or move the cursor.
     Decrease,
     Increase,
     DecreaseMore,
     IncreaseMore,
+    /// Move the cursor whatever has focus.
+    CursorBack,
+    CursorOn,
+    CursorBackMore,
+    CursorOnMore,
     /// Pick the n-th condition (0-based).
     SelectCondition(usize),
-    ToggleOverlay,
+    /// Show or hide the selected condition on the plot.
+    ToggleShown,
+    ShowAll,
+    ShowOnly,
     NextPlot,
     PreviousPlot,
+    /// Overlay, strips, difference from healthy.
+    NextMode,
+    ToggleTradeOff,
     NextPanel,
+    TogglePresentation,
     TogglePlay,
+    Slower,
+    Faster,
     Reset,
     Export,
     Save,
@@ -94,9 +111,19 @@ use Key::{Char, Code, Ctrl, Digit, Shift};
 /// The key map: dispatch and help both read it, so help always matches.
 pub const BINDINGS: &[Binding] = &[
     Binding {
-        keys: &[Char('q'), Code(KeyCode::Esc), Ctrl('c')],
+        keys: &[Char('q')],
         action: Action::Quit,
-        help: "quit",
+        help: "quit (asks once if edits are unsaved)",
+    },
+    Binding {
+        keys: &[Code(KeyCode::Esc)],
+        action: Action::Escape,
+        help: "close the help or a message; else quit",
+    },
+    Binding {
+        keys: &[Ctrl('c')],
+        action: Action::ForceQuit,
+        help: "quit at once",
     },
     Binding {
         keys: &[Char('?')],
@@ -106,7 +133,7 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Code(KeyCode::Tab)],
         action: Action::FocusNext,
-        help: "focus the next pane (controls, plot)",
+        help: "focus the next pane (plot, controls, peaks)",
     },
     Binding {
         keys: &[Shift(KeyCode::BackTab), Code(KeyCode::BackTab)],
@@ -116,42 +143,72 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Code(KeyCode::Up), Char('k')],
         action: Action::Up,
-        help: "previous control",
+        help: "previous plot, control or peaks row (by focus)",
     },
     Binding {
         keys: &[Code(KeyCode::Down), Char('j')],
         action: Action::Down,
-        help: "next control",
+        help: "next plot, control or peaks row (by focus)",
     },
     Binding {
         keys: &[Code(KeyCode::Left), Char('h'), Char('-')],
         action: Action::Decrease,
-        help: "decrease the control, or move the cursor back",
+        help: "cursor back, or the focused control down",
     },
     Binding {
         keys: &[Code(KeyCode::Right), Char('l'), Char('+')],
         action: Action::Increase,
-        help: "increase the control, or move the cursor on",
+        help: "cursor on, or the focused control up",
     },
     Binding {
         keys: &[Shift(KeyCode::Left), Char('H'), Char('_')],
         action: Action::DecreaseMore,
-        help: "big step down, or cursor back 10 samples",
+        help: "10 samples back, or a big step down",
     },
     Binding {
         keys: &[Shift(KeyCode::Right), Char('L'), Char('=')],
         action: Action::IncreaseMore,
-        help: "big step up, or cursor on 10 samples",
+        help: "10 samples on, or a big step up",
+    },
+    Binding {
+        keys: &[Char(',')],
+        action: Action::CursorBack,
+        help: "cursor back one sample, whatever has focus",
+    },
+    Binding {
+        keys: &[Char('.')],
+        action: Action::CursorOn,
+        help: "cursor on one sample, whatever has focus",
+    },
+    Binding {
+        keys: &[Char('<')],
+        action: Action::CursorBackMore,
+        help: "cursor back 10 samples",
+    },
+    Binding {
+        keys: &[Char('>')],
+        action: Action::CursorOnMore,
+        help: "cursor on 10 samples",
     },
     Binding {
         keys: &[Digit],
         action: Action::SelectCondition(0),
-        help: "select a condition",
+        help: "select a condition (and show it)",
+    },
+    Binding {
+        keys: &[Char('c')],
+        action: Action::ToggleShown,
+        help: "show or hide the selected condition on the plot",
     },
     Binding {
         keys: &[Char('a')],
-        action: Action::ToggleOverlay,
-        help: "overlay all conditions on the plot",
+        action: Action::ShowAll,
+        help: "show every condition",
+    },
+    Binding {
+        keys: &[Char('o')],
+        action: Action::ShowOnly,
+        help: "show only the selected condition",
     },
     Binding {
         keys: &[Char('p')],
@@ -164,14 +221,39 @@ pub const BINDINGS: &[Binding] = &[
         help: "previous plot",
     },
     Binding {
+        keys: &[Char('m')],
+        action: Action::NextMode,
+        help: "plot style: overlay, strips, difference from healthy",
+    },
+    Binding {
+        keys: &[Char('t')],
+        action: Action::ToggleTradeOff,
+        help: "the compensation trade-off, 0 to 100 %",
+    },
+    Binding {
         keys: &[Char('v')],
         action: Action::NextPanel,
-        help: "next lower panel (readout, knee, peaks)",
+        help: "next panel (compare, detail, knee, peaks)",
+    },
+    Binding {
+        keys: &[Char('f')],
+        action: Action::TogglePresentation,
+        help: "presentation layout: the plot large, no controls",
     },
     Binding {
         keys: &[Char(' ')],
         action: Action::TogglePlay,
         help: "play or pause the gait cycle",
+    },
+    Binding {
+        keys: &[Char('[')],
+        action: Action::Slower,
+        help: "play slower",
+    },
+    Binding {
+        keys: &[Char(']')],
+        action: Action::Faster,
+        help: "play faster",
     },
     Binding {
         keys: &[Char('r')],
@@ -265,10 +347,17 @@ mod tests {
             press(KeyCode::Char('q'), KeyModifiers::NONE),
             Some(Action::Quit)
         );
-        assert_eq!(press(KeyCode::Esc, KeyModifiers::NONE), Some(Action::Quit));
+        assert_eq!(
+            press(KeyCode::Esc, KeyModifiers::NONE),
+            Some(Action::Escape)
+        );
         assert_eq!(
             press(KeyCode::Char('c'), KeyModifiers::CONTROL),
-            Some(Action::Quit)
+            Some(Action::ForceQuit)
+        );
+        assert_eq!(
+            press(KeyCode::Char('c'), KeyModifiers::NONE),
+            Some(Action::ToggleShown)
         );
         assert_eq!(
             press(KeyCode::Left, KeyModifiers::NONE),
@@ -311,7 +400,7 @@ mod tests {
         assert_eq!(help.len(), BINDINGS.len());
         assert!(
             help.iter()
-                .any(|(keys, what)| keys == "q Esc Ctrl-C" && *what == "quit"),
+                .any(|(keys, what)| keys == "Ctrl-C" && *what == "quit at once"),
             "{help:?}"
         );
     }

@@ -1,36 +1,46 @@
 //! The terminal interface (Elm-style): a model of what is being explored
-//! (`app`), the keys and the actions they ask for (`keymap`), and a pure view
-//! that draws the model (`view`). The same view draws into the terminal and,
-//! for `kneesim render`, into a text buffer.
+//! (`app`), the keys and the actions they ask for (`keymap`), a pure view that
+//! draws the model (`view`, in the styles of `theme`), and a runtime whose one
+//! event loop takes keys and finished work (`event`, `worker`), so that
+//! studies and sweeps run off the input thread. The same view draws into the
+//! terminal and, for `kneesim render`, into a text buffer.
 
 pub mod app;
+mod event;
+mod files;
 pub mod keymap;
+pub mod theme;
 pub mod view;
-pub mod worker;
+mod worker;
 
 use std::io;
-use std::path::{Path, PathBuf};
-use std::time::Duration;
+use std::path::Path;
+use std::sync::mpsc::{RecvTimeoutError, channel};
+use std::time::{Duration, Instant};
 
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
-use ratatui::crossterm::event::{self, Event, KeyEventKind};
-
-use crate::ligament::LigamentSet;
 
 use app::App;
+use event::{Event, Input};
 use keymap::{Action, action_for};
-use view::Theme;
+use theme::Theme;
+use worker::Worker;
 
 /// Draws the interface into a `width × height` text buffer.
 pub fn render_text(app: &App, width: u16, height: u16, theme: Theme) -> String {
+    buffer_text(&render_buffer(app, width, height, theme))
+}
+
+/// Draws the interface into a buffer (its text and styles).
+pub fn render_buffer(app: &App, width: u16, height: u16, theme: Theme) -> Buffer {
     let mut terminal =
         Terminal::new(TestBackend::new(width, height)).expect("a test backend always opens");
     terminal
         .draw(|frame| view::draw(frame, app, theme))
         .expect("drawing into a buffer cannot fail");
-    buffer_text(terminal.backend().buffer())
+    terminal.backend().buffer().clone()
 }
 
 /// A buffer's text, one line per row, trailing spaces trimmed.
@@ -47,26 +57,44 @@ pub fn buffer_text(buffer: &Buffer) -> String {
     out
 }
 
+/// How often the screen is drawn again while something is changing on its
+/// own (a solve under way).
+const REFRESH: Duration = Duration::from_millis(100);
+
 /// Runs the interface in the terminal until the user quits; the terminal is
 /// restored on every exit, panics included (`ratatui::run`).
 pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<()> {
     ratatui::run(|terminal| {
+        let (tx, events) = channel::<Event>();
+        let worker = Worker::start(tx.clone());
+        let _input = Input::start(tx);
+        let mut next_tick = Instant::now() + app.play_interval();
         loop {
             terminal.draw(|frame| view::draw(frame, &app, theme))?;
             let wait = if app.playing {
-                Duration::from_millis(80)
+                next_tick.saturating_duration_since(Instant::now())
             } else {
-                Duration::from_millis(500)
+                REFRESH
             };
-            if event::poll(wait)? {
-                if let Event::Key(key) = event::read()?
-                    && key.kind == KeyEventKind::Press
-                    && let Some(action) = action_for(key)
-                {
-                    apply(&mut app, action, Some(out_dir));
+            match events.recv_timeout(wait) {
+                Ok(Event::Key(key)) => {
+                    if let Some(action) = action_for(key) {
+                        apply(&mut app, action, Some(out_dir));
+                    }
                 }
-            } else {
-                app.tick();
+                Ok(Event::Resize) => {}
+                Ok(Event::Finished(done)) => app.receive(*done),
+                Ok(Event::Failed(e)) => return Err(io::Error::other(e)),
+                Err(RecvTimeoutError::Timeout) => {
+                    if app.playing && Instant::now() >= next_tick {
+                        app.tick();
+                        next_tick = Instant::now() + app.play_interval();
+                    }
+                }
+                Err(RecvTimeoutError::Disconnected) => return Ok(()),
+            }
+            for job in app.take_jobs() {
+                worker.submit(job);
             }
             if app.quit {
                 return Ok(());
@@ -75,25 +103,24 @@ pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<()> {
     })
 }
 
-/// Applies an action; export and save write files in `out_dir` (none in
-/// headless rendering, which writes nothing).
+/// Applies an action; export and save write files in `out_dir` (none, as in
+/// headless rendering: nothing is written). The work it asks for is left for
+/// the caller (the runtime hands it to the worker threads).
 pub fn apply(app: &mut App, action: Action, out_dir: Option<&Path>) {
+    app.update(action);
     match (action, out_dir) {
         (Action::Export | Action::Save, None) => {
-            app.update(action);
             app.message =
                 Some("export and save write files only in the interactive interface".into());
         }
         (Action::Export, Some(dir)) => {
-            app.update(action);
-            app.message = Some(match export(app, dir) {
+            app.message = Some(match files::export(app, dir) {
                 Ok(path) => format!("results written to {}", path.display()),
                 Err(e) => format!("export failed: {e}"),
             });
         }
         (Action::Save, Some(dir)) => {
-            app.update(action);
-            app.message = Some(match save(app, dir) {
+            app.message = Some(match files::save(app, dir) {
                 Ok(path) => {
                     app.unsaved = false;
                     format!("scenario written to {}", path.display())
@@ -101,47 +128,13 @@ pub fn apply(app: &mut App, action: Action, out_dir: Option<&Path>) {
                 Err(e) => format!("save failed: {e}"),
             });
         }
-        (action, _) => app.update(action),
+        _ => {}
     }
 }
 
-/// A path in `dir` named `stem.ext`, or `stem-2.ext`, … if that exists:
-/// nothing is overwritten.
-fn fresh_path(dir: &Path, stem: &str, ext: &str) -> PathBuf {
-    let first = dir.join(format!("{stem}.{ext}"));
-    if !first.exists() {
-        return first;
-    }
-    (2..)
-        .map(|n| dir.join(format!("{stem}-{n}.{ext}")))
-        .find(|p| !p.exists())
-        .expect("some numbered name is free")
-}
-
-/// Every condition's per-sample results, one CSV with a `condition` column.
-fn export(app: &App, dir: &Path) -> io::Result<PathBuf> {
-    let path = fresh_path(dir, "kneesim-results", "csv");
-    let groups: Vec<(&str, &[crate::solver::SampleSolution])> = app
-        .study
-        .conditions
-        .iter()
-        .map(|c| (c.name.as_str(), c.samples.as_slice()))
-        .collect();
-    let mut out = Vec::new();
-    crate::report::write_conditions_csv(&mut out, &groups)?;
-    std::fs::write(&path, out)?;
-    Ok(path)
-}
-
-/// The edited scenario, written so that kneesim loads it back unchanged.
-fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
-    let path = fresh_path(dir, "kneesim-edited", "toml");
-    let mut doc = app.document();
-    if app.extra_cuts != LigamentSet::EMPTY {
-        for (i, c) in app.scenario.conditions.iter().enumerate() {
-            doc.set_knee_cut(i, c.cut).map_err(io::Error::other)?;
-        }
-    }
-    std::fs::write(&path, doc.to_string())?;
-    Ok(path)
+/// Applies an action as headless use does (`kneesim render`, tests): as
+/// [`apply`], then the work it asks for, at once.
+pub fn press(app: &mut App, action: Action, out_dir: Option<&Path>) {
+    apply(app, action, out_dir);
+    app.run_jobs_now();
 }

@@ -1,104 +1,87 @@
-//! Solving off the input thread: edits are sent to a worker, which solves only
-//! the newest it has; results of older edits are dropped.
+//! Doing the interface's slow work off the input thread: one thread for
+//! studies and one for trade-off sweeps, each doing only the newest request
+//! waiting, and sending what it finishes into the interface's event loop.
 
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::thread;
-use std::time::{Duration, Instant};
 
-use crate::scenario::Scenario;
-use crate::study::StudyResult;
+use super::app::{Finished, Job};
+use super::event::Event;
 
-/// A finished solve: which edit it answers, the results, and how long it took.
-pub struct Solved {
-    pub generation: u64,
-    pub study: StudyResult,
-    pub time: Duration,
-}
-
-/// The worker thread and its two channels.
+/// The two work threads' inboxes.
 pub struct Worker {
-    jobs: Sender<(u64, Scenario)>,
-    results: Receiver<Solved>,
-    latest: u64,
+    solves: Sender<Job>,
+    sweeps: Sender<Job>,
 }
 
 impl Worker {
-    pub fn start() -> Self {
-        let (jobs, job_rx) = channel::<(u64, Scenario)>();
-        let (result_tx, results) = channel();
-        thread::spawn(move || {
-            while let Ok(mut job) = job_rx.recv() {
-                // Skip to the newest edit waiting.
-                while let Ok(newer) = job_rx.try_recv() {
-                    job = newer;
-                }
-                let (generation, scenario) = job;
-                let started = Instant::now();
-                let study = scenario.run_study();
-                let solved = Solved {
-                    generation,
-                    time: started.elapsed(),
-                    study,
-                };
-                if result_tx.send(solved).is_err() {
-                    return;
-                }
-            }
-        });
+    /// Starts the threads; finished work arrives on `events`.
+    pub fn start(events: Sender<Event>) -> Self {
         Self {
-            jobs,
-            results,
-            latest: 0,
+            solves: spawn(events.clone()),
+            sweeps: spawn(events),
         }
     }
 
-    /// Asks for a solve of `scenario`; earlier requests still running are
-    /// superseded.
-    pub fn submit(&mut self, scenario: Scenario) {
-        self.latest += 1;
-        // A worker that has died leaves the old results on screen; the
-        // interface says it is still solving.
-        let _ = self.jobs.send((self.latest, scenario));
+    /// Hands a job to its thread.
+    pub fn submit(&self, job: Job) {
+        let inbox = if job.is_solve() {
+            &self.solves
+        } else {
+            &self.sweeps
+        };
+        // A thread that has stopped (the interface is closing) drops the job.
+        let _ = inbox.send(job);
     }
+}
 
-    /// The newest edit's results if they have arrived; older ones are dropped.
-    pub fn poll(&mut self) -> Option<Solved> {
-        let mut newest = None;
-        while let Ok(solved) = self.results.try_recv() {
-            if solved.generation == self.latest {
-                newest = Some(solved);
-            }
+fn spawn(events: Sender<Event>) -> Sender<Job> {
+    let (tx, rx) = channel::<Job>();
+    thread::spawn(move || work(&rx, &events));
+    tx
+}
+
+/// Takes jobs until the interface goes; of several waiting, only the newest
+/// is done (the others' results would be dropped anyway).
+fn work(jobs: &Receiver<Job>, events: &Sender<Event>) {
+    while let Ok(mut job) = jobs.recv() {
+        while let Ok(newer) = jobs.try_recv() {
+            job = newer;
         }
-        newest
-    }
-
-    /// Whether an edit is still being solved.
-    pub fn busy(&self, shown: u64) -> bool {
-        shown != self.latest
+        let finished: Finished = job.run();
+        if events.send(Event::Finished(Box::new(finished))).is_err() {
+            return;
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scenario::Scenario;
+    use std::time::Duration;
 
     #[test]
-    fn only_the_newest_result_is_kept() {
-        let mut worker = Worker::start();
+    fn only_the_newest_result_matters() {
+        let (tx, rx) = channel();
+        let worker = Worker::start(tx);
         let scenario = Scenario::embedded();
-        for _ in 0..3 {
-            worker.submit(scenario.clone());
+        for generation in 1..=3 {
+            worker.submit(Job::Solve {
+                generation,
+                scenario: Box::new(scenario.clone()),
+            });
         }
-        let started = Instant::now();
-        let solved = loop {
-            if let Some(s) = worker.poll() {
-                break s;
+        // The last request is always answered; earlier ones may be skipped.
+        let mut last = 0;
+        while last != 3 {
+            match rx.recv_timeout(Duration::from_secs(30)).expect("a result") {
+                Event::Finished(f) => match *f {
+                    Finished::Solved { generation, .. } => last = generation,
+                    other => panic!("{other:?}"),
+                },
+                other => panic!("{other:?}"),
             }
-            assert!(started.elapsed() < Duration::from_secs(30), "no result");
-            thread::sleep(Duration::from_millis(5));
-        };
-        assert_eq!(solved.generation, 3);
-        assert_eq!(solved.study.conditions.len(), scenario.conditions.len());
-        assert!(!worker.busy(3));
+        }
     }
 }

@@ -97,7 +97,9 @@ pub const LENGTH_COLUMNS: [&str; 7] = [
 /// activation searches' columns (compared by [`assert_minimum_activation_matches`]
 /// and [`assert_compensation_matches`]) and kneesim's own diagnostics
 /// (docs/model.md §7), which the reference does not have.
-pub const NOT_COMPARED_AT_AN_ACTIVATION: [&str; 5] = [
+pub const NOT_COMPARED_AT_AN_ACTIVATION: [&str; 6] = [
+    // The sum of the two ACL bundles' tensions, which are compared.
+    "acl_n",
     "residual",
     "min_hamstring_activation",
     "att_target_mm",

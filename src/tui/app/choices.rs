@@ -1,0 +1,102 @@
+//! What the interface can show: the plots, how conditions share a plot, the
+//! panels, which pane has the keys, and the play speeds.
+
+use crate::outputs::{self, Output};
+
+/// What the plot shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlotKind {
+    Att,
+    Hamstring,
+    Quadriceps,
+    TfContact,
+    PfContact,
+    Ligaments,
+}
+
+impl PlotKind {
+    pub const ALL: [PlotKind; 6] = [
+        PlotKind::Att,
+        PlotKind::Hamstring,
+        PlotKind::Quadriceps,
+        PlotKind::TfContact,
+        PlotKind::PfContact,
+        PlotKind::Ligaments,
+    ];
+
+    /// The output it plots (the ligament plot shows every ligament's AP
+    /// force of the selected condition).
+    pub fn output(self) -> Option<&'static Output> {
+        let key = match self {
+            PlotKind::Att => "att_mm",
+            PlotKind::Hamstring => "hamstring_activation",
+            PlotKind::Quadriceps => "quadriceps_activation",
+            PlotKind::TfContact => "tf_contact_n",
+            PlotKind::PfContact => "pf_contact_n",
+            PlotKind::Ligaments => return None,
+        };
+        outputs::find(key)
+    }
+
+    pub fn title(self) -> String {
+        match self.output() {
+            Some(o) => o.label_with_unit(),
+            None => "ligament AP forces (N)".to_string(),
+        }
+    }
+
+    /// The name `kneesim render --plot` takes.
+    pub fn key(self) -> &'static str {
+        match self {
+            PlotKind::Att => "att",
+            PlotKind::Hamstring => "hamstring",
+            PlotKind::Quadriceps => "quadriceps",
+            PlotKind::TfContact => "tf",
+            PlotKind::PfContact => "pf",
+            PlotKind::Ligaments => "ligaments",
+        }
+    }
+
+    pub fn from_key(key: &str) -> Option<PlotKind> {
+        PlotKind::ALL.into_iter().find(|p| p.key() == key)
+    }
+}
+
+/// How the shown conditions share the plot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlotMode {
+    /// Every condition a line on one plot.
+    Overlay,
+    /// One strip per condition, on shared axes.
+    Strips,
+    /// Each condition minus the healthy knee.
+    Difference,
+}
+
+/// The lower panel, where there is room for one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Panel {
+    /// The shown conditions side by side at the cursor.
+    Compare,
+    /// Every output of the selected condition at the cursor.
+    Detail,
+    /// The knee drawn at the cursor.
+    Knee,
+    /// Every condition's peaks.
+    Peaks,
+}
+
+impl Panel {
+    pub const ALL: [Panel; 4] = [Panel::Compare, Panel::Detail, Panel::Knee, Panel::Peaks];
+}
+
+/// The pane that has the keyboard.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Focus {
+    Plot,
+    Controls,
+    Peaks,
+}
+
+/// Play speeds: the time between samples.
+pub const PLAY_SPEEDS_MS: [u64; 5] = [320, 160, 80, 40, 20];

@@ -1,0 +1,618 @@
+//! The interface's model: the scenario being edited, what is selected and
+//! shown, the latest results, and `update`, which applies an action. Work that
+//! takes time (a study, a trade-off sweep) is asked for as a [`Job`]; the
+//! runtime does it off the input thread and hands back a [`Finished`], and
+//! results older than the newest request are dropped.
+
+mod choices;
+mod controls;
+mod work;
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+pub use choices::{Focus, PLAY_SPEEDS_MS, Panel, PlotKind, PlotMode};
+pub use controls::{Control, Group, NumberSpec};
+pub use work::{Finished, Job, TradeOffState};
+
+use crate::ligament::LigamentSet;
+use crate::scenario::{Scenario, ScenarioDocument};
+use crate::study::{ActivationRule, Compensation, StudyResult};
+use crate::summary::{self, ConditionSummary};
+
+use super::keymap::Action;
+
+/// The interface's whole state.
+pub struct App {
+    /// The scenario as loaded, for `r` and to tell edited conditions.
+    original: Scenario,
+    dir: Option<PathBuf>,
+    /// The edited file: the source of truth for every number.
+    doc: ScenarioDocument,
+    /// The edited scenario, with the cut ligaments applied to every condition.
+    pub scenario: Scenario,
+    /// Ligaments cut in every condition, on top of each condition's own cuts.
+    pub extra_cuts: LigamentSet,
+    pub study: StudyResult,
+    pub summaries: Vec<ConditionSummary>,
+    pub solve_time: Duration,
+    /// The selected condition (the readout's detail, the ligament plot, the
+    /// conditions the compensation controls edit).
+    pub condition: usize,
+    /// Which conditions the plot shows.
+    pub shown: Vec<bool>,
+    pub plot: PlotKind,
+    pub mode: PlotMode,
+    pub panel: Panel,
+    pub cursor: usize,
+    pub focus: Focus,
+    pub control: usize,
+    pub playing: bool,
+    /// An index into [`PLAY_SPEEDS_MS`].
+    pub speed: usize,
+    pub help: bool,
+    /// How far the help is scrolled.
+    pub help_scroll: u16,
+    /// The plot large and the controls hidden, for a room.
+    pub presentation: bool,
+    /// The compensation trade-off in place of the cycle plot.
+    pub tradeoff_open: bool,
+    pub tradeoff: TradeOffState,
+    pub peaks_scroll: usize,
+    /// The last thing to tell the user (a file written, a key that does
+    /// nothing here).
+    pub message: Option<String>,
+    pub quit: bool,
+    /// Edits not yet saved, and whether the user was told so on a quit.
+    pub unsaved: bool,
+    quit_warned: bool,
+    /// Work asked for and not yet handed to the runtime.
+    jobs: Vec<Job>,
+    /// The newest study asked for, and the one shown.
+    latest_solve: u64,
+    shown_solve: u64,
+    latest_tradeoff: u64,
+}
+
+impl App {
+    /// An interface on a scenario; `dir` is where relative gait paths resolve.
+    pub fn new(scenario: Scenario, dir: Option<&Path>) -> Self {
+        let doc = scenario.document();
+        let started = std::time::Instant::now();
+        let study = scenario.run_study();
+        let solve_time = started.elapsed();
+        let summaries = summary::summarise(&study);
+        let n = scenario.conditions.len();
+        Self {
+            original: scenario.clone(),
+            dir: dir.map(Path::to_path_buf),
+            doc,
+            scenario,
+            extra_cuts: LigamentSet::EMPTY,
+            study,
+            summaries,
+            solve_time,
+            condition: 0,
+            shown: vec![true; n],
+            plot: PlotKind::Att,
+            mode: PlotMode::Overlay,
+            panel: Panel::Compare,
+            cursor: 0,
+            focus: Focus::Plot,
+            control: 0,
+            playing: false,
+            speed: 2,
+            help: false,
+            help_scroll: 0,
+            presentation: false,
+            tradeoff_open: false,
+            tradeoff: TradeOffState::Idle,
+            peaks_scroll: 0,
+            message: None,
+            quit: false,
+            unsaved: false,
+            quit_warned: false,
+            jobs: Vec::new(),
+            latest_solve: 0,
+            shown_solve: 0,
+            latest_tradeoff: 0,
+        }
+    }
+
+    /// The edited scenario file.
+    pub fn document(&self) -> ScenarioDocument {
+        self.doc.clone()
+    }
+
+    pub fn samples(&self) -> usize {
+        self.scenario.gait.len()
+    }
+
+    /// Whether a study asked for has not arrived yet.
+    pub fn solving(&self) -> bool {
+        self.latest_solve != self.shown_solve
+    }
+
+    /// The work asked for since the last call, for the runtime to do.
+    pub fn take_jobs(&mut self) -> Vec<Job> {
+        std::mem::take(&mut self.jobs)
+    }
+
+    /// Does the work asked for here and now (headless rendering and tests).
+    pub fn run_jobs_now(&mut self) {
+        for job in self.take_jobs() {
+            let finished = job.run();
+            self.receive(finished);
+        }
+    }
+
+    /// Takes a finished piece of work; one older than the newest request of
+    /// its kind is dropped.
+    pub fn receive(&mut self, finished: Finished) {
+        match finished {
+            Finished::Solved {
+                generation,
+                study,
+                time,
+            } => {
+                if generation == self.latest_solve {
+                    self.shown_solve = generation;
+                    self.solve_time = time;
+                    self.summaries = summary::summarise(&study);
+                    self.study = study;
+                }
+            }
+            Finished::TradeOff {
+                generation,
+                condition,
+                result,
+                time,
+            } => {
+                if generation == self.latest_tradeoff {
+                    self.tradeoff = match result {
+                        Ok(points) => TradeOffState::Ready {
+                            condition,
+                            points,
+                            time,
+                        },
+                        Err(message) => TradeOffState::Failed(message),
+                    };
+                }
+            }
+        }
+    }
+
+    /// A condition's name as shown: with its current fraction where it was
+    /// edited (`comp100 [50%]`), so a name never says what it no longer is.
+    pub fn condition_label(&self, i: usize) -> String {
+        let name = &self.scenario.conditions[i].name;
+        let now = compensation(&self.scenario, i).map(|c| c.fraction);
+        let was = compensation(&self.original, i).map(|c| c.fraction);
+        match now {
+            Some(f) if now != was => format!("{name} [{:.0}%]", f * 100.0),
+            _ => name.clone(),
+        }
+    }
+
+    /// The conditions the plot shows, in order.
+    pub fn shown_conditions(&self) -> Vec<usize> {
+        (0..self.scenario.conditions.len())
+            .filter(|&i| self.shown.get(i).copied().unwrap_or(false))
+            .collect()
+    }
+
+    /// The compensated condition the compensation controls edit: the selected
+    /// one if it is compensated, else the first compensated one.
+    pub fn compensated_condition(&self) -> Option<usize> {
+        let is_comp = |i: &usize| compensation(&self.scenario, *i).is_some();
+        Some(self.condition)
+            .filter(is_comp)
+            .or_else(|| (0..self.scenario.conditions.len()).find(is_comp))
+    }
+
+    /// The healthy reference of the selected compensated condition, or the
+    /// scenario's `healthy` condition.
+    pub fn baseline(&self) -> Option<usize> {
+        let name = self
+            .compensated_condition()
+            .and_then(|i| compensation(&self.scenario, i))
+            .map_or(summary::BASELINE.to_string(), |c| c.healthy.clone());
+        self.scenario.condition_index(&name).ok()
+    }
+
+    /// Moves the controls' selection to `control`.
+    pub fn select_control(&mut self, control: Control) {
+        if let Some(i) = Control::all().iter().position(|c| *c == control) {
+            self.control = i;
+        }
+    }
+
+    /// A control's value, as shown.
+    pub fn control_value(&self, control: Control) -> String {
+        let n = &self.scenario.normal_activation;
+        let comp = self
+            .compensated_condition()
+            .and_then(|i| compensation(&self.scenario, i));
+        let number = |v: f64| control.number().map_or(String::new(), |s| s.show(v));
+        match control {
+            Control::Condition => self.condition_label(self.condition),
+            Control::Compensation => comp.map_or("—".into(), |c| number(c.fraction)),
+            Control::WindowStart => comp.map_or("—".into(), |c| number(c.window_pct.0)),
+            Control::WindowEnd => comp.map_or("—".into(), |c| number(c.window_pct.1)),
+            Control::Peak => number(n.peak),
+            Control::PeakPct => number(n.peak_pct),
+            Control::Width => number(n.width_pct),
+            Control::Slope => number(self.scenario.model.params.slope_rad.to_degrees()),
+            Control::Ligament(l) => {
+                let own = self.original.conditions[self.condition].cut.contains(l);
+                if self.extra_cuts.contains(l) {
+                    "cut".into()
+                } else if own {
+                    "cut (knee)".into()
+                } else {
+                    "on".into()
+                }
+            }
+        }
+    }
+
+    /// Applies one action.
+    pub fn update(&mut self, action: Action) {
+        let had_message = self.message.take().is_some();
+        if !matches!(action, Action::Quit | Action::Escape) {
+            self.quit_warned = false;
+        }
+        if self.help && matches!(action, Action::Up | Action::Down) {
+            self.help_scroll = if action == Action::Down {
+                self.help_scroll + 1
+            } else {
+                self.help_scroll.saturating_sub(1)
+            };
+            return;
+        }
+        if self.help && !matches!(action, Action::Quit | Action::ForceQuit) {
+            // Any other key closes the help; only the keys that close it stop
+            // there.
+            self.help = false;
+            if matches!(action, Action::ToggleHelp | Action::Escape) {
+                return;
+            }
+        }
+        match action {
+            Action::Escape if had_message => {}
+            Action::Quit | Action::Escape if self.unsaved && !self.quit_warned => {
+                self.quit_warned = true;
+                self.message =
+                    Some("unsaved edits: s saves them; q again quits without saving".into());
+            }
+            Action::Quit | Action::Escape | Action::ForceQuit => self.quit = true,
+            Action::ToggleHelp => {
+                self.help = true;
+                self.help_scroll = 0;
+            }
+            Action::FocusNext => self.cycle_focus(true),
+            Action::FocusPrevious => self.cycle_focus(false),
+            Action::Up | Action::Down => self.up_down(action == Action::Down),
+            Action::Decrease | Action::Increase | Action::DecreaseMore | Action::IncreaseMore => {
+                let up = matches!(action, Action::Increase | Action::IncreaseMore);
+                let big = matches!(action, Action::DecreaseMore | Action::IncreaseMore);
+                if self.focus == Focus::Controls && !self.presentation {
+                    self.adjust(Control::all()[self.control], up, big);
+                } else {
+                    self.move_cursor(if up { 1 } else { -1 } * if big { 10 } else { 1 });
+                }
+            }
+            Action::CursorBack => self.move_cursor(-1),
+            Action::CursorOn => self.move_cursor(1),
+            Action::CursorBackMore => self.move_cursor(-10),
+            Action::CursorOnMore => self.move_cursor(10),
+            Action::SelectCondition(i) => self.select_condition(i),
+            Action::ToggleShown => {
+                let i = self.condition;
+                self.shown[i] = !self.shown[i];
+                if self.shown_conditions().is_empty() {
+                    self.shown[i] = true;
+                    self.message = Some("the plot shows at least one condition".into());
+                }
+            }
+            Action::ShowAll => self.shown.iter_mut().for_each(|s| *s = true),
+            Action::ShowOnly => {
+                let i = self.condition;
+                for (k, s) in self.shown.iter_mut().enumerate() {
+                    *s = k == i;
+                }
+            }
+            Action::NextPlot | Action::PreviousPlot => self.next_plot(action == Action::NextPlot),
+            Action::NextMode => {
+                self.mode = match self.mode {
+                    PlotMode::Overlay => PlotMode::Strips,
+                    PlotMode::Strips => PlotMode::Difference,
+                    PlotMode::Difference => PlotMode::Overlay,
+                }
+            }
+            Action::ToggleTradeOff => self.toggle_tradeoff(),
+            Action::NextPanel => {
+                let i = Panel::ALL
+                    .iter()
+                    .position(|p| *p == self.panel)
+                    .unwrap_or(0);
+                self.panel = Panel::ALL[(i + 1) % Panel::ALL.len()];
+            }
+            Action::TogglePresentation => {
+                self.presentation = !self.presentation;
+                if self.presentation && self.focus == Focus::Controls {
+                    self.focus = Focus::Plot;
+                }
+            }
+            Action::TogglePlay => self.playing = !self.playing,
+            Action::Slower => self.speed = self.speed.saturating_sub(1),
+            Action::Faster => self.speed = (self.speed + 1).min(PLAY_SPEEDS_MS.len() - 1),
+            Action::Reset => {
+                self.doc = self.original.document();
+                self.extra_cuts = LigamentSet::EMPTY;
+                self.unsaved = false;
+                self.reload();
+                self.message = Some("reset to the scenario's values".into());
+            }
+            // Files are written by the runtime (`tui::apply`).
+            Action::Export | Action::Save => {}
+        }
+    }
+
+    /// One animation step.
+    pub fn tick(&mut self) {
+        if self.playing {
+            self.cursor = (self.cursor + 1) % self.samples();
+        }
+    }
+
+    /// The time between animation steps.
+    pub fn play_interval(&self) -> Duration {
+        Duration::from_millis(PLAY_SPEEDS_MS[self.speed])
+    }
+
+    fn cycle_focus(&mut self, forward: bool) {
+        let mut order = vec![Focus::Plot];
+        if !self.presentation {
+            order.push(Focus::Controls);
+        }
+        order.push(Focus::Peaks);
+        let i = order.iter().position(|f| *f == self.focus).unwrap_or(0);
+        let n = order.len();
+        self.focus = order[if forward {
+            (i + 1) % n
+        } else {
+            (i + n - 1) % n
+        }];
+        if self.focus == Focus::Peaks && self.panel != Panel::Peaks {
+            self.panel = Panel::Peaks;
+        }
+    }
+
+    fn up_down(&mut self, down: bool) {
+        match self.focus {
+            Focus::Controls => {
+                let n = Control::all().len();
+                self.control = if down {
+                    (self.control + 1) % n
+                } else {
+                    (self.control + n - 1) % n
+                };
+            }
+            Focus::Peaks => {
+                self.peaks_scroll = if down {
+                    self.peaks_scroll + 1
+                } else {
+                    self.peaks_scroll.saturating_sub(1)
+                };
+            }
+            Focus::Plot => self.next_plot(down),
+        }
+    }
+
+    fn next_plot(&mut self, forward: bool) {
+        let n = PlotKind::ALL.len();
+        let i = PlotKind::ALL
+            .iter()
+            .position(|p| *p == self.plot)
+            .unwrap_or(0);
+        self.plot = PlotKind::ALL[if forward {
+            (i + 1) % n
+        } else {
+            (i + n - 1) % n
+        }];
+    }
+
+    fn move_cursor(&mut self, by: i64) {
+        let n = self.samples() as i64;
+        self.cursor = (self.cursor as i64 + by).clamp(0, n - 1) as usize;
+    }
+
+    fn select_condition(&mut self, i: usize) {
+        let n = self.scenario.conditions.len();
+        if i >= n {
+            self.message = Some(format!(
+                "no condition {}: this scenario has {n} (keys 1–{n})",
+                i + 1
+            ));
+            return;
+        }
+        self.condition = i;
+        self.shown[i] = true;
+        if self.tradeoff_open && compensation(&self.scenario, i).is_some() {
+            self.request_tradeoff();
+        }
+    }
+
+    fn toggle_tradeoff(&mut self) {
+        if self.tradeoff_open {
+            self.tradeoff_open = false;
+            return;
+        }
+        if self.compensated_condition().is_none() {
+            self.message = Some("the trade-off needs a compensated condition".into());
+            return;
+        }
+        self.tradeoff_open = true;
+        self.request_tradeoff();
+    }
+
+    fn request_tradeoff(&mut self) {
+        let Some(condition) = self.compensated_condition() else {
+            return;
+        };
+        self.latest_tradeoff += 1;
+        self.tradeoff = TradeOffState::Computing { condition };
+        self.jobs.push(Job::TradeOff {
+            generation: self.latest_tradeoff,
+            scenario: Box::new(self.scenario.clone()),
+            condition,
+        });
+    }
+
+    fn adjust(&mut self, control: Control, up: bool, big: bool) {
+        if let (Some(path), Some(spec)) = (control.scenario_path(), control.number()) {
+            self.edit_numbers(
+                control,
+                spec,
+                &[path.to_string()],
+                up,
+                big,
+                (f64::MIN, f64::MAX),
+            );
+            return;
+        }
+        match control {
+            Control::Condition => {
+                let n = self.scenario.conditions.len();
+                self.select_condition((self.condition + if up { 1 } else { n - 1 }) % n);
+            }
+            Control::Compensation => {
+                let Some(i) = self.compensated_condition() else {
+                    self.message = Some("the scenario has no compensated condition".into());
+                    return;
+                };
+                let path = format!("conditions[{i}].activation.compensate.fraction");
+                let spec = control.number().expect("a number");
+                self.edit_numbers(control, spec, &[path], up, big, (f64::MIN, f64::MAX));
+            }
+            Control::WindowStart | Control::WindowEnd => {
+                let Some(comp) = self
+                    .compensated_condition()
+                    .and_then(|i| compensation(&self.scenario, i))
+                else {
+                    self.message = Some("the scenario has no compensated condition".into());
+                    return;
+                };
+                let end = usize::from(control == Control::WindowEnd);
+                let (start_pct, end_pct) = comp.window_pct;
+                // A window's ends do not cross.
+                let limits = if end == 1 {
+                    (start_pct, f64::MAX)
+                } else {
+                    (f64::MIN, end_pct)
+                };
+                let paths: Vec<String> = (0..self.scenario.conditions.len())
+                    .filter(|&i| compensation(&self.scenario, i).is_some())
+                    .map(|i| format!("conditions[{i}].activation.compensate.window-pct[{end}]"))
+                    .collect();
+                let spec = control.number().expect("a number");
+                self.edit_numbers(control, spec, &paths, up, big, limits);
+            }
+            Control::Ligament(l) => {
+                self.extra_cuts = if self.extra_cuts.contains(l) {
+                    self.message = Some(format!("{} restored where its knee has it", l.label()));
+                    self.extra_cuts.iter().filter(|x| *x != l).collect()
+                } else {
+                    self.message = Some(format!("{} cut in every condition", l.label()));
+                    self.extra_cuts.with(l)
+                };
+                self.unsaved = true;
+                self.reload();
+            }
+            _ => {}
+        }
+    }
+
+    /// Steps the numbers at `paths` (which hold one value) on the control's
+    /// grid, within its bounds and `limits`.
+    fn edit_numbers(
+        &mut self,
+        control: Control,
+        spec: NumberSpec,
+        paths: &[String],
+        up: bool,
+        big: bool,
+        limits: (f64, f64),
+    ) {
+        let Some(first) = paths.first() else {
+            return;
+        };
+        let Ok(current) = self.doc.number(first) else {
+            return;
+        };
+        let next = spec.step(current, up, big, limits.0, limits.1);
+        if next == current {
+            self.message = Some(format!(
+                "{} is at its {}, {}",
+                control.label(),
+                if up { "largest" } else { "smallest" },
+                spec.show(current)
+            ));
+            return;
+        }
+        let before = self.doc.clone();
+        for path in paths {
+            if let Err(e) = self.doc.set_number(path, next, None) {
+                self.doc = before;
+                self.message = Some(e.to_string());
+                return;
+            }
+        }
+        match Scenario::from_document(&self.doc, self.dir.as_deref()) {
+            Ok(scenario) => {
+                self.unsaved = true;
+                self.solve(scenario);
+            }
+            Err(e) => {
+                self.doc = before;
+                self.message = Some(format!("not applied: {}", e.message));
+            }
+        }
+    }
+
+    /// Re-reads the edited document and re-solves the whole study.
+    fn reload(&mut self) {
+        if let Ok(scenario) = Scenario::from_document(&self.doc, self.dir.as_deref()) {
+            self.solve(scenario);
+        }
+    }
+
+    /// Asks for the study of an edited scenario, with the ligaments cut here
+    /// applied to every condition; the controls show the edit at once.
+    fn solve(&mut self, mut scenario: Scenario) {
+        for c in &mut scenario.conditions {
+            c.cut = c.cut.union(self.extra_cuts);
+        }
+        self.scenario = scenario;
+        self.latest_solve += 1;
+        self.jobs.push(Job::Solve {
+            generation: self.latest_solve,
+            scenario: Box::new(self.scenario.clone()),
+        });
+        if self.tradeoff_open {
+            self.request_tradeoff();
+        }
+    }
+}
+
+/// Condition `i`'s compensation, if it is compensated.
+fn compensation(scenario: &Scenario, i: usize) -> Option<&Compensation> {
+    match &scenario.conditions.get(i)?.rule {
+        ActivationRule::Compensate(c) => Some(c),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,215 @@
+//! How the interface looks: named styles for every role (text, axes,
+//! conditions, warnings, focus), a dark and a light palette, and the glyphs
+//! that tell conditions apart without colour (`NO_COLOR`) and without Unicode
+//! (`--ascii`). A condition has one glyph and one colour everywhere: on the
+//! plot, in its legend, in the readout and in the peaks.
+
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::symbols::Marker;
+
+/// The palette: dark for a terminal, light for a projector (dark ink on a
+/// white ground).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Palette {
+    #[default]
+    Dark,
+    Light,
+}
+
+impl Palette {
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "dark" => Some(Palette::Dark),
+            "light" => Some(Palette::Light),
+            _ => None,
+        }
+    }
+}
+
+/// How to draw.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Theme {
+    /// Colours at all (off with `NO_COLOR`).
+    pub color: bool,
+    /// Plain characters only, for fonts without Braille and symbols.
+    pub ascii: bool,
+    pub palette: Palette,
+}
+
+const DARK_SERIES: [Color; 8] = [
+    Color::Cyan,
+    Color::Yellow,
+    Color::LightMagenta,
+    Color::LightGreen,
+    Color::LightRed,
+    Color::LightBlue,
+    Color::White,
+    Color::Gray,
+];
+
+const LIGHT_SERIES: [Color; 8] = [
+    Color::Blue,
+    Color::Red,
+    Color::Rgb(0, 120, 0),
+    Color::Magenta,
+    Color::Rgb(170, 90, 0),
+    Color::Rgb(0, 120, 140),
+    Color::Black,
+    Color::DarkGray,
+];
+
+const UNICODE_GLYPHS: [char; 8] = ['●', '◆', '■', '▲', '○', '◇', '□', '△'];
+const ASCII_GLYPHS: [char; 8] = ['o', '+', '#', '*', '@', '%', '&', '='];
+
+impl Theme {
+    pub const PLAIN: Theme = Theme {
+        color: false,
+        ascii: false,
+        palette: Palette::Dark,
+    };
+
+    fn fg(&self, dark: Color, light: Color) -> Style {
+        if !self.color {
+            return Style::default();
+        }
+        Style::default().fg(match self.palette {
+            Palette::Dark => dark,
+            Palette::Light => light,
+        })
+    }
+
+    /// The whole frame's ground: the light palette paints it white.
+    pub fn base(&self) -> Style {
+        match (self.color, self.palette) {
+            (true, Palette::Light) => Style::default().fg(Color::Black).bg(Color::White),
+            _ => Style::default(),
+        }
+    }
+
+    /// The n-th series' (condition's) colour.
+    pub fn series_color(&self, n: usize) -> Option<Color> {
+        self.color.then(|| match self.palette {
+            Palette::Dark => DARK_SERIES[n % DARK_SERIES.len()],
+            Palette::Light => LIGHT_SERIES[n % LIGHT_SERIES.len()],
+        })
+    }
+
+    pub fn series(&self, n: usize) -> Style {
+        match self.series_color(n) {
+            Some(c) => Style::default().fg(c),
+            None => Style::default(),
+        }
+    }
+
+    /// The n-th series' glyph: the same on the plot, in the legend, in the
+    /// readout and in the peaks.
+    pub fn glyph(&self, n: usize) -> char {
+        if self.ascii {
+            ASCII_GLYPHS[n % ASCII_GLYPHS.len()]
+        } else {
+            UNICODE_GLYPHS[n % UNICODE_GLYPHS.len()]
+        }
+    }
+
+    /// What draws the n-th series' line: Braille dots, or in ASCII the
+    /// series' own glyph in every cell it crosses.
+    pub fn line_marker(&self, n: usize) -> Marker {
+        if self.ascii {
+            Marker::Custom(self.glyph(n))
+        } else {
+            Marker::Braille
+        }
+    }
+
+    /// The mark of a sample with no equilibrium.
+    pub fn infeasible_glyph(&self) -> char {
+        if self.ascii { 'X' } else { '✕' }
+    }
+
+    /// The mark of a sample whose compensation target no activation reaches.
+    pub fn unreachable_glyph(&self) -> char {
+        '!'
+    }
+
+    /// A compensation target's mark.
+    pub fn target_glyph(&self) -> char {
+        if self.ascii { '-' } else { '╌' }
+    }
+
+    /// A dashed vertical line (toe-off).
+    pub fn dashed_vertical(&self) -> char {
+        if self.ascii { ':' } else { '┊' }
+    }
+
+    /// A dashed horizontal line (zero, 1 × MIF).
+    pub fn dashed_horizontal(&self) -> char {
+        if self.ascii { '-' } else { '┄' }
+    }
+
+    pub fn text(&self) -> Style {
+        self.base()
+    }
+
+    /// Less important text: units, axes, slack ligaments.
+    pub fn dim(&self) -> Style {
+        self.fg(Color::DarkGray, Color::Gray)
+    }
+
+    pub fn axis(&self) -> Style {
+        self.fg(Color::Gray, Color::DarkGray)
+    }
+
+    pub fn bold(&self) -> Style {
+        Style::default().add_modifier(Modifier::BOLD)
+    }
+
+    /// A warning or a message for the user.
+    pub fn warning(&self) -> Style {
+        self.fg(Color::Yellow, Color::Rgb(150, 60, 0))
+            .add_modifier(Modifier::BOLD)
+    }
+
+    /// The cursor's column on a plot, and the selected control.
+    pub fn cursor(&self) -> Style {
+        Style::default().add_modifier(Modifier::REVERSED)
+    }
+
+    /// The compensation window's ground on a plot (colour only; without
+    /// colour the window is marked under the axis).
+    pub fn window(&self) -> Style {
+        if !self.color {
+            return Style::default();
+        }
+        Style::default().bg(match self.palette {
+            Palette::Dark => Color::Rgb(40, 40, 60),
+            Palette::Light => Color::Rgb(225, 230, 245),
+        })
+    }
+
+    /// A loaded ligament, a slack one, and the most loaded.
+    pub fn loaded(&self) -> Style {
+        self.fg(Color::Cyan, Color::Blue)
+    }
+
+    pub fn muscle(&self) -> Style {
+        self.fg(Color::LightRed, Color::Red)
+    }
+
+    pub fn contact(&self) -> Style {
+        self.fg(Color::LightGreen, Color::Rgb(0, 120, 0))
+    }
+
+    pub fn bone(&self) -> Style {
+        self.fg(Color::White, Color::Black)
+    }
+
+    pub fn patella(&self) -> Style {
+        self.fg(Color::Yellow, Color::Rgb(170, 90, 0))
+    }
+
+    /// The colour a canvas shape takes for a style (canvas shapes carry a
+    /// colour, not a style).
+    pub fn color_of(&self, style: Style) -> Color {
+        style.fg.unwrap_or(Color::Reset)
+    }
+}

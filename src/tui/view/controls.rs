@@ -1,0 +1,71 @@
+//! The controls: grouped, each with its value; the group of the compensation
+//! controls names the condition they edit, and a ligament cut in the
+//! selected knee says so.
+
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::Modifier;
+use ratatui::text::Line;
+use ratatui::widgets::Paragraph;
+
+use super::frame::pane;
+use crate::tui::app::{App, Control, Focus, Group};
+use crate::tui::theme::Theme;
+
+pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
+    let focused = app.focus == Focus::Controls;
+    let width = area.width.saturating_sub(2) as usize;
+    let mut lines: Vec<Line> = Vec::new();
+    let mut group: Option<Group> = None;
+    for (i, c) in Control::all().into_iter().enumerate() {
+        if group != Some(c.group()) && c.group() != Group::Study {
+            let title = match c.group() {
+                Group::Compensation => match app.compensated_condition() {
+                    Some(k) => format!("compensation of {}", app.condition_label(k)),
+                    None => "compensation (none)".to_string(),
+                },
+                g => g.title().to_string(),
+            };
+            lines.push(Line::styled(
+                truncate(&title, width),
+                theme.dim().add_modifier(Modifier::BOLD),
+            ));
+        }
+        group = Some(c.group());
+        let selected = i == app.control;
+        let pointer = if selected && focused { "▶" } else { " " };
+        let value = app.control_value(c);
+        let label_width = width.saturating_sub(value.chars().count() + 2);
+        let label = truncate(&c.label(), label_width);
+        let text = format!("{pointer}{label:<label_width$} {value}");
+        let style = if selected && focused {
+            theme.cursor()
+        } else if selected {
+            theme.text().add_modifier(Modifier::UNDERLINED)
+        } else if value.starts_with("cut") {
+            theme.dim()
+        } else {
+            theme.text()
+        };
+        lines.push(Line::styled(text, style));
+    }
+    let title = if focused {
+        "controls"
+    } else {
+        "controls (Tab)"
+    };
+    frame.render_widget(
+        Paragraph::new(lines).block(pane(title.to_string(), focused, theme)),
+        area,
+    );
+}
+
+fn truncate(text: &str, width: usize) -> String {
+    if text.chars().count() <= width {
+        text.to_string()
+    } else {
+        let mut t: String = text.chars().take(width.saturating_sub(1)).collect();
+        t.push('…');
+        t
+    }
+}

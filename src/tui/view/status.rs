@@ -1,0 +1,104 @@
+//! The status line: what is happening (solving, playing), how the last solve
+//! went, and a message; a message too long for the line gets lines of its
+//! own above it (`message_height`).
+
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Clear, Paragraph};
+
+use super::frame::pane;
+use crate::solver::Status;
+use crate::tui::app::{App, PLAY_SPEEDS_MS};
+use crate::tui::theme::Theme;
+
+const HELP: &str = " │ ? help";
+
+/// The status line's text, the message aside.
+fn state(app: &App) -> String {
+    let mut parts = Vec::new();
+    if app.solving() {
+        parts.push("solving…".to_string());
+    } else {
+        parts.push(format!(
+            "solved in {:.1} ms",
+            app.solve_time.as_secs_f64() * 1000.0
+        ));
+    }
+    if app.playing {
+        let speeds = PLAY_SPEEDS_MS.len();
+        parts.push(format!("▶ playing, speed {}/{speeds} ([ ])", app.speed + 1));
+    }
+    for status in [Status::Infeasible, Status::Unreachable] {
+        let counts: Vec<String> = app
+            .study
+            .conditions
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.count(status) > 0)
+            .map(|(i, c)| format!("{} {}", app.condition_label(i), c.count(status)))
+            .collect();
+        if !counts.is_empty() {
+            parts.push(format!("{}: {}", status.name(), counts.join(", ")));
+        }
+    }
+    if !app.study.warnings.is_empty() {
+        parts.push(format!("{} warning(s)", app.study.warnings.len()));
+    }
+    parts.join(" │ ")
+}
+
+/// The rows a message needs above the status line (0 when it fits on it).
+pub fn message_height(app: &App, width: u16) -> u16 {
+    match &app.message {
+        Some(m) if m.chars().count() + HELP.len() > width as usize => {
+            let inner = width.saturating_sub(2).max(1) as usize;
+            (m.chars().count().div_ceil(inner) as u16 + 2).min(6)
+        }
+        _ => 0,
+    }
+}
+
+pub fn draw(frame: &mut Frame, area: Rect, message_area: Option<Rect>, app: &App, theme: &Theme) {
+    let width = area.width as usize;
+    let mut left = state(app);
+    let mut style = theme.text();
+    match (&app.message, message_area) {
+        (Some(m), Some(rect)) => {
+            // Cut at the width, words or not: a path must show whole.
+            let inner = rect.width.saturating_sub(2).max(1) as usize;
+            let chars: Vec<char> = m.chars().collect();
+            let lines: Vec<Line> = chars
+                .chunks(inner)
+                .map(|c| Line::from(c.iter().collect::<String>()))
+                .collect();
+            frame.render_widget(Clear, rect);
+            frame.render_widget(
+                Paragraph::new(lines).style(theme.warning()).block(pane(
+                    "message (Esc closes)".into(),
+                    false,
+                    theme,
+                )),
+                rect,
+            );
+        }
+        (Some(m), None) => {
+            left = m.clone();
+            style = theme.warning();
+        }
+        _ => {}
+    }
+    let room = width.saturating_sub(HELP.chars().count());
+    if left.chars().count() > room {
+        left = left
+            .chars()
+            .take(room.saturating_sub(1))
+            .collect::<String>()
+            + "…";
+    }
+    let line = Line::from(vec![
+        Span::styled(left, style),
+        Span::styled(HELP, theme.dim()),
+    ]);
+    frame.render_widget(Paragraph::new(line).style(theme.base()), area);
+}
