@@ -32,6 +32,8 @@ enum Command {
     /// Fit the scenario's free parameters (its [calibration] table) to target
     /// figures, and write the fitted scenario.
     Calibrate(cli::calibrate::Args),
+    /// List the scenarios built into the binary.
+    Scenarios(cli::scenarios::Args),
 }
 
 fn main() -> ExitCode {
@@ -42,6 +44,7 @@ fn main() -> ExitCode {
         Some(Command::Solve(args)) => cli::solve::run(&args),
         Some(Command::Study(args)) => cli::study::run(&args),
         Some(Command::Calibrate(args)) => cli::calibrate::run(&args),
+        Some(Command::Scenarios(args)) => cli::scenarios::run(&args),
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,

@@ -7,6 +7,7 @@ pub mod calibrate;
 pub mod interactive;
 pub mod progress;
 pub mod render;
+pub mod scenarios;
 pub mod solve;
 pub mod study;
 

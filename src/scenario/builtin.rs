@@ -21,12 +21,26 @@ impl Builtin {
 }
 
 /// Every built-in scenario; the first is the default.
-pub const BUILTINS: &[Builtin] = &[Builtin {
-    name: "paper",
-    file: "scenarios/paper.toml",
-    summary: "the published study: the substitute knee calibrated to the published healthy knee",
-    text: include_str!("../../scenarios/paper.toml"),
-}];
+pub const BUILTINS: &[Builtin] = &[
+    Builtin {
+        name: "paper",
+        file: "scenarios/paper.toml",
+        summary: "the published study: the substitute knee calibrated to the published healthy knee",
+        text: include_str!("../../scenarios/paper.toml"),
+    },
+    Builtin {
+        name: "substitute",
+        file: "scenarios/substitute.toml",
+        summary: "the uncalibrated substitute knee (MRI-based lenhart2015 geometry), published stiffnesses",
+        text: include_str!("../../scenarios/substitute.toml"),
+    },
+    Builtin {
+        name: "substitute-gastrocnemius",
+        file: "scenarios/substitute-gastrocnemius.toml",
+        summary: "the substitute knee with a gastrocnemius (beyond the published model)",
+        text: include_str!("../../scenarios/substitute-gastrocnemius.toml"),
+    },
+];
 
 /// The built-in scenario named `name`.
 pub fn builtin(name: &str) -> Option<&'static Builtin> {

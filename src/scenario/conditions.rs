@@ -65,6 +65,11 @@ pub fn conditions(ck: &Checker<'_>, raw: &[RawCondition]) -> Result<Vec<Conditio
         let rule = match c.activation.get_ref() {
             RawRule::Normal => ActivationRule::Normal,
             RawRule::Minimum => ActivationRule::Minimum,
+            RawRule::Floor(a) => ActivationRule::Floor(ck.num(
+                a,
+                &field("activation.floor"),
+                Rule::Within(0.0, 3.0),
+            )?),
             RawRule::Constant(a) => ActivationRule::Constant(ck.num(
                 a,
                 &field("activation.constant"),

@@ -58,6 +58,8 @@ pub enum RawKnee {
 pub enum RawRule {
     Normal,
     Minimum,
+    /// The knee's minimum activation, raised to this floor where it is lower.
+    Floor(Num),
     Constant(Num),
     Compensate(RawCompensate),
 }

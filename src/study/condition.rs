@@ -11,6 +11,10 @@ pub enum ActivationRule {
     Normal,
     /// The knee's minimum activation (docs/model.md §6).
     Minimum,
+    /// The knee's minimum activation, raised to a floor where it is lower:
+    /// as little hamstring force as walking needs, but never less than the
+    /// floor (docs/model.md §6).
+    Floor(f64),
     /// The same activation on every sample.
     Constant(f64),
     /// Compensation of a deficient knee toward a healthy one.

@@ -68,6 +68,9 @@ pub fn run(
         let activation: Vec<Option<f64>> = match &c.rule {
             ActivationRule::Normal => normal.iter().copied().map(Some).collect(),
             ActivationRule::Minimum => k.minimum.clone(),
+            ActivationRule::Floor(floor) => {
+                k.minimum.iter().map(|m| m.map(|m| m.max(*floor))).collect()
+            }
             ActivationRule::Constant(a) => vec![Some(*a); loads.len()],
             ActivationRule::Compensate(_) => return None,
         };

@@ -365,6 +365,14 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         &raster,
         theme,
     );
+    // The cursor's place on the axis, for a frame read without its styles.
+    let cursor_pct = app.scenario.gait.samples[app.cursor].pct;
+    buf.set_string(
+        plot_rect.x + column(&raster, cursor_pct),
+        below,
+        if theme.ascii { "^" } else { "▲" },
+        theme.cursor(),
+    );
     if phase_row {
         phases(
             buf,
