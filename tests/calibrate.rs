@@ -280,17 +280,30 @@ fn calibration_errors_name_the_file_and_field() {
     }
 }
 
-/// `scenarios/paper.toml`, the embedded default, is what the calibration its
-/// header names writes, byte for byte.
+/// `scenarios/paper.toml` (the built-in default) and
+/// `scenarios/paper-gastrocnemius.toml` are what the calibration their headers
+/// name writes, byte for byte.
 #[test]
 fn the_published_study_is_the_documented_calibration() {
-    let paper = std::fs::read_to_string(root().join("scenarios/paper.toml")).unwrap();
+    assert_written_by_its_header("scenarios/paper.toml");
+}
+
+#[test]
+fn the_calibrated_knee_with_a_gastrocnemius_is_the_documented_calibration() {
+    assert_written_by_its_header("scenarios/paper-gastrocnemius.toml");
+}
+
+fn assert_written_by_its_header(file: &str) {
+    let paper = std::fs::read_to_string(root().join(file)).unwrap();
     let command = paper
         .lines()
         .find_map(|l| l.strip_prefix("# Written by `kneesim calibrate "))
         .and_then(|l| l.split('`').next())
-        .expect("paper.toml names the calibration that wrote it");
-    let dir = temp_dir("paper");
+        .unwrap_or_else(|| panic!("{file} names the calibration that wrote it"));
+    let dir = temp_dir(
+        file.trim_start_matches("scenarios/")
+            .trim_end_matches(".toml"),
+    );
     let out = dir.join("paper.toml");
     let mut args: Vec<String> = vec!["calibrate".into()];
     args.extend(command.split_whitespace().map(str::to_string));
@@ -316,6 +329,6 @@ fn the_published_study_is_the_documented_calibration() {
     let written = std::fs::read_to_string(&out).unwrap();
     assert_eq!(
         written, paper,
-        "scenarios/paper.toml differs from what the calibration writes"
+        "{file} differs from what the calibration writes"
     );
 }

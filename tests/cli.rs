@@ -261,3 +261,38 @@ fn without_a_terminal_the_interface_says_what_to_run_instead() {
         assert!(!err.contains("panicked"), "{err}");
     }
 }
+
+/// `kneesim scenarios` lists every built-in scenario, and each runs by its
+/// name from a folder that has no scenario files.
+#[test]
+fn built_in_scenarios_are_listed_and_run_by_name_from_anywhere() {
+    let listed = stdout(&kneesim(&["scenarios"]));
+    let elsewhere = std::env::temp_dir();
+    for b in kneesim::scenario::BUILTINS {
+        assert!(
+            listed.contains(&format!("  {} ", b.name)) && listed.contains(b.file),
+            "{} is not listed:\n{listed}",
+            b.name
+        );
+        let out = Command::new(env!("CARGO_BIN_EXE_kneesim"))
+            .args(["study", "--scenario", b.name, "--format", "json"])
+            .current_dir(&elsewhere)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}: {}", b.name, stderr(&out));
+        let json: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+        assert_eq!(
+            json["conditions"].as_array().unwrap().len(),
+            4,
+            "{}",
+            b.name
+        );
+    }
+    let out = kneesim(&["study", "--scenario", "no-such-knee"]);
+    assert!(!out.status.success());
+    assert!(
+        stderr(&out).contains("kneesim scenarios"),
+        "{}",
+        stderr(&out)
+    );
+}

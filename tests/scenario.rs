@@ -259,3 +259,35 @@ fn edited_scenarios_save_and_load_back() {
     }
     assert!(saved.contains("# moved anterior"));
 }
+
+/// Every built-in scenario loads without a warning.
+#[test]
+fn built_in_scenarios_load_cleanly() {
+    for b in kneesim::scenario::BUILTINS {
+        let s = Scenario::from_builtin(b);
+        assert_eq!(s.name, b.name);
+        assert!(s.warnings.is_empty(), "{}: {:?}", b.name, s.warnings);
+    }
+}
+
+/// The physiological knee is the calibrated knee with a gastrocnemius; only
+/// its name, description and the hamstring activation of its healthy and
+/// ACL-deficient conditions differ.
+#[test]
+fn the_physiological_knee_differs_only_in_its_activation() {
+    let by_name = |n: &str| Scenario::from_builtin(kneesim::scenario::builtin::builtin(n).unwrap());
+    let physiological = by_name("physiological");
+    let calibrated = by_name("paper-gastrocnemius");
+    assert_eq!(physiological.model, calibrated.model);
+    assert_eq!(physiological.gait, calibrated.gait);
+    for (p, c) in physiological.conditions.iter().zip(&calibrated.conditions) {
+        assert_eq!((&p.name, p.cut), (&c.name, c.cut));
+        match p.name.as_str() {
+            "healthy" | "acld" => {
+                assert_eq!(p.rule, ActivationRule::Floor(0.05));
+                assert_eq!(c.rule, ActivationRule::Normal);
+            }
+            _ => assert_eq!(p.rule, c.rule),
+        }
+    }
+}

@@ -365,3 +365,34 @@ activation = "minimum"
         1
     );
 }
+
+/// A compensation starts from the deficient condition's own activation: in
+/// the physiological knee (a floor rule, not the normal curve) its samples
+/// without a target keep that activation, and those with one never go below.
+#[test]
+fn compensation_starts_from_the_deficient_knees_activation() {
+    let s = Scenario::from_builtin(kneesim::scenario::builtin::builtin("physiological").unwrap());
+    let study = s.run_study();
+    let acld = &study.condition("acld").unwrap().samples;
+    for name in ["comp50", "comp100"] {
+        let comp = &study.condition(name).unwrap().samples;
+        let mut targets = 0;
+        for (c, d) in comp.iter().zip(acld) {
+            match c.att_target {
+                None => assert_eq!(c.activation, d.activation, "{name} at {}%", c.pct),
+                Some(_) => {
+                    targets += 1;
+                    assert!(c.activation >= d.activation, "{name} at {}%", c.pct);
+                }
+            }
+        }
+        assert!(targets > 10, "{name}: {targets} samples with a target");
+        // And not from the published curve, which is far higher.
+        let normal = s.normal_activations();
+        assert!(
+            comp.iter()
+                .zip(&normal)
+                .any(|(c, n)| c.activation < n - 0.1)
+        );
+    }
+}

@@ -35,6 +35,18 @@ pub const BUILTINS: &[Builtin] = &[
         text: include_str!("../../scenarios/substitute.toml"),
     },
     Builtin {
+        name: "paper-gastrocnemius",
+        file: "scenarios/paper-gastrocnemius.toml",
+        summary: "beyond the published model: the knee with a gastrocnemius, calibrated to the published healthy knee",
+        text: include_str!("../../scenarios/paper-gastrocnemius.toml"),
+    },
+    Builtin {
+        name: "physiological",
+        file: "scenarios/physiological.toml",
+        summary: "that knee with the hamstring activation walking needs, to compare with loads measured in vivo",
+        text: include_str!("../../scenarios/physiological.toml"),
+    },
+    Builtin {
         name: "substitute-gastrocnemius",
         file: "scenarios/substitute-gastrocnemius.toml",
         summary: "the substitute knee with a gastrocnemius (beyond the published model)",

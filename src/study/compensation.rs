@@ -1,6 +1,7 @@
 //! Compensation of a deficient knee (docs/model.md §6): in a window of the
-//! cycle, the smallest hamstring activation at or above the normal one that
-//! brings ATT down by a fraction of its excess over the healthy knee.
+//! cycle, the smallest hamstring activation at or above the deficient knee's
+//! own (the normal activation, in the published study) that brings ATT down
+//! by a fraction of its excess over the healthy knee.
 
 use super::condition::{Compensation, ConditionResult};
 use super::minimum::bisect;
@@ -16,10 +17,11 @@ pub const REACH_TOLERANCE_MM: f64 = 1e-9;
 /// The upward scan's step in activation.
 pub const SCAN_STEP: f64 = 0.25;
 
-/// Every sample of a compensated condition.
+/// Every sample of a compensated condition. Each starts from the deficient
+/// condition's activation at that sample; where that condition has none (no
+/// feasible activation), neither has this one.
 pub fn compensate(
     problems: &[SampleProblem<'_>],
-    normal: &[f64],
     comp: &Compensation,
     healthy: &ConditionResult,
     deficient: &ConditionResult,
@@ -29,11 +31,15 @@ pub fn compensate(
         .enumerate()
         .map(|(i, problem)| {
             let d = &deficient.samples[i];
+            let base = d.activation;
+            if !base.is_finite() {
+                return problem.without_activation();
+            }
             let warm = WarmStart::from_solution(d).unwrap_or_default();
             let target = target_att(comp, problem.loads().pct, d, &healthy.samples[i]);
             match target {
-                Some(target) => compensate_sample(problem, normal[i], target, comp.cap, warm),
-                None => problem.solve(normal[i], warm),
+                Some(target) => compensate_sample(problem, base, target, comp.cap, warm),
+                None => problem.solve(base, warm),
             }
         })
         .collect()

@@ -94,7 +94,6 @@ pub fn run(
                     cut: c.cut,
                     samples: compensation::compensate(
                         &knee(c.cut).problems,
-                        normal,
                         comp,
                         healthy,
                         deficient,
