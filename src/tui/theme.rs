@@ -36,11 +36,13 @@ pub struct Theme {
     pub palette: Palette,
 }
 
+/// The series' colours: the same hue for a condition in both palettes
+/// (blue, orange, green, magenta, …), light on dark and dark on light.
 const DARK_SERIES: [Color; 8] = [
     Color::Cyan,
     Color::Yellow,
-    Color::LightMagenta,
     Color::LightGreen,
+    Color::LightMagenta,
     Color::LightRed,
     Color::LightBlue,
     Color::White,
@@ -49,10 +51,10 @@ const DARK_SERIES: [Color; 8] = [
 
 const LIGHT_SERIES: [Color; 8] = [
     Color::Blue,
-    Color::Red,
+    Color::Rgb(170, 90, 0),
     Color::Rgb(0, 120, 0),
     Color::Magenta,
-    Color::Rgb(170, 90, 0),
+    Color::Red,
     Color::Rgb(0, 120, 140),
     Color::Black,
     Color::DarkGray,
@@ -150,13 +152,18 @@ impl Theme {
         self.base()
     }
 
-    /// Less important text: units, axes, slack ligaments.
+    /// Less important text: units, slack ligaments, the window's label.
     pub fn dim(&self) -> Style {
-        self.fg(Color::DarkGray, Color::Gray)
+        self.fg(Color::Gray, Color::DarkGray)
     }
 
     pub fn axis(&self) -> Style {
         self.fg(Color::Gray, Color::DarkGray)
+    }
+
+    /// Headings: bold in the text's colour, never faint.
+    pub fn heading(&self) -> Style {
+        self.text().add_modifier(Modifier::BOLD)
     }
 
     pub fn bold(&self) -> Style {

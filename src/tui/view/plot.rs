@@ -7,7 +7,7 @@
 use ratatui::Frame;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::Style;
+use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
@@ -248,9 +248,10 @@ fn legend(series: &[Series], theme: &Theme, width: u16, max_lines: usize) -> Vec
     let lines = if long.len() <= max_lines {
         long
     } else {
+        // The short form, on as many lines as it needs: no entry is dropped.
         wrap(legend_entries(series, theme, false))
     };
-    lines.into_iter().take(max_lines).map(Line::from).collect()
+    lines.into_iter().map(Line::from).collect()
 }
 
 /// Draws the plot into `area`.
@@ -406,7 +407,9 @@ fn graph_raster(
 ) -> Raster {
     let mut r = Raster::new(rect.width, rect.height, !theme.ascii);
     let at = |pct: f64, v: f64| (pct / 100.0, scale.fraction(v));
-    for (order, s) in series.iter().enumerate() {
+    // Every line first, then the glyphs on them, so that a glyph keeps its
+    // own series' colour whatever line crosses its cell.
+    for s in series {
         let n = s.values.len();
         for k in 0..n {
             let Some(v) = s.values[k] else { continue };
@@ -419,11 +422,20 @@ fn graph_raster(
                 None => {}
             }
         }
-        // Glyphs along the line, staggered so that series do not share them.
-        if !theme.ascii {
-            for k in (order * 3 + 2..n).step_by(14) {
+    }
+    if !theme.ascii {
+        for (order, s) in series.iter().enumerate() {
+            // Staggered so that series do not share them; the selected
+            // condition (drawn last) twice as often, in bold.
+            let selected = matches!(s.kind, SeriesKind::Condition(i) if i == app.condition);
+            let (every, style) = if selected {
+                (7, s.style.add_modifier(Modifier::BOLD))
+            } else {
+                (14, s.style)
+            };
+            for k in (order * 3 + 2..s.values.len()).step_by(every) {
                 if let Some(v) = s.values[k] {
-                    r.mark(at(s.pct[k], v), s.glyph, s.style);
+                    r.mark(at(s.pct[k], v), s.glyph, style);
                 }
             }
         }
