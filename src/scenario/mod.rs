@@ -3,7 +3,7 @@
 //! (docs/model.md §9). One job per file: the schema serde reads (`schema`),
 //! the rules and located errors shared by every input file (`checks`), the
 //! knee's parameters (`knee`), the conditions (`conditions`), the calibration
-//! bounds (`bounds`), the gait data a scenario names (`gait_data`), the
+//! and robustness bounds (`bounds`), the gait data a scenario names (`gait_data`), the
 //! scenarios built into the binary (`builtin`), the document editor that
 //! keeps a file's comments (`document`), and running the study (`run`).
 //!
@@ -21,7 +21,7 @@ mod schema;
 
 use std::path::Path;
 
-pub use bounds::FreeParameter;
+pub use bounds::{BoundsTable, FreeParameter};
 pub use builtin::{BUILTINS, Builtin};
 pub use document::{EditError, ScenarioDocument};
 
@@ -53,6 +53,10 @@ pub struct Scenario {
     /// The parameters a calibration may fit, with their bounds, in the file's
     /// order (docs/model.md §10.2).
     pub calibration: Vec<FreeParameter>,
+    /// The parameters a robustness study samples, with their bounds, in the
+    /// file's order (docs/model.md §11); empty where the file has no
+    /// `[robustness]` table.
+    pub robustness: Vec<FreeParameter>,
     /// Things worth telling the user that do not stop the load.
     pub warnings: Vec<String>,
 }
@@ -144,6 +148,8 @@ impl Scenario {
         let normal_activation = knee::normal_activation(&ck, &raw.activation.normal)?;
         let conditions = conditions::conditions(&ck, &raw.conditions)?;
         let calibration = bounds::calibration(&ck, &raw.calibration, &mut warnings)?;
+        let robustness =
+            bounds::free_parameters(&ck, BoundsTable::Robustness, &raw.robustness, &mut warnings)?;
         let gait_path = raw.scenario.gait.get_ref().clone();
         let gait = match same_gait_as {
             Some(base) if base.gait_path == gait_path => base.gait.clone(),
@@ -168,6 +174,7 @@ impl Scenario {
             normal_activation,
             conditions,
             calibration,
+            robustness,
             warnings,
         })
     }
@@ -176,6 +183,17 @@ impl Scenario {
     pub fn document(&self) -> ScenarioDocument {
         ScenarioDocument::parse(&self.source, &self.text)
             .expect("a scenario that loaded parses as a document")
+    }
+
+    /// The bounds a robustness study samples within: the `[robustness]` table
+    /// where the file has one, else the `[calibration]` table; with the
+    /// table's kind.
+    pub fn robustness_bounds(&self) -> (BoundsTable, &[FreeParameter]) {
+        if self.robustness.is_empty() {
+            (BoundsTable::Calibration, &self.calibration)
+        } else {
+            (BoundsTable::Robustness, &self.robustness)
+        }
     }
 
     pub fn condition(&self, name: &str) -> Option<&Condition> {

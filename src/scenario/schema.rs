@@ -34,6 +34,9 @@ pub struct RawScenario {
     /// Free parameters of a calibration: dotted path → `[min, max]`.
     #[serde(default)]
     pub calibration: BTreeMap<String, Point>,
+    /// Bounds a robustness study samples within: dotted path → `[min, max]`.
+    #[serde(default)]
+    pub robustness: BTreeMap<String, Point>,
 }
 
 #[derive(Deserialize)]
