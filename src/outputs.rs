@@ -179,6 +179,17 @@ pub fn find(key: &str) -> Option<&'static Output> {
     catalogue().iter().find(|o| o.key == key)
 }
 
+/// The first `count` headline outputs, in their rank (ATT, the hamstring and
+/// quadriceps activations, TF and PF contact, the ACL bundles' AP forces, …).
+pub fn headlines(count: usize) -> Vec<&'static Output> {
+    let mut out: Vec<&Output> = catalogue()
+        .iter()
+        .filter(|o| o.headline.is_some_and(|r| r < count))
+        .collect();
+    out.sort_by_key(|o| o.headline);
+    out
+}
+
 /// The outputs of results made of these samples, in catalogue order: all
 /// but those of a model they were not solved with (the gastrocnemius force
 /// belongs to a knee with a gastrocnemius only).

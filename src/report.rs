@@ -2,6 +2,7 @@
 //! §7), written as CSV or JSON. Undefined values (an infeasible sample's
 //! forces) are empty cells in CSV and `null` in JSON, never NaN.
 
+use std::fmt::Write as _;
 use std::io::Write;
 
 use serde_json::{Map, Value};
@@ -59,6 +60,41 @@ pub fn csv_io(e: csv::Error) -> std::io::Error {
         csv::ErrorKind::Io(e) => e,
         other => std::io::Error::other(format!("{other:?}")),
     }
+}
+
+/// Rows of cells as aligned columns: the first `left` left-aligned, the rest
+/// right-aligned, two spaces apart, trailing spaces trimmed.
+pub fn aligned_with(rows: &[Vec<String>], left: usize) -> String {
+    let Some(first) = rows.first() else {
+        return String::new();
+    };
+    let width = |i: usize| {
+        rows.iter()
+            .map(|r| r.get(i).map_or(0, |c| c.chars().count()))
+            .max()
+            .unwrap_or(0)
+    };
+    let widths: Vec<usize> = (0..first.len()).map(width).collect();
+    let mut out = String::new();
+    for row in rows {
+        let mut line = String::new();
+        for (i, cell) in row.iter().enumerate() {
+            let gap = if i == 0 { "" } else { "  " };
+            if i < left {
+                let _ = write!(line, "{gap}{cell:<w$}", w = widths[i]);
+            } else {
+                let _ = write!(line, "{gap}{cell:>w$}", w = widths[i]);
+            }
+        }
+        out += line.trim_end();
+        out.push('\n');
+    }
+    out
+}
+
+/// Rows of cells as aligned columns (the first left-aligned, the rest right).
+pub fn aligned(rows: &[Vec<String>]) -> String {
+    aligned_with(rows, 1)
 }
 
 /// The shortest text that reads back as the same number, in exponent form

@@ -51,6 +51,12 @@ pub fn peak<'s>(
         })
 }
 
+/// Whether a sample at `pct` lies in `window` (% of cycle, inclusive, to
+/// 1e-9 so that a bound written in a file includes the sample it names).
+pub fn in_window(pct: f64, window: (f64, f64)) -> bool {
+    pct >= window.0 - 1e-9 && pct <= window.1 + 1e-9
+}
+
 /// `(peak − baseline) / |baseline| × 100`.
 pub fn change_pct(peak: Option<Peak>, baseline: Option<Peak>) -> Option<f64> {
     let (p, b) = (peak?, baseline?);

@@ -4,27 +4,7 @@
 use std::fmt::Write as _;
 
 use super::calibration::{Calibration, Evaluation};
-use crate::report::format_number;
-
-/// Rows of cells as aligned columns (the first left-aligned, the rest right).
-fn aligned(rows: &[Vec<String>]) -> String {
-    let width = |i: usize| rows.iter().map(|r| r[i].chars().count()).max().unwrap_or(0);
-    let widths: Vec<usize> = (0..rows[0].len()).map(width).collect();
-    let mut out = String::new();
-    for row in rows {
-        let mut line = String::new();
-        for (i, cell) in row.iter().enumerate() {
-            if i == 0 {
-                let _ = write!(line, "{cell:<w$}", w = widths[i]);
-            } else {
-                let _ = write!(line, "  {cell:>w$}", w = widths[i]);
-            }
-        }
-        out += line.trim_end();
-        out.push('\n');
-    }
-    out
-}
+use crate::report::{aligned, format_number};
 
 /// A number with few digits for a table.
 fn short(v: f64) -> String {

@@ -16,7 +16,7 @@ use crate::error::Location;
 use crate::outputs;
 use crate::solver::{SampleSolution, Status};
 use crate::study::StudyResult;
-use crate::summary::peak;
+use crate::summary::{in_window, peak};
 
 /// A set of targets, with the weights of the penalties a fit pays for
 /// infeasible and unreachable samples.
@@ -159,8 +159,7 @@ impl Target {
             return undefined;
         };
         let samples = &condition.samples;
-        let within =
-            |w: (f64, f64)| move |s: &&SampleSolution| s.pct >= w.0 - 1e-9 && s.pct <= w.1 + 1e-9;
+        let within = |w: (f64, f64)| move |s: &&SampleSolution| in_window(s.pct, w);
         let relative = |fitted: f64, value: f64, scale: f64| TargetResult {
             fitted: Some(fitted),
             outside: None,
