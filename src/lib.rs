@@ -9,7 +9,8 @@
 //! per-sample solver and the cycle (`solver`), studies (`study`), the output
 //! catalogue and what reads it (`outputs`, `report`, `summary`), the knee
 //! drawn at a solved pose (`schematic`), studies over a grid of parameters
-//! (`sweep`), and fitting parameters to published figures (`calibrate`).
+//! (`sweep`), the study's conclusions tested over sampled knees
+//! (`robustness`), and fitting parameters to published figures (`calibrate`).
 //!
 //! The terminal interface (`tui`, the `tui` feature, on by default) is a
 //! front end built on the science; nothing in the science depends on it, and
@@ -25,6 +26,7 @@ pub mod loads;
 pub mod outputs;
 pub mod params;
 pub mod report;
+pub mod robustness;
 pub mod scenario;
 pub mod schematic;
 pub mod solver;

@@ -1,0 +1,550 @@
+//! The claim language (docs/model.md §11.2): a claim is one or more
+//! comparisons joined by `and`, each a chain of terms and operators.
+//!
+//! ```text
+//! claim      = comparison { "and" comparison }
+//! comparison = term op term { op term }          a < b < c is a < b and b < c
+//! op         = "<" | "<=" | ">" | ">=" | "="
+//! term       = NUMBER
+//!            | CONDITION "." OUTPUT [ window ]   the peak of OUTPUT over CONDITION's solved samples
+//!            | CONDITION ".unreachable" [ window ]   how many of its samples are unreachable
+//!            | "scenario." PATH                  a number of the knee's scenario, by dotted path
+//! window     = "[" START "," END "]"             % of cycle, inclusive
+//! ```
+//!
+//! A peak is the largest magnitude, sign kept, as in `kneesim study`; OUTPUT
+//! is a column of `kneesim solve`. Comparisons are exact. A claim is
+//! *defined* for a knee when every term is: a peak where a solved sample (in
+//! the window) has the output, an unreachable count where a sample (in the
+//! window) has a compensation target. Otherwise it is undefined, for the
+//! first undefined term's reason.
+
+use serde::{Deserialize, Serialize};
+
+use crate::outputs::{self, Output};
+
+/// Why a claim is undefined for a knee.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Undefined {
+    /// A compared condition has no solved sample (in the window), and some of
+    /// its samples there are infeasible.
+    Infeasible,
+    /// A compared condition has no solved sample (in the window): they are
+    /// all unreachable.
+    Unreachable,
+    /// An unreachable count of a condition with no compensation target (in
+    /// the window).
+    NoTarget,
+    /// No solved sample (in the window) has the output.
+    NoValue,
+}
+
+impl Undefined {
+    pub const ALL: [Undefined; 4] = [
+        Self::Infeasible,
+        Self::Unreachable,
+        Self::NoTarget,
+        Self::NoValue,
+    ];
+
+    /// What a report says.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::Infeasible => "infeasible samples",
+            Self::Unreachable => "unreachable targets",
+            Self::NoTarget => "no compensation target",
+            Self::NoValue => "output undefined",
+        }
+    }
+}
+
+/// How a claim fares on one knee.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ClaimOutcome {
+    Holds,
+    Fails,
+    Undefined(Undefined),
+}
+
+impl ClaimOutcome {
+    pub fn describe(self) -> String {
+        match self {
+            Self::Holds => "holds".to_string(),
+            Self::Fails => "fails".to_string(),
+            Self::Undefined(why) => format!("undefined ({})", why.describe()),
+        }
+    }
+}
+
+/// One term of a comparison.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Term {
+    Number(f64),
+    /// The peak of an output (a catalogue key) over a condition's solved
+    /// samples, in a window of the cycle where one is given.
+    Peak {
+        condition: String,
+        output: String,
+        window: Option<(f64, f64)>,
+    },
+    /// How many of a condition's samples (in the window) are unreachable.
+    Unreachable {
+        condition: String,
+        window: Option<(f64, f64)>,
+    },
+    /// A number of the knee's scenario, by its dotted path.
+    Scenario(String),
+}
+
+impl Term {
+    /// The condition it names, if any.
+    pub fn condition(&self) -> Option<&str> {
+        match self {
+            Self::Peak { condition, .. } | Self::Unreachable { condition, .. } => Some(condition),
+            Self::Number(_) | Self::Scenario(_) => None,
+        }
+    }
+}
+
+/// A term and the byte offset in the claim's text where it starts.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Located {
+    pub term: Term,
+    pub offset: usize,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Op {
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    Eq,
+}
+
+impl Op {
+    fn holds(self, a: f64, b: f64) -> bool {
+        match self {
+            Self::Lt => a < b,
+            Self::Le => a <= b,
+            Self::Gt => a > b,
+            Self::Ge => a >= b,
+            Self::Eq => a == b,
+        }
+    }
+}
+
+/// A chain `t0 op0 t1 op1 t2 …`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Comparison {
+    pub terms: Vec<Located>,
+    pub ops: Vec<Op>,
+}
+
+/// A parsed claim: comparisons that must all hold.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Expression {
+    pub comparisons: Vec<Comparison>,
+}
+
+/// A claim's text that does not parse: where, and why.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ParseError {
+    pub offset: usize,
+    pub message: String,
+}
+
+/// What a claim's terms are evaluated against: one knee's study.
+pub trait Facts {
+    fn peak(
+        &self,
+        condition: &str,
+        output: &Output,
+        window: Option<(f64, f64)>,
+    ) -> Result<f64, Undefined>;
+    fn unreachable(&self, condition: &str, window: Option<(f64, f64)>) -> Result<f64, Undefined>;
+    /// A number of the scenario (its path was checked against the scenario).
+    fn scenario(&mut self, path: &str) -> f64;
+}
+
+impl Expression {
+    /// Every term, in the order written.
+    pub fn terms(&self) -> impl Iterator<Item = &Located> {
+        self.comparisons.iter().flat_map(|c| &c.terms)
+    }
+
+    /// Holds where every comparison does; undefined where a term is, for the
+    /// first undefined term's reason.
+    pub fn evaluate(&self, facts: &mut dyn Facts) -> ClaimOutcome {
+        let mut holds = true;
+        for c in &self.comparisons {
+            let mut values = Vec::with_capacity(c.terms.len());
+            for t in &c.terms {
+                let value = match &t.term {
+                    Term::Number(v) => Ok(*v),
+                    Term::Peak {
+                        condition,
+                        output,
+                        window,
+                    } => {
+                        let output = outputs::find(output).expect("checked when parsed");
+                        facts.peak(condition, output, *window)
+                    }
+                    Term::Unreachable { condition, window } => {
+                        facts.unreachable(condition, *window)
+                    }
+                    Term::Scenario(path) => Ok(facts.scenario(path)),
+                };
+                match value {
+                    Ok(v) => values.push(v),
+                    Err(why) => return ClaimOutcome::Undefined(why),
+                }
+            }
+            holds &= c
+                .ops
+                .iter()
+                .zip(values.windows(2))
+                .all(|(op, pair)| op.holds(pair[0], pair[1]));
+        }
+        if holds {
+            ClaimOutcome::Holds
+        } else {
+            ClaimOutcome::Fails
+        }
+    }
+}
+
+/// Parses a claim's text.
+pub fn parse(text: &str) -> Result<Expression, ParseError> {
+    let mut p = Parser { text, at: 0 };
+    let mut comparisons = vec![p.comparison()?];
+    loop {
+        p.skip_space();
+        if p.at == text.len() {
+            return Ok(Expression { comparisons });
+        }
+        let start = p.at;
+        if p.word() == "and" {
+            comparisons.push(p.comparison()?);
+        } else {
+            return Err(p.error_at(start, "expected `and` or the end of the claim"));
+        }
+    }
+}
+
+struct Parser<'t> {
+    text: &'t str,
+    at: usize,
+}
+
+/// Characters of a condition's name, an output's key or a word.
+fn name_char(c: char) -> bool {
+    c.is_ascii_alphanumeric() || c == '_' || c == '-'
+}
+
+/// Characters of a dotted path (`condyle.centre-mm[0]`).
+fn path_char(c: char) -> bool {
+    name_char(c) || matches!(c, '.' | '[' | ']')
+}
+
+impl Parser<'_> {
+    fn rest(&self) -> &str {
+        &self.text[self.at..]
+    }
+
+    fn peek(&self) -> Option<char> {
+        self.rest().chars().next()
+    }
+
+    fn skip_space(&mut self) {
+        let rest = self.rest();
+        self.at += rest.len() - rest.trim_start().len();
+    }
+
+    fn error_at(&self, offset: usize, message: impl Into<String>) -> ParseError {
+        ParseError {
+            offset,
+            message: message.into(),
+        }
+    }
+
+    fn error(&self, message: impl Into<String>) -> ParseError {
+        self.error_at(self.at, message)
+    }
+
+    /// The longest run of characters that `accept` takes.
+    fn take(&mut self, accept: impl Fn(char) -> bool) -> &str {
+        let rest = &self.text[self.at..];
+        let len = rest.find(|c: char| !accept(c)).unwrap_or(rest.len());
+        self.at += len;
+        &rest[..len]
+    }
+
+    fn word(&mut self) -> &str {
+        self.take(name_char)
+    }
+
+    fn eat(&mut self, c: char) -> bool {
+        self.skip_space();
+        if self.peek() == Some(c) {
+            self.at += c.len_utf8();
+            true
+        } else {
+            false
+        }
+    }
+
+    fn comparison(&mut self) -> Result<Comparison, ParseError> {
+        let mut terms = vec![self.term()?];
+        let mut ops = Vec::new();
+        while let Some(op) = self.op() {
+            ops.push(op);
+            terms.push(self.term()?);
+        }
+        if ops.is_empty() {
+            self.skip_space();
+            return Err(self.error("expected a comparison: <, <=, >, >= or ="));
+        }
+        Ok(Comparison { terms, ops })
+    }
+
+    fn op(&mut self) -> Option<Op> {
+        self.skip_space();
+        let rest = self.rest();
+        let (op, len) = if rest.starts_with("<=") {
+            (Op::Le, 2)
+        } else if rest.starts_with(">=") {
+            (Op::Ge, 2)
+        } else if rest.starts_with("==") {
+            (Op::Eq, 2)
+        } else if rest.starts_with('<') {
+            (Op::Lt, 1)
+        } else if rest.starts_with('>') {
+            (Op::Gt, 1)
+        } else if rest.starts_with('=') {
+            (Op::Eq, 1)
+        } else {
+            return None;
+        };
+        self.at += len;
+        Some(op)
+    }
+
+    fn number(&mut self) -> Result<f64, ParseError> {
+        self.skip_space();
+        let start = self.at;
+        let text = self
+            .take(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E'))
+            .to_string();
+        match text.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            _ => Err(self.error_at(start, format!("expected a number, found {text:?}"))),
+        }
+    }
+
+    fn term(&mut self) -> Result<Located, ParseError> {
+        self.skip_space();
+        let offset = self.at;
+        let term = match self.peek() {
+            Some(c) if c.is_ascii_digit() || matches!(c, '-' | '+' | '.') => {
+                Term::Number(self.number()?)
+            }
+            Some(c) if c.is_ascii_alphabetic() || c == '_' => self.named()?,
+            _ => {
+                return Err(self.error(
+                    "expected a term: a number, CONDITION.OUTPUT, CONDITION.unreachable or scenario.PATH",
+                ));
+            }
+        };
+        Ok(Located { term, offset })
+    }
+
+    /// `scenario.PATH`, `CONDITION.unreachable[…]` or `CONDITION.OUTPUT[…]`.
+    fn named(&mut self) -> Result<Term, ParseError> {
+        let condition = self.word().to_string();
+        if self.peek() != Some('.') {
+            return Err(self.error(format!(
+                "expected `.` after {condition:?}: CONDITION.OUTPUT or scenario.PATH"
+            )));
+        }
+        self.at += 1;
+        if condition == "scenario" {
+            let start = self.at;
+            let path = self.take(path_char).to_string();
+            if path.is_empty() {
+                return Err(self.error_at(start, "expected a dotted path after `scenario.`"));
+            }
+            return Ok(Term::Scenario(path));
+        }
+        let start = self.at;
+        let key = self
+            .take(|c| c.is_ascii_alphanumeric() || c == '_')
+            .to_string();
+        let window = self.window()?;
+        if key == "unreachable" {
+            return Ok(Term::Unreachable { condition, window });
+        }
+        if outputs::find(&key).is_none() {
+            let keys: Vec<&str> = outputs::catalogue()
+                .iter()
+                .map(|o| o.key.as_str())
+                .collect();
+            return Err(self.error_at(
+                start,
+                format!(
+                    "unknown output {key:?}: expected `unreachable` or a column of `kneesim solve`, one of {}",
+                    keys.join(", ")
+                ),
+            ));
+        }
+        Ok(Term::Peak {
+            condition,
+            output: key,
+            window,
+        })
+    }
+
+    /// An optional `[START, END]`.
+    fn window(&mut self) -> Result<Option<(f64, f64)>, ParseError> {
+        let before = self.at;
+        if !self.eat('[') {
+            self.at = before;
+            return Ok(None);
+        }
+        let start = before + self.text[before..].find('[').unwrap_or(0);
+        let a = self.number()?;
+        if !self.eat(',') {
+            return Err(self.error("expected `,` between the window's start and end"));
+        }
+        let b = self.number()?;
+        if !self.eat(']') {
+            return Err(self.error("expected `]` after the window's end"));
+        }
+        if !(0.0 <= a && a <= b && b <= 100.0) {
+            return Err(self.error_at(
+                start,
+                format!(
+                    "expected a window [start, end] with 0 ≤ start ≤ end ≤ 100, found [{a}, {b}]"
+                ),
+            ));
+        }
+        Ok(Some((a, b)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn peak(condition: &str, output: &str, window: Option<(f64, f64)>) -> Term {
+        Term::Peak {
+            condition: condition.into(),
+            output: output.into(),
+            window,
+        }
+    }
+
+    #[test]
+    fn chains_windows_and_conjunctions_parse() {
+        let e = parse("comp100.tf_contact_n > comp50.tf_contact_n >healthy.tf_contact_n").unwrap();
+        assert_eq!(e.comparisons.len(), 1);
+        assert_eq!(e.comparisons[0].ops, [Op::Gt, Op::Gt]);
+        assert_eq!(
+            e.comparisons[0].terms[2].term,
+            peak("healthy", "tf_contact_n", None)
+        );
+        assert_eq!(e.comparisons[0].terms[2].offset, 44);
+        let e = parse(
+            "comp50.hamstring_activation[7, 60] < scenario.activation.normal.peak and comp100.unreachable = 0",
+        )
+        .unwrap();
+        let terms: Vec<&Term> = e.terms().map(|t| &t.term).collect();
+        assert_eq!(
+            terms,
+            [
+                &peak("comp50", "hamstring_activation", Some((7.0, 60.0))),
+                &Term::Scenario("activation.normal.peak".into()),
+                &Term::Unreachable {
+                    condition: "comp100".into(),
+                    window: None
+                },
+                &Term::Number(0.0),
+            ]
+        );
+        assert_eq!(
+            parse("scenario.condyle.centre-mm[0] <= -1.5e1")
+                .unwrap()
+                .comparisons[0]
+                .terms[1]
+                .term,
+            Term::Number(-15.0)
+        );
+    }
+
+    #[test]
+    fn errors_point_at_the_problem() {
+        let at = |text: &str| parse(text).unwrap_err();
+        let e = at("acld.att_mm > healthy.att");
+        assert_eq!(e.offset, 22);
+        assert!(
+            e.message.contains("unknown output \"att\""),
+            "{}",
+            e.message
+        );
+        let e = at("acld.att_mm");
+        assert_eq!(e.offset, 11);
+        assert!(e.message.contains("expected a comparison"), "{}", e.message);
+        let e = at("acld.att_mm > 1 or acld.att_mm < 2");
+        assert_eq!(e.offset, 16);
+        assert!(e.message.contains("`and`"), "{}", e.message);
+        let e = at("acld.att_mm[60, 7] > 1");
+        assert_eq!(e.offset, 11);
+        assert!(e.message.contains("0 ≤ start ≤ end ≤ 100"), "{}", e.message);
+        assert!(at("acld > 1").message.contains("expected `.`"));
+        assert!(at("> 1").message.contains("expected a term"));
+        assert!(at("acld.att_mm > 1e").message.contains("expected a number"));
+        assert!(at("acld.att_mm[7 60] > 1").message.contains("expected `,`"));
+    }
+
+    struct Known;
+
+    impl Facts for Known {
+        fn peak(&self, c: &str, o: &Output, _: Option<(f64, f64)>) -> Result<f64, Undefined> {
+            match (c, o.key.as_str()) {
+                ("a", "att_mm") => Ok(2.0),
+                ("b", "att_mm") => Ok(1.0),
+                _ => Err(Undefined::Infeasible),
+            }
+        }
+        fn unreachable(&self, _: &str, _: Option<(f64, f64)>) -> Result<f64, Undefined> {
+            Err(Undefined::NoTarget)
+        }
+        fn scenario(&mut self, _: &str) -> f64 {
+            1.5
+        }
+    }
+
+    #[test]
+    fn claims_hold_fail_or_are_undefined() {
+        let eval = |text: &str| parse(text).unwrap().evaluate(&mut Known);
+        assert_eq!(eval("a.att_mm > b.att_mm"), ClaimOutcome::Holds);
+        assert_eq!(
+            eval("a.att_mm > scenario.x > b.att_mm"),
+            ClaimOutcome::Holds
+        );
+        assert_eq!(eval("a.att_mm > 3 > b.att_mm"), ClaimOutcome::Fails);
+        assert_eq!(eval("a.att_mm >= 2 and a.att_mm = 2"), ClaimOutcome::Holds);
+        assert_eq!(eval("a.att_mm > 1 and b.att_mm > 1"), ClaimOutcome::Fails);
+        assert_eq!(
+            eval("b.att_mm > 5 and c.att_mm > 1"),
+            ClaimOutcome::Undefined(Undefined::Infeasible),
+            "a claim with an undefined term is undefined, even where it would fail"
+        );
+        assert_eq!(
+            eval("a.unreachable = 0"),
+            ClaimOutcome::Undefined(Undefined::NoTarget)
+        );
+    }
+}

@@ -1,0 +1,152 @@
+//! What a robustness study keeps: the plan every shard of a run shares, and
+//! per knee only what the report needs (its sampled values, each condition's
+//! sample counts and headline peaks, each claim's outcome), so that many
+//! knees fit in memory and shard files stay small.
+
+use serde::{Deserialize, Serialize};
+
+use super::claims::ClaimSet;
+use super::expression::ClaimOutcome;
+use crate::outputs::{self, Output};
+use crate::scenario::{FreeParameter, Scenario, ScenarioDocument};
+use crate::solver::Status;
+use crate::study::StudyResult;
+use crate::summary::peak;
+
+/// How many of the catalogue's headline outputs a robustness study follows:
+/// ATT, the hamstring and quadriceps activations, TF and PF contact and the
+/// two ACL bundles' AP forces (the published figures are AP).
+pub const HEADLINE_COUNT: usize = 7;
+
+/// The outputs a robustness study follows, in their headline order.
+pub fn headline_outputs() -> Vec<&'static Output> {
+    outputs::headlines(HEADLINE_COUNT)
+}
+
+/// A claim as the report shows it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ClaimText {
+    pub name: String,
+    pub sentence: String,
+    pub holds: String,
+}
+
+/// What every shard of a run shares: the scenario, the sampling, what is
+/// followed, and the scenario's own study.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plan {
+    /// The scenario's name and where it was read from.
+    pub scenario: String,
+    pub source: String,
+    /// The table the bounds come from (`calibration` or `robustness`).
+    pub table: String,
+    pub samples: usize,
+    pub seed: u64,
+    pub parameters: Vec<FreeParameter>,
+    pub conditions: Vec<String>,
+    /// The outputs followed (catalogue keys).
+    pub outputs: Vec<String>,
+    /// The claims file and its claims.
+    pub claims_file: String,
+    pub claims: Vec<ClaimText>,
+    /// The scenario's own study.
+    pub reference: KneeStudy,
+}
+
+/// One condition of one knee.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ConditionRecord {
+    pub solved: usize,
+    pub infeasible: usize,
+    pub unreachable: usize,
+    /// The peak of each followed output (in the plan's order), `None` where no
+    /// solved sample has it.
+    pub peaks: Vec<Option<f64>>,
+}
+
+/// One knee's study, as kept.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct KneeStudy {
+    /// In the plan's order of conditions.
+    pub conditions: Vec<ConditionRecord>,
+    /// In the plan's order of claims.
+    pub claims: Vec<ClaimOutcome>,
+}
+
+/// A knee's outcome: its study, or why the scenario refused its values.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum KneeResult {
+    Studied(KneeStudy),
+    Rejected(String),
+}
+
+/// One sampled knee.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct KneeRecord {
+    /// Its place among the run's samples, from 0.
+    pub knee: usize,
+    /// Its values, in the plan's order of parameters.
+    pub values: Vec<f64>,
+    pub result: KneeResult,
+}
+
+impl KneeStudy {
+    /// What is kept of a study: counts and peaks of every condition, and
+    /// every claim's outcome on it (`document` is the knee's scenario).
+    pub fn of(study: &StudyResult, claims: &ClaimSet, document: &mut ScenarioDocument) -> Self {
+        let outputs = headline_outputs();
+        let conditions = study
+            .conditions
+            .iter()
+            .map(|c| ConditionRecord {
+                solved: c.count(Status::Solved),
+                infeasible: c.count(Status::Infeasible),
+                unreachable: c.count(Status::Unreachable),
+                peaks: outputs
+                    .iter()
+                    .map(|o| peak(o, &c.samples).map(|p| p.value))
+                    .collect(),
+            })
+            .collect();
+        Self {
+            conditions,
+            claims: claims.evaluate(study, document),
+        }
+    }
+}
+
+impl Plan {
+    /// The plan of a run on `scenario` (its study already solved as
+    /// `reference`).
+    pub fn new(
+        scenario: &Scenario,
+        claims: &ClaimSet,
+        samples: usize,
+        seed: u64,
+        reference: KneeStudy,
+    ) -> Self {
+        let (table, parameters) = scenario.robustness_bounds();
+        Self {
+            scenario: scenario.name.clone(),
+            source: scenario.source.clone(),
+            table: table.name().to_string(),
+            samples,
+            seed,
+            parameters: parameters.to_vec(),
+            conditions: scenario.conditions.iter().map(|c| c.name.clone()).collect(),
+            outputs: headline_outputs().iter().map(|o| o.key.clone()).collect(),
+            claims_file: claims.file.clone(),
+            claims: claims
+                .claims
+                .iter()
+                .map(|c| ClaimText {
+                    name: c.name.clone(),
+                    sentence: c.sentence.clone(),
+                    holds: c.holds.clone(),
+                })
+                .collect(),
+            reference,
+        }
+    }
+}

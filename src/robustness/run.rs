@@ -1,0 +1,112 @@
+//! Running a robustness study (docs/model.md §11): knees sampled within the
+//! scenario's bounds, each one's values written into the scenario's text and
+//! loaded (so every knee passes the scenario's own checks, and one that does
+//! not is counted, not fatal), its whole study solved and kept as a record.
+
+use std::ops::Range;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use rayon::prelude::*;
+
+use super::claims::ClaimSet;
+use super::record::{KneeRecord, KneeResult, KneeStudy, Plan};
+use super::sampling::latin_hypercube;
+use crate::error::InputError;
+use crate::scenario::{Scenario, ScenarioDocument};
+
+/// The default number of knees.
+pub const DEFAULT_SAMPLES: usize = 1000;
+
+/// Why a robustness study cannot start.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum RobustnessError {
+    #[error(
+        "{0}: the scenario declares no bounds to sample within: add a [robustness] (or [calibration]) table of \"dotted.path\" = [min, max]"
+    )]
+    NoBounds(String),
+    #[error("a robustness study needs at least one knee (--samples 1 or more)")]
+    NoSamples,
+    #[error("{0}")]
+    Input(#[from] InputError),
+}
+
+/// A robustness study: the scenario, the claims and the sampled knees.
+pub struct Robustness {
+    plan: Plan,
+    base: Scenario,
+    document: ScenarioDocument,
+    claims: ClaimSet,
+    points: Vec<Vec<f64>>,
+}
+
+impl Robustness {
+    /// `samples` knees drawn with `seed` within `scenario`'s bounds (its
+    /// `[robustness]` table, else its `[calibration]` table); the claims are
+    /// checked against the scenario, and its own study is solved.
+    pub fn new(
+        scenario: Scenario,
+        claims: ClaimSet,
+        samples: usize,
+        seed: u64,
+    ) -> Result<Self, RobustnessError> {
+        let (_, parameters) = scenario.robustness_bounds();
+        if parameters.is_empty() {
+            return Err(RobustnessError::NoBounds(scenario.source.clone()));
+        }
+        if samples == 0 {
+            return Err(RobustnessError::NoSamples);
+        }
+        claims.check(&scenario)?;
+        let bounds: Vec<(f64, f64)> = parameters.iter().map(|p| (p.min, p.max)).collect();
+        let points = latin_hypercube(&bounds, samples, seed);
+        let mut document = scenario.document();
+        let reference = KneeStudy::of(&scenario.run_study(), &claims, &mut document);
+        Ok(Self {
+            plan: Plan::new(&scenario, &claims, samples, seed, reference),
+            base: scenario,
+            document,
+            claims,
+            points,
+        })
+    }
+
+    pub fn plan(&self) -> &Plan {
+        &self.plan
+    }
+
+    /// The `knee`-th knee's study.
+    pub fn knee(&self, knee: usize) -> KneeRecord {
+        let values = self.points[knee].clone();
+        let mut doc = self.document.clone();
+        for (p, &v) in self.plan.parameters.iter().zip(&values) {
+            doc.set_number(&p.path, v, None)
+                .expect("bounds name numbers of the scenario (checked at load)");
+        }
+        let result = match self.base.reparse(&doc.to_string()) {
+            Ok(scenario) => {
+                KneeResult::Studied(KneeStudy::of(&scenario.run_study(), &self.claims, &mut doc))
+            }
+            Err(e) => KneeResult::Rejected(e.to_string()),
+        };
+        KneeRecord {
+            knee,
+            values,
+            result,
+        }
+    }
+
+    /// The knees of `knees` (a range of the samples), in parallel and in
+    /// order; `done` counts those finished.
+    pub fn run(&self, knees: Range<usize>, done: &AtomicUsize) -> Vec<KneeRecord> {
+        assert!(knees.end <= self.plan.samples, "knees among the samples");
+        knees
+            .into_par_iter()
+            .map(|k| {
+                let record = self.knee(k);
+                done.fetch_add(1, Ordering::Relaxed);
+                record
+            })
+            .collect()
+    }
+}
