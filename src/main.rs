@@ -32,6 +32,11 @@ enum Command {
     /// Fit the scenario's free parameters (its [calibration] table) to target
     /// figures, and write the fitted scenario.
     Calibrate(cli::calibrate::Args),
+    /// Run the study at every point of a grid of scenario numbers.
+    Sweep(cli::sweep::Args),
+    /// Run the study on many knees sampled within the scenario's bounds, and
+    /// report which of its conclusions hold for them.
+    Robustness(cli::robustness::Args),
 }
 
 fn main() -> ExitCode {
@@ -42,6 +47,8 @@ fn main() -> ExitCode {
         Some(Command::Solve(args)) => cli::solve::run(&args),
         Some(Command::Study(args)) => cli::study::run(&args),
         Some(Command::Calibrate(args)) => cli::calibrate::run(&args),
+        Some(Command::Sweep(args)) => cli::sweep::run(&args),
+        Some(Command::Robustness(args)) => cli::robustness::run(&args),
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,

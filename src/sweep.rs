@@ -4,7 +4,10 @@
 //!
 //! Every point is written into the scenario's text and loaded again before
 //! any work, so a value the scenario refuses is an error naming its axis, and
-//! each point's study is exactly what that edited file would give.
+//! each point's study is exactly what that edited file would give. The
+//! results as CSV, JSON or a table are in `table`.
+
+pub mod table;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 

@@ -7,8 +7,10 @@ pub mod calibrate;
 pub mod interactive;
 pub mod progress;
 pub mod render;
+pub mod robustness;
 pub mod solve;
 pub mod study;
+pub mod sweep;
 
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};

@@ -1,9 +1,12 @@
 //! Progress on standard error while a long command works: a line rewritten in
 //! place every half second on a terminal, a new line every five seconds
-//! otherwise (a log keeps every line).
+//! otherwise (a log keeps every line); for work that counts its items, a
+//! progress bar on a terminal.
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
+
+use indicatif::{ProgressBar, ProgressStyle};
 
 use super::{say, stderr_is_terminal};
 
@@ -45,4 +48,61 @@ fn report(terminal: bool, line: &str, last: bool) {
     } else {
         say(line);
     }
+}
+
+/// Runs `work`, which counts what it has finished in `done` (of `total`):
+/// on a terminal with a progress bar on standard error, otherwise with a
+/// line every five seconds; then a last line with the time the work took.
+pub fn counting<T: Send>(
+    what: &str,
+    total: usize,
+    done: &AtomicUsize,
+    work: impl FnOnce() -> T + Send,
+) -> T {
+    let began = Instant::now();
+    // The work's own time, for the last line (the reporter stops after it).
+    let took = std::sync::OnceLock::new();
+    let timed = || {
+        let result = work();
+        let _ = took.set(began.elapsed());
+        result
+    };
+    let line = || match took.get() {
+        Some(t) => format!(
+            "{what}: {total} done in {:.2} s ({:.2} ms each)",
+            t.as_secs_f64(),
+            1e3 * t.as_secs_f64() / total.max(1) as f64
+        ),
+        None => format!(
+            "{what}: {} of {total} done, {:.1} s",
+            done.load(Ordering::Relaxed),
+            began.elapsed().as_secs_f64()
+        ),
+    };
+    if !stderr_is_terminal() {
+        return while_working(line, timed);
+    }
+    let style = ProgressStyle::with_template(
+        "kneesim: {msg} [{wide_bar}] {pos}/{len} ({elapsed}, about {eta} to go)",
+    )
+    .expect("a valid template")
+    .progress_chars("=> ");
+    let bar = ProgressBar::new(total as u64)
+        .with_style(style)
+        .with_message(what.to_string());
+    let finished = AtomicBool::new(false);
+    let result = std::thread::scope(|scope| {
+        scope.spawn(|| {
+            while !finished.load(Ordering::Relaxed) {
+                bar.set_position(done.load(Ordering::Relaxed) as u64);
+                std::thread::sleep(Duration::from_millis(100));
+            }
+        });
+        let result = timed();
+        finished.store(true, Ordering::Relaxed);
+        result
+    });
+    bar.finish_and_clear();
+    say(&line());
+    result
 }
