@@ -138,13 +138,22 @@ pub fn points(scenario: &Scenario, axes: &[Axis]) -> Result<Vec<Point>, SweepErr
         return Err(SweepError::NoAxis);
     }
     let base = scenario.document();
-    for axis in axes {
+    for (k, axis) in axes.iter().enumerate() {
         base.clone()
             .number(&axis.path)
             .map_err(|e| SweepError::Axis {
                 argument: axis.argument.clone(),
                 message: e.to_string(),
             })?;
+        if let Some(first) = axes[..k].iter().find(|a| a.path == axis.path) {
+            return Err(SweepError::Axis {
+                argument: axis.argument.clone(),
+                message: format!(
+                    "`{}` is varied twice (first by --vary {:?})",
+                    axis.path, first.argument
+                ),
+            });
+        }
     }
     let mut combinations: Vec<Vec<f64>> = vec![Vec::new()];
     for axis in axes {
@@ -283,5 +292,15 @@ mod tests {
         .unwrap();
         assert_eq!(grid.len(), 9);
         assert_eq!(grid[1].values, [6.0, 0.5]);
+        let twice = [
+            Axis::parse("plateau.slope-deg=6:10:2").unwrap(),
+            Axis::parse("plateau.slope-deg=7:8:1").unwrap(),
+        ];
+        let e = points(&s, &twice).unwrap_err();
+        assert!(
+            matches!(&e, SweepError::Axis { argument, .. } if argument == "plateau.slope-deg=7:8:1"),
+            "{e}"
+        );
+        assert!(e.to_string().contains("varied twice"), "{e}");
     }
 }
