@@ -1,0 +1,382 @@
+//! `kneesim robustness`, end to end, on few knees: the seed decides the
+//! output byte for byte; with every bound collapsed every knee is the
+//! scenario's own study; merged shards are the unsharded run; a claim false
+//! by construction holds for no knee; knees the scenario refuses are counted;
+//! and every malformed claims file under tests/fixtures/claims/ is reported
+//! with its file, line and field (`# expect:` lines).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use kneesim::report::format_number;
+use kneesim::scenario::Scenario;
+use serde_json::Value;
+
+fn kneesim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kneesim"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("kneesim runs")
+}
+
+fn ok(args: &[&str]) -> Vec<u8> {
+    let out = kneesim(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
+
+fn json(args: &[&str]) -> Value {
+    serde_json::from_slice(&ok(args)).unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+/// A folder of its own for a test's files.
+fn scratch(name: &str) -> PathBuf {
+    let dir =
+        std::env::temp_dir().join(format!("kneesim-robustness-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The published study with a `[robustness]` table appended (its gait data
+/// are the built-in copy, wherever the file is).
+fn with_robustness(dir: &Path, table: &str) -> String {
+    let text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper.toml"))
+            .unwrap();
+    let path = dir.join("scenario.toml");
+    std::fs::write(&path, format!("{text}\n[robustness]\n{table}")).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn the_seed_decides_the_output_byte_for_byte() {
+    let run = |seed: &str, format: &str| {
+        ok(&[
+            "robustness",
+            "--samples",
+            "12",
+            "--seed",
+            seed,
+            "--format",
+            format,
+        ])
+    };
+    let first = run("7", "table");
+    assert_eq!(first, run("7", "table"));
+    assert_ne!(first, run("8", "table"));
+    assert_eq!(run("7", "json"), run("7", "json"));
+    let text = String::from_utf8(first).unwrap();
+    for part in [
+        "12 knees, a Latin hypercube (seed 7) within the 26 bounds of the scenario's [calibration] table",
+        "Claims: the fraction of knees",
+        "total-compensation-possible",
+        "tibiofemoral contact force (N), comp100 (Spearman's ρ",
+        "Samples that do not solve",
+    ] {
+        assert!(text.contains(part), "no {part:?} in\n{text}");
+    }
+}
+
+#[test]
+fn with_every_bound_collapsed_every_knee_is_the_scenario_itself() {
+    let dir = scratch("collapsed");
+    let paper = Scenario::embedded();
+    let table: String = paper
+        .calibration
+        .iter()
+        .map(|p| {
+            let v = format_number(p.value);
+            format!("\"{}\" = [{v}, {v}]\n", p.path)
+        })
+        .collect();
+    let scenario = with_robustness(&dir, &table);
+    let report = json(&[
+        "robustness",
+        "--scenario",
+        &scenario,
+        "--samples",
+        "6",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(report["bounds_table"], "robustness");
+    assert_eq!(report["knees_studied"], 6);
+    for p in report["peaks"].as_array().unwrap() {
+        for q in ["median", "p5", "p95"] {
+            assert_eq!(p[q], p["scenario"], "{q} of {p}");
+        }
+    }
+    let claims = report["claims"].as_array().unwrap();
+    assert_eq!(claims.len(), 7);
+    for c in claims {
+        let expected = match c["scenario"].as_str() {
+            Some("holds") => 1.0,
+            Some("fails") => 0.0,
+            _ => panic!("the published study defines every claim: {c}"),
+        };
+        assert_eq!(c["fraction"], expected, "{c}");
+    }
+    // The raw records: every knee's study is the scenario's own.
+    let raw = String::from_utf8(ok(&[
+        "robustness",
+        "--scenario",
+        &scenario,
+        "--samples",
+        "6",
+        "--shard",
+        "1/1",
+    ]))
+    .unwrap();
+    let mut lines = raw
+        .lines()
+        .map(|l| serde_json::from_str::<Value>(l).unwrap());
+    let header = lines.next().unwrap();
+    let reference = &header["plan"]["reference"];
+    let knees: Vec<Value> = lines.collect();
+    assert_eq!(knees.len(), 6);
+    for k in &knees {
+        assert_eq!(&k["result"]["studied"], reference, "knee {}", k["knee"]);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn merged_shards_are_the_unsharded_run_byte_for_byte() {
+    let dir = scratch("shards");
+    let base = ["robustness", "--samples", "14", "--seed", "3"];
+    let whole_table = ok(&base);
+    let whole_json = ok(&[&base[..], &["--format", "json"]].concat());
+    for count in [1, 3, 7] {
+        let mut files = Vec::new();
+        // Written in reverse: merge takes them in any order.
+        for k in (1..=count).rev() {
+            let file = dir.join(format!("shard-{k}-of-{count}.jsonl"));
+            let shard = format!("{k}/{count}");
+            let out = file.to_str().unwrap().to_string();
+            ok(&[&base[..], &["--shard", &shard, "--out", &out]].concat());
+            files.push(out);
+        }
+        let files: Vec<&str> = files.iter().map(String::as_str).collect();
+        let merged = ok(&[&["robustness", "merge"][..], &files].concat());
+        assert_eq!(merged, whole_table, "{count} shards, table");
+        let merged = ok(&[&["robustness", "merge", "--format", "json"][..], &files].concat());
+        assert_eq!(merged, whole_json, "{count} shards, JSON");
+        if count == 3 {
+            // A shard missing, or given twice, is refused by name.
+            let out = kneesim(&["robustness", "merge", files[0], files[1]]);
+            assert!(!out.status.success());
+            assert!(stderr(&out).contains("is missing"), "{}", stderr(&out));
+            let out = kneesim(&["robustness", "merge", files[0], files[1], files[1]]);
+            assert!(stderr(&out).contains("again"), "{}", stderr(&out));
+        }
+    }
+    // A shard of another run does not merge with these.
+    let other = dir.join("other.jsonl");
+    let other = other.to_str().unwrap();
+    ok(&[
+        "robustness",
+        "--samples",
+        "14",
+        "--seed",
+        "4",
+        "--shard",
+        "1/1",
+        "--out",
+        other,
+    ]);
+    let first = dir.join("shard-1-of-3.jsonl");
+    let out = kneesim(&["robustness", "merge", first.to_str().unwrap(), other]);
+    assert!(stderr(&out).contains("another run"), "{}", stderr(&out));
+    let out = kneesim(&["robustness", "merge", "Cargo.toml"]);
+    assert!(
+        stderr(&out).contains("Cargo.toml:1: not a shard"),
+        "{}",
+        stderr(&out)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_claim_false_by_construction_holds_for_no_knee() {
+    let dir = scratch("false");
+    let claims = dir.join("claims.toml");
+    std::fs::write(
+        &claims,
+        r#"[claims]
+name = "by construction"
+
+[[claim]]
+name = "acl-deficient-acl-carries-force"
+sentence = "The ACL-deficient knee's ACL carries force (it has none)."
+holds = "acld.aacl_n > 0"
+
+[[claim]]
+name = "healthy-att-exceeds-itself"
+sentence = "A peak exceeds itself."
+holds = "healthy.att_mm > healthy.att_mm"
+
+[[claim]]
+name = "healthy-att-equals-itself"
+sentence = "A peak equals itself."
+holds = "healthy.att_mm = healthy.att_mm"
+"#,
+    )
+    .unwrap();
+    let report = json(&[
+        "robustness",
+        "--samples",
+        "10",
+        "--claims",
+        claims.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    let claims = report["claims"].as_array().unwrap();
+    let studied = report["knees_studied"].as_u64().unwrap();
+    let defined =
+        |c: &Value| c["knees_holding"].as_u64().unwrap() + c["knees_failing"].as_u64().unwrap();
+    assert_eq!(claims[0]["fraction"], 0.0, "{}", claims[0]);
+    assert_eq!(
+        defined(&claims[0]),
+        studied,
+        "the acld knee solves somewhere in every knee"
+    );
+    assert_eq!(claims[0]["scenario"], "fails");
+    assert_eq!(claims[1]["fraction"], 0.0, "{}", claims[1]);
+    // Where healthy solves nowhere the claim is undefined, not true.
+    assert_eq!(claims[2]["fraction"], 1.0, "{}", claims[2]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn knees_the_scenario_refuses_are_counted_not_fatal() {
+    let dir = scratch("refused");
+    // The plateau slope is valid up to 30°: about half of these knees are not.
+    let scenario = with_robustness(&dir, "\"plateau.slope-deg\" = [26.0, 34.0]\n");
+    let out = kneesim(&[
+        "robustness",
+        "--scenario",
+        &scenario,
+        "--samples",
+        "8",
+        "--format",
+        "json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("outside its robustness bounds"),
+        "the scenario's own 8° is outside them: {}",
+        stderr(&out)
+    );
+    let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["knees_rejected"], 4, "{}", report["first_rejection"]);
+    assert_eq!(report["knees_studied"], 4);
+    let why = report["first_rejection"]["why"].as_str().unwrap();
+    assert!(
+        why.contains("`plateau.slope-deg`: expected a number from -30 to 30"),
+        "{why}"
+    );
+    let table = String::from_utf8(ok(&[
+        "robustness",
+        "--scenario",
+        &scenario,
+        "--samples",
+        "8",
+    ]))
+    .unwrap();
+    assert!(
+        table.contains("4 knees studied, 4 rejected by the scenario's checks"),
+        "{table}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_arguments_are_refused() {
+    for (args, expected) in [
+        (&["robustness", "--samples", "0"][..], "--samples"),
+        (&["robustness", "--shard", "4/3"], "expected K/N"),
+        (
+            &["robustness", "--shard", "1/2", "--format", "json"],
+            "--format",
+        ),
+        (
+            &["robustness", "--claims", "no/such/claims.toml"],
+            "no/such/claims.toml",
+        ),
+        (
+            &[
+                "robustness",
+                "--scenario",
+                "tests/fixtures/scenarios/unknown-key.toml",
+            ],
+            "unknown-key.toml",
+        ),
+        (&["robustness", "merge"], "FILES"),
+    ] {
+        let out = kneesim(args);
+        assert!(!out.status.success(), "{args:?} succeeded");
+        assert!(out.stdout.is_empty(), "{args:?}");
+        assert!(
+            stderr(&out).contains(expected),
+            "{args:?}: {}",
+            stderr(&out)
+        );
+        assert!(!stderr(&out).contains("panicked"), "{args:?}");
+    }
+}
+
+#[test]
+fn every_bad_claims_file_is_reported_with_file_line_and_field() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/claims");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 8, "{} fixtures", files.len());
+    for path in files {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let expected: Vec<&str> = text
+            .lines()
+            .filter_map(|l| l.strip_prefix("# expect: "))
+            .collect();
+        assert!(
+            !expected.is_empty(),
+            "{}: no `# expect:` lines",
+            path.display()
+        );
+        let out = kneesim(&[
+            "robustness",
+            "--samples",
+            "1",
+            "--claims",
+            path.to_str().unwrap(),
+        ]);
+        let err = stderr(&out);
+        assert!(!out.status.success(), "{}: accepted", path.display());
+        assert!(
+            out.stdout.is_empty(),
+            "{}: printed a report",
+            path.display()
+        );
+        assert!(!err.contains("panicked"), "{}: {err}", path.display());
+        for e in expected {
+            assert!(
+                err.contains(e),
+                "{}: expected {e:?} in\n{err}",
+                path.display()
+            );
+        }
+    }
+}
