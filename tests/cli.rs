@@ -4,27 +4,10 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
-use common::Table;
+use common::{Table, assert_fixture_refused, fixtures, kneesim, stderr, stdout};
 use kneesim::outputs::{Presence, catalogue};
-
-fn kneesim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kneesim"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("kneesim runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
 
 #[test]
 fn solve_prints_seventy_rows_with_every_column() {
@@ -140,44 +123,12 @@ fn bad_arguments_are_refused() {
     );
 }
 
-fn fixtures() -> Vec<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/scenarios");
-    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-        .collect();
-    files.sort();
-    files
-}
-
 #[test]
 fn every_bad_scenario_is_reported_with_file_line_and_field() {
-    let files = fixtures();
+    let files = fixtures("scenarios");
     assert!(files.len() >= 15, "{} fixtures", files.len());
     for path in files {
-        let text = std::fs::read_to_string(&path).unwrap();
-        let expected: Vec<&str> = text
-            .lines()
-            .filter_map(|l| l.strip_prefix("# expect: "))
-            .collect();
-        assert!(
-            !expected.is_empty(),
-            "{}: no `# expect:` lines",
-            path.display()
-        );
-        let out = kneesim(&["solve", "--scenario", path.to_str().unwrap()]);
-        let err = stderr(&out);
-        assert!(!out.status.success(), "{}: accepted", path.display());
-        assert!(out.stdout.is_empty(), "{}: printed results", path.display());
-        assert!(!err.contains("panicked"), "{}: {err}", path.display());
-        for e in expected {
-            assert!(
-                err.contains(e),
-                "{}: expected {e:?} in\n{err}",
-                path.display()
-            );
-        }
+        assert_fixture_refused(&path, &["solve", "--scenario"]);
     }
 }
 

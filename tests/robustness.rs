@@ -5,20 +5,14 @@
 //! and every malformed claims file under tests/fixtures/claims/ is reported
 //! with its file, line and field (`# expect:` lines).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
+use std::path::{Path, PathBuf};
+
+use common::{assert_fixture_refused, fixtures, kneesim, stderr};
 use kneesim::report::format_number;
 use kneesim::scenario::Scenario;
 use serde_json::Value;
-
-fn kneesim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kneesim"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("kneesim runs")
-}
 
 fn ok(args: &[&str]) -> Vec<u8> {
     let out = kneesim(args);
@@ -32,10 +26,6 @@ fn ok(args: &[&str]) -> Vec<u8> {
 
 fn json(args: &[&str]) -> Value {
     serde_json::from_slice(&ok(args)).unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
 }
 
 /// A folder of its own for a test's files.
@@ -337,46 +327,9 @@ fn bad_arguments_are_refused() {
 
 #[test]
 fn every_bad_claims_file_is_reported_with_file_line_and_field() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/claims");
-    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-        .collect();
-    files.sort();
+    let files = fixtures("claims");
     assert!(files.len() >= 8, "{} fixtures", files.len());
     for path in files {
-        let text = std::fs::read_to_string(&path).unwrap();
-        let expected: Vec<&str> = text
-            .lines()
-            .filter_map(|l| l.strip_prefix("# expect: "))
-            .collect();
-        assert!(
-            !expected.is_empty(),
-            "{}: no `# expect:` lines",
-            path.display()
-        );
-        let out = kneesim(&[
-            "robustness",
-            "--samples",
-            "1",
-            "--claims",
-            path.to_str().unwrap(),
-        ]);
-        let err = stderr(&out);
-        assert!(!out.status.success(), "{}: accepted", path.display());
-        assert!(
-            out.stdout.is_empty(),
-            "{}: printed a report",
-            path.display()
-        );
-        assert!(!err.contains("panicked"), "{}: {err}", path.display());
-        for e in expected {
-            assert!(
-                err.contains(e),
-                "{}: expected {e:?} in\n{err}",
-                path.display()
-            );
-        }
+        assert_fixture_refused(&path, &["robustness", "--samples", "1", "--claims"]);
     }
 }

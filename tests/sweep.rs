@@ -6,31 +6,14 @@
 mod common;
 
 use std::collections::BTreeSet;
-use std::process::{Command, Output};
 
-use common::Table;
-
-fn kneesim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_kneesim"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("kneesim runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
+use common::{Table, kneesim, kneesim_ok, stderr};
 
 const FRACTION: &str = "conditions[2].activation.compensate.fraction";
 
-/// The rows of a sweep's CSV whose first column has `value` and whose
+/// The row of a sweep's CSV whose first column has `value` and whose
 /// condition is `condition`.
-fn row<'t>(table: &'t Table, value: &str, condition: &str) -> usize {
+fn row(table: &Table, value: &str, condition: &str) -> usize {
     (0..table.rows.len())
         .find(|&r| table.text(r, FRACTION) == value && table.text(r, "condition") == condition)
         .unwrap_or_else(|| panic!("no row {value} / {condition}"))
@@ -38,15 +21,10 @@ fn row<'t>(table: &'t Table, value: &str, condition: &str) -> usize {
 
 #[test]
 fn comp50_at_zero_is_acld_and_at_its_own_value_is_the_study() {
-    let out = kneesim(&[
-        "sweep",
-        "--vary",
-        &format!("{FRACTION}=0:1:0.5"),
-        "--format",
-        "csv",
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let table = Table::parse(&stdout(&out));
+    let fraction = format!("{FRACTION}=0:1:0.5");
+    let table = Table::parse(&kneesim_ok(&[
+        "sweep", "--vary", &fraction, "--format", "csv",
+    ]));
     assert_eq!(table.rows.len(), 3 * 4, "3 points of 4 conditions");
     let columns: Vec<String> = table.rows[0]
         .keys()
@@ -72,9 +50,7 @@ fn comp50_at_zero_is_acld_and_at_its_own_value_is_the_study() {
     );
 
     // At 0.5, the scenario's own value, the peaks are `kneesim study`'s.
-    let study = kneesim(&["study", "--format", "csv"]);
-    assert!(study.status.success(), "{}", stderr(&study));
-    let study = Table::parse(&stdout(&study));
+    let study = Table::parse(&kneesim_ok(&["study", "--format", "csv"]));
     let at = row(&table, "0.5", "comp50");
     let mut compared = 0;
     for r in (0..study.rows.len()).filter(|&r| study.text(r, "condition") == "comp50") {
@@ -102,17 +78,15 @@ fn comp50_at_zero_is_acld_and_at_its_own_value_is_the_study() {
 
 #[test]
 fn a_grid_of_two_paths_has_the_product_of_their_counts() {
-    let out = kneesim(&[
+    let fraction = format!("{FRACTION}=0:1:0.5");
+    let grid = [
         "sweep",
         "--vary",
         "plateau.slope-deg=6:8:1",
         "--vary",
-        &format!("{FRACTION}=0:1:0.5"),
-        "--format",
-        "csv",
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let table = Table::parse(&stdout(&out));
+        &fraction,
+    ];
+    let table = Table::parse(&kneesim_ok(&[&grid[..], &["--format", "csv"]].concat()));
     assert_eq!(table.rows.len(), 3 * 3 * 4);
     let points: BTreeSet<(String, String)> = (0..table.rows.len())
         .map(|r| {
@@ -128,14 +102,7 @@ fn a_grid_of_two_paths_has_the_product_of_their_counts() {
     assert_eq!(table.text(4, FRACTION), "0.5");
 
     // The table shows the headline peaks against both values.
-    let out = kneesim(&[
-        "sweep",
-        "--vary",
-        "plateau.slope-deg=6:8:1",
-        "--vary",
-        &format!("{FRACTION}=0:1:0.5"),
-    ]);
-    let text = stdout(&out);
+    let text = kneesim_ok(&grid);
     assert!(text.contains("9 points"), "{text}");
     let header = text.lines().nth(2).unwrap();
     for column in [
@@ -149,14 +116,14 @@ fn a_grid_of_two_paths_has_the_product_of_their_counts() {
     }
     assert_eq!(text.lines().count(), 3 + 36, "{text}");
 
-    let out = kneesim(&[
+    let json = kneesim_ok(&[
         "sweep",
         "--vary",
         "plateau.slope-deg=6:8:2",
         "--format",
         "json",
     ]);
-    let v: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(v["points"].as_array().unwrap().len(), 2);
     assert_eq!(v["points"][1]["values"]["plateau.slope-deg"], 8.0);
     assert_eq!(v["points"][1]["conditions"][3]["name"], "comp100");

@@ -7,7 +7,7 @@ use toml::Spanned;
 use super::targets::{DEFAULT_TOLERANCE, Penalties, Target, TargetKind, TargetSet};
 use crate::error::InputError;
 use crate::outputs::catalogue;
-use crate::scenario::checks::{Checker, Num, Rule, parse_toml};
+use crate::scenario::checks::{Checker, Num, Rule, parse_toml, read_input};
 use crate::study::{Condition, UnknownCondition};
 
 #[derive(Deserialize)]
@@ -65,10 +65,7 @@ struct RawTarget {
 impl TargetSet {
     /// Loads a target file.
     pub fn load(path: &std::path::Path) -> Result<Self, InputError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            Checker::new(&file, "").file_error(None, format!("cannot read the targets: {e}"))
-        })?;
+        let (file, text) = read_input(path, "the targets")?;
         Self::parse(&file, &text)
     }
 

@@ -10,7 +10,7 @@ use toml::Spanned;
 use super::expression::{self, ClaimOutcome, Expression, Facts, Term, Undefined};
 use crate::error::{InputError, Location};
 use crate::outputs::Output;
-use crate::scenario::checks::{Checker, parse_toml};
+use crate::scenario::checks::{Checker, parse_toml, read_input};
 use crate::scenario::{Scenario, ScenarioDocument};
 use crate::solver::Status;
 use crate::study::{ActivationRule, StudyResult};
@@ -81,10 +81,7 @@ impl ClaimSet {
 
     /// Loads a claims file.
     pub fn load(path: &std::path::Path) -> Result<Self, InputError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            Checker::new(&file, "").file_error(None, format!("cannot read the claims: {e}"))
-        })?;
+        let (file, text) = read_input(path, "the claims")?;
         Self::parse(&file, &text)
     }
 

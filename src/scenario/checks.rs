@@ -120,6 +120,20 @@ fn round_sig(v: f64) -> f64 {
     format!("{v:.5e}").parse().unwrap_or(v)
 }
 
+/// Reads an input file: its name for messages and its text; an error names
+/// the file and what it was to hold (`the targets`, `the claims`).
+pub fn read_input(path: &std::path::Path, what: &str) -> Result<(String, String), InputError> {
+    let file = path.display().to_string();
+    match std::fs::read_to_string(path) {
+        Ok(text) => Ok((file, text)),
+        Err(e) => Err(InputError::new(
+            Location::file(&file),
+            None,
+            format!("cannot read {what}: {e}"),
+        )),
+    }
+}
+
 /// Reads TOML into `T`, locating a syntax or type error at its line and
 /// column and naming its dotted field; type errors speak of numbers, tables
 /// and arrays, not of Rust types.

@@ -2,7 +2,8 @@
 #![allow(dead_code)]
 
 use std::collections::HashMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 use kneesim::outputs::catalogue;
 use kneesim::report;
@@ -231,4 +232,62 @@ pub fn assert_compensation_matches(ours: &Table, reference: &Table, condition: &
         }
     }
     targets
+}
+
+/// Runs the built `kneesim` in the checkout.
+pub fn kneesim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kneesim"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("kneesim runs")
+}
+
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+/// Standard output of a `kneesim` run that must succeed.
+pub fn kneesim_ok(args: &[&str]) -> String {
+    let out = kneesim(args);
+    assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+    stdout(&out)
+}
+
+/// The TOML files of a folder under tests/fixtures/, in order.
+pub fn fixtures(folder: &str) -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures")
+        .join(folder);
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    files
+}
+
+/// `kneesim ARGS FIXTURE` fails, prints nothing on standard output, does not
+/// panic, and says every one of the fixture's `# expect:` lines.
+pub fn assert_fixture_refused(fixture: &Path, args: &[&str]) {
+    let text = std::fs::read_to_string(fixture).unwrap();
+    let expected: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.strip_prefix("# expect: "))
+        .collect();
+    let name = fixture.display();
+    assert!(!expected.is_empty(), "{name}: no `# expect:` lines");
+    let out = kneesim(&[args, &[fixture.to_str().unwrap()]].concat());
+    let err = stderr(&out);
+    assert!(!out.status.success(), "{name}: accepted");
+    assert!(out.stdout.is_empty(), "{name}: printed results");
+    assert!(!err.contains("panicked"), "{name}: {err}");
+    for e in expected {
+        assert!(err.contains(e), "{name}: expected {e:?} in\n{err}");
+    }
 }
