@@ -285,6 +285,16 @@ mod tests {
     }
 
     #[test]
+    fn the_published_claims_on_the_published_study() {
+        use ClaimOutcome::{Fails, Holds};
+        let scenario = Scenario::embedded();
+        let outcomes = ClaimSet::paper().evaluate(&scenario.run_study(), &mut scenario.document());
+        // README: the default's own study (7 unreachable samples at 100%; comp50's PF peak is
+        // the healthy one's, in swing; comp50 peaks at 1.44 MIF).
+        assert_eq!(outcomes, [Holds, Holds, Holds, Fails, Fails, Fails, Fails]);
+    }
+
+    #[test]
     fn an_error_inside_a_claim_points_at_its_column() {
         let text = "[claims]\nname = \"t\"\n\n[[claim]]\nname = \"x\"\nsentence = \"s\"\nholds = \"acld.att_mm > healthy.atm\"\n";
         let e = ClaimSet::parse("c.toml", text).unwrap_err();

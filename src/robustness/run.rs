@@ -110,3 +110,48 @@ impl Robustness {
             .collect()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robustness::record::KneeResult;
+
+    #[test]
+    fn the_knees_do_not_depend_on_the_threads_that_study_them() {
+        let study = Robustness::new(Scenario::embedded(), ClaimSet::paper(), 6, 5).unwrap();
+        let on = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| study.run(0..6, &AtomicUsize::new(0)))
+        };
+        let one = on(1);
+        assert_eq!(one, on(3));
+        assert_eq!(
+            one.iter().map(|r| r.knee).collect::<Vec<_>>(),
+            [0, 1, 2, 3, 4, 5]
+        );
+        assert!(
+            one.iter()
+                .all(|r| matches!(r.result, KneeResult::Studied(_)))
+        );
+        // A knee alone is the same knee.
+        assert_eq!(study.knee(4), one[4]);
+    }
+
+    #[test]
+    fn a_scenario_without_bounds_or_knees_is_refused() {
+        let text = Scenario::embedded().text;
+        let cut = &text[..text.find("[calibration]").unwrap()];
+        let bare = Scenario::embedded().reparse(cut).unwrap();
+        assert!(matches!(
+            Robustness::new(bare, ClaimSet::paper(), 4, 1),
+            Err(RobustnessError::NoBounds(_))
+        ));
+        assert!(matches!(
+            Robustness::new(Scenario::embedded(), ClaimSet::paper(), 0, 1),
+            Err(RobustnessError::NoSamples)
+        ));
+    }
+}
