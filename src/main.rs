@@ -34,6 +34,11 @@ enum Command {
     Calibrate(cli::calibrate::Args),
     /// List the scenarios built into the binary.
     Scenarios(cli::scenarios::Args),
+    /// Run the study at every point of a grid of scenario numbers.
+    Sweep(cli::sweep::Args),
+    /// Run the study on many knees sampled within the scenario's bounds, and
+    /// report which of its conclusions hold for them.
+    Robustness(cli::robustness::Args),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +50,8 @@ fn main() -> ExitCode {
         Some(Command::Study(args)) => cli::study::run(&args),
         Some(Command::Calibrate(args)) => cli::calibrate::run(&args),
         Some(Command::Scenarios(args)) => cli::scenarios::run(&args),
+        Some(Command::Sweep(args)) => cli::sweep::run(&args),
+        Some(Command::Robustness(args)) => cli::robustness::run(&args),
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
