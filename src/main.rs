@@ -11,9 +11,13 @@ use clap::{Parser, Subcommand};
 #[command(
     name = "kneesim",
     version,
-    about = "A 2D knee model of ACL deficiency and hamstring compensation over a walking cycle"
+    about = "A 2D knee model of ACL deficiency and hamstring compensation over a walking cycle",
+    args_conflicts_with_subcommands = true
 )]
 struct Cli {
+    /// With no command: the interface, with these options.
+    #[command(flatten)]
+    interface: cli::interactive::Args,
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -42,8 +46,9 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let outcome = match Cli::parse().command {
-        None => cli::interactive::run(&cli::interactive::Args::default()),
+    let args = Cli::parse();
+    let outcome = match args.command {
+        None => cli::interactive::run(&args.interface),
         Some(Command::Tui(args)) => cli::interactive::run(&args),
         Some(Command::Render(args)) => cli::render::run(&args),
         Some(Command::Solve(args)) => cli::solve::run(&args),

@@ -6,12 +6,12 @@ use kneesim::tui::{self, app::App};
 
 use kneesim::tui::theme::Palette;
 
-use super::{Failure, Outcome, open_scenario, parse_palette, theme};
+use super::{Failure, Outcome, open_scenario, parse_palette, say, theme};
 
 /// The exit status when there is no terminal to draw in.
 pub const NO_TERMINAL: u8 = 2;
 
-#[derive(clap::Args, Default)]
+#[derive(clap::Args)]
 pub struct Args {
     /// Scenario: a TOML file, or a built-in scenario's name; default: the
     /// built-in published study.
@@ -36,6 +36,10 @@ pub fn run(args: &Args) -> Outcome {
     let app = App::new(scenario, dir.as_deref());
     let here =
         std::env::current_dir().map_err(|e| format!("cannot find the current folder: {e}"))?;
-    tui::run(app, theme(args.ascii, args.theme), &here)
-        .map_err(|e| Failure::from(format!("terminal: {e}")))
+    let left = tui::run(app, theme(args.ascii, args.theme), &here)
+        .map_err(|e| Failure::from(format!("terminal: {e}")))?;
+    if left.unsaved {
+        say("quit with unsaved edits: they were not saved");
+    }
+    Ok(())
 }

@@ -20,9 +20,9 @@ pub struct Args {
     /// The plot: att, hamstring, quadriceps, tf, pf or ligaments.
     #[arg(long, value_name = "NAME", default_value = "att")]
     pub plot: String,
-    /// The cursor's sample (1-based).
-    #[arg(long, value_name = "N", default_value_t = 1)]
-    pub sample: usize,
+    /// The cursor's sample (1-based); default: where the interface opens.
+    #[arg(long, value_name = "N")]
+    pub sample: Option<usize>,
     /// The buffer's size.
     #[arg(long, value_name = "WxH", default_value = "80x24", value_parser = parse_size)]
     pub size: (u16, u16),
@@ -67,12 +67,8 @@ pub fn run(args: &Args) -> Outcome {
         )
     })?;
     let samples = scenario.gait.len();
-    if !(1..=samples).contains(&args.sample) {
-        return Err(format!(
-            "--sample {}: expected a sample from 1 to {samples}",
-            args.sample
-        )
-        .into());
+    if let Some(n) = args.sample.filter(|n| !(1..=samples).contains(n)) {
+        return Err(format!("--sample {n}: expected a sample from 1 to {samples}").into());
     }
     let condition = match &args.condition {
         None => 0,
@@ -82,13 +78,17 @@ pub fn run(args: &Args) -> Outcome {
     let mut app = App::new(scenario, dir.as_deref());
     app.condition = condition;
     app.plot = plot;
-    app.cursor = args.sample - 1;
+    if let Some(n) = args.sample {
+        app.cursor = n - 1;
+    }
+    let (w, h) = args.size;
+    let theme = theme(args.ascii, args.theme);
     for key in keys {
         if let Some(action) = keymap::action_for(key) {
+            tui::fit(&mut app, w, h, theme);
             tui::press(&mut app, action, None);
         }
     }
-    let (w, h) = args.size;
-    let text = tui::render_text(&app, w, h, theme(args.ascii, args.theme));
+    let text = tui::render_text(&app, w, h, theme);
     emit(None, |out| write!(out, "{text}"))
 }

@@ -61,9 +61,16 @@ pub fn buffer_text(buffer: &Buffer) -> String {
 /// own (a solve under way).
 const REFRESH: Duration = Duration::from_millis(100);
 
+/// How the interface was left.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Left {
+    /// Edits were not saved (quit at once, with Ctrl-C, or a second `q`).
+    pub unsaved: bool,
+}
+
 /// Runs the interface in the terminal until the user quits; the terminal is
 /// restored on every exit, panics included (`ratatui::run`).
-pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<()> {
+pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<Left> {
     ratatui::run(|terminal| {
         let (tx, events) = channel::<Event>();
         let worker = Worker::start(tx.clone());
@@ -71,6 +78,12 @@ pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<()> {
         let mut next_tick = Instant::now() + app.play_interval();
         loop {
             terminal.draw(|frame| view::draw(frame, &app, theme))?;
+            fit(
+                &mut app,
+                terminal.size()?.width,
+                terminal.size()?.height,
+                theme,
+            );
             let wait = if app.playing {
                 next_tick.saturating_duration_since(Instant::now())
             } else {
@@ -91,16 +104,28 @@ pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<()> {
                         next_tick = Instant::now() + app.play_interval();
                     }
                 }
-                Err(RecvTimeoutError::Disconnected) => return Ok(()),
+                Err(RecvTimeoutError::Disconnected) => {
+                    return Ok(Left {
+                        unsaved: app.unsaved,
+                    });
+                }
             }
             for job in app.take_jobs() {
                 worker.submit(job);
             }
             if app.quit {
-                return Ok(());
+                return Ok(Left {
+                    unsaved: app.unsaved,
+                });
             }
         }
     })
+}
+
+/// Tells the model how far its panels can scroll at a terminal's size.
+pub fn fit(app: &mut App, width: u16, height: u16, theme: Theme) {
+    let (help, peaks) = view::scroll_limits(app, width, height, &theme);
+    app.set_scroll_limits(help, peaks, view::is_large(width, height));
 }
 
 /// Applies an action; export and save write files in `out_dir` (none, as in

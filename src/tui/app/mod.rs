@@ -6,6 +6,7 @@
 
 mod choices;
 mod controls;
+mod editing;
 mod work;
 
 use std::path::{Path, PathBuf};
@@ -51,14 +52,19 @@ pub struct App {
     /// An index into [`PLAY_SPEEDS_MS`].
     pub speed: usize,
     pub help: bool,
-    /// How far the help is scrolled.
+    /// How far the help is scrolled, and how far it can be (the view says,
+    /// for the terminal's size: see [`App::set_scroll_limits`]).
     pub help_scroll: u16,
+    help_limit: u16,
     /// The plot large and the controls hidden, for a room.
     pub presentation: bool,
     /// The compensation trade-off in place of the cycle plot.
     pub tradeoff_open: bool,
     pub tradeoff: TradeOffState,
     pub peaks_scroll: usize,
+    peaks_limit: usize,
+    /// Whether the frame is large enough to show every panel at once.
+    large: bool,
     /// The last thing to tell the user (a file written, a key that does
     /// nothing here).
     pub message: Option<String>,
@@ -83,6 +89,7 @@ impl App {
         let solve_time = started.elapsed();
         let summaries = summary::summarise(&study);
         let n = scenario.conditions.len();
+        let cursor = telling_sample(&scenario, &study);
         Self {
             original: scenario.clone(),
             dir: dir.map(Path::to_path_buf),
@@ -97,17 +104,20 @@ impl App {
             plot: PlotKind::Att,
             mode: PlotMode::Overlay,
             panel: Panel::Compare,
-            cursor: 0,
+            cursor,
             focus: Focus::Plot,
             control: 0,
             playing: false,
             speed: 2,
             help: false,
             help_scroll: 0,
+            help_limit: u16::MAX,
             presentation: false,
             tradeoff_open: false,
             tradeoff: TradeOffState::Idle,
             peaks_scroll: 0,
+            peaks_limit: usize::MAX,
+            large: false,
             message: None,
             quit: false,
             unsaved: false,
@@ -124,6 +134,11 @@ impl App {
         self.doc.clone()
     }
 
+    /// The scenario as loaded, before any edit.
+    pub fn original(&self) -> &Scenario {
+        &self.original
+    }
+
     pub fn samples(&self) -> usize {
         self.scenario.gait.len()
     }
@@ -131,6 +146,16 @@ impl App {
     /// Whether a study asked for has not arrived yet.
     pub fn solving(&self) -> bool {
         self.latest_solve != self.shown_solve
+    }
+
+    /// How far the help and the peaks can scroll at the terminal's size, so
+    /// that a key past the end does nothing and the way back is immediate.
+    pub fn set_scroll_limits(&mut self, help: u16, peaks: usize, large: bool) {
+        self.large = large;
+        self.help_limit = help;
+        self.peaks_limit = peaks;
+        self.help_scroll = self.help_scroll.min(help);
+        self.peaks_scroll = self.peaks_scroll.min(peaks);
     }
 
     /// The work asked for since the last call, for the runtime to do.
@@ -264,7 +289,7 @@ impl App {
         }
         if self.help && matches!(action, Action::Up | Action::Down) {
             self.help_scroll = if action == Action::Down {
-                self.help_scroll + 1
+                (self.help_scroll + 1).min(self.help_limit)
             } else {
                 self.help_scroll.saturating_sub(1)
             };
@@ -279,7 +304,9 @@ impl App {
             }
         }
         match action {
-            Action::Escape if had_message => {}
+            // Esc closes a message, the warning about unsaved edits too: the
+            // next Esc warns again, so Esc alone never loses edits.
+            Action::Escape if had_message => self.quit_warned = false,
             Action::Quit | Action::Escape if self.unsaved && !self.quit_warned => {
                 self.quit_warned = true;
                 self.message =
@@ -296,7 +323,11 @@ impl App {
             Action::Decrease | Action::Increase | Action::DecreaseMore | Action::IncreaseMore => {
                 let up = matches!(action, Action::Increase | Action::IncreaseMore);
                 let big = matches!(action, Action::DecreaseMore | Action::IncreaseMore);
-                if self.focus == Focus::Controls && !self.presentation {
+                if self.tradeoff_open && self.focus != Focus::Controls {
+                    // In the trade-off, ← and → move along its axis: the
+                    // compensation itself.
+                    self.adjust(Control::Compensation, up, big);
+                } else if self.focus == Focus::Controls && !self.presentation {
                     self.adjust(Control::all()[self.control], up, big);
                 } else {
                     self.move_cursor(if up { 1 } else { -1 } * if big { 10 } else { 1 });
@@ -332,11 +363,15 @@ impl App {
             }
             Action::ToggleTradeOff => self.toggle_tradeoff(),
             Action::NextPanel => {
-                let i = Panel::ALL
-                    .iter()
-                    .position(|p| *p == self.panel)
-                    .unwrap_or(0);
-                self.panel = Panel::ALL[(i + 1) % Panel::ALL.len()];
+                // A large frame shows the knee and the peaks at all times:
+                // there `v` swaps only the readouts.
+                let panels: &[Panel] = if self.large {
+                    &[Panel::Compare, Panel::Detail]
+                } else {
+                    &Panel::ALL
+                };
+                let i = panels.iter().position(|p| *p == self.panel).unwrap_or(0);
+                self.panel = panels[(i + 1) % panels.len()];
             }
             Action::TogglePresentation => {
                 self.presentation = !self.presentation;
@@ -356,6 +391,29 @@ impl App {
             }
             // Files are written by the runtime (`tui::apply`).
             Action::Export | Action::Save => {}
+        }
+        self.note_hidden_plot(action);
+    }
+
+    /// What a key does while the trade-off hides the cycle plot: it acts,
+    /// and says how to see it.
+    fn note_hidden_plot(&mut self, action: Action) {
+        let hidden = matches!(
+            action,
+            Action::NextPlot
+                | Action::PreviousPlot
+                | Action::NextMode
+                | Action::ToggleShown
+                | Action::ShowAll
+                | Action::ShowOnly
+                | Action::CursorBack
+                | Action::CursorOn
+                | Action::CursorBackMore
+                | Action::CursorOnMore
+                | Action::TogglePlay
+        );
+        if self.tradeoff_open && hidden && self.message.is_none() {
+            self.message = Some("the trade-off hides the cycle plot: t closes it".into());
         }
     }
 
@@ -401,7 +459,7 @@ impl App {
             }
             Focus::Peaks => {
                 self.peaks_scroll = if down {
-                    self.peaks_scroll + 1
+                    (self.peaks_scroll + 1).min(self.peaks_limit)
                 } else {
                     self.peaks_scroll.saturating_sub(1)
                 };
@@ -469,141 +527,34 @@ impl App {
             condition,
         });
     }
+}
 
-    fn adjust(&mut self, control: Control, up: bool, big: bool) {
-        if let (Some(path), Some(spec)) = (control.scenario_path(), control.number()) {
-            self.edit_numbers(
-                control,
-                spec,
-                &[path.to_string()],
-                up,
-                big,
-                (f64::MIN, f64::MAX),
-            );
-            return;
-        }
-        match control {
-            Control::Condition => {
-                let n = self.scenario.conditions.len();
-                self.select_condition((self.condition + if up { 1 } else { n - 1 }) % n);
-            }
-            Control::Compensation => {
-                let Some(i) = self.compensated_condition() else {
-                    self.message = Some("the scenario has no compensated condition".into());
-                    return;
-                };
-                let path = format!("conditions[{i}].activation.compensate.fraction");
-                let spec = control.number().expect("a number");
-                self.edit_numbers(control, spec, &[path], up, big, (f64::MIN, f64::MAX));
-            }
-            Control::WindowStart | Control::WindowEnd => {
-                let Some(comp) = self
-                    .compensated_condition()
-                    .and_then(|i| compensation(&self.scenario, i))
-                else {
-                    self.message = Some("the scenario has no compensated condition".into());
-                    return;
-                };
-                let end = usize::from(control == Control::WindowEnd);
-                let (start_pct, end_pct) = comp.window_pct;
-                // A window's ends do not cross.
-                let limits = if end == 1 {
-                    (start_pct, f64::MAX)
-                } else {
-                    (f64::MIN, end_pct)
-                };
-                let paths: Vec<String> = (0..self.scenario.conditions.len())
-                    .filter(|&i| compensation(&self.scenario, i).is_some())
-                    .map(|i| format!("conditions[{i}].activation.compensate.window-pct[{end}]"))
-                    .collect();
-                let spec = control.number().expect("a number");
-                self.edit_numbers(control, spec, &paths, up, big, limits);
-            }
-            Control::Ligament(l) => {
-                self.extra_cuts = if self.extra_cuts.contains(l) {
-                    self.message = Some(format!("{} restored where its knee has it", l.label()));
-                    self.extra_cuts.iter().filter(|x| *x != l).collect()
-                } else {
-                    self.message = Some(format!("{} cut in every condition", l.label()));
-                    self.extra_cuts.with(l)
-                };
-                self.unsaved = true;
-                self.reload();
-            }
-            _ => {}
-        }
-    }
-
-    /// Steps the numbers at `paths` (which hold one value) on the control's
-    /// grid, within its bounds and `limits`.
-    fn edit_numbers(
-        &mut self,
-        control: Control,
-        spec: NumberSpec,
-        paths: &[String],
-        up: bool,
-        big: bool,
-        limits: (f64, f64),
-    ) {
-        let Some(first) = paths.first() else {
-            return;
-        };
-        let Ok(current) = self.doc.number(first) else {
-            return;
-        };
-        let next = spec.step(current, up, big, limits.0, limits.1);
-        if next == current {
-            self.message = Some(format!(
-                "{} is at its {}, {}",
-                control.label(),
-                if up { "largest" } else { "smallest" },
-                spec.show(current)
-            ));
-            return;
-        }
-        let before = self.doc.clone();
-        for path in paths {
-            if let Err(e) = self.doc.set_number(path, next, None) {
-                self.doc = before;
-                self.message = Some(e.to_string());
-                return;
-            }
-        }
-        match Scenario::from_document(&self.doc, self.dir.as_deref()) {
-            Ok(scenario) => {
-                self.unsaved = true;
-                self.solve(scenario);
-            }
-            Err(e) => {
-                self.doc = before;
-                self.message = Some(format!("not applied: {}", e.message));
-            }
-        }
-    }
-
-    /// Re-reads the edited document and re-solves the whole study.
-    fn reload(&mut self) {
-        if let Ok(scenario) = Scenario::from_document(&self.doc, self.dir.as_deref()) {
-            self.solve(scenario);
-        }
-    }
-
-    /// Asks for the study of an edited scenario, with the ligaments cut here
-    /// applied to every condition; the controls show the edit at once.
-    fn solve(&mut self, mut scenario: Scenario) {
-        for c in &mut scenario.conditions {
-            c.cut = c.cut.union(self.extra_cuts);
-        }
-        self.scenario = scenario;
-        self.latest_solve += 1;
-        self.jobs.push(Job::Solve {
-            generation: self.latest_solve,
-            scenario: Box::new(self.scenario.clone()),
-        });
-        if self.tradeoff_open {
-            self.request_tradeoff();
-        }
-    }
+/// Where the torn ACL matters most: of the samples at which the first
+/// compensated condition reaches its target, the one where its deficient
+/// knee slides furthest beyond the healthy one (the first sample where there
+/// is none). The interface opens there.
+fn telling_sample(scenario: &Scenario, study: &StudyResult) -> usize {
+    let Some((i, comp)) =
+        (0..scenario.conditions.len()).find_map(|i| compensation(scenario, i).map(|c| (i, c)))
+    else {
+        return 0;
+    };
+    let (Some(h), Some(d)) = (
+        study.condition(&comp.healthy),
+        study.condition(&comp.deficient),
+    ) else {
+        return 0;
+    };
+    let att = |s: &crate::solver::SampleSolution| s.equilibrium.map(|e| e.att);
+    study.conditions[i]
+        .samples
+        .iter()
+        .zip(h.samples.iter().zip(&d.samples))
+        .enumerate()
+        .filter(|(_, (c, _))| c.att_target.is_some() && c.status == crate::solver::Status::Solved)
+        .filter_map(|(k, (_, (h, d)))| Some((k, att(d)? - att(h)?)))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map_or(0, |(k, _)| k)
 }
 
 /// Condition `i`'s compensation, if it is compensated.

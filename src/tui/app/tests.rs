@@ -126,6 +126,36 @@ fn quitting() {
 }
 
 #[test]
+fn escape_never_loses_edits() {
+    let mut a = app();
+    a.focus = Focus::Controls;
+    a.select_control(Control::Slope);
+    act(&mut a, Action::Increase);
+    for _ in 0..5 {
+        a.update(Action::Escape);
+        assert!(!a.quit, "Esc warns, or closes the warning");
+    }
+    a.update(Action::Quit);
+    a.update(Action::Quit);
+    assert!(a.quit, "q twice quits");
+}
+
+#[test]
+fn in_the_trade_off_left_and_right_change_the_compensation() {
+    let mut a = app();
+    act(&mut a, Action::SelectCondition(2));
+    act(&mut a, Action::ToggleTradeOff);
+    act(&mut a, Action::Increase);
+    assert_eq!(a.control_value(Control::Compensation), "55 %");
+    match &a.tradeoff {
+        TradeOffState::Ready { condition, .. } => assert_eq!(*condition, 2),
+        other => panic!("{other:?}"),
+    }
+    a.update(Action::NextPlot);
+    assert!(a.message.as_deref().is_some_and(|m| m.contains("t closes")));
+}
+
+#[test]
 fn escape_closes_what_is_open_before_it_quits() {
     let mut a = app();
     a.update(Action::ToggleHelp);
@@ -144,6 +174,11 @@ fn escape_closes_what_is_open_before_it_quits() {
 fn the_cursor_moves_whatever_has_focus() {
     let mut app = app();
     assert_eq!(app.focus, Focus::Plot, "the plot has the keys at first");
+    assert_eq!(
+        app.cursor, 5,
+        "it opens where the torn ACL matters most (7% of the cycle)"
+    );
+    app.cursor = 0;
     app.update(Action::Increase);
     assert_eq!(app.cursor, 1, "the first → moves the cursor");
     app.focus = Focus::Controls;

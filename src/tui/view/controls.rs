@@ -21,15 +21,12 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         if group != Some(c.group()) && c.group() != Group::Study {
             let title = match c.group() {
                 Group::Compensation => match app.compensated_condition() {
-                    Some(k) => format!("compensation of {}", app.condition_label(k)),
+                    Some(k) => format!("compensation: {}", app.scenario.conditions[k].name),
                     None => "compensation (none)".to_string(),
                 },
                 g => g.title().to_string(),
             };
-            lines.push(Line::styled(
-                truncate(&title, width),
-                theme.dim().add_modifier(Modifier::BOLD),
-            ));
+            lines.push(Line::styled(truncate(&title, width), theme.heading()));
         }
         group = Some(c.group());
         let selected = i == app.control;

@@ -17,7 +17,9 @@ pub fn glossary(theme: &Theme) -> Vec<String> {
         "ham, quad  hamstring, quadriceps activation (fraction of the".to_string(),
         "     muscle's maximal isometric force, MIF; above 1 is more than it)".to_string(),
         "TF, PF  tibiofemoral, patellofemoral contact force (N)".to_string(),
-        "ACL  the ACL's tension, both bundles (N)".to_string(),
+        "ACL  the ACL's tension, both bundles (N); AP: a ligament's force along".to_string(),
+        "     the tibia's anterior-posterior axis (negative pulls it back)".to_string(),
+        "*    an activation above 1: more than the muscle's maximal force".to_string(),
         "vs   the change against the healthy knee".to_string(),
         format!(
             "{} infeasible (no equilibrium)   {} unreachable (no activation",
@@ -30,6 +32,7 @@ pub fn glossary(theme: &Theme) -> Vec<String> {
             theme.target_glyph(),
             theme.dashed_vertical()
         ),
+        "↑ (under the axis) the cursor; ligaments on the ligament plot: a p A P M L C".to_string(),
     ]
 }
 
@@ -44,9 +47,20 @@ pub fn lines(theme: &Theme) -> Vec<String> {
     out
 }
 
+/// The help's height in `area`, and how far it can scroll there.
+fn fit(area: Rect, theme: &Theme) -> (u16, u16) {
+    let n = lines(theme).len() as u16;
+    let height = (n + 2).min(area.height);
+    (height, n.saturating_sub(height.saturating_sub(2)))
+}
+
+pub fn max_scroll(area: Rect, theme: &Theme) -> u16 {
+    fit(area, theme).1
+}
+
 pub fn draw(frame: &mut Frame, area: Rect, scroll: u16, theme: &Theme) {
     let lines = lines(theme);
-    let height = (lines.len() as u16 + 2).min(area.height);
+    let (height, last) = fit(area, theme);
     let width = 72.min(area.width);
     let popup = Rect {
         x: area.x + (area.width - width) / 2,
@@ -54,12 +68,11 @@ pub fn draw(frame: &mut Frame, area: Rect, scroll: u16, theme: &Theme) {
         width,
         height,
     };
-    let room = height.saturating_sub(2);
-    let scroll = scroll.min((lines.len() as u16).saturating_sub(room));
-    let more = if lines.len() as u16 > room {
-        " · ↑↓ scroll"
-    } else {
-        ""
+    let scroll = scroll.min(last);
+    let more = match (scroll < last, scroll > 0) {
+        (true, _) => " · ↓ more below",
+        (false, true) => " · ↑ back to the top",
+        _ => "",
     };
     let title = format!("keys (? or Esc closes){more}");
     frame.render_widget(Clear, popup);

@@ -70,7 +70,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         })
         .x_bounds(bounds.0)
         .y_bounds(bounds.1)
-        .paint(move |ctx| paint(ctx, &knee, &theme, mm_per_cell));
+        .paint(move |ctx| paint(ctx, &knee, &theme, mm_per_cell, bounds));
     frame.render_widget(canvas, picture);
     // Orientation, in the panel's corner.
     let arrow = if theme.ascii {
@@ -184,7 +184,21 @@ fn color(theme: &Theme, style: Style) -> Color {
     theme.color_of(style)
 }
 
-fn paint(ctx: &mut Context<'_>, knee: &Schematic, theme: &Theme, mm_per_cell: f64) {
+fn paint(
+    ctx: &mut Context<'_>,
+    knee: &Schematic,
+    theme: &Theme,
+    mm_per_cell: f64,
+    bounds: ([f64; 2], [f64; 2]),
+) {
+    // A label inside the picture, a little in from its edges.
+    let inside = |p: Vec2| {
+        let margin = 2.0 * mm_per_cell;
+        Vec2::new(
+            p.x.clamp(bounds.0[0] + margin, bounds.0[1] - margin),
+            p.y.clamp(bounds.1[0] + margin, bounds.1[1] - margin),
+        )
+    };
     let line = |a: Vec2, b: Vec2, c: Color| CanvasLine::new(a.x, a.y, b.x, b.y, c);
     let bone = color(theme, theme.bone());
     // Bones.
@@ -200,16 +214,22 @@ fn paint(ctx: &mut Context<'_>, knee: &Schematic, theme: &Theme, mm_per_cell: f6
         ctx.draw(&line(knee.patella[k], knee.patella[(k + 1) % 4], patella));
     }
     ctx.draw(&line(knee.tendon.from, knee.tendon.to, patella));
-    // Ligaments: solid when loaded, dotted when slack.
-    ctx.layer();
+    // Ligaments: solid when loaded, dotted when slack (in plain characters,
+    // `#` when loaded and `.` when slack).
     let loaded = color(theme, theme.loaded());
     let slack = color(theme, theme.dim());
-    for l in &knee.ligaments {
-        if l.tension > 0.0 {
-            ctx.draw(&line(l.segment.from, l.segment.to, loaded));
-        } else {
-            dotted(ctx, l.segment.from, l.segment.to, slack);
-        }
+    ctx.layer();
+    for l in knee.ligaments.iter().filter(|l| l.tension <= 0.0) {
+        dotted(ctx, l.segment.from, l.segment.to, slack);
+    }
+    if theme.ascii {
+        ctx.marker(Marker::Custom('#'));
+    }
+    for l in knee.ligaments.iter().filter(|l| l.tension > 0.0) {
+        ctx.draw(&line(l.segment.from, l.segment.to, loaded));
+    }
+    if theme.ascii {
+        ctx.marker(Marker::Custom('*'));
     }
     // Forces: arrows in proportion, each named with its size.
     ctx.layer();
@@ -232,9 +252,11 @@ fn paint(ctx: &mut Context<'_>, knee: &Schematic, theme: &Theme, mm_per_cell: f6
             let back = Rotation::new(turn).apply(a.direction) * 4.0;
             ctx.draw(&line(tip, tip + back, c));
         }
+        // The tag beside the arrow's middle, where it stays in the picture.
+        let at = inside(0.5 * (tail + tip) + crate::geometry::perp(a.direction) * 4.0);
         ctx.print(
-            tip.x + 2.0 * a.direction.x,
-            tip.y + 2.0 * a.direction.y,
+            at.x,
+            at.y,
             Span::styled(tag(a.force).to_string(), style.add_modifier(Modifier::BOLD)),
         );
     }

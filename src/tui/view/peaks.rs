@@ -67,9 +67,18 @@ fn rows(app: &App, long_labels: bool) -> Vec<Row> {
                 .iter()
                 .map(|c| {
                     let peak: Option<Peak> = c.peaks[k].1;
-                    let value = peak.map_or("—".to_string(), |p| output.format(p.value));
+                    // Activations above 1 × MIF are flagged `*`.
+                    let value = peak.map_or("—".to_string(), |p| {
+                        if output.unit == "MIF" && p.value > 1.0 {
+                            format!("{}*", output.format(p.value))
+                        } else {
+                            output.format(p.value)
+                        }
+                    });
+                    // No change where there is nothing to compare.
                     let change = (c.name != BASELINE)
-                        .then(|| c.change_pct[k].1.map_or("—".to_string(), signed_percent));
+                        .then(|| c.change_pct[k].1.map(signed_percent))
+                        .flatten();
                     (value, change, peak.map(|p| p.pct))
                 })
                 .collect(),
@@ -78,8 +87,9 @@ fn rows(app: &App, long_labels: bool) -> Vec<Row> {
     out
 }
 
-/// Draws the panel; `app.peaks_scroll` rows of quantities are scrolled past.
-pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
+/// The panel's header and its quantities' lines (one or two each) for
+/// `area`.
+fn content(app: &App, area: Rect, theme: &Theme) -> (Line<'static>, Vec<Vec<Line<'static>>>) {
     let n = app.summaries.len().max(1);
     let inner_width = area.width.saturating_sub(2) as usize;
     let long = inner_width >= 30 + 18 * n;
@@ -99,8 +109,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         Form::TwoLines
     };
     let mut header = vec![Span::raw(format!("{:label_width$}", ""))];
-    for (i, c) in app.summaries.iter().enumerate() {
-        let _ = c;
+    for i in 0..app.summaries.len() {
         let name: String = format!("{} {}", theme.glyph(i), app.condition_label(i))
             .chars()
             .take(cell.saturating_sub(1))
@@ -128,17 +137,40 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         }
         body.push(lines);
     }
-    let focused = app.focus == Focus::Peaks;
-    let room = area.height.saturating_sub(3) as usize;
-    // Scroll by whole quantities, never past the last screenful.
-    let mut fits_from = body.len();
+    (Line::from(header), body)
+}
+
+/// The rows of quantities under the header.
+fn room(area: Rect) -> usize {
+    area.height.saturating_sub(3) as usize
+}
+
+/// The first quantity of the last screenful: scrolling stops there.
+fn last_start(body: &[Vec<Line<'static>>], room: usize) -> usize {
+    let mut start = body.len();
     let mut used = 0;
-    while fits_from > 0 && used + body[fits_from - 1].len() <= room {
-        used += body[fits_from - 1].len();
-        fits_from -= 1;
+    while start > 0 && used + body[start - 1].len() <= room {
+        used += body[start - 1].len();
+        start -= 1;
     }
-    let start = app.peaks_scroll.min(fits_from);
-    let mut lines = vec![Line::from(header)];
+    start
+}
+
+/// How far the panel in `area` can scroll.
+pub fn max_scroll(app: &App, area: Rect) -> usize {
+    let (_, body) = content(app, area, &Theme::PLAIN);
+    last_start(&body, room(area))
+}
+
+/// Draws the panel; `app.peaks_scroll` quantities are scrolled past.
+pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
+    let inner_width = area.width.saturating_sub(2) as usize;
+    let (header, body) = content(app, area, theme);
+    let focused = app.focus == Focus::Peaks;
+    let room = room(area);
+    // Scroll by whole quantities, never past the last screenful.
+    let start = app.peaks_scroll.min(last_start(&body, room));
+    let mut lines = vec![header];
     let mut shown = 0;
     for group in &body[start..] {
         if lines.len() - 1 + group.len() > room {
@@ -159,9 +191,9 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         String::new()
     };
     let what = if inner_width >= 70 {
-        "peaks over solved samples · vs healthy"
+        "peaks over solved samples · change vs healthy"
     } else {
-        "peaks · vs healthy"
+        "peaks (solved samples) vs healthy"
     };
     let title = format!("{what}{more}");
     frame.render_widget(

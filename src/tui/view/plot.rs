@@ -19,6 +19,10 @@ use crate::solver::Status;
 use crate::tui::app::{App, Focus, PlotKind, PlotMode};
 use crate::tui::theme::Theme;
 
+/// Each ligament's glyph on the ligament plot: letters, so that none is
+/// mistaken for a condition's (aACL, pACL, aPCL, pPCL, MCL, LCL, capsule).
+const LIGAMENT_GLYPHS: [char; 7] = ['a', 'p', 'A', 'P', 'M', 'L', 'C'];
+
 /// What a series is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SeriesKind {
@@ -63,7 +67,7 @@ pub fn series(app: &App, theme: &Theme) -> Vec<Series> {
             .map(|l| Series {
                 kind: SeriesKind::Ligament(l),
                 label: l.short_label().to_string(),
-                glyph: theme.glyph(l.index()),
+                glyph: LIGAMENT_GLYPHS[l.index()],
                 style: theme.series(l.index()),
                 pct: c.samples.iter().map(|s| s.pct).collect(),
                 values: c
@@ -175,13 +179,20 @@ fn title_with(app: &App, what: String) -> String {
                 .map_or("healthy".to_string(), |b| app.condition_label(b));
             format!("{what}: difference from {base}")
         }
-        _ => what,
+        (PlotMode::Strips, _) => format!("{what}, one strip per condition"),
+        (PlotMode::Overlay, _) => what,
     }
 }
 
-/// The legend's entries: glyph and name, with the samples not drawn.
-fn legend_entries(series: &[Series], theme: &Theme, long: bool) -> Vec<Span<'static>> {
+/// The legend's entries, glyph and name, with the samples not drawn; then
+/// the keys that are not conditions (the minimum activation, the target).
+fn legend_entries(
+    series: &[Series],
+    theme: &Theme,
+    long: bool,
+) -> (Vec<Span<'static>>, Vec<Span<'static>>) {
     let mut out = Vec::new();
+    let mut extras = Vec::new();
     let mut ordered: Vec<&Series> = series.iter().collect();
     ordered.sort_by_key(|s| match s.kind {
         SeriesKind::Condition(i) => (0, i),
@@ -211,46 +222,53 @@ fn legend_entries(series: &[Series], theme: &Theme, long: bool) -> Vec<Span<'sta
         if !marks.is_empty() {
             text.push_str(&format!(" ({})", marks.join(", ")));
         }
-        out.push(Span::styled(text, s.style));
+        let span = Span::styled(text, s.style);
+        match s.kind {
+            SeriesKind::Minimum(_) => extras.push(span),
+            _ => out.push(span),
+        }
     }
     if series.iter().any(|s| s.targets.iter().any(Option::is_some)) {
-        out.push(Span::styled(
+        extras.push(Span::styled(
             format!("{} target", theme.target_glyph()),
             theme.dim(),
         ));
     }
-    out
+    (out, extras)
 }
 
-/// The legend as lines of `width`, never more than `max_lines`: the long
-/// form if it fits, else the short one.
+/// The legend as lines of `width`: every condition, in the long form if it
+/// fits in `max_lines`, else the short one on as many lines as it needs;
+/// the other keys (explained in the help too) only where they fit.
 fn legend(series: &[Series], theme: &Theme, width: u16, max_lines: usize) -> Vec<Line<'static>> {
-    let wrap = |entries: Vec<Span<'static>>| {
-        let mut lines: Vec<Vec<Span<'static>>> = vec![Vec::new()];
-        let mut used = 0usize;
+    let wrap = |entries: Vec<Span<'static>>, lines: &mut Vec<Vec<Span<'static>>>, grow: bool| {
         for e in entries {
             let w = e.content.chars().count();
+            let used: usize = lines
+                .last()
+                .map_or(0, |l| l.iter().map(|s| s.content.chars().count()).sum());
             if used > 0 && used + 2 + w > width as usize {
+                if !grow {
+                    continue;
+                }
                 lines.push(Vec::new());
-                used = 0;
             }
             let line = lines.last_mut().expect("one line at least");
-            if used > 0 {
+            if !line.is_empty() {
                 line.push(Span::raw("  "));
-                used += 2;
             }
-            used += w;
             line.push(e);
         }
-        lines
     };
-    let long = wrap(legend_entries(series, theme, true));
-    let lines = if long.len() <= max_lines {
-        long
-    } else {
-        // The short form, on as many lines as it needs: no entry is dropped.
-        wrap(legend_entries(series, theme, false))
-    };
+    let mut lines = vec![Vec::new()];
+    let (conditions, extras) = legend_entries(series, theme, true);
+    wrap(conditions, &mut lines, true);
+    if lines.len() > max_lines {
+        lines = vec![Vec::new()];
+        wrap(legend_entries(series, theme, false).0, &mut lines, true);
+    }
+    let room = lines.len() < max_lines;
+    wrap(extras, &mut lines, room);
     lines.into_iter().map(Line::from).collect()
 }
 
@@ -316,7 +334,8 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     } else {
         graph.height
     };
-    let scale = Scale::nice(values, (strip_height as usize / 2 + 1).clamp(2, 7));
+    // A tick every row or two: round steps, but no coarser than the rows allow.
+    let scale = Scale::nice(values, (strip_height as usize).clamp(3, 7));
     let gutter = scale
         .ticks
         .iter()
@@ -330,7 +349,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         ..graph
     };
     let buf = frame.buffer_mut();
-    if strips && strip_height >= 2 {
+    if strips && strip_height >= 1 {
         for (k, s) in series.iter().enumerate() {
             let rect = Rect {
                 y: plot_rect.y + k as u16 * strip_height,
@@ -338,8 +357,13 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                 ..plot_rect
             };
             let raster = graph_raster(buf, rect, std::slice::from_ref(s), &scale, app, theme);
-            y_labels(buf, rect, gutter, &scale, &raster, theme, strip_height >= 4);
-            buf.set_string(rect.x, rect.y, format!("{} {}", s.glyph, s.label), s.style);
+            // The scale where a strip has room for it; the strip's glyph in
+            // the gutter of its middle row (the legend names it).
+            if strip_height >= 4 {
+                y_labels(buf, rect, gutter, &scale, &raster, theme, false);
+            }
+            let label = format!("{:>w$}", s.glyph, w = gutter as usize - 1);
+            buf.set_string(rect.x - gutter, rect.y + strip_height / 2, label, s.style);
         }
     } else {
         let raster = graph_raster(buf, plot_rect, &series, &scale, app, theme);
@@ -371,7 +395,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     buf.set_string(
         plot_rect.x + column(&raster, cursor_pct),
         below,
-        if theme.ascii { "^" } else { "▲" },
+        if theme.ascii { "^" } else { "↑" },
         theme.cursor(),
     );
     if phase_row {
@@ -473,6 +497,19 @@ fn graph_raster(
     if matches!(app.plot, PlotKind::Hamstring | PlotKind::Quadriceps)
         && app.mode != PlotMode::Difference
     {
+        // Named at its right end, where the cells are free.
+        if scale.min < 1.0 && 1.0 < scale.max {
+            let row = r.cell(0.0, scale.fraction(1.0)).1;
+            let label = if theme.ascii { "1 x MIF" } else { "1 × MIF" };
+            let start = rect.width.saturating_sub(label.chars().count() as u16 + 1);
+            // Whole or not at all: where data crosses, the tick label says it.
+            let cells = start..start + label.chars().count() as u16;
+            if cells.clone().all(|c| r.is_empty_cell(c, row)) {
+                for (c, ch) in cells.zip(label.chars()) {
+                    r.underlay_cell(c, row, ch, theme.axis());
+                }
+            }
+        }
         horizontal(1.0, &mut r);
     }
     if let Some(t) = app.scenario.gait.toe_off_pct {

@@ -130,7 +130,6 @@ impl Raster {
         }
     }
 
-    #[cfg(test)]
     pub fn is_empty_cell(&self, col: u16, row: u16) -> bool {
         self.index(col, row)
             .is_some_and(|i| self.dots[i] == 0 && self.glyphs[i].is_none())

@@ -37,14 +37,22 @@ pub fn cursor_words(app: &App) -> String {
 /// The comparison readout's lines for `width` columns.
 pub fn compare_lines(app: &App, theme: &Theme, width: usize) -> Vec<Line<'static>> {
     let outputs: Vec<&Output> = COMPARED.iter().filter_map(|k| outputs::find(k)).collect();
-    let cell = 7usize;
-    let name_width = width.saturating_sub(cell * outputs.len()).clamp(6, 22);
+    // The names as wide as the longest needs (`▲ comp100 [50%]`), the values
+    // in what is left, at least 6 columns each.
+    let longest = app
+        .shown_conditions()
+        .iter()
+        .map(|&i| app.condition_label(i).chars().count() + 3)
+        .max()
+        .unwrap_or(8);
+    let name_width = longest.min(width.saturating_sub(6 * outputs.len())).max(6);
+    let cell = ((width.saturating_sub(name_width)) / outputs.len()).clamp(6, 9);
     let head = |f: &dyn Fn(&Output) -> String| {
         let mut text = format!("{:name_width$}", "");
         for o in &outputs {
             text.push_str(&format!("{:>cell$}", f(o)));
         }
-        Line::styled(text, theme.dim())
+        Line::styled(text, theme.heading())
     };
     let mut lines = vec![head(&|o| o.short.clone()), head(&|o| o.unit.to_string())];
     let baseline = app.baseline();
@@ -61,8 +69,11 @@ pub fn compare_lines(app: &App, theme: &Theme, width: usize) -> Vec<Line<'static
         match s.status {
             Status::Solved => {
                 for o in &outputs {
-                    let text = value(s, o).map_or("—".to_string(), |v| o.format(v));
-                    spans.push(Span::raw(format!("{text:>cell$}")));
+                    let (text, style) = match value(s, o) {
+                        Some(v) => beyond_strength(o, v, theme),
+                        None => ("—".to_string(), theme.text()),
+                    };
+                    spans.push(Span::styled(format!("{text:>cell$}"), style));
                 }
             }
             Status::Unreachable => spans.push(Span::styled(
@@ -87,10 +98,20 @@ pub fn compare_lines(app: &App, theme: &Theme, width: usize) -> Vec<Line<'static
                 };
                 text.push_str(&format!("{change:>cell$}"));
             }
-            lines.push(Line::styled(text, theme.dim()));
+            lines.push(Line::styled(text, theme.text()));
         }
     }
     lines
+}
+
+/// A value as shown, flagged `*` in the warning style where it is an
+/// activation above 1: more than the muscle's maximal isometric force.
+pub fn beyond_strength(o: &Output, v: f64, theme: &Theme) -> (String, ratatui::style::Style) {
+    if o.unit == "MIF" && v > 1.0 {
+        (format!("{}*", o.format(v)), theme.warning())
+    } else {
+        (o.format(v), theme.text())
+    }
 }
 
 /// A change in whole percent with its sign; one that rounds to zero is `+0%`.

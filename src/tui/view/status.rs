@@ -26,8 +26,13 @@ fn state(app: &App) -> String {
         ));
     }
     if app.playing {
-        let speeds = PLAY_SPEEDS_MS.len();
-        parts.push(format!("▶ playing, speed {}/{speeds} ([ ])", app.speed + 1));
+        // Where the cursor is, for panels that do not show it.
+        let pct = app.scenario.gait.samples[app.cursor].pct;
+        parts.push(format!(
+            "▶ {pct:.0}% speed {}/{}",
+            app.speed + 1,
+            PLAY_SPEEDS_MS.len()
+        ));
     }
     for status in [Status::Infeasible, Status::Unreachable] {
         let counts: Vec<String> = app

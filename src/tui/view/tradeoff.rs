@@ -29,13 +29,16 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         TradeOffState::Failed(m) => (None, Err(format!("the trade-off failed: {m}"))),
         TradeOffState::Idle => (None, Err("t opens the trade-off".to_string())),
     };
-    let name = condition.map_or("—".to_string(), |c| {
-        app.scenario.conditions[c].name.clone()
-    });
-    let title = format!(
-        "trade-off of {name}: the share of the extra ATT it aims to take back, 0 to 100 % (t closes)"
+    let name = condition.map_or("—".to_string(), |c| app.condition_label(c));
+    let long = format!(
+        "trade-off of {name}: the share of the extra ATT it aims to take back, 0 to 100 % (← → change it, t closes)"
     );
-    let block = pane(title, false, theme);
+    let title = if long.chars().count() + 6 <= area.width as usize {
+        long
+    } else {
+        format!("trade-off of {name}: x = compensation % (← → t)")
+    };
+    let block = pane(title, app.focus == crate::tui::app::Focus::Plot, theme);
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let points = match body {
@@ -59,10 +62,21 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                 points.iter().map(|p| p.peaks[k].map(|p| p.value)).collect(),
             )
         })
-        .chain(std::iter::once((
-            "extra ATT taken back (%)".to_string(),
-            points.iter().map(|p| p.att_reduction_pct).collect(),
-        )))
+        .chain([
+            (
+                "extra ATT taken back (%)".to_string(),
+                points.iter().map(|p| p.att_reduction_pct).collect(),
+            ),
+            // Why the peaks above jump: they leave out the samples that do
+            // not reach their target, and these change with the fraction.
+            (
+                format!(
+                    "targets missed (of {})",
+                    points.first().map_or(0, |p| p.targets)
+                ),
+                points.iter().map(|p| Some(p.unreachable as f64)).collect(),
+            ),
+        ])
         .collect();
     let rows = inner.height.saturating_sub(1);
     let strip = rows / strips.len() as u16;
@@ -124,7 +138,15 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         let reading = here.map_or(String::new(), |v| {
             format!(
                 ": {}",
-                crate::outputs::fixed(v, if v.abs() < 10.0 { 2 } else { 0 })
+                // Counts and large values whole, small ones to two decimals.
+                crate::outputs::fixed(
+                    v,
+                    if v.fract() == 0.0 || v.abs() >= 10.0 {
+                        0
+                    } else {
+                        2
+                    }
+                )
             )
         });
         buf.set_string(
@@ -156,4 +178,11 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         text.into_iter().collect::<String>(),
         theme.axis(),
     );
+    // The current fraction's place on the axis, for a frame read without its
+    // styles.
+    if let Some(f) = current {
+        let (c, _) = raster.cell(f, 0.0);
+        let mark = if theme.ascii { "^" } else { "↑" };
+        buf.set_string(axis.x + c, axis.y, mark, theme.cursor());
+    }
 }
