@@ -9,14 +9,12 @@ use kneesim::calibrate::{
 };
 
 use super::progress::while_working;
-use super::{Outcome, emit, open_scenario, say, summary_line};
+use super::{Outcome, ScenarioArg, emit, open_scenario, say, summary_line};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scenario with a [calibration] table: a TOML file, or a built-in
-    /// scenario's name; default: the built-in published study.
-    #[arg(long, value_name = "FILE|NAME")]
-    pub scenario: Option<String>,
+    #[command(flatten)]
+    pub scenario: ScenarioArg,
     /// Target file (TOML), such as scenarios/targets/paper-healthy.toml.
     #[arg(long, value_name = "FILE")]
     pub targets: PathBuf,
@@ -59,13 +57,13 @@ pub fn run(args: &Args) -> Outcome {
         starts: args.starts as usize,
         iterations: args.iterations,
     };
-    let (scenario, _) = open_scenario(args.scenario.as_deref())?;
+    let (scenario, _) = open_scenario(&args.scenario)?;
     let scenario = provenance.apply_sets(scenario)?;
     let targets = TargetSet::load(&args.targets).map_err(|e| e.to_string())?;
     let out = match &args.out {
         Some(path) => path.clone(),
         None => default_output(
-            args.scenario.as_deref().map(std::path::Path::new),
+            args.scenario.name.as_deref().map(std::path::Path::new),
             &scenario.name,
         ),
     };

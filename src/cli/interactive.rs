@@ -6,17 +6,15 @@ use kneesim::tui::{self, app::App};
 
 use kneesim::tui::theme::Palette;
 
-use super::{Failure, Outcome, open_scenario, parse_palette, say, theme};
+use super::{Failure, Outcome, ScenarioArg, open_scenario, parse_palette, say, theme};
 
 /// The exit status when there is no terminal to draw in.
 pub const NO_TERMINAL: u8 = 2;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scenario: a TOML file, or a built-in scenario's name; default: the
-    /// built-in published study.
-    #[arg(long, value_name = "FILE|NAME")]
-    pub scenario: Option<String>,
+    #[command(flatten)]
+    pub scenario: ScenarioArg,
     /// Plain characters only, for fonts without Braille and symbols.
     #[arg(long)]
     pub ascii: bool,
@@ -32,7 +30,7 @@ pub fn run(args: &Args) -> Outcome {
             "the interface needs a terminal (over SSH, `ssh -t`); without one, `kneesim render` draws it as text and `kneesim study` prints the results",
         ));
     }
-    let (scenario, dir) = open_scenario(args.scenario.as_deref())?;
+    let (scenario, dir) = open_scenario(&args.scenario)?;
     let app = App::new(scenario, dir.as_deref());
     let here =
         std::env::current_dir().map_err(|e| format!("cannot find the current folder: {e}"))?;

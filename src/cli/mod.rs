@@ -52,10 +52,20 @@ pub fn say(line: &str) {
     let _ = writeln!(std::io::stderr().lock(), "kneesim: {line}");
 }
 
+/// `--scenario`, as every command that reads a scenario takes it.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct ScenarioArg {
+    /// Scenario: a TOML file, or a built-in scenario's name (`kneesim
+    /// scenarios` lists them); default: the built-in published study.
+    #[arg(long = "scenario", value_name = "FILE|NAME")]
+    pub name: Option<String>,
+}
+
 /// A scenario from `--scenario` (a file, or a built-in scenario's name;
 /// default: the published study), its warnings told, and the folder its
 /// relative paths resolve in (none for a built-in one).
-pub fn open_scenario(arg: Option<&str>) -> Result<(Scenario, Option<PathBuf>), Failure> {
+pub fn open_scenario(arg: &ScenarioArg) -> Result<(Scenario, Option<PathBuf>), Failure> {
+    let arg = arg.name.as_deref();
     let scenario = match arg {
         Some(a) => Scenario::open(a).map_err(|e| e.to_string())?,
         None => Scenario::embedded(),

@@ -6,14 +6,12 @@ use kneesim::tui::{self, keymap};
 
 use kneesim::tui::theme::Palette;
 
-use super::{Outcome, emit, open_scenario, parse_palette, theme};
+use super::{Outcome, ScenarioArg, emit, open_scenario, parse_palette, theme};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scenario: a TOML file, or a built-in scenario's name; default: the
-    /// built-in published study.
-    #[arg(long, value_name = "FILE|NAME")]
-    pub scenario: Option<String>,
+    #[command(flatten)]
+    pub scenario: ScenarioArg,
     /// The condition to select.
     #[arg(long, value_name = "NAME")]
     pub condition: Option<String>,
@@ -57,7 +55,7 @@ fn parse_size(s: &str) -> Result<(u16, u16), String> {
 }
 
 pub fn run(args: &Args) -> Outcome {
-    let (scenario, dir) = open_scenario(args.scenario.as_deref())?;
+    let (scenario, dir) = open_scenario(&args.scenario)?;
     let plot = PlotKind::from_key(&args.plot).ok_or_else(|| {
         let names: Vec<&str> = PlotKind::ALL.iter().map(|p| p.key()).collect();
         format!(

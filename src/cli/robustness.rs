@@ -10,18 +10,15 @@ use kneesim::robustness::{
 };
 
 use super::progress::counting;
-use super::{Outcome, emit, open_scenario, write_json};
+use super::{Outcome, ScenarioArg, emit, open_scenario, write_json};
 
 #[derive(clap::Args)]
 #[command(args_conflicts_with_subcommands = true)]
 pub struct Args {
     #[command(subcommand)]
     pub command: Option<Command>,
-    /// Scenario with a [robustness] or [calibration] table of bounds: a TOML
-    /// file, or a built-in scenario's name; default: the built-in published
-    /// study.
-    #[arg(long, value_name = "FILE|NAME")]
-    pub scenario: Option<String>,
+    #[command(flatten)]
+    pub scenario: ScenarioArg,
     /// How many knees to sample (a Latin hypercube in the bounds).
     #[arg(long, value_name = "N", default_value_t = DEFAULT_SAMPLES as u64, value_parser = clap::value_parser!(u64).range(1..=100_000_000))]
     pub samples: u64,
@@ -76,7 +73,7 @@ pub fn run(args: &Args) -> Outcome {
     if let Some(Command::Merge(merge)) = &args.command {
         return run_merge(merge);
     }
-    let (scenario, _) = open_scenario(args.scenario.as_deref())?;
+    let (scenario, _) = open_scenario(&args.scenario)?;
     let claims = match &args.claims {
         Some(path) => ClaimSet::load(path).map_err(|e| e.to_string())?,
         None => ClaimSet::paper(),

@@ -6,14 +6,14 @@ use clap::ValueEnum;
 use kneesim::report;
 use kneesim::study::{ActivationRule, Condition};
 
-use super::{Outcome, emit, open_scenario, print_warnings, say, summary_line, write_json};
+use super::{
+    Outcome, ScenarioArg, emit, open_scenario, print_warnings, say, summary_line, write_json,
+};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scenario: a TOML file, or a built-in scenario's name; default: the
-    /// built-in published study.
-    #[arg(long, value_name = "FILE|NAME")]
-    pub scenario: Option<String>,
+    #[command(flatten)]
+    pub scenario: ScenarioArg,
     /// Which of the scenario's conditions to solve.
     #[arg(long, value_name = "NAME", default_value = "healthy")]
     pub condition: String,
@@ -49,7 +49,7 @@ fn parse_activation(s: &str) -> Result<f64, String> {
 }
 
 pub fn run(args: &Args) -> Outcome {
-    let (scenario, _) = open_scenario(args.scenario.as_deref())?;
+    let (scenario, _) = open_scenario(&args.scenario)?;
     let index = scenario
         .condition_index(&args.condition)
         .map_err(|e| format!("{}: {e}", scenario.source))?;

@@ -5,14 +5,14 @@ use std::path::PathBuf;
 use clap::ValueEnum;
 use kneesim::summary;
 
-use super::{Outcome, emit, open_scenario, print_warnings, say, summary_line, write_json};
+use super::{
+    Outcome, ScenarioArg, emit, open_scenario, print_warnings, say, summary_line, write_json,
+};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scenario: a TOML file, or a built-in scenario's name; default: the
-    /// built-in published study.
-    #[arg(long, value_name = "FILE|NAME")]
-    pub scenario: Option<String>,
+    #[command(flatten)]
+    pub scenario: ScenarioArg,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
@@ -30,7 +30,7 @@ pub enum Format {
 }
 
 pub fn run(args: &Args) -> Outcome {
-    let (scenario, _) = open_scenario(args.scenario.as_deref())?;
+    let (scenario, _) = open_scenario(&args.scenario)?;
     let study = scenario.run_study();
     let summaries = summary::summarise(&study);
     emit(args.out.as_deref(), |w| match args.format {

@@ -8,14 +8,12 @@ use kneesim::summary;
 use kneesim::sweep::{self, Axis, table::SweepRow};
 
 use super::progress::counting;
-use super::{Outcome, emit, open_scenario, write_json};
+use super::{Outcome, ScenarioArg, emit, open_scenario, write_json};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scenario: a TOML file, or a built-in scenario's name; default: the
-    /// built-in published study.
-    #[arg(long, value_name = "FILE|NAME")]
-    pub scenario: Option<String>,
+    #[command(flatten)]
+    pub scenario: ScenarioArg,
     /// A number of the scenario by its dotted path and the values it takes,
     /// such as `plateau.slope-deg=4:12:1` or
     /// `conditions[2].activation.compensate.fraction=0:1:0.1` (STOP is
@@ -40,7 +38,7 @@ pub enum Format {
 }
 
 pub fn run(args: &Args) -> Outcome {
-    let (scenario, _) = open_scenario(args.scenario.as_deref())?;
+    let (scenario, _) = open_scenario(&args.scenario)?;
     let axes: Vec<Axis> = args
         .vary
         .iter()
