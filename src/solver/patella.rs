@@ -125,7 +125,9 @@ impl PatellaProblem {
         self.state_in(&self.frame(), s)
     }
 
-    #[inline]
+    // Always inlined: the secant steps of every trial pose run through it, and
+    // a call would pass the whole state through memory on that chain.
+    #[inline(always)]
     fn state_in(&self, frame: &Frame, s: f64) -> Option<PatellaState> {
         let Frame { e, d, k } = *frame;
         let rho2 = k * k + s * s;
