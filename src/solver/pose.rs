@@ -89,14 +89,15 @@ pub(super) enum Inner<'h> {
     Scan,
 }
 
-/// The part of a trial pose that depends on no ligament.
+/// The part of a trial pose that depends on no ligament: what `H` and the
+/// feasibility conditions need. The hamstring paths and the TF contact point,
+/// wanted only at an equilibrium, are recomputed there from the femur origin
+/// ([`SampleGeometry::hamstrings`], [`SampleGeometry::contact_point`]), so
+/// that the many trial poses of a search stay small.
 #[derive(Clone, Copy)]
 pub(super) struct PoseBase {
     pub(super) origin: Vec2,
-    pub(super) contact: Vec2,
     pub(super) patella: PatellaState,
-    pub(super) hamstring_unit_forces: [Vec2; 2],
-    pub(super) hamstring_paths: [HamstringPath; 2],
     pub(super) hamstring_force_per_activation: Vec2,
     /// The tibia's moment residual (times D) from the gait loads alone, and per
     /// unit hamstring activation.
@@ -104,6 +105,16 @@ pub(super) struct PoseBase {
     pub(super) h1: f64,
     /// What turns a force and moment on the tibia into their share of `H`.
     pub(super) levers: Levers,
+}
+
+/// The hamstrings at a pose, per unit activation (docs/model.md §3).
+pub(super) struct Hamstrings {
+    pub(super) paths: [HamstringPath; 2],
+    /// Each unit's force on the tibia at full activation.
+    pub(super) unit_forces: [Vec2; 2],
+    /// Their sum, and the sum of their moments about P.
+    pub(super) force: Vec2,
+    pub(super) moment: f64,
 }
 
 /// `H` is linear in the forces on the tibia: a force `f` with moment `m` about P
@@ -155,6 +166,36 @@ impl<'a> SampleGeometry<'a> {
         Vec2::new(x0, self.tangency.y0(x0))
     }
 
+    /// The TF contact point with the femur at `origin`.
+    pub(super) fn contact_point(&self, origin: Vec2) -> Vec2 {
+        self.tangency.contact_point(origin)
+    }
+
+    /// The hamstrings' lines of action with the femur at `origin`.
+    pub(super) fn hamstrings(&self, origin: Vec2) -> Hamstrings {
+        let p = &self.model.params;
+        let mut h = Hamstrings {
+            paths: [HamstringPath::Straight(Vec2::y()); 2],
+            unit_forces: [Vec2::zeros(); 2],
+            force: Vec2::zeros(),
+            moment: 0.0,
+        };
+        for (k, unit) in p.hamstrings.iter().enumerate() {
+            let path = hamstring_path(
+                unit.insertion,
+                self.hamstring_origins[k] + origin,
+                self.circle_centre + origin,
+                p.action_circle.radius,
+            );
+            let force = unit.mif * path.direction();
+            h.unit_forces[k] = force;
+            h.paths[k] = path;
+            h.force += force;
+            h.moment += cross(unit.insertion, force);
+        }
+        h
+    }
+
     fn patella_problem(&self, origin: Vec2) -> PatellaProblem {
         let p = &self.model.params;
         PatellaProblem {
@@ -183,29 +224,13 @@ impl<'a> SampleGeometry<'a> {
                 patella
             }
         };
-        let mut hamstring_unit_forces = [Vec2::zeros(); 2];
-        let mut hamstring_paths = [HamstringPath::Straight(Vec2::y()); 2];
-        let mut hamstring_force_per_activation = Vec2::zeros();
-        let mut hamstring_moment_per_activation = 0.0;
-        for (k, unit) in p.hamstrings.iter().enumerate() {
-            let path = hamstring_path(
-                unit.insertion,
-                self.hamstring_origins[k] + origin,
-                self.circle_centre + origin,
-                p.action_circle.radius,
-            );
-            let force = unit.mif * path.direction();
-            hamstring_unit_forces[k] = force;
-            hamstring_paths[k] = path;
-            hamstring_force_per_activation += force;
-            hamstring_moment_per_activation += cross(unit.insertion, force);
-        }
+        let hamstrings = self.hamstrings(origin);
         // −N_TF n + T u = rhs; the moment residual is multiplied by
         // D = (−n) × u to remove its pole (docs/model.md §5.2), which leaves it
         // linear in the forces on the tibia and so affine in a_H.
         let n = self.model.plateau.normal;
         let u = patella.tendon_dir;
-        let contact = self.tangency.contact_point(origin);
+        let contact = self.contact_point(origin);
         let levers = Levers {
             u,
             n,
@@ -215,16 +240,10 @@ impl<'a> SampleGeometry<'a> {
         };
         Some(PoseBase {
             origin,
-            contact,
             patella,
-            hamstring_unit_forces,
-            hamstring_paths,
-            hamstring_force_per_activation,
+            hamstring_force_per_activation: hamstrings.force,
             h_loads: levers.h(self.loads.force, -self.loads.moment_p),
-            h1: levers.h(
-                -hamstring_force_per_activation,
-                hamstring_moment_per_activation,
-            ),
+            h1: levers.h(-hamstrings.force, hamstrings.moment),
             levers,
         })
     }

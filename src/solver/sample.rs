@@ -8,7 +8,7 @@ use std::cell::Cell;
 use std::sync::{Arc, Mutex, OnceLock};
 
 use crate::geometry::{HamstringPath, Rotation, Vec2, cross, decompose};
-use crate::ligament::{Ligament, LigamentSet};
+use crate::ligament::{Ligament, LigamentLaw, LigamentSet};
 use crate::loads::KneeLoads;
 use crate::params::KneeModel;
 
@@ -49,8 +49,7 @@ const EXHAUSTIVE_SCAN_STEP_MM: f64 = 0.25;
 /// proving a sample infeasible needs.
 pub struct SampleProblem<'a> {
     geometry: Arc<SampleGeometry<'a>>,
-    /// (law index, femoral insertion rotated, tibial insertion) of each intact ligament.
-    ligaments: Vec<(usize, Vec2, Vec2)>,
+    ligaments: Vec<IntactLigament>,
     /// `(H0, H1)` at every point of the 1 mm scan of the X0 range, computed on
     /// first need.
     scan_grid: OnceLock<Vec<GridPoint>>,
@@ -63,17 +62,47 @@ pub struct SampleProblem<'a> {
 /// cannot be placed.
 type GridPoint = (f64, Option<(f64, f64)>);
 
+/// A ligament of this knee at this sample.
+#[derive(Debug, Clone, Copy)]
+struct IntactLigament {
+    index: usize,
+    law: LigamentLaw,
+    /// The femoral insertion rotated into T, and the tibial insertion.
+    femoral: Vec2,
+    tibial: Vec2,
+}
+
+impl IntactLigament {
+    /// The ligament's force on the tibia and its tension with the femur at
+    /// `origin`, `None` when it is slack.
+    #[inline(always)]
+    fn force(&self, origin: Vec2) -> Option<(Vec2, f64)> {
+        let span = self.femoral + origin - self.tibial;
+        let length = span.norm();
+        let tension = self.law.force(length);
+        (tension > 0.0).then(|| (tension / length * span, tension))
+    }
+}
+
 /// One trial X0 for this knee: everything but the hamstring activation. The
 /// tibia's moment residual is affine in the activation, `H = H0 + a_H H1`,
-/// because the hamstring lines of action depend on the pose only.
+/// because the hamstring lines of action depend on the pose only. Each
+/// ligament's force is worked out again at an equilibrium.
 struct Pose {
     base: PoseBase,
-    ligament_forces: [Vec2; 7],
-    ligament_tensions: [f64; 7],
     /// `F_knee − Σ ligaments`.
     rhs_passive: Vec2,
     /// `(H0, H1)`.
     residual_parts: (f64, f64),
+}
+
+/// The contact forces and tensions at a pose and activation (docs/model.md §5.2).
+#[derive(Clone, Copy)]
+struct Forces {
+    tf: f64,
+    tension: f64,
+    quadriceps: f64,
+    pf: f64,
 }
 
 impl Pose {
@@ -96,7 +125,12 @@ impl<'a> SampleProblem<'a> {
             .filter(|l| !cut.contains(*l))
             .map(|l| {
                 let lp = &p.ligaments[l.index()];
-                (l.index(), rot.apply(lp.femoral), lp.tibial)
+                IntactLigament {
+                    index: l.index(),
+                    law: geometry.model.laws[l.index()],
+                    femoral: rot.apply(lp.femoral),
+                    tibial: lp.tibial,
+                }
             })
             .collect();
         Self {
@@ -111,41 +145,47 @@ impl<'a> SampleProblem<'a> {
         &self.geometry.loads
     }
 
-    /// The ligaments' forces at a pose, their sum and the sum of their moments.
-    fn ligament_forces(&self, origin: Vec2) -> ([Vec2; 7], [f64; 7], Vec2, f64) {
-        let mut forces = [Vec2::zeros(); 7];
-        let mut tensions = [0.0; 7];
+    /// The ligaments' resultant on the tibia at a pose: their force and its
+    /// moment about P.
+    #[inline]
+    fn ligament_load(&self, origin: Vec2) -> (Vec2, f64) {
         let mut sum = Vec2::zeros();
         let mut moment = 0.0;
-        for &(index, femoral, tibial) in &self.ligaments {
-            let span = femoral + origin - tibial;
-            let length = span.norm();
-            let tension = self.geometry.model.laws[index].force(length);
-            if tension > 0.0 {
-                let force = tension / length * span;
-                forces[index] = force;
-                tensions[index] = tension;
+        for ligament in &self.ligaments {
+            if let Some((force, _)) = ligament.force(origin) {
                 sum += force;
-                moment += cross(tibial, force);
+                moment += cross(ligament.tibial, force);
             }
         }
-        (forces, tensions, sum, moment)
+        (sum, moment)
+    }
+
+    /// Each ligament's force on the tibia and tension at a pose (zero when slack
+    /// or cut).
+    fn ligament_forces(&self, origin: Vec2) -> ([Vec2; 7], [f64; 7]) {
+        let mut forces = [Vec2::zeros(); 7];
+        let mut tensions = [0.0; 7];
+        for ligament in &self.ligaments {
+            if let Some((force, tension)) = ligament.force(origin) {
+                forces[ligament.index] = force;
+                tensions[ligament.index] = tension;
+            }
+        }
+        (forces, tensions)
     }
 
     /// `(H0, H1)` of this knee at a pose base.
     fn residual_parts(&self, base: &PoseBase) -> (f64, f64) {
-        let (_, _, sum, moment) = self.ligament_forces(base.origin);
+        let (sum, moment) = self.ligament_load(base.origin);
         base.residual_parts(sum, moment)
     }
 
     fn pose(&self, x0: f64, inner: Inner<'_>) -> Option<Pose> {
         let base = self.geometry.pose_base(x0, inner)?;
-        let (ligament_forces, ligament_tensions, sum, moment) = self.ligament_forces(base.origin);
+        let (sum, moment) = self.ligament_load(base.origin);
         Some(Pose {
             residual_parts: base.residual_parts(sum, moment),
             base,
-            ligament_forces,
-            ligament_tensions,
             rhs_passive: self.geometry.loads.force - sum,
         })
     }
@@ -156,61 +196,78 @@ impl<'a> SampleProblem<'a> {
             .map_or(f64::NAN, |pose| pose.residual(activation))
     }
 
-    /// The full equilibrium at a root of `H`.
-    fn equilibrium(
-        &self,
-        x0: f64,
-        activation: f64,
-        inner: Inner<'_>,
-    ) -> Option<(Equilibrium, FeasibilityCheck)> {
-        Some(self.equilibrium_of(&self.pose(x0, inner)?, x0, activation))
-    }
-
-    /// The full equilibrium of a pose at a root of `H`.
-    fn equilibrium_of(
-        &self,
-        t: &Pose,
-        x0: f64,
-        activation: f64,
-    ) -> (Equilibrium, FeasibilityCheck) {
-        let p = &self.geometry.model.params;
+    /// The contact forces and tensions of a pose at an activation: the tibia's
+    /// force balance gives `N_TF` and `T`, the patella's `F_Q` and `N_PF`.
+    fn forces(&self, t: &Pose, activation: f64) -> Forces {
         let n = self.geometry.model.plateau.normal;
         let u = t.base.patella.tendon_dir;
         let rhs = t.rhs_passive - activation * t.base.hamstring_force_per_activation;
         // −N_TF n + T u = rhs.
         let (tf, tension) = decompose(rhs, -n, u);
-        let quadriceps = tension * t.base.patella.quadriceps_per_tension();
-        let pf = tension * t.base.patella.contact_per_tension();
+        Forces {
+            tf,
+            tension,
+            quadriceps: tension * t.base.patella.quadriceps_per_tension(),
+            pf: tension * t.base.patella.contact_per_tension(),
+        }
+    }
 
+    /// The feasibility conditions of docs/model.md §5.3 at a pose's forces.
+    fn check(&self, t: &Pose, f: Forces) -> FeasibilityCheck {
+        let p = &self.geometry.model.params;
+        let s = t.base.patella.s;
         let load_scale = 1.0 + self.geometry.loads.force.norm();
-        let check = FeasibilityCheck {
-            tf_pushes: tf >= 0.0,
-            tendon_pulls: tension > 0.0 && u.y > 0.0,
-            pf_pushes: pf >= 0.0,
-            quadriceps_pulls: quadriceps >= 0.0,
-            contact_on_face: (0.0..=p.patella_height).contains(&t.base.patella.s),
+        FeasibilityCheck {
+            tf_pushes: f.tf >= 0.0,
+            tendon_pulls: f.tension > 0.0 && t.base.patella.tendon_dir.y > 0.0,
+            pf_pushes: f.pf >= 0.0,
+            quadriceps_pulls: f.quadriceps >= 0.0,
+            contact_on_face: (0.0..=p.patella_height).contains(&s),
             margin: [
-                tf / load_scale,
-                tension / load_scale,
-                pf / load_scale,
-                quadriceps / load_scale,
-                t.base.patella.s / p.patella_height,
-                (p.patella_height - t.base.patella.s) / p.patella_height,
+                f.tf / load_scale,
+                f.tension / load_scale,
+                f.pf / load_scale,
+                f.quadriceps / load_scale,
+                s / p.patella_height,
+                (p.patella_height - s) / p.patella_height,
             ]
             .into_iter()
             .fold(f64::INFINITY, f64::min),
-        };
+        }
+    }
+
+    /// The feasibility of a pose at an activation.
+    fn feasibility(&self, t: &Pose, activation: f64) -> FeasibilityCheck {
+        self.check(t, self.forces(t, activation))
+    }
+
+    /// The full equilibrium of a pose at a root of `H`: the ligaments' and the
+    /// hamstrings' forces, and the contact point, are worked out again from the
+    /// femur origin here, as the trial poses do not keep them.
+    fn equilibrium_of(&self, t: &Pose, x0: f64, activation: f64) -> Equilibrium {
+        let p = &self.geometry.model.params;
+        let n = self.geometry.model.plateau.normal;
+        let u = t.base.patella.tendon_dir;
+        let Forces {
+            tf,
+            tension,
+            quadriceps,
+            pf,
+        } = self.forces(t, activation);
+        let (ligament_forces, ligament_tensions) = self.ligament_forces(t.base.origin);
+        let hamstrings = self.geometry.hamstrings(t.base.origin);
+        let contact = self.geometry.contact_point(t.base.origin);
 
         // The six equations, evaluated from the forces themselves.
         let tendon = tension * u;
         let tf_force = -tf * n;
-        let hamstring_forces = t.base.hamstring_unit_forces.map(|f| activation * f);
+        let hamstring_forces = hamstrings.unit_forces.map(|f| activation * f);
         let ext: Vec2 =
-            t.ligament_forces.iter().sum::<Vec2>() + hamstring_forces.iter().sum::<Vec2>();
+            ligament_forces.iter().sum::<Vec2>() + hamstring_forces.iter().sum::<Vec2>();
         let ext_moment: f64 = self
             .ligaments
             .iter()
-            .map(|&(i, _, tib)| cross(tib, t.ligament_forces[i]))
+            .map(|l| cross(l.tibial, ligament_forces[l.index]))
             .sum::<f64>()
             + p.hamstrings
                 .iter()
@@ -218,9 +275,8 @@ impl<'a> SampleProblem<'a> {
                 .map(|(h, f)| cross(h.insertion, f))
                 .sum::<f64>();
         let tibia_force = tf_force + tendon + ext - self.geometry.loads.force;
-        let tibia_moment =
-            cross(t.base.contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment
-                - self.geometry.loads.moment_p;
+        let tibia_moment = cross(contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment
+            - self.geometry.loads.moment_p;
         let pf_force = -pf * t.base.patella.face_normal;
         let quad_force = quadriceps * t.base.patella.quadriceps_dir;
         let patella_force = -tendon + pf_force + quad_force;
@@ -237,39 +293,33 @@ impl<'a> SampleProblem<'a> {
             patella_force.y / scale,
             patella_moment / moment_scale,
         ];
-        let equilibrium = Equilibrium {
+        Equilibrium {
             x0,
             y0: t.base.origin.y,
             att: p.x_ref - x0,
             hamstring_force: activation * self.geometry.model.hamstring_total_mif,
             hamstring_forces,
-            hamstring_paths: t.base.hamstring_paths,
+            hamstring_paths: hamstrings.paths,
             hamstring_line: t.base.hamstring_force_per_activation.normalize(),
             quadriceps_force: quadriceps,
             quadriceps_activation: quadriceps / self.geometry.model.quadriceps_total_mif,
             tendon_tension: tension,
             tf_contact_force: tf,
-            tf_contact_point: t.base.contact,
+            tf_contact_point: contact,
             pf_contact_force: pf,
             patella: t.base.patella,
-            ligament_forces: t.ligament_forces,
-            ligament_tensions: t.ligament_tensions,
+            ligament_forces,
+            ligament_tensions,
             residuals,
-        };
-        (equilibrium, check)
+        }
     }
 
-    /// Refines a bracket of `H` and evaluates the equilibrium there.
-    fn root_in(
-        &self,
-        bracket: Bracket,
-        activation: f64,
-        inner: Inner<'_>,
-    ) -> Option<(Equilibrium, FeasibilityCheck)> {
+    /// Refines a bracket of `H`: the root, with the pose there.
+    fn root_in(&self, bracket: Bracket, activation: f64, inner: Inner<'_>) -> Option<(Pose, f64)> {
         let x0 = brent(bracket, S_TOLERANCE, |x| {
             self.residual(x, activation, inner)
         })?;
-        self.equilibrium(x0, activation, inner)
+        Some((self.pose(x0, inner)?, x0))
     }
 
     /// Solves the sample at a hamstring activation (docs/model.md §5.4): from the
@@ -308,26 +358,25 @@ impl<'a> SampleProblem<'a> {
             .slopes
             .and_then(|slopes| self.newton_secant(x_start, slopes, activation, inner))
         {
-            Some((pose, x0, slopes)) => {
-                let (eq, check) = self.equilibrium_of(&pose, x0, activation);
-                Some((eq, check, Some(slopes)))
-            }
+            Some((pose, x0, slopes)) => Some((pose, x0, Some(slopes))),
             None => {
                 let h = |x| self.residual(x, activation, inner);
                 bracket_outward(x_start, h(x_start), lo, hi, OUTWARD_STEPS, h)
                     .and_then(|bracket| self.root_in(bracket, activation, inner))
-                    .map(|(eq, check)| (eq, check, None))
+                    .map(|(pose, x0)| (pose, x0, None))
             }
         };
         let mut nearest_failure = None;
-        if let Some((eq, check, slopes)) = nearest {
+        if let Some((pose, x0, slopes)) = nearest {
+            let check = self.feasibility(&pose, activation);
             if check.feasible() {
+                let eq = self.equilibrium_of(&pose, x0, activation);
                 return SampleSolution {
-                    slopes: slopes.or_else(|| self.slopes_at(eq.x0, inner)),
+                    slopes: slopes.or_else(|| self.slopes_at(x0, inner)),
                     ..self.solved(eq, activation)
                 };
             }
-            nearest_failure = Some((eq.x0, check));
+            nearest_failure = Some((x0, check));
         }
         let grid = self.scan_grid.get_or_init(|| {
             self.geometry
@@ -362,8 +411,7 @@ impl<'a> SampleProblem<'a> {
             if !a.is_finite() {
                 return None;
             }
-            let (_, check) = self.equilibrium_of(&pose, x, a);
-            Some((a, check.margin))
+            Some((a, self.feasibility(&pose, a).margin))
         };
         let x_from = from.x0;
         let (a_from, m_from) = on_branch(x_from)?;
@@ -508,7 +556,7 @@ impl<'a> SampleProblem<'a> {
             if let Some((a, h_a)) = previous
                 && brackets(h_a, h_b)
                 && !holds_known(a)
-                && let Some((eq, check)) = self.root_in(
+                && let Some((pose, x0)) = self.root_in(
                     Bracket {
                         a,
                         fa: h_a,
@@ -519,10 +567,11 @@ impl<'a> SampleProblem<'a> {
                     inner,
                 )
             {
-                let distance = (eq.x0 - x_ref).abs();
+                let check = self.feasibility(&pose, activation);
+                let distance = (x0 - x_ref).abs();
                 if check.feasible() {
                     if best.is_none_or(|b| distance < (b.x0 - x_ref).abs()) {
-                        best = Some(eq);
+                        best = Some(self.equilibrium_of(&pose, x0, activation));
                     }
                 } else if failure.is_none_or(|(d, _)| distance < d) {
                     failure = Some((distance, check));
