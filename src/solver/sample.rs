@@ -479,21 +479,22 @@ impl<'a> SampleProblem<'a> {
         inner: Inner<'_>,
     ) -> Option<(Pose, f64, (f64, f64))> {
         let (lo, hi) = self.geometry.model.x0_range();
+        // Of the last pose only its `(H0, H1)` is carried to the next step.
         let mut x_a = x_start;
-        let mut pose_a = self.pose(x_a, inner)?;
+        let mut parts_a = self.pose(x_a, inner)?.residual_parts;
         let mut slope = slopes.0 + activation * slopes.1;
         for _ in 0..SECANT_ITERATIONS {
             if !(slope.is_finite() && slope != 0.0) {
                 return None;
             }
-            let x_b = x_a - pose_a.residual(activation) / slope;
+            let x_b = x_a - (parts_a.0 + activation * parts_a.1) / slope;
             if x_b.is_nan() || x_b < lo || x_b > hi {
                 return None;
             }
             let pose_b = self.pose(x_b, inner)?;
             let dx = x_b - x_a;
             let (b0, b1) = pose_b.residual_parts;
-            let (a0, a1) = pose_a.residual_parts;
+            let (a0, a1) = parts_a;
             let measured = ((b0 - a0) / dx, (b1 - a1) / dx);
             // Settled when the last step, or the next one, is below the
             // tolerance.
@@ -510,7 +511,7 @@ impl<'a> SampleProblem<'a> {
                 return Some((pose_b, x_b, slopes));
             }
             slope = measured.0 + activation * measured.1;
-            (x_a, pose_a) = (x_b, pose_b);
+            (x_a, parts_a) = (x_b, pose_b.residual_parts);
         }
         None
     }
