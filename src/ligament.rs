@@ -114,6 +114,21 @@ impl LigamentLaw {
         k_linear / (4.0 * linear_strain * zero_load_length)
     }
 
+    /// A squared length below which the law certainly gives no tension: its
+    /// square root, correctly rounded, is below `L0` (the margin of 1e-9 dwarfs
+    /// the few ulps of rounding in `L0²`), so a solver may skip the square root
+    /// of a ligament that slack and get what the law gives, exactly. Zero, which
+    /// no squared length is below, for an `L0` too small for `L0²` to be a
+    /// normal number.
+    pub fn slack_below_squared(&self) -> f64 {
+        let l0 = self.zero_load_length;
+        if l0 >= 1e-100 {
+            l0 * l0 * (1.0 - 1e-9)
+        } else {
+            0.0
+        }
+    }
+
     /// Tension (N) at length `length` (mm).
     #[inline]
     pub fn force(&self, length: f64) -> f64 {
@@ -188,6 +203,24 @@ mod tests {
         assert_relative_eq!(l.jump_at_threshold(), 0.0, epsilon = 1e-9);
         // And continuous at zero strain.
         assert!(l.force(30.0 + 1e-9) < 1e-12);
+    }
+
+    #[test]
+    fn slack_below_the_squared_threshold() {
+        for l0 in [1e-3, 0.7, 30.0, 31.4159, 1e6] {
+            let l = LigamentLaw {
+                zero_load_length: l0,
+                ..law()
+            };
+            let t = l.slack_below_squared();
+            assert_eq!(l.force(t.next_down().sqrt()), 0.0);
+            assert_relative_eq!(t, l0 * l0, max_relative = 1e-8);
+        }
+        let tiny = LigamentLaw {
+            zero_load_length: 1e-200,
+            ..law()
+        };
+        assert_eq!(tiny.slack_below_squared(), 0.0);
     }
 
     #[test]

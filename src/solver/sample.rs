@@ -70,15 +70,23 @@ struct IntactLigament {
     /// The femoral insertion rotated into T, and the tibial insertion.
     femoral: Vec2,
     tibial: Vec2,
+    /// [`LigamentLaw::slack_below_squared`].
+    slack_below_squared: f64,
 }
 
 impl IntactLigament {
     /// The ligament's force on the tibia and its tension with the femur at
-    /// `origin`, `None` when it is slack.
+    /// `origin`, `None` when it is slack. A ligament certainly slack by its
+    /// squared length is not measured: the law would give it no tension.
     #[inline(always)]
     fn force(&self, origin: Vec2) -> Option<(Vec2, f64)> {
         let span = self.femoral + origin - self.tibial;
-        let length = span.norm();
+        // `span.norm()` is exactly this square root.
+        let length_squared = span.norm_squared();
+        if length_squared < self.slack_below_squared {
+            return None;
+        }
+        let length = length_squared.sqrt();
         let tension = self.law.force(length);
         (tension > 0.0).then(|| (tension / length * span, tension))
     }
@@ -125,11 +133,13 @@ impl<'a> SampleProblem<'a> {
             .filter(|l| !cut.contains(*l))
             .map(|l| {
                 let lp = &p.ligaments[l.index()];
+                let law = geometry.model.laws[l.index()];
                 IntactLigament {
                     index: l.index(),
-                    law: geometry.model.laws[l.index()],
+                    law,
                     femoral: rot.apply(lp.femoral),
                     tibial: lp.tibial,
+                    slack_below_squared: law.slack_below_squared(),
                 }
             })
             .collect();
