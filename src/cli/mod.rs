@@ -57,7 +57,7 @@ pub fn say(line: &str) {
 pub struct ScenarioArg {
     /// Scenario: a TOML file, or a built-in scenario's name (`kneesim
     /// scenarios` lists them); default: the built-in published study.
-    #[arg(long = "scenario", value_name = "FILE|NAME")]
+    #[arg(id = "scenario", long = "scenario", value_name = "FILE|NAME")]
     pub name: Option<String>,
 }
 
