@@ -9,18 +9,12 @@ use std::sync::Arc;
 
 use super::pose::SampleGeometry;
 use super::sample::SampleProblem;
-use super::solution::{SampleSolution, Status, WarmStart};
+use super::solution::{SampleSolution, WarmStart};
 
 /// The solutions of every sample of one cycle for one knee and activation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CycleSolution {
     pub samples: Vec<SampleSolution>,
-}
-
-impl CycleSolution {
-    pub fn count(&self, status: Status) -> usize {
-        self.samples.iter().filter(|s| s.status == status).count()
-    }
 }
 
 /// Warm starts along a cycle: each sample starts where the last two solved

@@ -14,5 +14,5 @@ pub use cycle::{
 pub use pose::SampleGeometry;
 pub use sample::SampleProblem;
 pub use solution::{
-    Equilibrium, FeasibilityCheck, Infeasibility, SampleSolution, Status, WarmStart,
+    Equilibrium, FeasibilityCheck, Infeasibility, SampleSolution, Status, WarmStart, count_status,
 };

@@ -18,6 +18,11 @@ pub enum Status {
     Unreachable,
 }
 
+/// How many of `samples` have `status`.
+pub fn count_status(samples: &[SampleSolution], status: Status) -> usize {
+    samples.iter().filter(|s| s.status == status).count()
+}
+
 impl Status {
     pub fn name(self) -> &'static str {
         match self {

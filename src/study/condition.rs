@@ -2,7 +2,7 @@
 //! rule) and their results (docs/model.md §6).
 
 use crate::ligament::LigamentSet;
-use crate::solver::{SampleSolution, Status};
+use crate::solver::{SampleSolution, Status, count_status};
 
 /// How the hamstring activation of a condition is chosen at each sample.
 #[derive(Debug, Clone, PartialEq)]
@@ -59,7 +59,7 @@ pub struct ConditionResult {
 
 impl ConditionResult {
     pub fn count(&self, status: Status) -> usize {
-        self.samples.iter().filter(|s| s.status == status).count()
+        count_status(&self.samples, status)
     }
 }
 
