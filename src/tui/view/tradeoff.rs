@@ -36,7 +36,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let title = if long.chars().count() + 6 <= area.width as usize {
         long
     } else {
-        format!("trade-off of {name}: x = compensation % (← → t)")
+        format!("trade-off of {name}, 0–100 % (← → t)")
     };
     let block = pane(title, app.focus == crate::tui::app::Focus::Plot, theme);
     let inner = block.inner(area);
