@@ -103,6 +103,15 @@ pub fn format_number(v: f64) -> String {
     format!("{v:?}")
 }
 
+/// `v` rounded to `digits` significant digits (at least 1), through its
+/// decimal form: what undoes the last-bit noise of `start + k · step`, or
+/// shortens a suggested value, without touching a number a person would type.
+/// Never returns `-0.0`.
+pub fn round_significant(v: f64, digits: usize) -> f64 {
+    let t: f64 = format!("{v:.*e}", digits.max(1) - 1).parse().unwrap_or(v);
+    if t == 0.0 { 0.0 } else { t }
+}
+
 /// The samples as JSON: `{"samples": [{COLUMN: number|null, …, "status": …}]}`.
 pub fn to_json(samples: &[SampleSolution]) -> Value {
     let cols = present(samples);
@@ -118,4 +127,17 @@ pub fn to_json(samples: &[SampleSolution]) -> Value {
         })
         .collect();
     serde_json::json!({ "samples": rows })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rounds_to_significant_digits() {
+        assert_eq!(round_significant(0.1 + 0.2, 12), 0.3);
+        assert_eq!(round_significant(1234.5678, 6), 1234.57);
+        assert_eq!(round_significant(-0.0, 3).to_bits(), 0.0f64.to_bits());
+        assert_eq!(round_significant(7.4, 0), 7.0);
+    }
 }

@@ -164,7 +164,7 @@ pub fn write_csv(out: impl std::io::Write, summaries: &[ConditionSummary]) -> st
 }
 
 /// A change in whole percent with its sign; one that rounds to zero is `+0%`.
-fn signed_percent(c: f64) -> String {
+pub fn signed_percent(c: f64) -> String {
     let rounded = c.round();
     if rounded == 0.0 {
         "+0%".to_string()

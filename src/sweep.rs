@@ -80,7 +80,7 @@ impl Axis {
         // Each value from the start and its index, so that steps do not drift;
         // written with the fewest digits that say it (0.30000000000000004 is 0.3).
         let values = (0..=intervals as usize)
-            .map(|k| tidy(start + k as f64 * step))
+            .map(|k| crate::report::round_significant(start + k as f64 * step, 12))
             .collect();
         Ok(Self {
             argument: argument.to_string(),
@@ -115,12 +115,6 @@ impl Axis {
             number(step, "STEP")?,
         )
     }
-}
-
-/// `v` rounded to 12 significant digits, which undoes the last-bit error of
-/// `start + k · step` without touching any value a person would type.
-fn tidy(v: f64) -> f64 {
-    format!("{v:.11e}").parse().unwrap_or(v)
 }
 
 /// A grid point: one value per axis, and the scenario with them written in.

@@ -108,16 +108,11 @@ impl Plausible {
                 format!(
                     "is it in {unit}? the key is in {}, so write {}",
                     self.unit,
-                    crate::report::format_number(round_sig(scaled))
+                    crate::report::format_number(crate::report::round_significant(scaled, 6))
                 )
             })
         })
     }
-}
-
-/// `v` to 6 significant digits, for a suggested value.
-fn round_sig(v: f64) -> f64 {
-    format!("{v:.5e}").parse().unwrap_or(v)
 }
 
 /// Reads an input file: its name for messages and its text; an error names

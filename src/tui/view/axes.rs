@@ -76,8 +76,7 @@ fn nice_step(raw: f64) -> f64 {
 
 /// `v` without the last-bit noise of a multiple of a step.
 fn tidy(v: f64) -> f64 {
-    let t: f64 = format!("{v:.10e}").parse().unwrap_or(v);
-    if t == 0.0 { 0.0 } else { t }
+    crate::report::round_significant(v, 11)
 }
 
 #[cfg(test)]

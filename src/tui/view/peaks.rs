@@ -9,8 +9,8 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 use super::frame::pane;
-use super::readout::signed_percent;
 use crate::outputs;
+use crate::summary::signed_percent;
 use crate::summary::{BASELINE, Peak};
 use crate::tui::app::{App, Focus};
 use crate::tui::theme::Theme;

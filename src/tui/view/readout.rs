@@ -10,6 +10,7 @@ use ratatui::widgets::Paragraph;
 use super::frame::pane;
 use crate::outputs::{self, Output, present};
 use crate::solver::{SampleSolution, Status};
+use crate::summary::signed_percent;
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
 
@@ -111,16 +112,6 @@ pub fn beyond_strength(o: &Output, v: f64, theme: &Theme) -> (String, ratatui::s
         (format!("{}*", o.format(v)), theme.warning())
     } else {
         (o.format(v), theme.text())
-    }
-}
-
-/// A change in whole percent with its sign; one that rounds to zero is `+0%`.
-pub fn signed_percent(c: f64) -> String {
-    let rounded = c.round();
-    if rounded == 0.0 {
-        "+0%".to_string()
-    } else {
-        format!("{rounded:+.0}%")
     }
 }
 
