@@ -16,7 +16,7 @@ mod worker;
 use std::io;
 use std::path::Path;
 use std::sync::mpsc::{RecvTimeoutError, channel};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -57,10 +57,6 @@ pub fn buffer_text(buffer: &Buffer) -> String {
     out
 }
 
-/// How often the screen is drawn again while something is changing on its
-/// own (a solve under way).
-const REFRESH: Duration = Duration::from_millis(100);
-
 /// How the interface was left.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Left {
@@ -77,19 +73,17 @@ pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<Left> {
         let _input = Input::start(tx);
         let mut next_tick = Instant::now() + app.play_interval();
         loop {
+            let size = terminal.size()?;
+            fit(&mut app, size.width, size.height, theme);
             terminal.draw(|frame| view::draw(frame, &app, theme))?;
-            fit(
-                &mut app,
-                terminal.size()?.width,
-                terminal.size()?.height,
-                theme,
-            );
-            let wait = if app.playing {
-                next_tick.saturating_duration_since(Instant::now())
+            // Nothing on screen changes by itself but playback: otherwise the
+            // next frame waits for a key, a resize or finished work.
+            let event = if app.playing {
+                events.recv_timeout(next_tick.saturating_duration_since(Instant::now()))
             } else {
-                REFRESH
+                events.recv().map_err(|_| RecvTimeoutError::Disconnected)
             };
-            match events.recv_timeout(wait) {
+            match event {
                 Ok(Event::Key(key)) => {
                     if let Some(action) = action_for(key) {
                         apply(&mut app, action, Some(out_dir));
@@ -122,7 +116,8 @@ pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<Left> {
     })
 }
 
-/// Tells the model how far its panels can scroll at a terminal's size.
+/// Tells the model how far its panels can scroll at a terminal's size (before
+/// each frame, so that the frame drawn and the limits agree).
 pub fn fit(app: &mut App, width: u16, height: u16, theme: Theme) {
     let (help, peaks) = view::scroll_limits(app, width, height, &theme);
     app.set_scroll_limits(help, peaks, view::is_large(width, height));

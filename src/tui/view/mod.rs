@@ -118,7 +118,7 @@ pub fn is_large(width: u16, height: u16) -> bool {
 }
 
 /// How far the help and the peaks can scroll in a frame of `width ×
-/// height`: the runtime tells the model after each frame.
+/// height`: the runtime tells the model before each frame.
 pub fn scroll_limits(app: &App, width: u16, height: u16, theme: &Theme) -> (u16, usize) {
     let area = Rect::new(0, 0, width, height);
     let help = help::max_scroll(area, theme);
