@@ -20,38 +20,41 @@ impl Builtin {
     }
 }
 
+/// A built-in scenario named `NAME`, from `scenarios/NAME.toml`: its file and
+/// text follow from the name.
+macro_rules! builtin {
+    ($name:literal, $summary:literal) => {
+        Builtin {
+            name: $name,
+            file: concat!("scenarios/", $name, ".toml"),
+            summary: $summary,
+            text: include_str!(concat!("../../scenarios/", $name, ".toml")),
+        }
+    };
+}
+
 /// Every built-in scenario; the first is the default.
 pub const BUILTINS: &[Builtin] = &[
-    Builtin {
-        name: "paper",
-        file: "scenarios/paper.toml",
-        summary: "the published study: the substitute knee calibrated to the published healthy knee",
-        text: include_str!("../../scenarios/paper.toml"),
-    },
-    Builtin {
-        name: "substitute",
-        file: "scenarios/substitute.toml",
-        summary: "the uncalibrated substitute knee (MRI-based lenhart2015 geometry), published stiffnesses",
-        text: include_str!("../../scenarios/substitute.toml"),
-    },
-    Builtin {
-        name: "paper-gastrocnemius",
-        file: "scenarios/paper-gastrocnemius.toml",
-        summary: "beyond the published model: the knee with a gastrocnemius, calibrated to the published healthy knee",
-        text: include_str!("../../scenarios/paper-gastrocnemius.toml"),
-    },
-    Builtin {
-        name: "physiological",
-        file: "scenarios/physiological.toml",
-        summary: "that knee with the hamstring activation walking needs, to compare with loads measured in vivo",
-        text: include_str!("../../scenarios/physiological.toml"),
-    },
-    Builtin {
-        name: "substitute-gastrocnemius",
-        file: "scenarios/substitute-gastrocnemius.toml",
-        summary: "the substitute knee with a gastrocnemius (beyond the published model)",
-        text: include_str!("../../scenarios/substitute-gastrocnemius.toml"),
-    },
+    builtin!(
+        "paper",
+        "the published study: the substitute knee calibrated to the published healthy knee"
+    ),
+    builtin!(
+        "substitute",
+        "the uncalibrated substitute knee (MRI-based lenhart2015 geometry), published stiffnesses"
+    ),
+    builtin!(
+        "paper-gastrocnemius",
+        "beyond the published model: the knee with a gastrocnemius, calibrated to the published healthy knee"
+    ),
+    builtin!(
+        "physiological",
+        "that knee with the hamstring activation walking needs, to compare with loads measured in vivo"
+    ),
+    builtin!(
+        "substitute-gastrocnemius",
+        "the substitute knee with a gastrocnemius (beyond the published model)"
+    ),
 ];
 
 /// The built-in scenario named `name`.
