@@ -138,14 +138,17 @@ fn every_bad_scenario_is_reported_with_file_line_and_field() {
 fn a_closed_pipe_ends_quietly() {
     use std::process::Stdio;
     for command in ["solve", "study"] {
+        let spawn = || {
+            Command::new(env!("CARGO_BIN_EXE_kneesim"))
+                .arg(command)
+                .current_dir(env!("CARGO_MANIFEST_DIR"))
+                .stdout(Stdio::piped())
+                .stderr(Stdio::piped())
+                .spawn()
+                .unwrap()
+        };
         // Standard output closed before anything is written.
-        let mut child = Command::new(env!("CARGO_BIN_EXE_kneesim"))
-            .arg(command)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
+        let mut child = spawn();
         drop(child.stdout.take());
         let out = child.wait_with_output().unwrap();
         let err = stderr(&out);
@@ -155,13 +158,7 @@ fn a_closed_pipe_ends_quietly() {
             "{err}"
         );
         // Both closed.
-        let mut child = Command::new(env!("CARGO_BIN_EXE_kneesim"))
-            .arg(command)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
+        let mut child = spawn();
         drop(child.stdout.take());
         drop(child.stderr.take());
         assert!(
