@@ -47,6 +47,8 @@ pub struct GaitCycle {
     pub file: String,
     /// The 1-based line of the file's header.
     pub header_line: usize,
+    /// The SHA-256 of the file's text (for the provenance of results).
+    pub sha256: String,
 }
 
 /// The columns a gait file must have, with what each is.
@@ -256,6 +258,7 @@ impl GaitCycle {
             toe_off_pct,
             file: file.to_string(),
             header_line,
+            sha256: crate::provenance::sha256_hex(text.as_bytes()),
         })
     }
 

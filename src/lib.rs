@@ -25,6 +25,7 @@ pub mod ligament;
 pub mod loads;
 pub mod outputs;
 pub mod params;
+pub mod provenance;
 pub mod report;
 pub mod robustness;
 pub mod scenario;

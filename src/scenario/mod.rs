@@ -179,6 +179,11 @@ impl Scenario {
         })
     }
 
+    /// The SHA-256 of the scenario's text, as loaded (for provenance).
+    pub fn sha256(&self) -> String {
+        crate::provenance::sha256_hex(self.text.as_bytes())
+    }
+
     /// The scenario's file, parsed for editing (see [`ScenarioDocument`]).
     pub fn document(&self) -> ScenarioDocument {
         ScenarioDocument::parse(&self.source, &self.text)
