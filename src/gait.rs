@@ -258,7 +258,7 @@ impl GaitCycle {
             toe_off_pct,
             file: file.to_string(),
             header_line,
-            sha256: crate::provenance::sha256_hex(text.as_bytes()),
+            sha256: crate::fingerprint::sha256_hex(text.as_bytes()),
         })
     }
 

@@ -19,10 +19,13 @@
 pub mod activation;
 pub mod calibrate;
 pub mod error;
+pub mod fingerprint;
 pub mod gait;
 pub mod geometry;
 pub mod ligament;
 pub mod loads;
+#[cfg(feature = "tui")]
+pub mod output;
 pub mod outputs;
 pub mod params;
 pub mod provenance;

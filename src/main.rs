@@ -46,6 +46,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    cli::signals::file_size_limit_is_an_error();
     let args = Cli::parse();
     let outcome = match args.command {
         None => cli::interactive::run(&args.interface),

@@ -40,10 +40,44 @@ pub enum SweepError {
     },
     #[error("a sweep needs at least one --vary PATH=START:STOP:STEP")]
     NoAxis,
+    #[error(
+        "the grid has {points} points ({sizes}), more than the {max} allowed (a study each, all held in memory); give --max-points {points} to run it anyway"
+    )]
+    TooLarge {
+        points: String,
+        sizes: String,
+        max: usize,
+    },
 }
 
 /// The most points a range may have: a guard against a step typed too small.
 pub const MAX_POINTS: usize = 100_000;
+
+/// The most points a whole grid may have unless asked for more: a study
+/// each (a few milliseconds), and every point's scenario held in memory
+/// (about 100 kB each), so 10 000 points are a minute's work and a gigabyte.
+pub const MAX_GRID_POINTS: usize = 10_000;
+
+/// The number of points of the grid of `axes`, or an error where it is more
+/// than `max`.
+pub fn grid_size(axes: &[Axis], max: usize) -> Result<usize, SweepError> {
+    let sizes: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
+    let total = sizes
+        .iter()
+        .try_fold(1usize, |n, &s| n.checked_mul(s).filter(|&t| t <= max));
+    total.ok_or_else(|| {
+        let product: f64 = sizes.iter().map(|&s| s as f64).product();
+        SweepError::TooLarge {
+            points: format!("{product:.0}"),
+            sizes: sizes
+                .iter()
+                .map(usize::to_string)
+                .collect::<Vec<_>>()
+                .join(" × "),
+            max,
+        }
+    })
+}
 
 impl Axis {
     /// The values `START, START + STEP, …` up to `STOP` (included where it
@@ -128,9 +162,19 @@ pub struct Point {
 /// written into `scenario`'s text and loaded: any path or value the scenario
 /// refuses is an error before any study is run.
 pub fn points(scenario: &Scenario, axes: &[Axis]) -> Result<Vec<Point>, SweepError> {
+    points_within(scenario, axes, MAX_GRID_POINTS)
+}
+
+/// As [`points`], for a grid of at most `max` points.
+pub fn points_within(
+    scenario: &Scenario,
+    axes: &[Axis],
+    max: usize,
+) -> Result<Vec<Point>, SweepError> {
     if axes.is_empty() {
         return Err(SweepError::NoAxis);
     }
+    grid_size(axes, max)?;
     let base = scenario.document();
     for (k, axis) in axes.iter().enumerate() {
         base.clone()
@@ -260,6 +304,28 @@ mod tests {
                 "{bad}"
             );
         }
+    }
+
+    #[test]
+    fn a_grid_too_large_is_refused_before_it_is_built() {
+        let s = Scenario::embedded();
+        let big = [
+            Axis::parse("plateau.slope-deg=0:9.999:0.001").unwrap(),
+            Axis::parse("condyle.tilt-deg=-5:4.999:0.001").unwrap(),
+        ];
+        assert_eq!(grid_size(&big[..1], MAX_GRID_POINTS).unwrap(), 10_000);
+        let e = points(&s, &big).unwrap_err();
+        assert!(matches!(e, SweepError::TooLarge { .. }), "{e}");
+        let text = e.to_string();
+        assert!(text.contains("100000000 points (10000 × 10000)"), "{text}");
+        assert!(text.contains("--max-points 100000000"), "{text}");
+        // The product of many axes does not overflow.
+        let many = vec![Axis::parse("x=0:99999:1").unwrap(); 6];
+        assert!(matches!(
+            grid_size(&many, usize::MAX),
+            Err(SweepError::TooLarge { .. })
+        ));
+        assert_eq!(grid_size(&big, 100_000_000).unwrap(), 100_000_000);
     }
 
     #[test]

@@ -139,6 +139,14 @@ fn with_every_bound_collapsed_every_knee_is_the_scenario_itself() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// A JSON report's text without its `provenance` object.
+fn without_provenance(json: &[u8]) -> String {
+    let mut value: serde_json::Value = serde_json::from_slice(json).unwrap();
+    assert!(value["provenance"]["kneesim"].is_string());
+    value.as_object_mut().unwrap().remove("provenance");
+    serde_json::to_string_pretty(&value).unwrap()
+}
+
 #[test]
 fn merged_shards_are_the_unsharded_run_byte_for_byte() {
     let dir = scratch("shards");
@@ -159,7 +167,12 @@ fn merged_shards_are_the_unsharded_run_byte_for_byte() {
         let merged = ok(&[&["robustness", "merge"][..], &files].concat());
         assert_eq!(merged, whole_table, "{count} shards, table");
         let merged = ok(&[&["robustness", "merge", "--format", "json"][..], &files].concat());
-        assert_eq!(merged, whole_json, "{count} shards, JSON");
+        // The same report; only its provenance (the command, the files read) differs.
+        assert_eq!(
+            without_provenance(&merged),
+            without_provenance(&whole_json),
+            "{count} shards, JSON"
+        );
         if count == 3 {
             // A shard missing, or given twice, is refused by name.
             let out = kneesim(&["robustness", "merge", files[0], files[1]]);

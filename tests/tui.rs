@@ -532,7 +532,9 @@ fn export_and_save_write_new_files_that_load_back() {
     keys(&mut a, "<Right><Right><Right><Right><Right>");
     a.select_control(Control::Ligament(Ligament::Mcl));
     keys(&mut a, "<Right>");
-    let edited = a.study.clone();
+    let mut edited = a.study.clone();
+    // The saved file names the edited condition for what it now is.
+    edited.conditions[2].name = "comp75".into();
     for action in [Action::Save, Action::Save, Action::Export] {
         apply(&mut a, action, Some(&dir));
         assert!(
@@ -552,8 +554,13 @@ fn export_and_save_write_new_files_that_load_back() {
         "the saved scenario loads back to the edited study"
     );
     let csv = std::fs::read_to_string(dir.join("kneesim-results.csv")).unwrap();
-    assert_eq!(csv.lines().count(), 1 + 4 * 70);
-    assert!(csv.starts_with("condition,pct,"));
+    let rows: Vec<&str> = csv.lines().filter(|l| !l.starts_with('#')).collect();
+    assert_eq!(rows.len(), 1 + 4 * 70);
+    assert!(rows[0].starts_with("condition,pct,"));
+    assert!(
+        csv.starts_with("# kneesim "),
+        "the export starts with its provenance"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

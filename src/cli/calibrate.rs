@@ -9,7 +9,11 @@ use kneesim::calibrate::{
 };
 
 use super::progress::while_working;
-use super::{Outcome, ScenarioArg, emit, open_scenario, say, summary_line};
+use kneesim::output::Destination;
+
+use super::{
+    Failure, Outcome, ScenarioArg, emit, open_scenario, say, scenario_files, summary_line,
+};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -58,8 +62,10 @@ pub fn run(args: &Args) -> Outcome {
         iterations: args.iterations,
     };
     let (scenario, _) = open_scenario(&args.scenario)?;
+    let mut inputs = scenario_files(&args.scenario, &scenario);
+    inputs.push(args.targets.clone());
     let scenario = provenance.apply_sets(scenario)?;
-    let targets = TargetSet::load(&args.targets).map_err(|e| e.to_string())?;
+    let targets = TargetSet::load(&args.targets)?;
     let out = match &args.out {
         Some(path) => path.clone(),
         None => default_output(
@@ -67,14 +73,10 @@ pub fn run(args: &Args) -> Outcome {
             &scenario.name,
         ),
     };
-    if out.exists() && !args.force {
-        return Err(format!(
-            "{}: exists; give --force to replace it, or --out another file",
-            out.display()
-        )
-        .into());
-    }
-    let calibration = Calibration::new(scenario, targets).map_err(|e| e.to_string())?;
+    // Before the fit: the output can be written, and replaces no input.
+    let destination = Destination::new(&out, args.force);
+    destination.check(&inputs)?;
+    let calibration = Calibration::new(scenario, targets)?;
     let options = SearchOptions {
         starts: provenance.starts,
         iterations: args.iterations,
@@ -83,7 +85,9 @@ pub fn run(args: &Args) -> Outcome {
     };
     let start = calibration
         .evaluate(&calibration.initial_values())
-        .ok_or("the scenario's own values are rejected: see the warnings")?;
+        .ok_or_else(|| {
+            Failure::input("the scenario's own values are rejected: see the warnings")
+        })?;
     say(&format!(
         "calibrating {} free parameters of {} to {} targets of {} ({} starts, seed {})",
         calibration.parameters.len(),
@@ -113,14 +117,16 @@ pub fn run(args: &Args) -> Outcome {
     let elapsed = began.elapsed().as_secs_f64();
 
     let fitted = calibration.rounded(&result.best);
-    let evaluation = calibration.evaluate(&fitted).ok_or(
-        "the fitted values are rejected by the scenario (a bound outside its valid range?)",
-    )?;
-    let doc =
-        provenance.fitted_scenario(&calibration, &evaluation, start.cost, result.evaluations)?;
+    let evaluation = calibration.evaluate(&fitted).ok_or_else(|| {
+        Failure::input(
+            "the fitted values are rejected by the scenario (a bound outside its valid range?)",
+        )
+    })?;
+    let doc = provenance
+        .fitted_scenario(&calibration, &evaluation, start.cost, result.evaluations)
+        .map_err(Failure::work)?;
     // The fitted file first: a reader that stops early loses no work.
-    std::fs::write(&out, doc.to_string())
-        .map_err(|e| format!("{}: cannot write: {e}", out.display()))?;
+    emit(Some(&destination), |w| write!(w, "{doc}"))?;
     emit(None, |w| {
         writeln!(
             w,

@@ -9,6 +9,7 @@ pub mod progress;
 pub mod render;
 pub mod robustness;
 pub mod scenarios;
+pub mod signals;
 pub mod solve;
 pub mod study;
 pub mod sweep;
@@ -16,10 +17,26 @@ pub mod sweep;
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
+use kneesim::output::{Destination, OutputError};
+use kneesim::provenance::{Edit, Provenance};
 use kneesim::scenario::Scenario;
 use kneesim::solver::Status;
 use kneesim::study::{ConditionResult, StudyResult};
 use kneesim::tui::theme::{Palette, Theme};
+
+/// The exit statuses, as the README's *Files and safety* lists them.
+pub mod status {
+    /// The work failed: a file could not be written, a computation could not
+    /// be done.
+    pub const WORK_FAILED: u8 = 1;
+    /// The command line or an input file is wrong (clap's own usage errors
+    /// exit with 2 too).
+    pub const BAD_INPUT: u8 = 2;
+    /// The interface was asked for without a terminal to draw in.
+    pub const NO_TERMINAL: u8 = 3;
+    /// Ended by signal N: 128 + N (SIGHUP 129, SIGINT 130, SIGTERM 143).
+    pub const SIGNAL_BASE: u8 = 128;
+}
 
 /// Why a command stopped: what to tell the user, and the exit status.
 #[derive(Debug)]
@@ -36,11 +53,59 @@ impl Failure {
             status,
         }
     }
+
+    /// The command line or an input is wrong.
+    pub fn input(message: impl Into<String>) -> Self {
+        Self::with_status(status::BAD_INPUT, message)
+    }
+
+    /// The work itself failed.
+    pub fn work(message: impl Into<String>) -> Self {
+        Self::with_status(status::WORK_FAILED, message)
+    }
 }
 
-impl<T: Into<String>> From<T> for Failure {
-    fn from(message: T) -> Self {
-        Self::with_status(1, message)
+/// A message of the command's own is about what it was given.
+impl From<String> for Failure {
+    fn from(message: String) -> Self {
+        Self::input(message)
+    }
+}
+
+impl From<&str> for Failure {
+    fn from(message: &str) -> Self {
+        Self::input(message)
+    }
+}
+
+/// Errors in input files, each a located message.
+macro_rules! input_errors {
+    ($($error:ty),* $(,)?) => {
+        $(impl From<$error> for Failure {
+            fn from(e: $error) -> Self {
+                Self::input(e.to_string())
+            }
+        })*
+    };
+}
+
+input_errors!(
+    kneesim::error::InputError,
+    kneesim::scenario::ScenarioError,
+    kneesim::scenario::EditError,
+    kneesim::sweep::SweepError,
+    kneesim::robustness::RobustnessError,
+    kneesim::robustness::shard::MergeError,
+    kneesim::calibrate::CalibrationError,
+);
+
+impl From<OutputError> for Failure {
+    fn from(e: OutputError) -> Self {
+        if e.is_usage() {
+            Self::input(e.to_string())
+        } else {
+            Self::work(e.to_string())
+        }
     }
 }
 
@@ -67,7 +132,7 @@ pub struct ScenarioArg {
 pub fn open_scenario(arg: &ScenarioArg) -> Result<(Scenario, Option<PathBuf>), Failure> {
     let arg = arg.name.as_deref();
     let scenario = match arg {
-        Some(a) => Scenario::open(a).map_err(|e| e.to_string())?,
+        Some(a) => Scenario::open(a)?,
         None => Scenario::embedded(),
     };
     for w in &scenario.warnings {
@@ -80,31 +145,152 @@ pub fn open_scenario(arg: &ScenarioArg) -> Result<(Scenario, Option<PathBuf>), F
     Ok((scenario, dir))
 }
 
-/// Writes to the file, or to standard output; a reader that stops early
-/// (`| head`) ends the output quietly.
+/// The files a scenario was read from: its own file and its gait file, where
+/// they are files (not built in).
+pub fn scenario_files(arg: &ScenarioArg, scenario: &Scenario) -> Vec<PathBuf> {
+    let Some(path) = arg.name.as_deref().map(Path::new).filter(|p| p.is_file()) else {
+        return Vec::new();
+    };
+    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let gait = dir.join(&scenario.gait_path);
+    let mut files = vec![path.to_path_buf()];
+    if gait.is_file() {
+        files.push(gait);
+    }
+    files
+}
+
+/// `--set PATH=VALUE`: values of the scenario changed for this run, each
+/// recorded in the result's provenance.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct SetArgs {
+    /// Change a value of the scenario for this run, such as
+    /// `conditions[3].activation.compensate.fraction=0.7` (repeatable; each
+    /// change is recorded in the results' provenance).
+    #[arg(long = "set", value_name = "PATH=VALUE")]
+    pub set: Vec<String>,
+}
+
+impl SetArgs {
+    /// The scenario with the changes made, and each change as made.
+    pub fn apply(&self, scenario: Scenario) -> Result<(Scenario, Vec<Edit>), Failure> {
+        if self.set.is_empty() {
+            return Ok((scenario, Vec::new()));
+        }
+        let mut doc = scenario.document();
+        let mut edits = Vec::new();
+        for change in &self.set {
+            let (path, value) = change
+                .split_once('=')
+                .ok_or_else(|| Failure::input(format!("--set {change:?}: expected PATH=VALUE")))?;
+            let path = path.trim();
+            let old = doc.value_text(path)?;
+            doc.set_value(path, value)?;
+            edits.push(Edit {
+                path: path.to_string(),
+                old,
+                new: doc.value_text(path)?,
+            });
+        }
+        let edited = scenario.reparse(&doc.to_string()).map_err(|e| {
+            Failure::input(format!("{e}\n(after --set {})", self.set.join(" --set ")))
+        })?;
+        Ok((edited, edits))
+    }
+}
+
+/// What a command that computes results opens: the scenario of `--scenario`
+/// with the `--set` changes made, the provenance of results computed from
+/// it, and the files it was read from (which no output may replace).
+pub fn open_for_results(
+    scenario: &ScenarioArg,
+    set: &SetArgs,
+) -> Result<(Scenario, Provenance, Vec<PathBuf>), Failure> {
+    let (loaded, _) = open_scenario(scenario)?;
+    let files = scenario_files(scenario, &loaded);
+    let mut provenance = Provenance::of(&loaded, &command_line(), Vec::new());
+    let (edited, edits) = set.apply(loaded)?;
+    provenance.edits = edits;
+    Ok((edited, provenance, files))
+}
+
+/// This process's command line, for provenance.
+pub fn command_line() -> String {
+    let words = std::iter::once("kneesim".to_string()).chain(std::env::args().skip(1));
+    kneesim::provenance::command_line(words)
+}
+
+/// `--out`, `--force` and `--provenance`, as every command that writes
+/// results takes them.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct OutArgs {
+    /// Write to this file instead of standard output (atomically: all of
+    /// it, or the previous file unchanged). Never one of the run's inputs.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Replace the --out file if it exists.
+    #[arg(long, requires = "out")]
+    pub force: bool,
+    /// Start text and CSV on standard output with the `#` provenance lines
+    /// too (a file always has them; JSON always has its `provenance`).
+    #[arg(long)]
+    pub provenance: bool,
+}
+
+impl OutArgs {
+    pub fn destination(&self) -> Option<Destination> {
+        self.out.as_ref().map(|p| Destination::new(p, self.force))
+    }
+
+    /// Before any work: the output is none of `inputs`, is not an existing
+    /// file unless --force, and its folder takes a file.
+    pub fn check(&self, inputs: &[PathBuf]) -> Outcome {
+        match self.destination() {
+            Some(d) => Ok(d.check(inputs)?),
+            None => Ok(()),
+        }
+    }
+
+    /// Writes text or CSV, after the provenance lines where it goes to a
+    /// file or they were asked for.
+    pub fn text(
+        &self,
+        provenance: &Provenance,
+        write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+    ) -> Outcome {
+        let lines = (self.out.is_some() || self.provenance).then(|| provenance.comment_lines());
+        emit(self.destination().as_ref(), |w| {
+            for line in lines.iter().flatten() {
+                writeln!(w, "{line}")?;
+            }
+            write(w)
+        })
+    }
+
+    /// Writes a JSON result with its `provenance` object first.
+    pub fn json(&self, provenance: &Provenance, value: serde_json::Value) -> Outcome {
+        let value = provenance.into_json_result(value);
+        emit(self.destination().as_ref(), |w| write_json(w, &value))
+    }
+}
+
+/// Writes to the file (atomically, signals held off until it is in place),
+/// or to standard output; a reader that stops early (`| head`) ends the
+/// output quietly.
 pub fn emit(
-    out: Option<&Path>,
+    out: Option<&Destination>,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Outcome {
-    let result = match out {
-        Some(path) => std::fs::File::create(path).and_then(|f| {
-            let mut w = std::io::BufWriter::new(f);
-            write(&mut w)?;
-            w.flush()
-        }),
+    match out {
+        Some(dest) => Ok(signals::held_off(|| dest.write(write))?),
         None => {
             let mut w = std::io::stdout().lock();
-            write(&mut w).and_then(|()| w.flush())
+            match write(&mut w).and_then(|()| w.flush()) {
+                Ok(()) => Ok(()),
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+                Err(e) => Err(Failure::work(format!("cannot write the results: {e}"))),
+            }
         }
-    };
-    match result {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(match out {
-            Some(path) => format!("{}: cannot write: {e}", path.display()),
-            None => format!("cannot write the results: {e}"),
-        }
-        .into()),
     }
 }
 

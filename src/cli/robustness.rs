@@ -5,12 +5,19 @@ use std::path::PathBuf;
 use std::sync::atomic::AtomicUsize;
 
 use clap::{Subcommand, ValueEnum};
+use kneesim::provenance::{self, Provenance, Source};
 use kneesim::robustness::{
     self, ClaimSet, DEFAULT_SAMPLES, KneeRecord, Plan, Robustness, Shard, shard,
 };
 
 use super::progress::counting;
-use super::{Outcome, ScenarioArg, emit, open_scenario, write_json};
+use super::{Failure, OutArgs, Outcome, ScenarioArg, SetArgs, command_line, open_for_results};
+
+/// The most knees one run (or one shard) studies unless asked for more: each
+/// knee is a study (a few milliseconds) and its record is kept in memory
+/// for the report (under a kilobyte), so 100 000 knees are some minutes'
+/// work on two cores.
+pub const MAX_KNEES: u64 = 100_000;
 
 #[derive(clap::Args)]
 #[command(args_conflicts_with_subcommands = true)]
@@ -19,6 +26,8 @@ pub struct Args {
     pub command: Option<Command>,
     #[command(flatten)]
     pub scenario: ScenarioArg,
+    #[command(flatten)]
+    pub set: SetArgs,
     /// How many knees to sample (a Latin hypercube in the bounds).
     #[arg(long, value_name = "N", default_value_t = DEFAULT_SAMPLES as u64, value_parser = clap::value_parser!(u64).range(1..=100_000_000))]
     pub samples: u64,
@@ -32,9 +41,12 @@ pub struct Args {
     /// Report format.
     #[arg(long, value_enum, default_value_t = Format::Table, conflicts_with = "shard")]
     pub format: Format,
-    /// Write to this file instead of standard output.
-    #[arg(long, value_name = "FILE")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub out: OutArgs,
+    /// The most knees this run studies (with --shard, this shard's share of
+    /// --samples): each is a study, and its record is kept for the report.
+    #[arg(long, value_name = "N", default_value_t = MAX_KNEES, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_knees: u64,
     /// Run only the K-th of N disjoint slices of the sampled knees (K from 1)
     /// and write its raw per-knee results (JSON lines) for `kneesim
     /// robustness merge`.
@@ -57,9 +69,8 @@ pub struct MergeArgs {
     /// Report format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
-    /// Write to this file instead of standard output.
-    #[arg(long, value_name = "FILE")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub out: OutArgs,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -73,49 +84,102 @@ pub fn run(args: &Args) -> Outcome {
     if let Some(Command::Merge(merge)) = &args.command {
         return run_merge(merge);
     }
-    let (scenario, _) = open_scenario(&args.scenario)?;
-    let claims = match &args.claims {
-        Some(path) => ClaimSet::load(path).map_err(|e| e.to_string())?,
-        None => ClaimSet::paper(),
+    let (scenario, provenance, mut inputs) = open_for_results(&args.scenario, &args.set)?;
+    let (claims, provenance) = match &args.claims {
+        Some(path) => {
+            inputs.push(path.clone());
+            let text = read(path, "the claims")?;
+            let claims = ClaimSet::load(path)?;
+            (
+                claims,
+                provenance.with_input("claims", &path.display().to_string(), &text),
+            )
+        }
+        None => {
+            let claims = ClaimSet::paper();
+            let source = claims.file.clone();
+            let text = robustness::claims::PAPER_TEXT.as_bytes();
+            (claims, provenance.with_input("claims", &source, text))
+        }
     };
-    let study = Robustness::new(scenario, claims, args.samples as usize, args.seed)
-        .map_err(|e| match (&args.claims, e) {
-            (None, robustness::RobustnessError::Input(e)) => format!(
-                "{e}\n(the built-in claims are the published study's: give --claims FILE for a scenario with other conditions)"
-            ),
-            (_, e) => e.to_string(),
-        })?;
+    args.out.check(&inputs)?;
     let shard = args.shard.unwrap_or(Shard::WHOLE);
-    let knees = shard.knees(study.plan().samples);
+    let knees = shard.knees(args.samples as usize);
+    if knees.len() as u64 > args.max_knees {
+        return Err(Failure::input(format!(
+            "{} knees to study in this run, more than the {} allowed (a study each, every record kept in memory); give --max-knees {}, or split the run with --shard K/N",
+            knees.len(),
+            args.max_knees,
+            knees.len()
+        )));
+    }
+    let study = Robustness::new(scenario, claims, args.samples as usize, args.seed).map_err(
+        |e| match (&args.claims, e) {
+            (None, robustness::RobustnessError::Input(e)) => Failure::input(format!(
+                "{e}\n(the built-in claims are the published study's: give --claims FILE for a scenario with other conditions)"
+            )),
+            (_, e) => Failure::from(e),
+        },
+    )?;
     let done = AtomicUsize::new(0);
     let records = counting("knees", knees.len(), &done, || study.run(knees, &done));
     match args.shard {
-        Some(shard) => emit(args.out.as_deref(), |w| {
+        Some(shard) => super::emit(args.out.destination().as_ref(), |w| {
             shard::write(w, shard, study.plan(), &records)
         }),
-        None => report(study.plan(), &records, args.format, args.out.as_ref()),
+        None => report(study.plan(), &records, args.format, &args.out, &provenance),
     }
 }
 
-fn run_merge(args: &MergeArgs) -> Outcome {
-    let shards = args
-        .files
-        .iter()
-        .map(|path| {
-            let file = path.display().to_string();
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| format!("{file}: cannot read the shard: {e}"))?;
-            shard::read(&file, &text).map_err(|e| e.to_string())
-        })
-        .collect::<Result<Vec<_>, String>>()?;
-    let (plan, records) = shard::merge(shards).map_err(|e| e.to_string())?;
-    report(&plan, &records, args.format, args.out.as_ref())
+/// A file's bytes, for its fingerprint.
+fn read(path: &PathBuf, what: &str) -> Result<Vec<u8>, Failure> {
+    std::fs::read(path)
+        .map_err(|e| Failure::input(format!("{}: cannot read {what}: {e}", path.display())))
 }
 
-fn report(plan: &Plan, records: &[KneeRecord], format: Format, out: Option<&PathBuf>) -> Outcome {
+fn run_merge(args: &MergeArgs) -> Outcome {
+    args.out.check(&args.files)?;
+    let mut texts = Vec::new();
+    let mut shards = Vec::new();
+    for path in &args.files {
+        let file = path.display().to_string();
+        let bytes = read(path, "the shard")?;
+        let text = String::from_utf8(bytes)
+            .map_err(|_| Failure::input(format!("{file}: not a shard (not UTF-8 text)")))?;
+        shards.push(shard::read(&file, &text)?);
+        texts.push((file, text));
+    }
+    let (plan, records) = shard::merge(shards)?;
+    let mut provenance = Provenance {
+        kneesim: provenance::version(),
+        command: command_line(),
+        scenario_name: plan.scenario.clone(),
+        scenario: Source {
+            source: plan.source.clone(),
+            sha256: plan.scenario_sha256.clone(),
+        },
+        gait: None,
+        edits: Vec::new(),
+        inputs: Vec::new(),
+    };
+    for (file, text) in &texts {
+        provenance = provenance.with_input("shard", file, text.as_bytes());
+    }
+    report(&plan, &records, args.format, &args.out, &provenance)
+}
+
+fn report(
+    plan: &Plan,
+    records: &[KneeRecord],
+    format: Format,
+    out: &OutArgs,
+    provenance: &Provenance,
+) -> Outcome {
     let analysis = robustness::analyse(plan, records);
-    emit(out.map(PathBuf::as_path), |w| match format {
-        Format::Table => write!(w, "{}", robustness::report::table(&analysis)),
-        Format::Json => write_json(w, &robustness::report::to_json(&analysis)),
-    })
+    match format {
+        Format::Table => out.text(provenance, |w| {
+            write!(w, "{}", robustness::report::table(&analysis))
+        }),
+        Format::Json => out.json(provenance, robustness::report::to_json(&analysis)),
+    }
 }

@@ -1,19 +1,20 @@
 //! `kneesim solve`: one condition over the gait cycle, every sample's outputs.
 
-use std::path::PathBuf;
-
 use clap::ValueEnum;
 use kneesim::report;
 use kneesim::study::{ActivationRule, Condition};
 
 use super::{
-    Outcome, ScenarioArg, emit, open_scenario, print_warnings, say, summary_line, write_json,
+    Failure, OutArgs, Outcome, ScenarioArg, SetArgs, open_for_results, print_warnings, say,
+    summary_line,
 };
 
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
     pub scenario: ScenarioArg,
+    #[command(flatten)]
+    pub set: SetArgs,
     /// Which of the scenario's conditions to solve.
     #[arg(long, value_name = "NAME", default_value = "healthy")]
     pub condition: String,
@@ -24,9 +25,8 @@ pub struct Args {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Csv)]
     pub format: Format,
-    /// Write to this file instead of standard output.
-    #[arg(long, value_name = "FILE")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub out: OutArgs,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -49,10 +49,11 @@ fn parse_activation(s: &str) -> Result<f64, String> {
 }
 
 pub fn run(args: &Args) -> Outcome {
-    let (scenario, _) = open_scenario(&args.scenario)?;
+    let (scenario, provenance, inputs) = open_for_results(&args.scenario, &args.set)?;
+    args.out.check(&inputs)?;
     let index = scenario
         .condition_index(&args.condition)
-        .map_err(|e| format!("{}: {e}", scenario.source))?;
+        .map_err(|e| Failure::input(format!("{}: {e}", scenario.source)))?;
     let condition = &scenario.conditions[index];
     let study = match args.activation {
         // The condition's knee at a constant activation: no references needed.
@@ -65,10 +66,12 @@ pub fn run(args: &Args) -> Outcome {
     let result = study
         .condition(&condition.name)
         .expect("the condition was run");
-    emit(args.out.as_deref(), |w| match args.format {
-        Format::Csv => report::write_csv(w, &result.samples),
-        Format::Json => write_json(w, &report::to_json(&result.samples)),
-    })?;
+    match args.format {
+        Format::Csv => args
+            .out
+            .text(&provenance, |w| report::write_csv(w, &result.samples)),
+        Format::Json => args.out.json(&provenance, report::to_json(&result.samples)),
+    }?;
     print_warnings(&study);
     say(&summary_line(&scenario, result));
     Ok(())

@@ -1,24 +1,23 @@
 //! `kneesim study`: every condition of the study, the peaks of every output.
 
-use std::path::PathBuf;
-
 use clap::ValueEnum;
 use kneesim::summary;
 
 use super::{
-    Outcome, ScenarioArg, emit, open_scenario, print_warnings, say, summary_line, write_json,
+    OutArgs, Outcome, ScenarioArg, SetArgs, open_for_results, print_warnings, say, summary_line,
 };
 
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
     pub scenario: ScenarioArg,
+    #[command(flatten)]
+    pub set: SetArgs,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
-    /// Write to this file instead of standard output.
-    #[arg(long, value_name = "FILE")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub out: OutArgs,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -30,18 +29,21 @@ pub enum Format {
 }
 
 pub fn run(args: &Args) -> Outcome {
-    let (scenario, _) = open_scenario(&args.scenario)?;
+    let (scenario, provenance, inputs) = open_for_results(&args.scenario, &args.set)?;
+    args.out.check(&inputs)?;
     let study = scenario.run_study();
     let summaries = summary::summarise(&study);
-    emit(args.out.as_deref(), |w| match args.format {
-        Format::Table => {
+    match args.format {
+        Format::Table => args.out.text(&provenance, |w| {
             writeln!(w, "kneesim study: {} ({})", scenario.name, scenario.source)?;
             writeln!(w)?;
             write!(w, "{}", summary::table(&summaries))
-        }
-        Format::Csv => summary::write_csv(w, &summaries),
-        Format::Json => write_json(w, &summary::to_json(&summaries)),
-    })?;
+        }),
+        Format::Csv => args
+            .out
+            .text(&provenance, |w| summary::write_csv(w, &summaries)),
+        Format::Json => args.out.json(&provenance, summary::to_json(&summaries)),
+    }?;
     print_warnings(&study);
     for c in &study.conditions {
         say(&summary_line(&scenario, c));

@@ -1,31 +1,35 @@
 //! `kneesim sweep`: the study at every point of a grid of scenario numbers.
 
-use std::path::PathBuf;
 use std::sync::atomic::AtomicUsize;
 
 use clap::ValueEnum;
 use kneesim::summary;
-use kneesim::sweep::{self, Axis, table::SweepRow};
+use kneesim::sweep::{self, Axis, MAX_GRID_POINTS, table::SweepRow};
 
 use super::progress::counting;
-use super::{Outcome, ScenarioArg, emit, open_scenario, write_json};
+use super::{OutArgs, Outcome, ScenarioArg, SetArgs, open_for_results};
 
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
     pub scenario: ScenarioArg,
+    #[command(flatten)]
+    pub set: SetArgs,
     /// A number of the scenario by its dotted path and the values it takes,
     /// such as `plateau.slope-deg=4:12:1` or
     /// `conditions[2].activation.compensate.fraction=0:1:0.1` (STOP is
     /// included where it falls on the grid); repeat for a grid of several.
     #[arg(long = "vary", value_name = "PATH=START:STOP:STEP", required = true)]
     pub vary: Vec<String>,
+    /// The most grid points to run (the product of the axes' sizes): each
+    /// is a study, and every point's scenario is held in memory.
+    #[arg(long, value_name = "N", default_value_t = MAX_GRID_POINTS as u64, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_points: u64,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
-    /// Write to this file instead of standard output.
-    #[arg(long, value_name = "FILE")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub out: OutArgs,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -38,14 +42,15 @@ pub enum Format {
 }
 
 pub fn run(args: &Args) -> Outcome {
-    let (scenario, _) = open_scenario(&args.scenario)?;
+    let (scenario, provenance, inputs) = open_for_results(&args.scenario, &args.set)?;
+    args.out.check(&inputs)?;
     let axes: Vec<Axis> = args
         .vary
         .iter()
         .map(|a| Axis::parse(a))
-        .collect::<Result<_, _>>()
-        .map_err(|e| e.to_string())?;
-    let points = sweep::points(&scenario, &axes).map_err(|e| e.to_string())?;
+        .collect::<Result<_, _>>()?;
+    let max = usize::try_from(args.max_points).unwrap_or(usize::MAX);
+    let points = sweep::points_within(&scenario, &axes, max)?;
     let done = AtomicUsize::new(0);
     let rows: Vec<SweepRow> = counting("studies", points.len(), &done, || {
         sweep::run(&points, &done, |point, study| SweepRow {
@@ -53,8 +58,8 @@ pub fn run(args: &Args) -> Outcome {
             conditions: summary::summarise(&study),
         })
     });
-    emit(args.out.as_deref(), |w| match args.format {
-        Format::Table => {
+    match args.format {
+        Format::Table => args.out.text(&provenance, |w| {
             writeln!(
                 w,
                 "kneesim sweep: {} ({}), {} points\n",
@@ -63,8 +68,12 @@ pub fn run(args: &Args) -> Outcome {
                 rows.len()
             )?;
             write!(w, "{}", sweep::table::table(&axes, &rows))
-        }
-        Format::Csv => sweep::table::write_csv(w, &axes, &rows),
-        Format::Json => write_json(w, &sweep::table::to_json(&axes, &rows)),
-    })
+        }),
+        Format::Csv => args
+            .out
+            .text(&provenance, |w| sweep::table::write_csv(w, &axes, &rows)),
+        Format::Json => args
+            .out
+            .json(&provenance, sweep::table::to_json(&axes, &rows)),
+    }
 }

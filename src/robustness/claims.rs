@@ -18,7 +18,7 @@ use crate::summary::{in_window, peak};
 
 /// The published study's conclusions, built into the binary.
 pub const PAPER_FILE: &str = "scenarios/claims/paper.toml";
-const PAPER_TEXT: &str = include_str!("../../scenarios/claims/paper.toml");
+pub const PAPER_TEXT: &str = include_str!("../../scenarios/claims/paper.toml");
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]

@@ -10,7 +10,7 @@ use rayon::prelude::*;
 
 use super::claims::ClaimSet;
 use super::record::{KneeRecord, KneeResult, KneeStudy, Plan};
-use super::sampling::latin_hypercube;
+use super::sampling::LatinHypercube;
 use crate::error::InputError;
 use crate::scenario::{Scenario, ScenarioDocument};
 
@@ -37,7 +37,8 @@ pub struct Robustness {
     base: Scenario,
     document: ScenarioDocument,
     claims: ClaimSet,
-    points: Vec<Vec<f64>>,
+    /// The sampled knees, each drawn when it is studied.
+    knees: LatinHypercube,
 }
 
 impl Robustness {
@@ -59,7 +60,7 @@ impl Robustness {
         }
         claims.check(&scenario)?;
         let bounds: Vec<(f64, f64)> = parameters.iter().map(|p| (p.min, p.max)).collect();
-        let points = latin_hypercube(&bounds, samples, seed);
+        let knees = LatinHypercube::new(&bounds, samples, seed);
         let mut document = scenario.document();
         let reference = KneeStudy::of(&scenario.run_study(), &claims, &mut document);
         Ok(Self {
@@ -67,7 +68,7 @@ impl Robustness {
             base: scenario,
             document,
             claims,
-            points,
+            knees,
         })
     }
 
@@ -77,7 +78,7 @@ impl Robustness {
 
     /// The `knee`-th knee's study.
     pub fn knee(&self, knee: usize) -> KneeRecord {
-        let values = self.points[knee].clone();
+        let values = self.knees.point(knee);
         let mut doc = self.document.clone();
         for (p, &v) in self.plan.parameters.iter().zip(&values) {
             doc.set_number(&p.path, v, None)

@@ -177,6 +177,13 @@ impl ScenarioDocument {
         }
     }
 
+    /// The value at `path` as TOML text (`1.0`, `true`, `"healthy"`, `[7.0, 60.0]`).
+    pub fn value_text(&mut self, path: &str) -> Result<String, EditError> {
+        let mut value = self.value_mut(path, false)?.clone();
+        value.decor_mut().clear();
+        Ok(value.to_string())
+    }
+
     /// Replaces the number at `path`, keeping the comments around it, or, with
     /// `comment`, replacing the comment that follows it on its line.
     pub fn set_number(

@@ -181,7 +181,7 @@ impl Scenario {
 
     /// The SHA-256 of the scenario's text, as loaded (for provenance).
     pub fn sha256(&self) -> String {
-        crate::provenance::sha256_hex(self.text.as_bytes())
+        crate::fingerprint::sha256_hex(self.text.as_bytes())
     }
 
     /// The scenario's file, parsed for editing (see [`ScenarioDocument`]).

@@ -1,39 +1,18 @@
 //! What the interface writes: every condition's per-sample results (`e`) and
-//! the edited scenario (`s`), each under a name no existing file has.
+//! the edited scenario (`s`), each under a name no existing file has, each
+//! written atomically, each saying what it came from: the results start with
+//! `#` provenance lines (the scenario, its SHA-256, every edit), and a
+//! condition whose own values were edited is renamed for what it now is, so
+//! a 70 % compensation is not called `comp100` in either file.
 
 use std::io;
 use std::path::{Path, PathBuf};
 
 use super::app::{App, Control};
 use crate::ligament::LigamentSet;
-
-/// A path in `dir` named `stem.ext`, or `stem-2.ext`, … if that exists:
-/// nothing is overwritten.
-fn fresh_path(dir: &Path, stem: &str, ext: &str) -> PathBuf {
-    let first = dir.join(format!("{stem}.{ext}"));
-    if !first.exists() {
-        return first;
-    }
-    (2..)
-        .map(|n| dir.join(format!("{stem}-{n}.{ext}")))
-        .find(|p| !p.exists())
-        .expect("some numbered name is free")
-}
-
-/// Every condition's per-sample results, one CSV with a `condition` column.
-pub fn export(app: &App, dir: &Path) -> io::Result<PathBuf> {
-    let path = fresh_path(dir, "kneesim-results", "csv");
-    let groups: Vec<(&str, &[crate::solver::SampleSolution])> = app
-        .study
-        .conditions
-        .iter()
-        .map(|c| (c.name.as_str(), c.samples.as_slice()))
-        .collect();
-    let mut out = Vec::new();
-    crate::report::write_conditions_csv(&mut out, &groups)?;
-    std::fs::write(&path, out)?;
-    Ok(path)
-}
+use crate::output::{Destination, fresh_path};
+use crate::provenance::{Edit, Provenance};
+use crate::study::ActivationRule;
 
 /// The dotted paths of every number the controls can edit.
 fn editable_paths(app: &App) -> Vec<String> {
@@ -50,30 +29,173 @@ fn editable_paths(app: &App) -> Vec<String> {
     paths
 }
 
+/// Every value edited away from the scenario's text, in the order of the
+/// controls: numbers, then the ligaments cut in every condition.
+pub fn edits(app: &App) -> Vec<Edit> {
+    let mut doc = app.document();
+    let mut before = app.original().document();
+    let mut edits: Vec<Edit> = editable_paths(app)
+        .into_iter()
+        .filter_map(|p| {
+            let (was, now) = (before.number(&p).ok()?, doc.number(&p).ok()?);
+            (was != now).then(|| Edit {
+                path: p,
+                old: was.to_string(),
+                new: now.to_string(),
+            })
+        })
+        .collect();
+    if app.extra_cuts != LigamentSet::EMPTY {
+        for (i, (was, now)) in app
+            .original()
+            .conditions
+            .iter()
+            .zip(&app.scenario.conditions)
+            .enumerate()
+        {
+            let keys = |cut: LigamentSet| cut.iter().map(|l| l.key()).collect::<Vec<_>>();
+            if was.cut != now.cut {
+                edits.push(Edit {
+                    path: format!("conditions[{i}].knee.cut"),
+                    old: format!("{:?}", keys(was.cut)),
+                    new: format!("{:?}", keys(now.cut)),
+                });
+            }
+        }
+    }
+    edits
+}
+
+/// Each condition's name as the files call it: its own, or, where its own
+/// compensation was edited, one that says so — `comp100` compensating 70 %
+/// becomes `comp70`, and any other edited condition `NAME-edited`.
+pub fn condition_names(app: &App) -> Vec<String> {
+    let original = &app.original().conditions;
+    let mut names: Vec<String> = Vec::new();
+    for (was, now) in original.iter().zip(&app.scenario.conditions) {
+        let name = match (&was.rule, &now.rule) {
+            (ActivationRule::Compensate(a), ActivationRule::Compensate(b)) if a != b => renamed(
+                &was.name,
+                a.fraction,
+                b.fraction,
+                a.window_pct == b.window_pct,
+            ),
+            _ => was.name.clone(),
+        };
+        let taken = |n: &str| names.iter().any(|m| m == n) || original.iter().any(|c| c.name == n);
+        names.push(if name != was.name && taken(&name) {
+            format!("{}-edited", was.name)
+        } else {
+            name
+        });
+    }
+    names
+}
+
+/// A compensated condition's name after an edit: where only the fraction
+/// changed and the name ends in its old percentage, the new one; else
+/// `NAME-edited`.
+fn renamed(name: &str, old: f64, new: f64, same_window: bool) -> String {
+    let percent = |f: f64| {
+        let p = f * 100.0;
+        ((p - p.round()).abs() < 1e-9).then(|| format!("{}", p.round() as i64))
+    };
+    if same_window
+        && let (Some(was), Some(now)) = (percent(old), percent(new))
+        && let Some(stem) = name.strip_suffix(&was)
+        && !stem.is_empty()
+    {
+        return format!("{stem}{now}");
+    }
+    format!("{name}-edited")
+}
+
+/// The provenance of what the interface writes.
+fn provenance(app: &App) -> Provenance {
+    let command = std::iter::once("kneesim".to_string()).chain(std::env::args().skip(1));
+    Provenance::of(
+        app.original(),
+        &format!(
+            "{} (the interface)",
+            crate::provenance::command_line(command)
+        ),
+        edits(app),
+    )
+}
+
+fn written(e: crate::output::OutputError) -> io::Error {
+    io::Error::other(e.to_string())
+}
+
+/// Every condition's per-sample results, one CSV with a `condition` column,
+/// after `#` lines of provenance.
+pub fn export(app: &App, dir: &Path) -> io::Result<PathBuf> {
+    let path = fresh_path(dir, "kneesim-results", "csv");
+    let names = condition_names(app);
+    let groups: Vec<(&str, &[crate::solver::SampleSolution])> = app
+        .study
+        .conditions
+        .iter()
+        .zip(&names)
+        .map(|(c, name)| (name.as_str(), c.samples.as_slice()))
+        .collect();
+    let lines = provenance(app).comment_lines();
+    Destination::new(&path, false)
+        .write(|w| {
+            for line in &lines {
+                writeln!(w, "{line}")?;
+            }
+            crate::report::write_conditions_csv(w, &groups)
+        })
+        .map_err(written)?;
+    Ok(path)
+}
+
 /// The edited scenario, written so that kneesim loads it back unchanged;
-/// every edited value is commented with what it was, and a header says so.
+/// every edited value is commented with what it was, an edited condition is
+/// renamed for what it now is, and a header says so.
 pub fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
     let path = fresh_path(dir, "kneesim-edited", "toml");
     let mut doc = app.document();
-    let mut before = app.original().document();
-    let mut edited = 0;
-    for p in editable_paths(app) {
-        if let (Ok(was), Ok(now)) = (before.number(&p), doc.number(&p))
-            && was != now
-        {
-            doc.set_comment(&p, &format!("edited in kneesim (was {was})"))
+    let edits = edits(app);
+    for e in edits.iter().filter(|e| !e.path.ends_with(".knee.cut")) {
+        doc.set_comment(&e.path, &format!("edited in kneesim (was {})", e.old))
+            .map_err(io::Error::other)?;
+    }
+    let mut renames = Vec::new();
+    for (i, (c, name)) in app
+        .original()
+        .conditions
+        .iter()
+        .zip(condition_names(app))
+        .enumerate()
+    {
+        if c.name != name {
+            let at = format!("conditions[{i}].name");
+            doc.set_string(&at, &name).map_err(io::Error::other)?;
+            doc.set_comment(&at, &format!("edited in kneesim (was {})", c.name))
                 .map_err(io::Error::other)?;
-            edited += 1;
+            renames.push(format!("{} is now {name}", c.name));
         }
     }
     let cuts: Vec<&str> = app.extra_cuts.iter().map(|l| l.key()).collect();
+    let numbers = edits
+        .iter()
+        .filter(|e| !e.path.ends_with(".knee.cut"))
+        .count();
     let mut header = vec![format!(
-        "Saved by kneesim's interface from {}: {edited} value(s) commented `edited in kneesim`{}.",
+        "Saved by kneesim's interface from {} (sha256 {}): {numbers} value(s) commented `edited in kneesim`{}{}.",
         app.original().source,
+        app.original().sha256(),
         if cuts.is_empty() {
             String::new()
         } else {
-            format!(", and {} cut in every condition", cuts.join(", "))
+            format!(", {} cut in every condition", cuts.join(", "))
+        },
+        if renames.is_empty() {
+            String::new()
+        } else {
+            format!(", renamed for their edits: {}", renames.join(", "))
         }
     )];
     header.push(String::new());
@@ -83,6 +205,24 @@ pub fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
             doc.set_knee_cut(i, c.cut).map_err(io::Error::other)?;
         }
     }
-    std::fs::write(&path, doc.to_string())?;
+    let text = doc.to_string();
+    Destination::new(&path, false)
+        .write(|w| w.write_all(text.as_bytes()))
+        .map_err(written)?;
     Ok(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::renamed;
+
+    #[test]
+    fn an_edited_compensation_is_named_for_what_it_is() {
+        assert_eq!(renamed("comp100", 1.0, 0.7, true), "comp70");
+        assert_eq!(renamed("comp50", 0.5, 0.25, true), "comp25");
+        assert_eq!(renamed("comp100", 1.0, 0.705, true), "comp100-edited");
+        assert_eq!(renamed("comp100", 1.0, 1.0, false), "comp100-edited");
+        assert_eq!(renamed("partial", 0.5, 0.7, true), "partial-edited");
+        assert_eq!(renamed("100", 1.0, 0.7, true), "100-edited");
+    }
 }

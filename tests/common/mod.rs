@@ -31,8 +31,11 @@ impl Table {
         Self::parse(&text)
     }
 
+    /// A CSV's rows; `#` lines (a file's provenance) are not rows.
     pub fn parse(text: &str) -> Self {
-        let mut reader = csv::Reader::from_reader(text.as_bytes());
+        let mut reader = csv::ReaderBuilder::new()
+            .comment(Some(b'#'))
+            .from_reader(text.as_bytes());
         let headers = reader.headers().unwrap().clone();
         let rows = reader
             .records()

@@ -1,0 +1,293 @@
+//! Writing files safely, for the front ends (the command line and the
+//! interface): an output is never one of the run's inputs, an existing file
+//! is replaced only when asked, and every write is atomic — the text goes to a
+//! temporary file in the same folder, which is renamed into place only when
+//! complete, so a failed or interrupted write leaves the previous file intact
+//! and no partial one.
+
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+
+/// Why an output cannot be written.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum OutputError {
+    #[error(
+        "{output}: this is the input {input} (the same file); write the output to another file"
+    )]
+    IsInput { output: String, input: String },
+    #[error("{0}: exists; give --force to replace it, or write to another file")]
+    Exists(String),
+    #[error("{path}: cannot write here: {source}")]
+    NotWritable { path: String, source: io::Error },
+    #[error("{path}: cannot write: {source} (the previous file, if any, is unchanged)")]
+    Write { path: String, source: io::Error },
+}
+
+impl OutputError {
+    /// Whether the fault is in what was asked (an output on an input, an
+    /// existing file) rather than in the writing.
+    pub fn is_usage(&self) -> bool {
+        matches!(self, Self::IsInput { .. } | Self::Exists(_))
+    }
+}
+
+/// Where a result goes: a file, and whether an existing one may be replaced.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Destination {
+    pub path: PathBuf,
+    pub replace: bool,
+}
+
+impl Destination {
+    pub fn new(path: impl Into<PathBuf>, replace: bool) -> Self {
+        Self {
+            path: path.into(),
+            replace,
+        }
+    }
+
+    fn shown(&self) -> String {
+        self.path.display().to_string()
+    }
+
+    /// The folder the file goes in (`.` for a bare name).
+    fn folder(&self) -> PathBuf {
+        match self.path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        }
+    }
+
+    /// Whether the path names something other than a regular file that
+    /// exists (a terminal, a pipe, `/dev/null`): written in place, as there is
+    /// no file to replace.
+    fn is_special(&self) -> bool {
+        std::fs::metadata(&self.path).is_ok_and(|m| !m.is_file())
+    }
+
+    /// Checks, before any work: the output is none of `inputs` (compared as
+    /// files, not as spellings: a link or another path to an input is that
+    /// input), it does not exist unless it may be replaced, and its folder
+    /// takes a new file.
+    pub fn check(&self, inputs: &[PathBuf]) -> Result<(), OutputError> {
+        for input in inputs {
+            if same_file::is_same_file(&self.path, input).unwrap_or(false) {
+                return Err(OutputError::IsInput {
+                    output: self.shown(),
+                    input: input.display().to_string(),
+                });
+            }
+        }
+        if self.is_special() {
+            return Ok(());
+        }
+        if self.path.exists() && !self.replace {
+            return Err(OutputError::Exists(self.shown()));
+        }
+        // A file made and removed in the folder proves it takes one.
+        tempfile::Builder::new()
+            .prefix(".kneesim-")
+            .suffix(".tmp")
+            .tempfile_in(self.folder())
+            .map(drop)
+            .map_err(|source| OutputError::NotWritable {
+                path: self.shown(),
+                source,
+            })
+    }
+
+    /// Writes the file atomically: all of `write`'s text, or nothing changed.
+    /// Without `replace`, a file that appeared meanwhile is not replaced.
+    pub fn write(
+        &self,
+        write: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+    ) -> Result<(), OutputError> {
+        let failed = |source| OutputError::Write {
+            path: self.shown(),
+            source,
+        };
+        if self.is_special() {
+            let mut file = std::fs::OpenOptions::new()
+                .write(true)
+                .open(&self.path)
+                .map_err(failed)?;
+            return write(&mut file).map_err(failed);
+        }
+        let mut builder = tempfile::Builder::new();
+        builder.prefix(".kneesim-").suffix(".tmp");
+        // The permissions a file created in place would have (a replaced
+        // file keeps its own), not a temporary file's private ones.
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            builder.permissions(match std::fs::metadata(&self.path) {
+                Ok(old) => old.permissions(),
+                Err(_) => std::fs::Permissions::from_mode(0o666),
+            });
+        }
+        let mut temp = builder.tempfile_in(self.folder()).map_err(failed)?;
+        {
+            let mut w = io::BufWriter::new(temp.as_file_mut());
+            write(&mut w).and_then(|()| w.flush()).map_err(failed)?;
+        }
+        temp.as_file().sync_all().map_err(failed)?;
+        let persisted = if self.replace {
+            temp.persist(&self.path)
+        } else {
+            temp.persist_noclobber(&self.path)
+        };
+        // On failure the temporary file is removed as `persisted`'s error drops.
+        persisted.map(drop).map_err(|e| {
+            if e.error.kind() == io::ErrorKind::AlreadyExists {
+                OutputError::Exists(self.shown())
+            } else {
+                failed(e.error)
+            }
+        })
+    }
+}
+
+/// A path in `dir` named `stem.ext`, or `stem-2.ext`, … if that exists, for
+/// files written under a name of their own (the interface's export and save).
+pub fn fresh_path(dir: &Path, stem: &str, ext: &str) -> PathBuf {
+    let first = dir.join(format!("{stem}.{ext}"));
+    if !first.exists() {
+        return first;
+    }
+    (2..)
+        .map(|n| dir.join(format!("{stem}-{n}.{ext}")))
+        .find(|p| !p.exists())
+        .expect("some numbered name is free")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn text(path: &Path) -> String {
+        std::fs::read_to_string(path).unwrap()
+    }
+
+    /// Files in `dir` other than `keep`.
+    fn others(dir: &Path, keep: &[&str]) -> Vec<String> {
+        std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| !keep.contains(&n.as_str()))
+            .collect()
+    }
+
+    #[test]
+    fn an_output_is_never_an_input_however_it_is_spelled() {
+        let dir = tempfile::tempdir().unwrap();
+        let input = dir.path().join("in.toml");
+        std::fs::write(&input, "x").unwrap();
+        let spelled_otherwise = dir.path().join(".").join("in.toml");
+        for replace in [false, true] {
+            let e = Destination::new(&spelled_otherwise, replace)
+                .check(std::slice::from_ref(&input))
+                .unwrap_err();
+            assert!(matches!(e, OutputError::IsInput { .. }), "{e}");
+            assert!(e.is_usage());
+        }
+        #[cfg(unix)]
+        {
+            let link = dir.path().join("link.toml");
+            std::os::unix::fs::symlink(&input, &link).unwrap();
+            assert!(matches!(
+                Destination::new(&link, true).check(std::slice::from_ref(&input)),
+                Err(OutputError::IsInput { .. })
+            ));
+        }
+        assert_eq!(text(&input), "x");
+    }
+
+    #[test]
+    fn an_existing_output_is_replaced_only_when_asked() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("out.csv");
+        std::fs::write(&out, "old").unwrap();
+        let keep = Destination::new(&out, false);
+        assert!(matches!(keep.check(&[]), Err(OutputError::Exists(_))));
+        assert!(matches!(
+            keep.write(|w| w.write_all(b"new")),
+            Err(OutputError::Exists(_))
+        ));
+        assert_eq!(text(&out), "old");
+        let replace = Destination::new(&out, true);
+        replace.check(&[]).unwrap();
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            std::fs::set_permissions(&out, std::fs::Permissions::from_mode(0o640)).unwrap();
+        }
+        replace.write(|w| w.write_all(b"new")).unwrap();
+        assert_eq!(text(&out), "new");
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = std::fs::metadata(&out).unwrap().permissions().mode();
+            assert_eq!(mode & 0o777, 0o640, "a replaced file keeps its permissions");
+            let fresh = dir.path().join("fresh.csv");
+            Destination::new(&fresh, false)
+                .write(|w| w.write_all(b"x"))
+                .unwrap();
+            let mode = std::fs::metadata(&fresh).unwrap().permissions().mode();
+            assert_ne!(
+                mode & 0o044,
+                0,
+                "a new file is readable as any other: {mode:o}"
+            );
+        }
+        assert_eq!(
+            others(dir.path(), &["out.csv", "fresh.csv"]),
+            Vec::<String>::new()
+        );
+    }
+
+    #[test]
+    fn a_failed_write_leaves_the_previous_file_and_no_partial_one() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("out.csv");
+        std::fs::write(&out, "previous").unwrap();
+        let e = Destination::new(&out, true)
+            .write(|w| {
+                w.write_all(b"half of it")?;
+                Err(io::Error::other("disk full"))
+            })
+            .unwrap_err();
+        assert!(e.to_string().contains("disk full"), "{e}");
+        assert!(!e.is_usage());
+        assert_eq!(text(&out), "previous");
+        assert_eq!(others(dir.path(), &["out.csv"]), Vec::<String>::new());
+    }
+
+    #[test]
+    fn a_folder_that_takes_no_file_is_found_before_any_work() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("no-such-folder").join("out.csv");
+        let e = Destination::new(&out, false).check(&[]).unwrap_err();
+        assert!(matches!(e, OutputError::NotWritable { .. }), "{e}");
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn special_files_are_written_in_place() {
+        let null = Destination::new("/dev/null", false);
+        null.check(&[]).unwrap();
+        null.write(|w| w.write_all(b"gone")).unwrap();
+    }
+
+    #[test]
+    fn fresh_paths_skip_existing_names() {
+        let dir = tempfile::tempdir().unwrap();
+        let first = fresh_path(dir.path(), "r", "csv");
+        assert_eq!(first, dir.path().join("r.csv"));
+        std::fs::write(&first, "").unwrap();
+        assert_eq!(
+            fresh_path(dir.path(), "r", "csv"),
+            dir.path().join("r-2.csv")
+        );
+    }
+}
