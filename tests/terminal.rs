@@ -1,5 +1,6 @@
 //! End to end in a real terminal (tmux): start the interface, press keys, see
-//! the screen change, quit, and find the terminal restored.
+//! the screen change, quit, and find the terminal restored; ended by a signal
+//! from outside, the same, with the signal's exit status.
 
 use std::process::Command;
 use std::thread::sleep;
@@ -106,9 +107,10 @@ fn interface_runs_in_a_terminal_and_restores_it() {
         "{first}"
     );
     send(&["o"]);
-    let alone = tmux.wait_for("● healthy  ");
+    // The opening frame shows "● healthy  " already: wait for what `o` hides.
+    let alone = tmux.wait_for_absence("◆ acld  ");
     assert!(
-        !alone.contains("◆ acld  "),
+        alone.contains("● healthy  "),
         "only the healthy knee:\n{alone}"
     );
     send(&["2"]);
@@ -161,4 +163,118 @@ fn interface_runs_in_a_terminal_and_restores_it() {
         flags.contains(&"icanon") && flags.contains(&"echo"),
         "the terminal is still raw:\n{stty}"
     );
+}
+
+impl Tmux {
+    /// `#{name}` of the pane, as tmux formats it.
+    fn format(&self, name: &str) -> String {
+        self.run(&["display", "-p", "-t", "kneesim", name])
+            .trim()
+            .to_string()
+    }
+}
+
+/// Waits for a file to hold something, and reads it.
+fn read_when_written(path: &std::path::Path) -> String {
+    let started = Instant::now();
+    loop {
+        if let Ok(text) = std::fs::read_to_string(path)
+            && !text.trim().is_empty()
+        {
+            return text;
+        }
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "{} was never written",
+            path.display()
+        );
+        sleep(Duration::from_millis(50));
+    }
+}
+
+/// Ended from outside (`kill`, a closed connection), the interface hands the
+/// terminal back as it found it: out of the alternate screen, the cursor
+/// shown, line editing and echo on; it says how it ended, and exits with
+/// 128 + the signal's number.
+#[test]
+fn a_signal_ends_the_interface_and_restores_the_terminal() {
+    let bin = env!("CARGO_BIN_EXE_kneesim");
+    for (name, number, edited) in [("TERM", 15, true), ("HUP", 1, false), ("INT", 2, true)] {
+        let id = format!("{}-{name}", std::process::id());
+        let tmux = Tmux {
+            socket: format!("kneesim-signal-{id}"),
+        };
+        let dir = std::env::temp_dir();
+        let pid_file = dir.join(format!("kneesim-pid-{id}"));
+        let modes = dir.join(format!("kneesim-stty-signal-{id}"));
+        // The inner shell writes its pid, then becomes kneesim (`exec`).
+        let script = format!(
+            "sh -c 'echo $$ > {pid}; exec {bin}'; echo \"status $?\"; stty -a > {modes}; sleep 60",
+            pid = pid_file.display(),
+            modes = modes.display(),
+        );
+        tmux.run(&[
+            "new-session",
+            "-d",
+            "-s",
+            "kneesim",
+            "-x",
+            "100",
+            "-y",
+            "30",
+            &script,
+        ]);
+        tmux.wait_for("controls");
+        if edited {
+            // Focus the controls and raise the compensation: an unsaved edit.
+            tmux.run(&["send-keys", "-t", "kneesim", "Tab", "Down", "Right"]);
+            tmux.wait_for("comp50 [55%]");
+        }
+        assert_eq!(tmux.format("#{alternate_on}"), "1", "SIG{name}");
+        let pid = read_when_written(&pid_file);
+        let _ = std::fs::remove_file(&pid_file);
+        let killed = Command::new("kill")
+            .arg(format!("-{name}"))
+            .arg(pid.trim())
+            .status()
+            .expect("kill runs");
+        assert!(killed.success(), "kill -{name} {pid}");
+        let after = tmux.wait_for("status ");
+        assert!(
+            after.contains(&format!("status {}", 128 + number)),
+            "SIG{name}:\n{after}"
+        );
+        assert!(
+            after.contains(&format!("ended by SIG{name}")),
+            "SIG{name}:\n{after}"
+        );
+        assert_eq!(
+            after.contains("unsaved edits were not saved"),
+            edited,
+            "SIG{name}:\n{after}"
+        );
+        assert!(
+            !after.contains("controls"),
+            "SIG{name}: the interface is still on screen:\n{after}"
+        );
+        assert_eq!(
+            tmux.format("#{alternate_on}"),
+            "0",
+            "SIG{name}: still in the alternate screen"
+        );
+        assert_eq!(
+            tmux.format("#{cursor_flag}"),
+            "1",
+            "SIG{name}: the cursor is hidden"
+        );
+        let stty = read_when_written(&modes);
+        let _ = std::fs::remove_file(&modes);
+        let flags: Vec<&str> = stty
+            .split(|c: char| c.is_whitespace() || c == ';')
+            .collect();
+        assert!(
+            flags.contains(&"icanon") && flags.contains(&"echo"),
+            "SIG{name}: the terminal is still raw:\n{stty}"
+        );
+    }
 }

@@ -9,7 +9,13 @@ use kneesim::tui::theme::Palette;
 use super::{Failure, Outcome, ScenarioArg, open_scenario, parse_palette, say, theme};
 
 /// The exit status when there is no terminal to draw in.
-pub const NO_TERMINAL: u8 = 2;
+pub const NO_TERMINAL: u8 = 3;
+
+/// The exit status of an interface ended by signal `n`: 128 + n, as a shell
+/// reports a command a signal ended.
+pub fn signal_status(n: i32) -> u8 {
+    u8::try_from(128 + n).unwrap_or(u8::MAX)
+}
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -36,8 +42,21 @@ pub fn run(args: &Args) -> Outcome {
         std::env::current_dir().map_err(|e| format!("cannot find the current folder: {e}"))?;
     let left = tui::run(app, theme(args.ascii, args.theme), &here)
         .map_err(|e| Failure::from(format!("terminal: {e}")))?;
-    if left.unsaved {
-        say("quit with unsaved edits: they were not saved");
+    match left.signal {
+        Some(n) => {
+            let name = tui::signal_name(n);
+            let message = if left.unsaved {
+                format!("ended by {name}; unsaved edits were not saved")
+            } else {
+                format!("ended by {name}")
+            };
+            Err(Failure::with_status(signal_status(n), message))
+        }
+        None => {
+            if left.unsaved {
+                say("quit with unsaved edits: they were not saved");
+            }
+            Ok(())
+        }
     }
-    Ok(())
 }

@@ -1,7 +1,9 @@
-//! The interface's one event loop: keys from the terminal and finished work
-//! from the worker threads arrive as events on one channel (bottom's
-//! pattern), so input never waits for a solve.
+//! The interface's one event loop: keys from the terminal, finished work
+//! from the worker threads and the signals that end the interface arrive as
+//! events on one channel (bottom's pattern), so input never waits for a
+//! solve, and a signal wakes a loop waiting for a key.
 
+use std::io;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::Sender;
@@ -9,6 +11,8 @@ use std::thread::JoinHandle;
 use std::time::Duration;
 
 use ratatui::crossterm::event::{self, KeyEvent, KeyEventKind};
+use signal_hook::consts::signal::{SIGHUP, SIGINT, SIGTERM};
+use signal_hook::iterator::{Handle, Signals};
 
 use super::app::Finished;
 
@@ -22,6 +26,57 @@ pub enum Event {
     Finished(Box<Finished>),
     /// The terminal could not be read.
     Failed(String),
+    /// A signal asks the interface to end (its number).
+    Signal(i32),
+}
+
+/// The signals that end the interface: the terminal hung up (a closed
+/// connection), an interrupt and a request to terminate, from outside (in raw
+/// mode Ctrl-C is a key).
+pub const ENDING_SIGNALS: [i32; 3] = [SIGHUP, SIGINT, SIGTERM];
+
+/// A signal's name, as `kill -l` spells it with `SIG` first.
+pub fn signal_name(signal: i32) -> String {
+    match signal {
+        SIGHUP => "SIGHUP".into(),
+        SIGINT => "SIGINT".into(),
+        SIGTERM => "SIGTERM".into(),
+        n => format!("signal {n}"),
+    }
+}
+
+/// Turns the ending signals into events, on its own thread, until dropped:
+/// while it lives they no longer end the process at once.
+pub struct Interrupts {
+    handle: Handle,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl Interrupts {
+    pub fn start(events: Sender<Event>) -> io::Result<Self> {
+        let mut signals = Signals::new(ENDING_SIGNALS)?;
+        let handle = signals.handle();
+        let thread = std::thread::spawn(move || {
+            for signal in signals.forever() {
+                if events.send(Event::Signal(signal)).is_err() {
+                    return;
+                }
+            }
+        });
+        Ok(Self {
+            handle,
+            thread: Some(thread),
+        })
+    }
+}
+
+impl Drop for Interrupts {
+    fn drop(&mut self) {
+        self.handle.close();
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
 }
 
 /// Reads the terminal on its own thread until stopped.

@@ -1,8 +1,8 @@
 //! The terminal interface (Elm-style): a model of what is being explored
 //! (`app`), the keys and the actions they ask for (`keymap`), a pure view that
 //! draws the model (`view`, in the styles of `theme`), and a runtime whose one
-//! event loop takes keys and finished work (`event`, `worker`), so that
-//! studies and sweeps run off the input thread. The same view draws into the
+//! event loop takes keys, finished work and the signals that end it (`event`,
+//! `worker`), so that studies and sweeps run off the input thread. The same view draws into the
 //! terminal and, for `kneesim render`, into a text buffer.
 
 pub mod app;
@@ -15,15 +15,17 @@ mod worker;
 
 use std::io;
 use std::path::Path;
-use std::sync::mpsc::{RecvTimeoutError, channel};
-use std::time::Instant;
+use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, channel};
+use std::time::{Duration, Instant};
 
-use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
+use ratatui::crossterm::execute;
+use ratatui::crossterm::terminal::{LeaveAlternateScreen, disable_raw_mode};
+use ratatui::{DefaultTerminal, Terminal};
 
 use app::App;
-use event::{Event, Input};
+use event::{Event, Input, Interrupts};
 use keymap::{Action, action_for};
 use theme::Theme;
 use worker::Worker;
@@ -60,60 +62,126 @@ pub fn buffer_text(buffer: &Buffer) -> String {
 /// How the interface was left.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Left {
-    /// Edits were not saved (quit at once, with Ctrl-C, or a second `q`).
+    /// Edits were not saved (quit at once, with Ctrl-C, or a second `q`, or
+    /// ended by a signal).
     pub unsaved: bool,
+    /// The signal that ended the interface (its number), if one did.
+    pub signal: Option<i32>,
 }
 
-/// Runs the interface in the terminal until the user quits; the terminal is
-/// restored on every exit, panics included (`ratatui::run`).
+pub use event::signal_name;
+
+/// Runs the interface in the terminal until the user quits or a signal
+/// (SIGHUP, SIGINT, SIGTERM) ends it; the terminal is restored on every exit,
+/// signals and panics included (ratatui's hook).
 pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<Left> {
-    ratatui::run(|terminal| {
-        let (tx, events) = channel::<Event>();
-        let worker = Worker::start(tx.clone());
-        let _input = Input::start(tx);
-        let mut next_tick = Instant::now() + app.play_interval();
-        loop {
-            let size = terminal.size()?;
-            fit(&mut app, size.width, size.height, theme);
-            terminal.draw(|frame| view::draw(frame, &app, theme))?;
-            // Nothing on screen changes by itself but playback: otherwise the
-            // next frame waits for a key, a resize or finished work.
-            let event = if app.playing {
-                events.recv_timeout(next_tick.saturating_duration_since(Instant::now()))
-            } else {
-                events.recv().map_err(|_| RecvTimeoutError::Disconnected)
-            };
-            match event {
-                Ok(Event::Key(key)) => {
-                    if let Some(action) = action_for(key) {
-                        apply(&mut app, action, Some(out_dir));
-                    }
-                }
-                Ok(Event::Resize) => {}
-                Ok(Event::Finished(done)) => app.receive(*done),
-                Ok(Event::Failed(e)) => return Err(io::Error::other(e)),
-                Err(RecvTimeoutError::Timeout) => {
-                    if app.playing && Instant::now() >= next_tick {
-                        app.tick();
-                        next_tick = Instant::now() + app.play_interval();
-                    }
-                }
-                Err(RecvTimeoutError::Disconnected) => {
-                    return Ok(Left {
-                        unsaved: app.unsaved,
-                    });
-                }
-            }
-            for job in app.take_jobs() {
-                worker.submit(job);
-            }
-            if app.quit {
-                return Ok(Left {
-                    unsaved: app.unsaved,
-                });
-            }
+    let (tx, events) = channel::<Event>();
+    // Signals are caught before the terminal changes: none can leave it raw.
+    let _interrupts = Interrupts::start(tx.clone())?;
+    let mut terminal = match ratatui::try_init() {
+        Ok(t) => t,
+        Err(e) => {
+            let _ = leave_modes();
+            return Err(e);
         }
-    })
+    };
+    let ended = event_loop(&mut terminal, &mut app, theme, out_dir, tx, &events);
+    let restored = leave_modes().and(terminal.show_cursor());
+    if restored.is_err() {
+        // The terminal is gone (hung up): dropping it would try the cursor
+        // again and report the failure on a standard error as gone as it.
+        std::mem::forget(terminal);
+    }
+    let left = |signal| Left {
+        unsaved: app.unsaved,
+        signal,
+    };
+    match ended {
+        Ok(Ended::Signal(n)) => Ok(left(Some(n))),
+        // A terminal that hangs up fails to be read or drawn just before its
+        // SIGHUP arrives: then the signal is what ended the interface.
+        Err(e) => match signal_soon(&events) {
+            Some(n) => Ok(left(Some(n))),
+            None => Err(e),
+        },
+        Ok(Ended::Quit) => restored.map(|()| left(None)),
+    }
+}
+
+/// Why the event loop stopped.
+enum Ended {
+    Quit,
+    Signal(i32),
+}
+
+/// The event loop: draw, wait for an event, act on it.
+fn event_loop(
+    terminal: &mut DefaultTerminal,
+    app: &mut App,
+    theme: Theme,
+    out_dir: &Path,
+    tx: Sender<Event>,
+    events: &Receiver<Event>,
+) -> io::Result<Ended> {
+    let worker = Worker::start(tx.clone());
+    let _input = Input::start(tx);
+    let mut next_tick = Instant::now() + app.play_interval();
+    loop {
+        let size = terminal.size()?;
+        fit(app, size.width, size.height, theme);
+        terminal.draw(|frame| view::draw(frame, app, theme))?;
+        // Nothing on screen changes by itself but playback: otherwise the
+        // next frame waits for a key, a resize, finished work or a signal.
+        let event = if app.playing {
+            events.recv_timeout(next_tick.saturating_duration_since(Instant::now()))
+        } else {
+            events.recv().map_err(|_| RecvTimeoutError::Disconnected)
+        };
+        match event {
+            Ok(Event::Key(key)) => {
+                if let Some(action) = action_for(key) {
+                    apply(app, action, Some(out_dir));
+                }
+            }
+            Ok(Event::Resize) => {}
+            Ok(Event::Finished(done)) => app.receive(*done),
+            Ok(Event::Failed(e)) => return Err(io::Error::other(e)),
+            Ok(Event::Signal(n)) => return Ok(Ended::Signal(n)),
+            Err(RecvTimeoutError::Timeout) => {
+                if app.playing && Instant::now() >= next_tick {
+                    app.tick();
+                    next_tick = Instant::now() + app.play_interval();
+                }
+            }
+            Err(RecvTimeoutError::Disconnected) => return Ok(Ended::Quit),
+        }
+        for job in app.take_jobs() {
+            worker.submit(job);
+        }
+        if app.quit {
+            return Ok(Ended::Quit);
+        }
+    }
+}
+
+/// Raw mode off and the main screen back, each tried even if the other
+/// fails (a terminal that hung up fails both); the first failure is returned.
+fn leave_modes() -> io::Result<()> {
+    let raw = disable_raw_mode();
+    let screen = execute!(io::stdout(), LeaveAlternateScreen);
+    raw.and(screen)
+}
+
+/// A signal that arrives within a moment, if one does.
+fn signal_soon(events: &Receiver<Event>) -> Option<i32> {
+    let until = Instant::now() + Duration::from_millis(250);
+    loop {
+        match events.recv_timeout(until.saturating_duration_since(Instant::now())) {
+            Ok(Event::Signal(n)) => return Some(n),
+            Ok(_) => {}
+            Err(_) => return None,
+        }
+    }
 }
 
 /// Tells the model how far its panels can scroll at a terminal's size (before
