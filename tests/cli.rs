@@ -188,7 +188,7 @@ fn a_closed_pipe_ends_quietly() {
 }
 
 /// Without a terminal the interface says so in one line, points at the
-/// headless commands, and exits with status 2.
+/// headless commands, and exits with status 3.
 #[test]
 fn without_a_terminal_the_interface_says_what_to_run_instead() {
     for args in [&[][..], &["tui"][..]] {
@@ -198,7 +198,7 @@ fn without_a_terminal_the_interface_says_what_to_run_instead() {
             .output()
             .unwrap();
         let err = stderr(&out);
-        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert_eq!(out.status.code(), Some(3), "{err}");
         assert_eq!(err.lines().count(), 1, "{err}");
         assert!(
             err.contains("needs a terminal")
