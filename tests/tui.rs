@@ -51,16 +51,14 @@ fn keys(app: &mut App, keys: &str) {
     }
 }
 
-/// A frame's text, with the solve time (which varies from run to run) fixed.
+/// A frame's text (headless: no solve time, which varies from run to run).
 fn frame(app: &mut App, width: u16, height: u16, theme: Theme) -> String {
-    app.solve_time = Duration::from_micros(4900);
     render_text(app, width, height, theme)
 }
 
 /// A frame's text and, under it, each row's runs of styled cells: `row 3:
 /// 5–12 fg cyan; 20 reversed`. What a colour frame shows, in text.
 fn coloured(app: &mut App, width: u16, height: u16, theme: Theme) -> String {
-    app.solve_time = Duration::from_micros(4900);
     let buffer = render_buffer(app, width, height, theme);
     let mut out = kneesim::tui::buffer_text(&buffer);
     out.push_str("── styles ──\n");
@@ -579,4 +577,61 @@ fn readme_lists_every_key() {
         let row = format!("| {keys} | {what} |");
         assert!(readme.contains(&row), "README lacks the row {row}");
     }
+}
+
+/// `kneesim render` prints the same bytes on every run: no wall-clock figure
+/// in the frame and all the work it asked for done before it is drawn, so a
+/// frame can be pinned in a snapshot. The opening frame, edits, the
+/// trade-off, the knee and the help, at two sizes, three runs each.
+#[test]
+fn headless_frames_are_the_same_on_every_run() {
+    let render = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_kneesim"))
+            .arg("render")
+            .args(args)
+            .output()
+            .expect("kneesim runs");
+        let text = String::from_utf8_lossy(&out.stdout).into_owned();
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        (out.stdout, text)
+    };
+    for (keys, shows) in [
+        ("", "anterior tibial translation (mm)"),
+        ("<Tab><Down><Right><Right>", "comp50 [60%]"),
+        ("t", "peak hamstring activation"),
+        ("vv", "knee at "),
+        ("?", "keys (? or Esc closes)"),
+    ] {
+        for size in ["80x24", "160x48"] {
+            let args = ["--size", size, "--keys", keys];
+            let (first, text) = render(&args);
+            assert!(text.contains(shows), "{args:?}: no {shows:?}\n{text}");
+            assert!(!text.contains(" ms"), "{args:?}: a timing\n{text}");
+            for _ in 0..2 {
+                let (again, other) = render(&args);
+                assert!(again == first, "{args:?}: two runs differ\n{text}\n{other}");
+            }
+        }
+    }
+    // On request, the timings are shown.
+    let (_, timed) = render(&["--timings"]);
+    assert!(timed.contains("solved in "), "{timed}");
+}
+
+/// The live interface says how long the last solve took; a headless frame
+/// says only that it is solved.
+#[test]
+fn only_the_live_status_line_has_timings() {
+    let mut a = app();
+    a.solve_time = Duration::from_micros(4900);
+    let last = |text: String| text.lines().last().unwrap_or_default().to_string();
+    let headless = last(frame(&mut a, 80, 24, PLAIN));
+    assert!(headless.starts_with("solved │"), "{headless}");
+    a.timings = true;
+    let live = last(frame(&mut a, 80, 24, PLAIN));
+    assert!(live.starts_with("solved in 4.9 ms │"), "{live}");
 }

@@ -1,5 +1,7 @@
 //! `kneesim render`: the interface drawn into a text buffer after an optional
-//! key sequence, and printed (headless).
+//! key sequence, and printed (headless). The work each key asks for is done
+//! before the next, and no wall-clock figure is drawn unless asked for, so
+//! every run prints the same bytes.
 
 use kneesim::tui::app::{App, PlotKind};
 use kneesim::tui::{self, keymap};
@@ -31,6 +33,10 @@ pub struct Args {
     /// Plain characters only, for fonts without Braille and symbols.
     #[arg(long)]
     pub ascii: bool,
+    /// Say how long the last solve took, as the interface does (the frame
+    /// then differs from run to run; without it, every run prints the same).
+    #[arg(long)]
+    pub timings: bool,
     /// The palette: dark, or light (dark ink on white, for a projector).
     #[arg(long, value_name = "dark|light", default_value = "dark", value_parser = parse_palette)]
     pub theme: Palette,
@@ -76,6 +82,7 @@ pub fn run(args: &Args) -> Outcome {
     let mut app = App::new(scenario, dir.as_deref());
     app.condition = condition;
     app.plot = plot;
+    app.timings = args.timings;
     if let Some(n) = args.sample {
         app.cursor = n - 1;
     }

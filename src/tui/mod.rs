@@ -75,6 +75,7 @@ pub use event::signal_name;
 /// (SIGHUP, SIGINT, SIGTERM) ends it; the terminal is restored on every exit,
 /// signals and panics included (ratatui's hook).
 pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<Left> {
+    app.timings = true;
     let (tx, events) = channel::<Event>();
     // Signals are caught before the terminal changes: none can leave it raw.
     let _interrupts = Interrupts::start(tx.clone())?;

@@ -37,6 +37,10 @@ pub struct App {
     pub study: StudyResult,
     pub summaries: Vec<ConditionSummary>,
     pub solve_time: Duration,
+    /// Whether the status line says how long the last solve took: in the
+    /// live interface; not in headless frames, which must be the same on
+    /// every run.
+    pub timings: bool,
     /// The selected condition (the readout's detail, the ligament plot, the
     /// conditions the compensation controls edit).
     pub condition: usize,
@@ -99,6 +103,7 @@ impl App {
             study,
             summaries,
             solve_time,
+            timings: false,
             condition: 0,
             shown: vec![true; n],
             plot: PlotKind::Att,

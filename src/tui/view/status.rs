@@ -1,5 +1,5 @@
 //! The status line: what is happening (solving, playing), how the last solve
-//! went, and a message; a message too long for the line gets lines of its
+//! went (and, in the live interface, how long it took), and a message; a message too long for the line gets lines of its
 //! own above it (`message_height`).
 
 use ratatui::Frame;
@@ -19,11 +19,13 @@ fn state(app: &App) -> String {
     let mut parts = Vec::new();
     if app.solving() {
         parts.push("solving…".to_string());
-    } else {
+    } else if app.timings {
         parts.push(format!(
             "solved in {:.1} ms",
             app.solve_time.as_secs_f64() * 1000.0
         ));
+    } else {
+        parts.push("solved".to_string());
     }
     if app.playing {
         // Where the cursor is, for panels that do not show it.
