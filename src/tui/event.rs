@@ -6,7 +6,7 @@
 use std::io;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::Sender;
+use std::sync::mpsc::{Receiver, Sender, channel};
 use std::thread::JoinHandle;
 use std::time::Duration;
 
@@ -82,14 +82,17 @@ impl Drop for Interrupts {
 /// Reads the terminal on its own thread until stopped.
 pub struct Input {
     stop: Arc<AtomicBool>,
-    thread: Option<JoinHandle<()>>,
+    /// Closed when the thread ends.
+    ended: Receiver<()>,
 }
 
 impl Input {
     pub fn start(events: Sender<Event>) -> Self {
         let stop = Arc::new(AtomicBool::new(false));
         let flag = Arc::clone(&stop);
-        let thread = std::thread::spawn(move || {
+        let (ending, ended) = channel::<()>();
+        std::thread::spawn(move || {
+            let _ending = ending;
             while !flag.load(Ordering::Relaxed) {
                 let event = match event::poll(Duration::from_millis(50)) {
                     Ok(false) => continue,
@@ -109,19 +112,17 @@ impl Input {
                 }
             }
         });
-        Self {
-            stop,
-            thread: Some(thread),
-        }
+        Self { stop, ended }
     }
 }
 
 impl Drop for Input {
-    /// Stops reading before the terminal is handed back.
+    /// Stops reading before the terminal is handed back. A terminal that hung
+    /// up can hold the reader inside crossterm for good (it reads the dead
+    /// terminal again and again): after a moment it is left behind, to end
+    /// with the process, so that the interface can still exit.
     fn drop(&mut self) {
         self.stop.store(true, Ordering::Relaxed);
-        if let Some(t) = self.thread.take() {
-            let _ = t.join();
-        }
+        let _ = self.ended.recv_timeout(Duration::from_millis(500));
     }
 }
