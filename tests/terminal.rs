@@ -278,3 +278,48 @@ fn a_signal_ends_the_interface_and_restores_the_terminal() {
         );
     }
 }
+
+/// A closed connection: the terminal hangs up, then SIGHUP arrives (as a
+/// login shell passes it on); the interface still exits, with 129, though its
+/// terminal is gone.
+#[test]
+fn a_hung_up_terminal_ends_the_interface() {
+    let bin = env!("CARGO_BIN_EXE_kneesim");
+    let id = format!("{}-hangup", std::process::id());
+    let tmux = Tmux {
+        socket: format!("kneesim-signal-{id}"),
+    };
+    let dir = std::env::temp_dir();
+    let pid_file = dir.join(format!("kneesim-pid-{id}"));
+    let status_file = dir.join(format!("kneesim-status-{id}"));
+    // The outer shell outlives the hang-up to record the status.
+    let script = format!(
+        "trap '' HUP; sh -c 'echo $$ > {pid}; exec {bin}' 2>/dev/null; echo $? > {status}",
+        pid = pid_file.display(),
+        status = status_file.display(),
+    );
+    tmux.run(&[
+        "new-session",
+        "-d",
+        "-s",
+        "kneesim",
+        "-x",
+        "100",
+        "-y",
+        "30",
+        &script,
+    ]);
+    tmux.wait_for("controls");
+    let pid = read_when_written(&pid_file);
+    let _ = std::fs::remove_file(&pid_file);
+    tmux.run(&["kill-server"]);
+    sleep(Duration::from_millis(300));
+    let killed = Command::new("kill")
+        .args(["-HUP", pid.trim()])
+        .status()
+        .expect("kill runs");
+    assert!(killed.success(), "kill -HUP {pid}");
+    let status = read_when_written(&status_file);
+    let _ = std::fs::remove_file(&status_file);
+    assert_eq!(status.trim(), "129");
+}
