@@ -6,15 +6,12 @@ use kneesim::tui::{self, app::App};
 
 use kneesim::tui::theme::Palette;
 
-use super::{Failure, Outcome, ScenarioArg, open_scenario, parse_palette, say, theme};
-
-/// The exit status when there is no terminal to draw in.
-pub const NO_TERMINAL: u8 = 3;
+use super::{Failure, Outcome, ScenarioArg, open_scenario, parse_palette, say, status, theme};
 
 /// The exit status of an interface ended by signal `n`: 128 + n, as a shell
 /// reports a command a signal ended.
 pub fn signal_status(n: i32) -> u8 {
-    u8::try_from(128 + n).unwrap_or(u8::MAX)
+    u8::try_from(i32::from(status::SIGNAL_BASE) + n).unwrap_or(u8::MAX)
 }
 
 #[derive(clap::Args)]
@@ -32,16 +29,16 @@ pub struct Args {
 pub fn run(args: &Args) -> Outcome {
     if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
         return Err(Failure::with_status(
-            NO_TERMINAL,
+            status::NO_TERMINAL,
             "the interface needs a terminal (over SSH, `ssh -t`); without one, `kneesim render` draws it as text and `kneesim study` prints the results",
         ));
     }
     let (scenario, dir) = open_scenario(&args.scenario)?;
     let app = App::new(scenario, dir.as_deref());
-    let here =
-        std::env::current_dir().map_err(|e| format!("cannot find the current folder: {e}"))?;
+    let here = std::env::current_dir()
+        .map_err(|e| Failure::work(format!("cannot find the current folder: {e}")))?;
     let left = tui::run(app, theme(args.ascii, args.theme), &here)
-        .map_err(|e| Failure::from(format!("terminal: {e}")))?;
+        .map_err(|e| Failure::work(format!("terminal: {e}")))?;
     match left.signal {
         Some(n) => {
             let name = tui::signal_name(n);
