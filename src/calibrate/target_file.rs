@@ -7,7 +7,7 @@ use toml::Spanned;
 use super::targets::{DEFAULT_TOLERANCE, Penalties, Target, TargetKind, TargetSet};
 use crate::error::InputError;
 use crate::outputs::catalogue;
-use crate::scenario::checks::{Checker, Num, Rule, parse_toml, read_input};
+use crate::scenario::checks::{Checker, Num, Rule, Window, parse_toml, read_input};
 use crate::study::{Condition, UnknownCondition};
 
 #[derive(Deserialize)]
@@ -50,7 +50,7 @@ struct RawTarget {
     #[serde(default)]
     scale: Option<Num>,
     #[serde(default)]
-    window_pct: Option<Spanned<[f64; 2]>>,
+    window_pct: Option<Window>,
     #[serde(default)]
     at_pct: Option<Num>,
     #[serde(default)]
@@ -148,7 +148,7 @@ fn target(ck: &Checker<'_>, i: usize, t: &RawTarget) -> Result<Target, InputErro
     }
     let window = match &t.window_pct {
         Some(w) => {
-            let [a, b] = *w.get_ref();
+            let [a, b] = w.get_ref().get();
             if !(a.is_finite() && b.is_finite() && 0.0 <= a && a < b && b <= 100.0) {
                 return Err(ck.error(
                     w.span(),

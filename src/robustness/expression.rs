@@ -249,6 +249,23 @@ fn path_char(c: char) -> bool {
     name_char(c) || matches!(c, '.' | '[' | ']')
 }
 
+/// `nan`, `inf` or `infinity`, as a number is never written in a claim.
+fn is_not_finite(word: &str) -> bool {
+    let word = word.trim_start_matches(['-', '+']).to_ascii_lowercase();
+    matches!(word.as_str(), "nan" | "inf" | "infinity")
+}
+
+/// The message for `found` where a number was expected.
+fn not_a_number(found: &str) -> String {
+    if is_not_finite(found) {
+        format!("expected a finite number, found {found} (not a number a claim can compare)")
+    } else if found.is_empty() {
+        "expected a number, found the end of the claim".to_string()
+    } else {
+        format!("expected a number, found {found:?}")
+    }
+}
+
 impl Parser<'_> {
     fn rest(&self) -> &str {
         &self.text[self.at..]
@@ -338,9 +355,32 @@ impl Parser<'_> {
         let text = self
             .take(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E'))
             .to_string();
+        if text.is_empty() {
+            let found = match self.rest().split(|c: char| !name_char(c)).next() {
+                Some(word) if !word.is_empty() => word.to_string(),
+                _ => self.peek().map(String::from).unwrap_or_default(),
+            };
+            return Err(self.error_at(start, not_a_number(&found)));
+        }
+        let sign = text.trim_start_matches(['-', '+']);
         match text.parse::<f64>() {
             Ok(v) if v.is_finite() => Ok(v),
-            _ => Err(self.error_at(start, format!("expected a number, found {text:?}"))),
+            Ok(_) => Err(self.error_at(
+                start,
+                format!("{text} is too large a number (a claim's numbers lie within ±1.8e308)"),
+            )),
+            Err(_) if sign.len() == text.len() || !sign.is_empty() => {
+                Err(self.error_at(start, format!("expected a number, found {text:?}")))
+            }
+            Err(_) => {
+                // A sign, then what is not a number: say what follows.
+                let word = self
+                    .rest()
+                    .split(|c: char| !name_char(c))
+                    .next()
+                    .unwrap_or("");
+                Err(self.error_at(start, not_a_number(&format!("{text}{word}"))))
+            }
         }
     }
 
@@ -363,7 +403,11 @@ impl Parser<'_> {
 
     /// `scenario.PATH`, `CONDITION.unreachable[…]` or `CONDITION.OUTPUT[…]`.
     fn named(&mut self) -> Result<Term, ParseError> {
+        let start = self.at;
         let condition = self.word().to_string();
+        if is_not_finite(&condition) && self.peek() != Some('.') {
+            return Err(self.error_at(start, not_a_number(&condition)));
+        }
         if self.peek() != Some('.') {
             return Err(self.error(format!(
                 "expected `.` after {condition:?}: CONDITION.OUTPUT or scenario.PATH"
@@ -506,6 +550,36 @@ mod tests {
         assert!(at("> 1").message.contains("expected a term"));
         assert!(at("acld.att_mm > 1e").message.contains("expected a number"));
         assert!(at("acld.att_mm[7 60] > 1").message.contains("expected `,`"));
+    }
+
+    #[test]
+    fn numbers_that_are_not_finite_are_named() {
+        let at = |text: &str| parse(text).unwrap_err();
+        for (text, offset, found) in [
+            ("healthy.att_mm[nan, 60] > 1", 15, "found nan"),
+            ("healthy.att_mm[0, inf] > 1", 18, "found inf"),
+            ("healthy.att_mm > -inf", 17, "found -inf"),
+            ("healthy.att_mm > NaN", 17, "found NaN"),
+        ] {
+            let e = at(text);
+            assert_eq!(e.offset, offset, "{text}: {}", e.message);
+            assert!(
+                e.message.starts_with("expected a finite number") && e.message.contains(found),
+                "{text}: {}",
+                e.message
+            );
+        }
+        let e = at("healthy.att_mm > 1e999");
+        assert!(
+            e.message.contains("1e999 is too large a number"),
+            "{}",
+            e.message
+        );
+        let e = at("healthy.att_mm[, 60] > 1");
+        assert_eq!(e.message, "expected a number, found \",\"");
+        let e = at("healthy.att_mm[0,");
+        assert_eq!(e.message, "expected a number, found the end of the claim");
+        assert!(parse("healthy.att_mm > 99999999999999999999999").is_ok());
     }
 
     struct Known;

@@ -38,6 +38,9 @@ pub struct Plan {
     /// The scenario's name and where it was read from.
     pub scenario: String,
     pub source: String,
+    /// The SHA-256 of the scenario's text: shards of different texts do not
+    /// merge, whatever their names.
+    pub scenario_sha256: String,
     /// The table the bounds come from (`calibration` or `robustness`).
     pub table: String,
     pub samples: usize,
@@ -130,6 +133,7 @@ impl Plan {
         Self {
             scenario: scenario.name.clone(),
             source: scenario.source.clone(),
+            scenario_sha256: scenario.sha256(),
             table: table.name().to_string(),
             samples,
             seed,

@@ -578,6 +578,7 @@ mod tests {
         let plan = Plan {
             scenario: "s".into(),
             source: "s.toml".into(),
+            scenario_sha256: String::new(),
             table: "robustness".into(),
             samples: 6,
             seed: 1,

@@ -5,16 +5,18 @@
 //! records exactly (numbers are written so that they read back to the same
 //! bits).
 
+use std::collections::BTreeMap;
 use std::io::Write;
 use std::ops::Range;
 
 use serde::{Deserialize, Serialize};
 
-use super::record::{KneeRecord, Plan};
+use super::record::{ConditionRecord, KneeRecord, KneeResult, KneeStudy, Plan};
 use crate::error::{InputError, Location};
+use crate::outputs;
 
 /// The header line's format tag.
-pub const FORMAT: &str = "kneesim robustness shard 1";
+pub const FORMAT: &str = "kneesim robustness shard 2";
 
 /// One slice of a run: the `index`-th (from 1) of `count`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -44,8 +46,9 @@ impl Shard {
     /// Its knees among `samples`: every knee in exactly one shard, the
     /// shards' sizes within one of each other.
     pub fn knees(&self, samples: usize) -> Range<usize> {
-        let at = |k: usize| samples * k / self.count;
-        at(self.index - 1)..at(self.index)
+        // In 128 bits: `samples * k` need not fit a usize.
+        let at = |k: usize| (samples as u128 * k as u128 / self.count.max(1) as u128) as usize;
+        at(self.index.saturating_sub(1))..at(self.index)
     }
 }
 
@@ -94,55 +97,91 @@ pub struct ShardFile {
     pub records: Vec<KneeRecord>,
 }
 
-/// Reads a shard's raw results; an error names the file and line.
+/// Reads a shard's raw results, checking that every part fits the header's
+/// plan (every knee's values, conditions, peaks and claim outcomes as many as
+/// the plan has); an error names the file, line and field.
 pub fn read(file: &str, text: &str) -> Result<ShardFile, InputError> {
-    let at = |line: usize| Location {
+    let at = |line: usize, column: Option<usize>| Location {
         file: file.to_string(),
         line: Some(line),
-        column: None,
+        column,
     };
     let mut lines = text.lines().enumerate();
     let not_a_shard = || {
         InputError::new(
-            at(1),
+            at(1, None),
             None,
             "not a shard of `kneesim robustness --shard K/N` (its first line is not a shard header)",
         )
     };
     let (_, first) = lines.next().ok_or_else(not_a_shard)?;
-    let header: Header = serde_json::from_str(first).map_err(|_| not_a_shard())?;
-    if header.format != FORMAT {
+    let value: serde_json::Value = serde_json::from_str(first).map_err(|_| not_a_shard())?;
+    let format = value
+        .get("format")
+        .and_then(serde_json::Value::as_str)
+        .ok_or_else(not_a_shard)?;
+    if format != FORMAT {
         return Err(InputError::new(
-            at(1),
+            at(1, None),
             Some("format"),
-            format!(
-                "a shard of format {:?}; this kneesim reads {FORMAT:?}",
-                header.format
-            ),
+            format!("a shard of format {format:?}; this kneesim reads {FORMAT:?}"),
         ));
     }
-    let mut records = Vec::new();
+    let header: Header = serde_json::from_str(first).map_err(|e| {
+        InputError::new(
+            at(1, Some(e.column())),
+            None,
+            format!("the shard header does not read: {}", json_message(&e)),
+        )
+    })?;
+    check_header(&header).map_err(|(field, m)| InputError::new(at(1, None), Some(&field), m))?;
+    let plan = &header.plan;
+    let mut records: Vec<KneeRecord> = Vec::new();
+    let mut record_lines = Vec::new();
     for (i, line) in lines {
         if line.trim().is_empty() {
             continue;
         }
-        let record: KneeRecord = serde_json::from_str(line)
-            .map_err(|e| InputError::new(at(i + 1), None, format!("not a knee's record: {e}")))?;
+        let record: KneeRecord = serde_json::from_str(line).map_err(|e| {
+            InputError::new(
+                at(i + 1, Some(e.column())),
+                None,
+                format!("not a knee's record: {}", json_message(&e)),
+            )
+        })?;
+        check_record(plan, &record).map_err(|(field, m)| {
+            InputError::new(
+                at(i + 1, None),
+                Some(&field),
+                format!("knee {}: {m}", record.knee),
+            )
+        })?;
         records.push(record);
+        record_lines.push(i + 1);
     }
-    let expected = header.shard.knees(header.plan.samples);
+    let expected = header.shard.knees(plan.samples);
     let knees: Vec<usize> = records.iter().map(|r| r.knee).collect();
     if !knees.iter().copied().eq(expected.clone()) {
+        // The first record out of place, or the end of the file.
+        let wrong = knees
+            .iter()
+            .zip(expected.clone())
+            .position(|(&k, e)| k != e)
+            .or((knees.len() > expected.len()).then_some(expected.len()));
+        let location = match wrong {
+            Some(j) => at(record_lines[j], None),
+            None => Location::file(file),
+        };
         return Err(InputError::new(
-            Location::file(file),
+            location,
             None,
             format!(
-                "shard {} of {} knees should hold knees {}..{} in order, and holds {} records{}",
+                "shard {} of {} knees should hold knees {}..{} in order, and holds {}{}",
                 header.shard,
-                header.plan.samples,
+                plan.samples,
                 expected.start,
                 expected.end,
-                knees.len(),
+                count(knees.len(), "record"),
                 if knees.is_empty() {
                     String::new()
                 } else {
@@ -157,6 +196,192 @@ pub fn read(file: &str, text: &str) -> Result<ShardFile, InputError> {
         plan: header.plan,
         records,
     })
+}
+
+/// serde_json's message without its position (the location gives it), as a
+/// person reads it.
+fn json_message(e: &serde_json::Error) -> String {
+    let message = e.to_string();
+    let message = match message.rfind(" at line ") {
+        Some(i) => &message[..i],
+        None => &message,
+    };
+    crate::scenario::checks::humanise(message)
+}
+
+/// `1 value`, `31 values`.
+fn count(n: usize, what: &str) -> String {
+    if n == 1 {
+        format!("1 {what}")
+    } else {
+        format!("{n} {what}s")
+    }
+}
+
+/// A problem in a shard: the dotted field and what is wrong.
+type Misfit = (String, String);
+
+/// The header: a shard of a run of one or more knees, its plan consistent
+/// with itself (the scenario's own study as the plan has it).
+fn check_header(header: &Header) -> Result<(), Misfit> {
+    let misfit = |field: &str, m: String| Err((field.to_string(), m));
+    let Shard { index, count: n } = header.shard;
+    if n == 0 {
+        return misfit(
+            "shard.count",
+            "a run cut into 0 shards: expected 1 or more".into(),
+        );
+    }
+    if index == 0 || index > n {
+        return misfit(
+            "shard.index",
+            format!("shard {index} of {n}: expected a shard from 1 to {n}"),
+        );
+    }
+    let plan = &header.plan;
+    if plan.samples == 0 {
+        return misfit(
+            "plan.samples",
+            "a run of 0 knees: expected 1 or more".into(),
+        );
+    }
+    let hex = &plan.scenario_sha256;
+    if hex.len() != 64 || !hex.bytes().all(|b| b.is_ascii_hexdigit()) {
+        return misfit(
+            "plan.scenario_sha256",
+            format!(
+                "expected the SHA-256 of the scenario's text, 64 hexadecimal digits, found {hex:?}"
+            ),
+        );
+    }
+    if plan.parameters.is_empty() {
+        return misfit(
+            "plan.parameters",
+            "no parameters: a run samples one or more".into(),
+        );
+    }
+    for (i, p) in plan.parameters.iter().enumerate() {
+        if p.path.is_empty() || p.min > p.max {
+            return misfit(
+                &format!("plan.parameters[{i}]"),
+                format!(
+                    "expected a dotted path with bounds min ≤ max, found {:?} [{}, {}]",
+                    p.path, p.min, p.max
+                ),
+            );
+        }
+    }
+    for (i, o) in plan.outputs.iter().enumerate() {
+        if outputs::find(o).is_none() {
+            return misfit(
+                &format!("plan.outputs[{i}]"),
+                format!("unknown output {o:?}: not a column of `kneesim solve`"),
+            );
+        }
+    }
+    let reference = &plan.reference;
+    check_study(plan, reference, "plan.reference", None)
+        .map_err(|(field, m)| (field, format!("the scenario's own study: {m}")))?;
+    for (c, r) in reference.conditions.iter().enumerate() {
+        if samples(r).is_none() {
+            return misfit(
+                &format!("plan.reference.conditions[{c}]"),
+                format!(
+                    "the scenario's own study: condition {:?} counts more samples than can be",
+                    plan.conditions[c]
+                ),
+            );
+        }
+    }
+    Ok(())
+}
+
+/// A condition's sample count, where it does not overflow.
+fn samples(r: &ConditionRecord) -> Option<usize> {
+    r.solved
+        .checked_add(r.infeasible)?
+        .checked_add(r.unreachable)
+}
+
+/// A knee's record: as many values as the plan has parameters, and its study
+/// as the plan has it.
+fn check_record(plan: &Plan, record: &KneeRecord) -> Result<(), Misfit> {
+    let (n, m) = (record.values.len(), plan.parameters.len());
+    if n != m {
+        return Err((
+            "values".into(),
+            format!(
+                "{}, the plan has {}",
+                count(n, "value"),
+                count(m, "parameter")
+            ),
+        ));
+    }
+    match &record.result {
+        KneeResult::Studied(study) => {
+            check_study(plan, study, "result.studied", Some(&plan.reference))
+        }
+        KneeResult::Rejected(_) => Ok(()),
+    }
+}
+
+/// A study as the plan has it: every condition, every followed output's peak
+/// in each, every claim's outcome; with `reference`, each condition's sample
+/// count the reference's (every knee is solved over the same gait cycle).
+fn check_study(
+    plan: &Plan,
+    study: &KneeStudy,
+    prefix: &str,
+    reference: Option<&KneeStudy>,
+) -> Result<(), Misfit> {
+    let (n, m) = (study.conditions.len(), plan.conditions.len());
+    if n != m {
+        return Err((
+            format!("{prefix}.conditions"),
+            format!(
+                "{}, the plan has {} ({})",
+                count(n, "condition"),
+                count(m, "condition"),
+                plan.conditions.join(", ")
+            ),
+        ));
+    }
+    for (c, (record, name)) in study.conditions.iter().zip(&plan.conditions).enumerate() {
+        let (n, m) = (record.peaks.len(), plan.outputs.len());
+        if n != m {
+            return Err((
+                format!("{prefix}.conditions[{c}].peaks"),
+                format!(
+                    "{} in condition {name:?}, the plan follows {}",
+                    count(n, "peak"),
+                    count(m, "output")
+                ),
+            ));
+        }
+        let expected = reference.and_then(|r| samples(&r.conditions[c]));
+        if reference.is_some() && samples(record) != expected {
+            return Err((
+                format!("{prefix}.conditions[{c}]"),
+                format!(
+                    "condition {name:?} counts {} samples (solved, infeasible and unreachable), the scenario's own study {}",
+                    samples(record).map_or("more".to_string(), |s| s.to_string()),
+                    expected.map_or("more".to_string(), |s| s.to_string())
+                ),
+            ));
+        }
+    }
+    let (n, m) = (study.claims.len(), plan.claims.len());
+    if n != m {
+        return Err((
+            format!("{prefix}.claims"),
+            format!(
+                "{}, the plan has {}",
+                count(n, "claim outcome"),
+                count(m, "claim")
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Why shards do not merge into one run.
@@ -191,7 +416,8 @@ pub enum MergeError {
 pub fn merge(mut shards: Vec<ShardFile>) -> Result<(Plan, Vec<KneeRecord>), MergeError> {
     let first = shards.first().ok_or(MergeError::Empty)?.clone();
     let count = first.shard.count;
-    let mut seen: Vec<Option<String>> = vec![None; count];
+    // By index, not a slot for each of `count`: a header may claim any count.
+    let mut seen: BTreeMap<usize, String> = BTreeMap::new();
     for s in &shards {
         if s.plan != first.plan {
             return Err(MergeError::OtherRun {
@@ -207,19 +433,18 @@ pub fn merge(mut shards: Vec<ShardFile>) -> Result<(Plan, Vec<KneeRecord>), Merg
                 count,
             });
         }
-        let slot = &mut seen[s.shard.index - 1];
-        if let Some(earlier) = slot {
+        if let Some(earlier) = seen.get(&s.shard.index) {
             return Err(MergeError::Twice {
                 file: s.file.clone(),
                 shard: s.shard.to_string(),
                 earlier: earlier.clone(),
             });
         }
-        *slot = Some(s.file.clone());
+        seen.insert(s.shard.index, s.file.clone());
     }
-    if let Some(k) = seen.iter().position(Option::is_none) {
+    if let Some(k) = (1..=count).find(|k| !seen.contains_key(k)) {
         return Err(MergeError::Missing {
-            missing: format!("{}/{count}", k + 1),
+            missing: format!("{k}/{count}"),
             count,
         });
     }

@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use super::checks::{Checker, Point};
+use super::checks::{Bounds, Checker};
 use super::document::ScenarioDocument;
 use crate::error::InputError;
 
@@ -84,7 +84,7 @@ impl BoundsTable {
 /// its bounds is a warning (a calibration starts from the nearest bound).
 pub fn calibration(
     ck: &Checker<'_>,
-    raw: &BTreeMap<String, Point>,
+    raw: &BTreeMap<String, Bounds>,
     warnings: &mut Vec<String>,
 ) -> Result<Vec<FreeParameter>, InputError> {
     free_parameters(ck, BoundsTable::Calibration, raw, warnings)
@@ -97,7 +97,7 @@ pub fn calibration(
 pub fn free_parameters(
     ck: &Checker<'_>,
     table: BoundsTable,
-    raw: &BTreeMap<String, Point>,
+    raw: &BTreeMap<String, Bounds>,
     warnings: &mut Vec<String>,
 ) -> Result<Vec<FreeParameter>, InputError> {
     if raw.is_empty() {
@@ -117,7 +117,7 @@ pub fn free_parameters(
         {
             return Err(ck.error(bounds.span(), &field, table.own_table()));
         }
-        let [min, max] = *bounds.get_ref();
+        let [min, max] = bounds.get_ref().get();
         if !table.bounds_ok(min, max) {
             return Err(ck.error(
                 bounds.span(),

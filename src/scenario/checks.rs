@@ -13,8 +13,83 @@ use crate::geometry::Vec2;
 
 /// A number as read, with where it was written.
 pub type Num = Spanned<f64>;
-/// A 2D point (or a `[min, max]` pair) as read.
-pub type Point = Spanned<[f64; 2]>;
+/// A 2D point `[x, y]` as read.
+pub type Point = Spanned<Pair<Xy>>;
+/// Bounds `[min, max]` as read.
+pub type Bounds = Spanned<Pair<MinMax>>;
+/// A window of the cycle `[start, end]` (% of cycle) as read.
+pub type Window = Spanned<Pair<StartEnd>>;
+
+/// What the two numbers of a [`Pair`] are, for its message.
+pub trait PairKind {
+    /// As a message shows them: `[x, y]`.
+    const NAMES: &'static str;
+}
+
+/// The two numbers are a point's coordinates.
+pub struct Xy;
+/// The two numbers are bounds.
+pub struct MinMax;
+/// The two numbers are a window's start and end.
+pub struct StartEnd;
+
+impl PairKind for Xy {
+    const NAMES: &'static str = "[x, y]";
+}
+impl PairKind for MinMax {
+    const NAMES: &'static str = "[min, max]";
+}
+impl PairKind for StartEnd {
+    const NAMES: &'static str = "[start, end]";
+}
+
+/// An array of exactly two numbers: a third is an error, not ignored.
+pub struct Pair<K> {
+    pub values: [f64; 2],
+    kind: std::marker::PhantomData<K>,
+}
+
+impl<K> Pair<K> {
+    pub fn get(&self) -> [f64; 2] {
+        self.values
+    }
+}
+
+impl<'de, K: PairKind> serde::Deserialize<'de> for Pair<K> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visit<K>(std::marker::PhantomData<K>);
+        impl<'de, K: PairKind> serde::de::Visitor<'de> for Visit<K> {
+            type Value = Pair<K>;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                write!(f, "an array of 2 numbers {}", K::NAMES)
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> Result<Pair<K>, A::Error> {
+                let mut values = Vec::new();
+                while let Some(v) = seq.next_element::<f64>()? {
+                    values.push(v);
+                }
+                match values[..] {
+                    [a, b] => Ok(Pair {
+                        values: [a, b],
+                        kind: std::marker::PhantomData,
+                    }),
+                    _ => Err(serde::de::Error::custom(format!(
+                        "expected 2 numbers {}, found {}",
+                        K::NAMES,
+                        match values.len() {
+                            0 => "none".to_string(),
+                            n => n.to_string(),
+                        }
+                    ))),
+                }
+            }
+        }
+        d.deserialize_seq(Visit(std::marker::PhantomData))
+    }
+}
 
 /// What a value must be.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,7 +123,17 @@ impl Rule {
             Rule::Within(lo, hi) => format!("a number from {lo} to {hi}"),
             Rule::Between(lo, hi) => format!("a number strictly between {lo} and {hi}"),
         };
-        Err(format!("expected {expected}, found {v}"))
+        Err(format!("expected {expected}, found {}", shown(v)))
+    }
+}
+
+/// A number as a message shows it: in exponent form where the decimal one
+/// would be long (`1e300`, not three hundred digits).
+pub fn shown(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-6..1e16).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
     }
 }
 
@@ -81,8 +166,13 @@ impl Plausible {
             return Ok(());
         }
         let mut message = format!(
-            "{v} {} is far outside the plausible range of {} here, {} to {} {}",
-            self.unit, self.what, self.min, self.max, self.unit
+            "{} {} is far outside the plausible range of {} here, {} to {} {}",
+            shown(v),
+            self.unit,
+            self.what,
+            self.min,
+            self.max,
+            self.unit
         );
         if let Some(hint) = self.hint(v) {
             message.push_str("; ");
@@ -134,21 +224,58 @@ pub fn read_input(path: &std::path::Path, what: &str) -> Result<(String, String)
 /// and arrays, not of Rust types.
 pub fn parse_toml<T: DeserializeOwned>(file: &str, text: &str) -> Result<T, InputError> {
     toml::from_str(text).map_err(|e| {
-        let message = humanise(e.message().trim_end());
+        let mut message = humanise(e.message().trim_end());
         match e.span() {
-            Some(span) => InputError::new(
-                Location::at_offset(file, text, span.start),
-                field_at(text, span.start, &message).as_deref(),
-                message,
-            ),
+            // A field missing from the file as a whole: one of its tables.
+            Some(span) if span.start == 0 && span.end >= text.trim_end().len() => {
+                match message.strip_prefix("missing field `") {
+                    Some(rest) => {
+                        let name = rest.split('`').next().unwrap_or_default();
+                        InputError::new(
+                            Location {
+                                file: file.to_string(),
+                                line: Some(1),
+                                column: None,
+                            },
+                            Some(name),
+                            missing_table(name),
+                        )
+                    }
+                    None => InputError::new(Location::file(file), None, message),
+                }
+            }
+            Some(span) => {
+                // A date or time reads as a table; say which it is.
+                let written = text.get(span.start..).unwrap_or_default();
+                if message.ends_with("found a table")
+                    && written.starts_with(|c: char| c.is_ascii_digit())
+                {
+                    message = message.replace("found a table", "found a date or time");
+                }
+                InputError::new(
+                    Location::at_offset(file, text, span.start),
+                    field_at(text, span.start, &message).as_deref(),
+                    message,
+                )
+            }
             None => InputError::new(Location::file(file), None, message),
         }
     })
 }
 
+/// The message for a table missing from a file: the arrays of tables of the
+/// project's files are `[[conditions]]`, `[[target]]` and `[[claim]]`.
+fn missing_table(name: &str) -> String {
+    if matches!(name, "conditions" | "target" | "claim") {
+        format!("the file has no [[{name}]] entry: it needs at least one")
+    } else {
+        format!("the file has no [{name}] table: it needs one")
+    }
+}
+
 /// serde's `invalid type: string "34", expected f64` as a person reads it:
 /// `expected a number, found the string "34"`.
-fn humanise(message: &str) -> String {
+pub(crate) fn humanise(message: &str) -> String {
     let Some(rest) = message.strip_prefix("invalid type: ") else {
         return message.to_string();
     };
@@ -156,17 +283,30 @@ fn humanise(message: &str) -> String {
         return message.to_string();
     };
     let expected = match expected {
-        "f64" | "i64" | "u64" | "f32" => "a number".to_string(),
+        "f64" | "i64" | "f32" => "a number".to_string(),
+        "u64" | "usize" => "a whole number ≥ 0".to_string(),
         "a boolean" => "true or false".to_string(),
         "a sequence" => "an array".to_string(),
         e if e.starts_with("struct ") || e == "a map" => "a table".to_string(),
-        e if e.starts_with("an array of length") => e.to_string(),
+        e if e.starts_with("an array of length") || e.starts_with("an array of 2") => e.to_string(),
         e => e.replace("f64", "number"),
     };
     let found = if let Some(v) = found.strip_prefix("string ") {
         format!("the string {v}")
     } else if let Some(v) = found.strip_prefix("integer ") {
-        format!("the number {}", v.trim_matches('`'))
+        let v = v.trim_matches('`');
+        match v.strip_suffix("` as i128") {
+            // A whole number beyond 64 bits, which TOML cannot hold.
+            Some(digits) => format!(
+                "{digits}, a whole number too large to read (TOML whole numbers stop at \
+                 ±9223372036854775807); write a number this large with an exponent, such as 1e{}",
+                digits
+                    .trim_start_matches(['-', '+'])
+                    .len()
+                    .saturating_sub(1)
+            ),
+            None => format!("the number {v}"),
+        }
     } else if let Some(v) = found.strip_prefix("floating point ") {
         format!("the number {}", v.trim_matches('`'))
     } else if let Some(v) = found.strip_prefix("boolean ") {
@@ -302,7 +442,7 @@ impl<'a> Checker<'a> {
 
     /// A point whose coordinates are finite and plausible.
     pub fn point(&self, v: &Point, field: &str, plausible: Plausible) -> Result<Vec2, InputError> {
-        let [x, y] = *v.get_ref();
+        let [x, y] = v.get_ref().get();
         for c in [x, y] {
             Rule::Finite
                 .check(c)

@@ -77,7 +77,7 @@ pub fn conditions(ck: &Checker<'_>, raw: &[RawCondition]) -> Result<Vec<Conditio
             )?),
             RawRule::Compensate(comp) => {
                 let f = |key: &str| field(&format!("activation.compensate.{key}"));
-                let [start, end] = *comp.window_pct.get_ref();
+                let [start, end] = comp.window_pct.get_ref().get();
                 let window_ok =
                     [start, end].iter().all(|v| (0.0..=100.0).contains(v)) && start <= end;
                 if !window_ok {

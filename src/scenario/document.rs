@@ -25,6 +25,17 @@ pub enum EditError {
     #[error("`{path}`: not a number")]
     NotANumber { path: String },
     #[error(
+        "`{path}`: no element [{index}]: `{array}` has {len} {}{}",
+        if *len == 1 { "element" } else { "elements" },
+        if *len == 0 { String::new() } else { format!(" (indices 0 to {})", len - 1) }
+    )]
+    NoSuchIndex {
+        path: String,
+        array: String,
+        index: usize,
+        len: usize,
+    },
+    #[error(
         "`{path}`: malformed path (expected names separated by `.`, each with an optional `[index]`)"
     )]
     BadPath { path: String },
@@ -126,7 +137,24 @@ impl ScenarioDocument {
             path: path.to_string(),
         };
         let mut cursor = Cursor::Table(self.doc.as_table_mut());
-        for seg in segments(path)? {
+        let segments = segments(path)?;
+        for (k, seg) in segments.iter().enumerate() {
+            let past_the_end = |len: usize| {
+                let array: Vec<String> = segments[..=k]
+                    .iter()
+                    .enumerate()
+                    .map(|(j, s)| match s.index {
+                        Some(i) if j < k => format!("{}[{i}]", s.key),
+                        _ => s.key.to_string(),
+                    })
+                    .collect();
+                EditError::NoSuchIndex {
+                    path: path.to_string(),
+                    array: array.join("."),
+                    index: seg.index.unwrap_or_default(),
+                    len,
+                }
+            };
             // Step to the key (looking up never inserts).
             let step = match cursor {
                 Cursor::Table(t) => enter(t.get_mut(seg.key).ok_or_else(missing)?, whole_line),
@@ -147,11 +175,13 @@ impl ScenarioDocument {
             if let Some(n) = seg.index {
                 cursor = match cursor {
                     Cursor::Item(Item::ArrayOfTables(tables)) => {
-                        Cursor::Table(tables.get_mut(n).ok_or_else(missing)?)
+                        let len = tables.len();
+                        Cursor::Table(tables.get_mut(n).ok_or_else(|| past_the_end(len))?)
                     }
                     Cursor::Item(Item::Value(Value::Array(values)))
                     | Cursor::Value(Value::Array(values)) => {
-                        Cursor::Value(values.get_mut(n).ok_or_else(missing)?)
+                        let len = values.len();
+                        Cursor::Value(values.get_mut(n).ok_or_else(|| past_the_end(len))?)
                     }
                     _ => return Err(missing()),
                 };
@@ -336,10 +366,11 @@ mod tests {
             0.5
         );
         assert_eq!(d.number("conditions[1].activation.constant").unwrap(), 1.0);
-        assert!(matches!(
-            d.number("conditions[2].activation.constant"),
-            Err(EditError::NoSuchField { .. })
-        ));
+        let e = d.number("conditions[2].activation.constant").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "`conditions[2].activation.constant`: no element [2]: `conditions` has 2 elements (indices 0 to 1)"
+        );
         let r = d.number("plateau.width");
         assert!(matches!(r, Err(EditError::NoSuchField { .. })), "{r:?}");
         assert!(matches!(
@@ -354,6 +385,25 @@ mod tests {
             d.number("condyle.centre-mm[x]"),
             Err(EditError::BadPath { .. })
         ));
+    }
+
+    #[test]
+    fn an_index_past_an_array_names_the_array_and_its_length() {
+        let mut d = ScenarioDocument::parse("t.toml", TEXT).unwrap();
+        for path in ["condyle.centre-mm[2]", "condyle.centre-mm[3]"] {
+            let e = d.number(path).unwrap_err();
+            assert!(matches!(e, EditError::NoSuchIndex { len: 2, .. }), "{e:?}");
+            assert!(
+                e.to_string()
+                    .ends_with("`condyle.centre-mm` has 2 elements (indices 0 to 1)"),
+                "{e}"
+            );
+            assert!(d.set_number(path, 1.0, None).is_err());
+        }
+        let e = d
+            .number("conditions[1].activation.constant[0]")
+            .unwrap_err();
+        assert!(matches!(e, EditError::NoSuchField { .. }), "{e:?}");
     }
 
     #[test]

@@ -8,7 +8,7 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::checks::{Num, Point};
+use super::checks::{Bounds, Num, Point, Window};
 use crate::ligament::Ligament;
 
 #[derive(Deserialize)]
@@ -33,10 +33,10 @@ pub struct RawScenario {
     pub gastrocnemius: Option<RawGastrocnemius>,
     /// Free parameters of a calibration: dotted path → `[min, max]`.
     #[serde(default)]
-    pub calibration: BTreeMap<String, Point>,
+    pub calibration: BTreeMap<String, Bounds>,
     /// Bounds a robustness study samples within: dotted path → `[min, max]`.
     #[serde(default)]
-    pub robustness: BTreeMap<String, Point>,
+    pub robustness: BTreeMap<String, Bounds>,
 }
 
 #[derive(Deserialize)]
@@ -71,7 +71,7 @@ pub enum RawRule {
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
 pub struct RawCompensate {
     pub fraction: Num,
-    pub window_pct: Point,
+    pub window_pct: Window,
     pub healthy: Spanned<String>,
     pub deficient: Spanned<String>,
     #[serde(default)]
