@@ -328,7 +328,7 @@ fn bad_arguments_are_refused() {
 #[test]
 fn every_bad_claims_file_is_reported_with_file_line_and_field() {
     let files = fixtures("claims");
-    assert!(files.len() >= 8, "{} fixtures", files.len());
+    assert!(files.len() >= 22, "{} fixtures", files.len());
     for path in files {
         assert_fixture_refused(&path, &["robustness", "--samples", "1", "--claims"]);
     }

@@ -7,7 +7,7 @@ use toml::Spanned;
 use super::targets::{DEFAULT_TOLERANCE, Penalties, Target, TargetKind, TargetSet};
 use crate::error::InputError;
 use crate::outputs::catalogue;
-use crate::scenario::checks::{Checker, Num, Rule, Window, parse_toml, read_input};
+use crate::scenario::checks::{Checker, Num, Rule, Window, parse_toml, read_input, shown};
 use crate::study::{Condition, UnknownCondition};
 
 #[derive(Deserialize)]
@@ -167,7 +167,7 @@ fn target(ck: &Checker<'_>, i: usize, t: &RawTarget) -> Result<Target, InputErro
             None => Err(ck.error(
                 t.kind.span(),
                 &field(key),
-                format!("a `{kind_name}` target needs `{key}`"),
+                format!("{} `{kind_name}` target needs `{key}`", article(kind_name)),
             )),
         }
     };
@@ -176,7 +176,10 @@ fn target(ck: &Checker<'_>, i: usize, t: &RawTarget) -> Result<Target, InputErro
             Err(ck.error(
                 t.kind.span(),
                 &field(key),
-                format!("a `{kind_name}` target takes no `{key}`"),
+                format!(
+                    "{} `{kind_name}` target takes no `{key}`",
+                    article(kind_name)
+                ),
             ))
         } else {
             Ok(())
@@ -187,15 +190,18 @@ fn target(ck: &Checker<'_>, i: usize, t: &RawTarget) -> Result<Target, InputErro
             Some(s) => ck.num(s, &field("scale"), Rule::Finite)?,
             None => value.abs(),
         };
-        if scale > 0.0 {
-            Ok(scale)
-        } else {
-            let span = t.scale.as_ref().map_or(t.kind.span(), |s| s.span());
-            Err(ck.error(
-                span,
+        match &t.scale {
+            _ if scale > 0.0 => Ok(scale),
+            Some(s) => Err(ck.error(
+                s.span(),
+                &field("scale"),
+                format!("expected a scale > 0, found {}", shown(scale)),
+            )),
+            None => Err(ck.error(
+                t.kind.span(),
                 &field("scale"),
                 "expected a scale > 0 (give one where the value is 0)",
-            ))
+            )),
         }
     };
     let kind = match kind_name {
@@ -265,4 +271,13 @@ fn target(ck: &Checker<'_>, i: usize, t: &RawTarget) -> Result<Target, InputErro
         weight: ck.num(&t.weight, &field("weight"), Rule::NonNegative)?,
         condition_location: ck.location(t.condition.span()),
     })
+}
+
+/// `a` or `an`, as a kind's name is read aloud (`an at target`).
+fn article(kind: &str) -> &'static str {
+    if kind.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
+    }
 }

@@ -206,7 +206,13 @@ fn json_message(e: &serde_json::Error) -> String {
         Some(i) => &message[..i],
         None => &message,
     };
-    crate::scenario::checks::humanise(message)
+    if message.starts_with("number out of range") {
+        "a number too large to read (beyond ±1.8e308)".to_string()
+    } else if message.starts_with("EOF while parsing") {
+        "the line ends before the record does (is the file cut short?)".to_string()
+    } else {
+        crate::scenario::checks::humanise(message)
+    }
 }
 
 /// `1 value`, `31 values`.
@@ -287,7 +293,7 @@ fn check_header(header: &Header) -> Result<(), Misfit> {
             return misfit(
                 &format!("plan.reference.conditions[{c}]"),
                 format!(
-                    "the scenario's own study: condition {:?} counts more samples than can be",
+                    "the scenario's own study: condition {:?} counts too many samples to add up",
                     plan.conditions[c]
                 ),
             );
@@ -364,8 +370,8 @@ fn check_study(
                 format!("{prefix}.conditions[{c}]"),
                 format!(
                     "condition {name:?} counts {} samples (solved, infeasible and unreachable), the scenario's own study {}",
-                    samples(record).map_or("more".to_string(), |s| s.to_string()),
-                    expected.map_or("more".to_string(), |s| s.to_string())
+                    samples(record).map_or("too many".to_string(), |s| s.to_string()),
+                    expected.map_or("too many".to_string(), |s| s.to_string())
                 ),
             ));
         }

@@ -227,22 +227,24 @@ pub fn parse_toml<T: DeserializeOwned>(file: &str, text: &str) -> Result<T, Inpu
         let mut message = humanise(e.message().trim_end());
         match e.span() {
             // A field missing from the file as a whole: one of its tables.
-            Some(span) if span.start == 0 && span.end >= text.trim_end().len() => {
-                match message.strip_prefix("missing field `") {
-                    Some(rest) => {
-                        let name = rest.split('`').next().unwrap_or_default();
-                        InputError::new(
-                            Location {
-                                file: file.to_string(),
-                                line: Some(1),
-                                column: None,
-                            },
-                            Some(name),
-                            missing_table(name),
-                        )
-                    }
-                    None => InputError::new(Location::file(file), None, message),
-                }
+            Some(span)
+                if span.start == 0
+                    && (span.end == 0 || span.end >= text.trim_end().len())
+                    && message.starts_with("missing field `") =>
+            {
+                let name = message["missing field `".len()..]
+                    .split('`')
+                    .next()
+                    .unwrap_or_default();
+                InputError::new(
+                    Location {
+                        file: file.to_string(),
+                        line: Some(1),
+                        column: None,
+                    },
+                    Some(name),
+                    missing_table(name),
+                )
             }
             Some(span) => {
                 // A date or time reads as a table; say which it is.
@@ -299,11 +301,10 @@ pub(crate) fn humanise(message: &str) -> String {
             // A whole number beyond 64 bits, which TOML cannot hold.
             Some(digits) => format!(
                 "{digits}, a whole number too large to read (TOML whole numbers stop at \
-                 ±9223372036854775807); write a number this large with an exponent, such as 1e{}",
-                digits
-                    .trim_start_matches(['-', '+'])
-                    .len()
-                    .saturating_sub(1)
+                 ±9223372036854775807); write a number this large with an exponent, such as {}",
+                digits.parse::<f64>().map_or("1e30".to_string(), |v| shown(
+                    crate::report::round_significant(v, 3)
+                ))
             ),
             None => format!("the number {v}"),
         }
