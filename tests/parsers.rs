@@ -142,9 +142,13 @@ fn files(folder: &str) -> Vec<String> {
     out
 }
 
+/// `cases` cases, or `PROPTEST_CASES` where it is set (for a longer search).
 fn config(cases: u32) -> ProptestConfig {
     ProptestConfig {
-        cases,
+        cases: std::env::var("PROPTEST_CASES")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(cases),
         failure_persistence: None,
         ..ProptestConfig::default()
     }

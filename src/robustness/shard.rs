@@ -480,6 +480,29 @@ mod tests {
     }
 
     #[test]
+    fn any_count_of_any_samples_gives_a_range_without_overflow() {
+        let whole = Shard {
+            index: 2,
+            count: usize::MAX,
+        };
+        assert_eq!(whole.knees(usize::MAX), 1..2);
+        let last = Shard { index: 3, count: 3 };
+        assert_eq!(last.knees(usize::MAX).end, usize::MAX);
+    }
+
+    #[test]
+    fn a_shard_of_a_huge_count_is_missing_the_others_without_a_slot_for_each() {
+        let text = include_str!("../../tests/fixtures/shards/valid/1-of-2.jsonl");
+        let mut s = read("1-of-2.jsonl", text).unwrap();
+        s.shard.count = usize::MAX;
+        let e = merge(vec![s]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!("shard 2/{} of {} is missing", usize::MAX, usize::MAX)
+        );
+    }
+
+    #[test]
     fn shards_parse_as_k_of_n() {
         assert_eq!(Shard::parse("3/7"), Ok(Shard { index: 3, count: 7 }));
         for bad in ["0/3", "4/3", "3", "a/b", "1/0"] {

@@ -475,6 +475,79 @@ mod tests {
         assert_eq!(humanise("unknown field `x`"), "unknown field `x`");
     }
 
+    #[derive(serde::Deserialize)]
+    #[allow(dead_code)]
+    struct Doc {
+        meta: Meta,
+        #[serde(default)]
+        claim: Vec<Meta>,
+    }
+
+    #[derive(serde::Deserialize)]
+    #[allow(dead_code)]
+    struct Meta {
+        at: Option<Point>,
+        n: Option<f64>,
+    }
+
+    fn refused(text: &str) -> InputError {
+        match parse_toml::<Doc>("d.toml", text) {
+            Ok(_) => panic!("{text:?} read"),
+            Err(e) => e,
+        }
+    }
+
+    #[test]
+    fn pairs_have_exactly_two_numbers() {
+        for (text, found) in [
+            ("[meta]\nat = [1, 2, 3]\n", "found 3"),
+            ("[meta]\nat = [1]\n", "found 1"),
+            ("[meta]\nat = []\n", "found none"),
+        ] {
+            let e = refused(text);
+            assert_eq!(
+                e.to_string(),
+                format!("d.toml:2:6: `meta.at`: expected 2 numbers [x, y], {found}")
+            );
+        }
+        let doc: Doc = parse_toml("d.toml", "[meta]\nat = [1, 2.5]\n").unwrap();
+        assert_eq!(doc.meta.at.unwrap().get_ref().get(), [1.0, 2.5]);
+    }
+
+    #[test]
+    fn a_missing_table_a_huge_whole_number_and_a_date_are_named() {
+        let e = refused("[[claim]]\nn = 1\n");
+        assert_eq!(
+            e.to_string(),
+            "d.toml:1: `meta`: the file has no [meta] table: it needs one"
+        );
+        let e = refused("");
+        assert_eq!(
+            e.to_string(),
+            "d.toml:1: `meta`: the file has no [meta] table: it needs one"
+        );
+        let e = refused("[meta]\nn = -99999999999999999999999\n");
+        assert!(
+            e.message.starts_with("expected a number, found -99999999999999999999999, a whole number too large to read")
+                && e.message.ends_with("such as -1e23"),
+            "{e}"
+        );
+        let e = refused("[meta]\nn = 1979-05-27\n");
+        assert_eq!(e.message, "expected a number, found a date or time");
+    }
+
+    #[test]
+    fn long_numbers_are_shown_with_an_exponent() {
+        assert_eq!(shown(1e300), "1e300");
+        assert_eq!(shown(-2.5e-9), "-2.5e-9");
+        assert_eq!(shown(34.5), "34.5");
+        assert_eq!(shown(0.0), "0");
+        assert_eq!(
+            Rule::Positive.check(-1e300).unwrap_err(),
+            "expected a finite number > 0, found -1e300"
+        );
+    }
+
     #[test]
     fn fields_in_arrays_of_tables_carry_their_index() {
         let text = "[a]\nx = 1\n\n[[c]]\nname = \"p\"\n\n[[c]]\nname = \"q\"\nknee = 3\n";
