@@ -1,5 +1,6 @@
 //! No input makes a reader panic: the texts of every built-in scenario, the
-//! project's targets and claims files and a valid shard, mutated at random
+//! project's targets and claims files, the built-in gait data and a valid
+//! shard, mutated at random
 //! (a byte range deleted, a line duplicated or swapped with another, a number
 //! replaced with an extreme value, the text cut short), are read, and where
 //! they read, used as the program uses them (a scenario's document, claims
@@ -11,6 +12,7 @@ use std::path::Path;
 use proptest::prelude::*;
 
 use kneesim::calibrate::TargetSet;
+use kneesim::gait::GaitCycle;
 use kneesim::robustness::{self, ClaimSet, report, shard};
 use kneesim::scenario::{BUILTINS, Scenario};
 
@@ -193,6 +195,17 @@ proptest! {
         let text = mutated(which.get::<String>(&texts), &ms);
         if let Ok(targets) = TargetSet::parse("t.toml", &text) {
             let _ = targets.check_conditions(&Scenario::embedded().conditions);
+        }
+    }
+
+    #[test]
+    fn mutated_gait_files_read_or_are_refused(
+        ms in prop::collection::vec(mutation(), 1..4),
+    ) {
+        let text = mutated(kneesim::scenario::builtin::GAIT, &ms);
+        if let Ok(cycle) = GaitCycle::parse("g.csv", &text) {
+            prop_assert!(cycle.len() >= kneesim::gait::MIN_SAMPLES);
+            let _ = cycle.require_heel_marker();
         }
     }
 
