@@ -4,6 +4,10 @@
 //! Lines starting with `#` are comments. Columns are found by name, in any order;
 //! extra columns are ignored.
 
+mod ranges;
+
+pub use ranges::{COLUMN_RANGES, ColumnRange};
+
 use crate::error::{InputError, Location};
 use crate::geometry::Vec2;
 
@@ -176,6 +180,11 @@ impl GaitCycle {
                         Some(name),
                         format!("expected a finite number, found {raw:?}"),
                     ));
+                }
+                if let Some(range) = ColumnRange::of(name) {
+                    range
+                        .check(value, raw)
+                        .map_err(|m| InputError::new(location, Some(name), m))?;
                 }
                 Ok(value)
             };
@@ -447,6 +456,66 @@ mod tests {
             assert_eq!(e.field.as_deref(), Some(missing));
             assert!(e.message.contains(&format!("`{given}`")), "{e}");
         }
+    }
+
+    #[test]
+    fn every_column_has_a_range_and_values_outside_it_are_refused() {
+        let columns = REQUIRED_COLUMNS
+            .iter()
+            .map(|(n, _)| *n)
+            .chain(CHECK_COLUMNS)
+            .chain(HEEL_COLUMNS.iter().map(|(n, _)| *n));
+        for column in columns {
+            let r = ColumnRange::of(column).unwrap_or_else(|| panic!("{column} has no range"));
+            assert!(
+                r.min < 0.0 && r.max > 0.0 || column == "pct_stride",
+                "{column}"
+            );
+        }
+        let text = |bad: &str| format!("{}\n{}\n{bad}\n{}\n", header(), row(0.0), row(2.0));
+        for (bad, column, says) in [
+            (
+                row(1.0).replacen(",5,", ",1e300,", 1),
+                "knee_theta_deg",
+                "no knee flexes so far",
+            ),
+            (
+                row(1.0).replacen(",5,", ",-31,", 1),
+                "knee_theta_deg",
+                "-30 to 150 deg",
+            ),
+            (
+                row(1.0).replacen(",0.3,", ",300,", 1),
+                "leg_com_y_m",
+                "is it in mm? the column is in m, so write 0.3",
+            ),
+            (
+                row(1.0).replacen(",5,", ",nan,", 1),
+                "knee_theta_deg",
+                "expected a finite number, found \"nan\"",
+            ),
+            (
+                row(1.0).replacen(",5,", ",inf,", 1),
+                "knee_theta_deg",
+                "expected a finite number, found \"inf\"",
+            ),
+            (
+                "1,5,100,0,1,0.3,0,0,1,0.5,1.1,0.1,0,1e9,0".to_string(),
+                "leg_ankle_ry_N",
+                "1e9 is outside the plausible range of a force on the shank at the ankle, Y (N), -20000 to 20000 N",
+            ),
+        ] {
+            let e = GaitCycle::parse("g.csv", &text(&bad)).unwrap_err();
+            assert_eq!(e.location.line, Some(3), "{e}");
+            assert_eq!(e.field.as_deref(), Some(column), "{e}");
+            assert!(e.message.contains(says), "{e}");
+        }
+    }
+
+    #[test]
+    fn the_built_in_gait_data_lie_within_every_range() {
+        let cycle = GaitCycle::parse("w.csv", crate::scenario::builtin::GAIT).unwrap();
+        assert_eq!(cycle.len(), 70);
     }
 
     #[test]

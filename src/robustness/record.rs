@@ -39,7 +39,7 @@ pub struct Plan {
     pub scenario: String,
     pub source: String,
     /// The SHA-256 of the scenario's text: shards of different texts do not
-    /// merge.
+    /// merge, whatever their names.
     pub scenario_sha256: String,
     /// The table the bounds come from (`calibration` or `robustness`).
     pub table: String,
