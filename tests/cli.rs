@@ -126,7 +126,7 @@ fn bad_arguments_are_refused() {
 #[test]
 fn every_bad_scenario_is_reported_with_file_line_and_field() {
     let files = fixtures("scenarios");
-    assert!(files.len() >= 15, "{} fixtures", files.len());
+    assert!(files.len() >= 49, "{} fixtures", files.len());
     for path in files {
         assert_fixture_refused(&path, &["solve", "--scenario"]);
     }

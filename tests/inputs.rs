@@ -139,7 +139,11 @@ fn every_bad_shard_is_refused_with_file_line_and_field() {
         let out = kneesim(&["robustness", "merge", &name, &second]);
         let err = stderr(&out);
         assert!(!out.status.success(), "{name}: accepted");
-        assert_eq!(out.status.code(), Some(1), "{name}: {err}");
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{name}: bad input is status 2: {err}"
+        );
         assert!(out.stdout.is_empty(), "{name}: printed a report");
         assert!(!err.contains("panicked"), "{name}: {err}");
         for x in expected {

@@ -290,6 +290,11 @@ pub fn assert_fixture_refused(fixture: &Path, args: &[&str]) {
     let out = kneesim(&[args, &[fixture.to_str().unwrap()]].concat());
     let err = stderr(&out);
     assert!(!out.status.success(), "{name}: accepted");
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{name}: bad input is status 2: {err}"
+    );
     assert!(out.stdout.is_empty(), "{name}: printed results");
     assert!(!err.contains("panicked"), "{name}: {err}");
     for e in expected {

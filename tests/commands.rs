@@ -1,0 +1,34 @@
+//! Bad command lines (tests/fixtures/commands/bad-command-lines.txt): each is
+//! refused with status 2 (usage or bad input), a message that names what is
+//! wrong, nothing on standard output, and no panic.
+
+mod common;
+
+use common::{kneesim, stderr};
+
+#[test]
+fn every_bad_command_line_is_refused_by_name() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/commands/bad-command-lines.txt"
+    ))
+    .unwrap();
+    let cases: Vec<(&str, &str)> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| {
+            l.split_once(" => ")
+                .unwrap_or_else(|| panic!("no ` => ` in {l:?}"))
+        })
+        .collect();
+    assert!(cases.len() >= 40, "{} cases", cases.len());
+    for (args, says) in cases {
+        let words: Vec<&str> = args.split(' ').collect();
+        let out = kneesim(&words);
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{args}: {err}");
+        assert!(out.stdout.is_empty(), "{args}: printed results");
+        assert!(!err.contains("panicked"), "{args}: {err}");
+        assert!(err.contains(says), "{args}: expected {says:?} in\n{err}");
+    }
+}
