@@ -79,6 +79,12 @@ impl Destination {
                 });
             }
         }
+        if self.path.is_dir() {
+            return Err(OutputError::NotWritable {
+                path: self.shown(),
+                source: io::Error::other("a folder, not a file"),
+            });
+        }
         if self.is_special() {
             return Ok(());
         }
@@ -269,6 +275,8 @@ mod tests {
         let out = dir.path().join("no-such-folder").join("out.csv");
         let e = Destination::new(&out, false).check(&[]).unwrap_err();
         assert!(matches!(e, OutputError::NotWritable { .. }), "{e}");
+        let e = Destination::new(dir.path(), true).check(&[]).unwrap_err();
+        assert!(e.to_string().contains("a folder, not a file"), "{e}");
     }
 
     #[test]
