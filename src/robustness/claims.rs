@@ -2,23 +2,36 @@
 //! sentence it comes from and a comparison of peaks in the claim language
 //! (`expression`, docs/model.md §11.2). Every error is located at its file,
 //! line and column, with its dotted field; conditions and scenario numbers
-//! are checked against the scenario the claims are run on.
+//! are checked against the scenario the claims are run on. The `[claims]`
+//! table sets the tolerance of the comparisons and the excess ATT a
+//! compensated condition needs for a claim to compare it (docs/model.md
+//! §11.2), each with a default.
 
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::expression::{self, ClaimOutcome, Expression, Facts, Term, Undefined};
+use super::expression::{self, ClaimOutcome, Expression, Facts, Term, Tolerance, Undefined};
 use crate::error::{InputError, Location};
 use crate::outputs::Output;
+use crate::report::format_number;
 use crate::scenario::checks::{Checker, parse_toml, read_input};
 use crate::scenario::{Scenario, ScenarioDocument};
 use crate::solver::Status;
-use crate::study::{ActivationRule, StudyResult};
+use crate::study::{ActivationRule, Compensation, StudyResult};
 use crate::summary::{in_window, peak};
 
 /// The published study's conclusions, built into the binary.
 pub const PAPER_FILE: &str = "scenarios/claims/paper.toml";
 pub const PAPER_TEXT: &str = include_str!("../../scenarios/claims/paper.toml");
+
+/// The default of `min-excess-att-mm` (mm): a claim compares a compensated
+/// condition only where its deficient knee's ATT exceeds the healthy knee's
+/// by at least this at the peak over the compensation window. 1 mm is the
+/// resolution of clinical ATT measurement (side-to-side differences on a
+/// KT-1000 arthrometer are read to about 1 mm): below it there is no excess
+/// a clinician would compensate, and a compensation target 0.001 mm away is
+/// met by round-off rather than by the hamstrings.
+pub const DEFAULT_MIN_EXCESS_ATT_MM: f64 = 1.0;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
@@ -36,6 +49,15 @@ struct RawMeta {
     description: String,
     #[serde(default)]
     source: String,
+    tolerance: Option<Spanned<RawTolerance>>,
+    min_excess_att_mm: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawTolerance {
+    relative: Option<Spanned<f64>>,
+    absolute: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -55,6 +77,13 @@ pub struct ClaimSet {
     pub source: String,
     /// Where the set was read from, for messages and reports.
     pub file: String,
+    /// Within which two compared values are tied (`[claims] tolerance`,
+    /// [`Tolerance::DEFAULT`] where absent).
+    pub tolerance: Tolerance,
+    /// The excess ATT (mm) below which a compensated condition is not
+    /// compared (`[claims] min-excess-att-mm`, [`DEFAULT_MIN_EXCESS_ATT_MM`]
+    /// where absent).
+    pub min_excess_att_mm: f64,
     pub claims: Vec<Claim>,
 }
 
@@ -126,11 +155,54 @@ impl ClaimSet {
                 term_locations,
             });
         }
+        let number = |value: &Spanned<f64>, field: &str, expected: &str, ok: bool| {
+            let v = *value.get_ref();
+            if ok && v.is_finite() {
+                Ok(v)
+            } else {
+                Err(ck.error(
+                    value.span(),
+                    field,
+                    format!("expected {expected}, found {}", format_number(v)),
+                ))
+            }
+        };
+        let mut tolerance = Tolerance::DEFAULT;
+        if let Some(t) = &raw.claims.tolerance {
+            if let Some(r) = &t.get_ref().relative {
+                let v = *r.get_ref();
+                tolerance.relative = number(
+                    r,
+                    "claims.tolerance.relative",
+                    "a relative tolerance from 0 to below 1",
+                    (0.0..1.0).contains(&v),
+                )?;
+            }
+            if let Some(a) = &t.get_ref().absolute {
+                tolerance.absolute = number(
+                    a,
+                    "claims.tolerance.absolute",
+                    "an absolute tolerance of 0 or more",
+                    *a.get_ref() >= 0.0,
+                )?;
+            }
+        }
+        let min_excess_att_mm = match &raw.claims.min_excess_att_mm {
+            Some(m) => number(
+                m,
+                "claims.min-excess-att-mm",
+                "an excess ATT of 0 mm or more",
+                *m.get_ref() >= 0.0,
+            )?,
+            None => DEFAULT_MIN_EXCESS_ATT_MM,
+        };
         Ok(Self {
             name: raw.claims.name,
             description: raw.claims.description,
             source: raw.claims.source,
             file: file.to_string(),
+            tolerance,
+            min_excess_att_mm,
             claims,
         })
     }
@@ -167,19 +239,48 @@ impl ClaimSet {
         Ok(())
     }
 
-    /// Every claim on one knee's study; `document` is the knee's scenario, for
-    /// its numbers.
+    /// Every claim on one knee's study of `scenario`; `document` is the knee's
+    /// scenario, for its numbers.
     pub fn evaluate(
         &self,
         study: &StudyResult,
+        scenario: &Scenario,
         document: &mut ScenarioDocument,
     ) -> Vec<ClaimOutcome> {
-        let mut facts = StudyFacts { study, document };
+        let mut facts = StudyFacts {
+            study,
+            scenario,
+            min_excess_att_mm: self.min_excess_att_mm,
+            document,
+        };
         self.claims
             .iter()
-            .map(|c| c.expression.evaluate(&mut facts))
+            .map(|c| c.expression.evaluate(&mut facts, self.tolerance))
             .collect()
     }
+}
+
+/// The excess ATT a compensated condition has to remove (mm): the largest
+/// amount by which its deficient knee's ATT exceeds its healthy knee's over
+/// the window's samples where both solve; `None` where no sample of the
+/// window has both solved.
+pub fn excess_att_mm(study: &StudyResult, comp: &Compensation) -> Option<f64> {
+    let (healthy, deficient) = (
+        study.condition(&comp.healthy)?,
+        study.condition(&comp.deficient)?,
+    );
+    let att = |s: &crate::solver::SampleSolution| {
+        s.equilibrium
+            .filter(|_| s.status == Status::Solved)
+            .map(|e| e.att)
+    };
+    healthy
+        .samples
+        .iter()
+        .zip(&deficient.samples)
+        .filter(|(h, _)| comp.in_window(h.pct))
+        .filter_map(|(h, d)| Some(att(d)? - att(h)?))
+        .max_by(f64::total_cmp)
 }
 
 /// The byte offset in `text` of byte `offset` of a string value's contents.
@@ -215,6 +316,8 @@ fn text_offset(text: &str, value: &Spanned<String>, offset: usize) -> std::ops::
 /// A knee's study, and its scenario's numbers, as a claim reads them.
 struct StudyFacts<'a> {
     study: &'a StudyResult,
+    scenario: &'a Scenario,
+    min_excess_att_mm: f64,
     document: &'a mut ScenarioDocument,
 }
 
@@ -271,11 +374,22 @@ impl Facts for StudyFacts<'_> {
             .number(path)
             .expect("scenario paths are checked against the scenario")
     }
+
+    fn to_compensate(&self, condition: &str) -> Result<(), Undefined> {
+        match self.scenario.condition(condition).map(|c| &c.rule) {
+            Some(ActivationRule::Compensate(comp)) => excess_att_mm(self.study, comp)
+                .filter(|&e| e >= self.min_excess_att_mm)
+                .map(|_| ())
+                .ok_or(Undefined::LittleExcess),
+            _ => Ok(()),
+        }
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::study::ActivationRule as ScenarioRule;
 
     #[test]
     fn the_published_claims_load_and_fit_the_published_study() {
@@ -286,12 +400,13 @@ mod tests {
 
     #[test]
     fn the_published_claims_on_the_published_study() {
-        use ClaimOutcome::{Fails, Holds};
+        use ClaimOutcome::{Fails, Holds, Tie};
         let scenario = Scenario::embedded();
-        let outcomes = ClaimSet::paper().evaluate(&scenario.run_study(), &mut scenario.document());
+        let outcomes =
+            ClaimSet::paper().evaluate(&scenario.run_study(), &scenario, &mut scenario.document());
         // README: the default's own study (7 unreachable samples at 100%; comp50's PF peak is
-        // the healthy one's, in swing; comp50 peaks at 1.44 MIF).
-        assert_eq!(outcomes, [Holds, Holds, Holds, Fails, Fails, Fails, Fails]);
+        // the healthy one's, in swing, but for round-off: a tie; comp50 peaks at 1.44 MIF).
+        assert_eq!(outcomes, [Holds, Holds, Holds, Tie, Fails, Fails, Fails]);
     }
 
     #[test]
@@ -304,5 +419,110 @@ mod tests {
         let text = text.replace("acld.", "ac\\u006cd.");
         let e = ClaimSet::parse("c.toml", &text).unwrap_err();
         assert_eq!(e.location.to_string(), "c.toml:7:9");
+    }
+
+    /// The published study with its ACL-deficient knee's ATT set to the
+    /// healthy knee's plus `excess` on every sample where both solve.
+    fn with_excess(scenario: &Scenario, excess: f64) -> StudyResult {
+        let mut study = scenario.run_study();
+        let healthy = study.condition("healthy").unwrap().samples.clone();
+        let acld = study.conditions.iter_mut().find(|c| c.name == "acld");
+        for (d, h) in acld.unwrap().samples.iter_mut().zip(&healthy) {
+            if let (Some(d), Some(h)) = (&mut d.equilibrium, h.equilibrium) {
+                d.att = h.att + excess;
+            }
+        }
+        study
+    }
+
+    #[test]
+    fn a_compensated_condition_with_too_little_excess_att_is_not_compared() {
+        let text = "[claims]\nname = \"t\"\n\n[[claim]]\nname = \"total\"\nsentence = \"s\"\nholds = \"comp100.unreachable = 0\"\n\n[[claim]]\nname = \"att\"\nsentence = \"s\"\nholds = \"acld.att_mm > healthy.att_mm\"\n";
+        let claims = ClaimSet::parse("c.toml", text).unwrap();
+        assert_eq!(claims.min_excess_att_mm, DEFAULT_MIN_EXCESS_ATT_MM);
+        let scenario = Scenario::embedded();
+        let ScenarioRule::Compensate(comp) = &scenario.condition("comp100").unwrap().rule else {
+            panic!("comp100 is compensated");
+        };
+        let outcomes =
+            |study: &StudyResult| claims.evaluate(study, &scenario, &mut scenario.document());
+        // 0.4 mm to remove: below the 1 mm threshold, the compensation claim is undefined;
+        // the claim that names no compensated condition is compared.
+        let tiny = with_excess(&scenario, 0.4);
+        assert!((excess_att_mm(&tiny, comp).unwrap() - 0.4).abs() < 1e-9);
+        assert_eq!(
+            outcomes(&tiny),
+            [
+                ClaimOutcome::Undefined(Undefined::LittleExcess),
+                ClaimOutcome::Holds
+            ]
+        );
+        // 1.5 mm: compared.
+        let enough = with_excess(&scenario, 1.5);
+        assert!(!matches!(outcomes(&enough)[0], ClaimOutcome::Undefined(_)));
+        // With the threshold at 0.25 mm, 0.4 mm is enough.
+        let low = ClaimSet::parse(
+            "c.toml",
+            &text.replace("name = \"t\"", "name = \"t\"\nmin-excess-att-mm = 0.25"),
+        )
+        .unwrap();
+        assert_eq!(low.min_excess_att_mm, 0.25);
+        let outcome = low.evaluate(&tiny, &scenario, &mut scenario.document())[0];
+        assert!(
+            !matches!(outcome, ClaimOutcome::Undefined(_)),
+            "{outcome:?}"
+        );
+    }
+
+    #[test]
+    fn the_tolerance_and_threshold_are_read_with_defaults_and_checked() {
+        let text = |meta: &str| {
+            format!(
+                "[claims]\nname = \"t\"\n{meta}\n\n[[claim]]\nname = \"x\"\nsentence = \"s\"\nholds = \"acld.att_mm > healthy.att_mm\"\n"
+            )
+        };
+        let read = |meta: &str| ClaimSet::parse("c.toml", &text(meta));
+        let plain = read("").unwrap();
+        assert_eq!(plain.tolerance, Tolerance::DEFAULT);
+        let set = read("tolerance = { relative = 1e-3, absolute = 0 }").unwrap();
+        assert_eq!(
+            set.tolerance,
+            Tolerance {
+                relative: 1e-3,
+                absolute: 0.0
+            }
+        );
+        // One of the two given: the other keeps its default.
+        let one = read("tolerance = { absolute = 0.01 }").unwrap();
+        assert_eq!(
+            (one.tolerance.relative, one.tolerance.absolute),
+            (1e-6, 0.01)
+        );
+        for (meta, at, field, message) in [
+            (
+                "tolerance = { relative = -1e-6 }",
+                "c.toml:3:26",
+                "claims.tolerance.relative",
+                "expected a relative tolerance from 0 to below 1, found -",
+            ),
+            (
+                "tolerance = { absolute = nan }",
+                "c.toml:3:26",
+                "claims.tolerance.absolute",
+                "expected an absolute tolerance of 0 or more, found NaN",
+            ),
+            (
+                "min-excess-att-mm = -1.0",
+                "c.toml:3:21",
+                "claims.min-excess-att-mm",
+                "expected an excess ATT of 0 mm or more, found -1.0",
+            ),
+        ] {
+            let e = read(meta).unwrap_err();
+            assert_eq!(e.location.to_string(), at, "{meta}");
+            assert_eq!(e.field.as_deref(), Some(field), "{meta}");
+            assert!(e.message.contains(message), "{meta}: {}", e.message);
+        }
+        assert!(read("tolerance = { relativ = 1e-6 }").is_err());
     }
 }

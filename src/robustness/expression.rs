@@ -13,11 +13,16 @@
 //! ```
 //!
 //! A peak is the largest magnitude, sign kept, as in `kneesim study`; OUTPUT
-//! is a column of `kneesim solve`. Comparisons are exact. A claim is
-//! *defined* for a knee when every term is: a peak where a solved sample (in
-//! the window) has the output, an unreachable count where a sample (in the
-//! window) has a compensation target. Otherwise it is undefined, for the
-//! first undefined term's reason.
+//! is a column of `kneesim solve`. Comparisons are made within a
+//! [`Tolerance`]: two values closer than it are *tied*, which satisfies `<=`,
+//! `>=` and `=` but neither `<` nor `>`, and a claim that a tie decides is
+//! its own outcome ([`ClaimOutcome::Tie`]). A claim is *defined* for a knee
+//! when every term is: a peak where a solved sample (in the window) has the
+//! output, an unreachable count where a sample (in the window) has a
+//! compensation target, and a term of a compensated condition only where
+//! that condition has something to compensate (its excess ATT reaches the
+//! claims' threshold). Otherwise it is undefined, for the first undefined
+//! term's reason.
 
 use serde::{Deserialize, Serialize};
 
@@ -38,14 +43,19 @@ pub enum Undefined {
     NoTarget,
     /// No solved sample (in the window) has the output.
     NoValue,
+    /// A compensated condition whose deficient knee's ATT exceeds the
+    /// healthy one's, in its window, by less than the claims' threshold
+    /// (`min-excess-att-mm`): there is too little to compensate.
+    LittleExcess,
 }
 
 impl Undefined {
-    pub const ALL: [Undefined; 4] = [
+    pub const ALL: [Undefined; 5] = [
         Self::Infeasible,
         Self::Unreachable,
         Self::NoTarget,
         Self::NoValue,
+        Self::LittleExcess,
     ];
 
     /// What a report says.
@@ -55,6 +65,7 @@ impl Undefined {
             Self::Unreachable => "unreachable targets",
             Self::NoTarget => "no compensation target",
             Self::NoValue => "output undefined",
+            Self::LittleExcess => "too little excess ATT",
         }
     }
 }
@@ -65,6 +76,9 @@ impl Undefined {
 pub enum ClaimOutcome {
     Holds,
     Fails,
+    /// Neither holds nor fails: a `<` or `>` between values tied within the
+    /// tolerance decides it (no comparison of the claim fails outright).
+    Tie,
     Undefined(Undefined),
 }
 
@@ -73,6 +87,7 @@ impl ClaimOutcome {
         match self {
             Self::Holds => "holds".to_string(),
             Self::Fails => "fails".to_string(),
+            Self::Tie => "tie".to_string(),
             Self::Undefined(why) => format!("undefined ({})", why.describe()),
         }
     }
@@ -124,14 +139,70 @@ pub enum Op {
     Eq,
 }
 
+/// How far apart two compared values may be and still be the same value:
+/// `a` and `b` are tied when |a − b| ≤ max(absolute, relative · max(|a|, |b|)).
+/// `absolute` is in the unit of the values compared (mm, N, MIF or a count).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Tolerance {
+    pub relative: f64,
+    pub absolute: f64,
+}
+
+impl Tolerance {
+    /// Exact comparison: only equal values are tied.
+    pub const EXACT: Tolerance = Tolerance {
+        relative: 0.0,
+        absolute: 0.0,
+    };
+
+    /// The default where a claims file sets none: 1e-6, relative and absolute.
+    /// The solver places every pose to 1e-11 mm (`solver::patella::S_TOLERANCE`),
+    /// and one knee's peak solved along two paths (the healthy and the
+    /// ACL-deficient knee where the ACL is slack, a compensated condition
+    /// where it keeps the normal activation) differs by up to about 1e-10 of
+    /// its value in the sampled knees (docs/model.md §11.2); 1e-6 leaves that
+    /// four orders of magnitude and is still far below anything measured (a
+    /// micrometre, a micronewton).
+    pub const DEFAULT: Tolerance = Tolerance {
+        relative: 1e-6,
+        absolute: 1e-6,
+    };
+
+    /// Whether `a` and `b` are the same value within the tolerance.
+    pub fn tied(self, a: f64, b: f64) -> bool {
+        (a - b).abs() <= self.absolute.max(self.relative * a.abs().max(b.abs()))
+    }
+}
+
+impl Default for Tolerance {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+/// One comparison's verdict.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Verdict {
+    Holds,
+    Fails,
+    /// A `<` or `>` between tied values.
+    Tie,
+}
+
 impl Op {
-    fn holds(self, a: f64, b: f64) -> bool {
-        match self {
-            Self::Lt => a < b,
-            Self::Le => a <= b,
-            Self::Gt => a > b,
-            Self::Ge => a >= b,
-            Self::Eq => a == b,
+    fn compare(self, a: f64, b: f64, tolerance: Tolerance) -> Verdict {
+        let tied = tolerance.tied(a, b);
+        let holds = match self {
+            Self::Lt | Self::Gt if tied => return Verdict::Tie,
+            Self::Le | Self::Ge | Self::Eq if tied => true,
+            Self::Lt | Self::Le => a < b,
+            Self::Gt | Self::Ge => a > b,
+            Self::Eq => false,
+        };
+        if holds {
+            Verdict::Holds
+        } else {
+            Verdict::Fails
         }
     }
 }
@@ -167,6 +238,10 @@ pub trait Facts {
     fn unreachable(&self, condition: &str, window: Option<(f64, f64)>) -> Result<f64, Undefined>;
     /// A number of the scenario (its path was checked against the scenario).
     fn scenario(&mut self, path: &str) -> f64;
+    /// Whether a condition the claim names can be compared: an uncompensated
+    /// one always, a compensated one where it has enough to compensate
+    /// (otherwise [`Undefined::LittleExcess`]).
+    fn to_compensate(&self, condition: &str) -> Result<(), Undefined>;
 }
 
 impl Expression {
@@ -175,13 +250,20 @@ impl Expression {
         self.comparisons.iter().flat_map(|c| &c.terms)
     }
 
-    /// Holds where every comparison does; undefined where a term is, for the
-    /// first undefined term's reason.
-    pub fn evaluate(&self, facts: &mut dyn Facts) -> ClaimOutcome {
-        let mut holds = true;
+    /// Holds where every comparison does and fails where one does (within
+    /// `tolerance`); a tie where none fails and a tie between `<` or `>`
+    /// decides; undefined where a term is, for the first undefined term's
+    /// reason.
+    pub fn evaluate(&self, facts: &mut dyn Facts, tolerance: Tolerance) -> ClaimOutcome {
+        let mut verdicts = Vec::new();
         for c in &self.comparisons {
             let mut values = Vec::with_capacity(c.terms.len());
             for t in &c.terms {
+                if let Some(condition) = t.term.condition()
+                    && let Err(why) = facts.to_compensate(condition)
+                {
+                    return ClaimOutcome::Undefined(why);
+                }
                 let value = match &t.term {
                     Term::Number(v) => Ok(*v),
                     Term::Peak {
@@ -202,16 +284,19 @@ impl Expression {
                     Err(why) => return ClaimOutcome::Undefined(why),
                 }
             }
-            holds &= c
-                .ops
-                .iter()
-                .zip(values.windows(2))
-                .all(|(op, pair)| op.holds(pair[0], pair[1]));
+            verdicts.extend(
+                c.ops
+                    .iter()
+                    .zip(values.windows(2))
+                    .map(|(op, pair)| op.compare(pair[0], pair[1], tolerance)),
+            );
         }
-        if holds {
-            ClaimOutcome::Holds
-        } else {
+        if verdicts.contains(&Verdict::Fails) {
             ClaimOutcome::Fails
+        } else if verdicts.contains(&Verdict::Tie) {
+            ClaimOutcome::Tie
+        } else {
+            ClaimOutcome::Holds
         }
     }
 }
@@ -479,146 +564,4 @@ impl Parser<'_> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn peak(condition: &str, output: &str, window: Option<(f64, f64)>) -> Term {
-        Term::Peak {
-            condition: condition.into(),
-            output: output.into(),
-            window,
-        }
-    }
-
-    #[test]
-    fn chains_windows_and_conjunctions_parse() {
-        let e = parse("comp100.tf_contact_n > comp50.tf_contact_n >healthy.tf_contact_n").unwrap();
-        assert_eq!(e.comparisons.len(), 1);
-        assert_eq!(e.comparisons[0].ops, [Op::Gt, Op::Gt]);
-        assert_eq!(
-            e.comparisons[0].terms[2].term,
-            peak("healthy", "tf_contact_n", None)
-        );
-        assert_eq!(e.comparisons[0].terms[2].offset, 44);
-        let e = parse(
-            "comp50.hamstring_activation[7, 60] < scenario.activation.normal.peak and comp100.unreachable = 0",
-        )
-        .unwrap();
-        let terms: Vec<&Term> = e.terms().map(|t| &t.term).collect();
-        assert_eq!(
-            terms,
-            [
-                &peak("comp50", "hamstring_activation", Some((7.0, 60.0))),
-                &Term::Scenario("activation.normal.peak".into()),
-                &Term::Unreachable {
-                    condition: "comp100".into(),
-                    window: None
-                },
-                &Term::Number(0.0),
-            ]
-        );
-        assert_eq!(
-            parse("scenario.condyle.centre-mm[0] <= -1.5e1")
-                .unwrap()
-                .comparisons[0]
-                .terms[1]
-                .term,
-            Term::Number(-15.0)
-        );
-    }
-
-    #[test]
-    fn errors_point_at_the_problem() {
-        let at = |text: &str| parse(text).unwrap_err();
-        let e = at("acld.att_mm > healthy.att");
-        assert_eq!(e.offset, 22);
-        assert!(
-            e.message.contains("unknown output \"att\""),
-            "{}",
-            e.message
-        );
-        let e = at("acld.att_mm");
-        assert_eq!(e.offset, 11);
-        assert!(e.message.contains("expected a comparison"), "{}", e.message);
-        let e = at("acld.att_mm > 1 or acld.att_mm < 2");
-        assert_eq!(e.offset, 16);
-        assert!(e.message.contains("`and`"), "{}", e.message);
-        let e = at("acld.att_mm[60, 7] > 1");
-        assert_eq!(e.offset, 11);
-        assert!(e.message.contains("0 ≤ start ≤ end ≤ 100"), "{}", e.message);
-        assert!(at("acld > 1").message.contains("expected `.`"));
-        assert!(at("> 1").message.contains("expected a term"));
-        assert!(at("acld.att_mm > 1e").message.contains("expected a number"));
-        assert!(at("acld.att_mm[7 60] > 1").message.contains("expected `,`"));
-    }
-
-    #[test]
-    fn numbers_that_are_not_finite_are_named() {
-        let at = |text: &str| parse(text).unwrap_err();
-        for (text, offset, found) in [
-            ("healthy.att_mm[nan, 60] > 1", 15, "found nan"),
-            ("healthy.att_mm[0, inf] > 1", 18, "found inf"),
-            ("healthy.att_mm > -inf", 17, "found -inf"),
-            ("healthy.att_mm > NaN", 17, "found NaN"),
-        ] {
-            let e = at(text);
-            assert_eq!(e.offset, offset, "{text}: {}", e.message);
-            assert!(
-                e.message.starts_with("expected a finite number") && e.message.contains(found),
-                "{text}: {}",
-                e.message
-            );
-        }
-        let e = at("healthy.att_mm > 1e999");
-        assert!(
-            e.message.contains("1e999 is too large a number"),
-            "{}",
-            e.message
-        );
-        let e = at("healthy.att_mm[, 60] > 1");
-        assert_eq!(e.message, "expected a number, found \",\"");
-        let e = at("healthy.att_mm[0,");
-        assert_eq!(e.message, "expected a number, found the end of the claim");
-        assert!(parse("healthy.att_mm > 99999999999999999999999").is_ok());
-    }
-
-    struct Known;
-
-    impl Facts for Known {
-        fn peak(&self, c: &str, o: &Output, _: Option<(f64, f64)>) -> Result<f64, Undefined> {
-            match (c, o.key.as_str()) {
-                ("a", "att_mm") => Ok(2.0),
-                ("b", "att_mm") => Ok(1.0),
-                _ => Err(Undefined::Infeasible),
-            }
-        }
-        fn unreachable(&self, _: &str, _: Option<(f64, f64)>) -> Result<f64, Undefined> {
-            Err(Undefined::NoTarget)
-        }
-        fn scenario(&mut self, _: &str) -> f64 {
-            1.5
-        }
-    }
-
-    #[test]
-    fn claims_hold_fail_or_are_undefined() {
-        let eval = |text: &str| parse(text).unwrap().evaluate(&mut Known);
-        assert_eq!(eval("a.att_mm > b.att_mm"), ClaimOutcome::Holds);
-        assert_eq!(
-            eval("a.att_mm > scenario.x > b.att_mm"),
-            ClaimOutcome::Holds
-        );
-        assert_eq!(eval("a.att_mm > 3 > b.att_mm"), ClaimOutcome::Fails);
-        assert_eq!(eval("a.att_mm >= 2 and a.att_mm = 2"), ClaimOutcome::Holds);
-        assert_eq!(eval("a.att_mm > 1 and b.att_mm > 1"), ClaimOutcome::Fails);
-        assert_eq!(
-            eval("b.att_mm > 5 and c.att_mm > 1"),
-            ClaimOutcome::Undefined(Undefined::Infeasible),
-            "a claim with an undefined term is undefined, even where it would fail"
-        );
-        assert_eq!(
-            eval("a.unreachable = 0"),
-            ClaimOutcome::Undefined(Undefined::NoTarget)
-        );
-    }
-}
+mod tests;

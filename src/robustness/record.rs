@@ -5,12 +5,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::claims::ClaimSet;
-use super::expression::ClaimOutcome;
+use super::claims::{ClaimSet, excess_att_mm};
+use super::expression::{ClaimOutcome, Tolerance};
 use crate::outputs::{self, Output};
 use crate::scenario::{FreeParameter, Scenario, ScenarioDocument};
 use crate::solver::Status;
-use crate::study::StudyResult;
+use crate::study::{ActivationRule, StudyResult};
 use crate::summary::peak;
 
 /// How many of the catalogue's headline outputs a robustness study follows:
@@ -47,11 +47,16 @@ pub struct Plan {
     pub seed: u64,
     pub parameters: Vec<FreeParameter>,
     pub conditions: Vec<String>,
+    /// The compensated conditions among them.
+    pub compensated: Vec<String>,
     /// The outputs followed (catalogue keys).
     pub outputs: Vec<String>,
-    /// The claims file and its claims.
+    /// The claims file, its claims, the tolerance of their comparisons and
+    /// the excess ATT (mm) a compensated condition needs to be compared.
     pub claims_file: String,
     pub claims: Vec<ClaimText>,
+    pub tolerance: Tolerance,
+    pub min_excess_att_mm: f64,
     /// The scenario's own study.
     pub reference: KneeStudy,
 }
@@ -65,6 +70,11 @@ pub struct ConditionRecord {
     /// The peak of each followed output (in the plan's order), `None` where no
     /// solved sample has it.
     pub peaks: Vec<Option<f64>>,
+    /// For a compensated condition, the excess ATT it has to remove (mm: the
+    /// largest excess of its deficient knee's ATT over its healthy knee's in
+    /// its window); `None` for another condition, or where no sample of the
+    /// window has both knees solved.
+    pub excess_att_mm: Option<f64>,
 }
 
 /// One knee's study, as kept.
@@ -95,14 +105,24 @@ pub struct KneeRecord {
 }
 
 impl KneeStudy {
-    /// What is kept of a study: counts and peaks of every condition, and
-    /// every claim's outcome on it (`document` is the knee's scenario).
-    pub fn of(study: &StudyResult, claims: &ClaimSet, document: &mut ScenarioDocument) -> Self {
+    /// What is kept of a study of `scenario`: counts and peaks of every
+    /// condition, and every claim's outcome on it (`document` is the knee's
+    /// scenario).
+    pub fn of(
+        study: &StudyResult,
+        scenario: &Scenario,
+        claims: &ClaimSet,
+        document: &mut ScenarioDocument,
+    ) -> Self {
         let outputs = headline_outputs();
         let conditions = study
             .conditions
             .iter()
             .map(|c| ConditionRecord {
+                excess_att_mm: match scenario.condition(&c.name).map(|c| &c.rule) {
+                    Some(ActivationRule::Compensate(comp)) => excess_att_mm(study, comp),
+                    _ => None,
+                },
                 solved: c.count(Status::Solved),
                 infeasible: c.count(Status::Infeasible),
                 unreachable: c.count(Status::Unreachable),
@@ -114,7 +134,7 @@ impl KneeStudy {
             .collect();
         Self {
             conditions,
-            claims: claims.evaluate(study, document),
+            claims: claims.evaluate(study, scenario, document),
         }
     }
 }
@@ -139,6 +159,12 @@ impl Plan {
             seed,
             parameters: parameters.to_vec(),
             conditions: scenario.conditions.iter().map(|c| c.name.clone()).collect(),
+            compensated: scenario
+                .conditions
+                .iter()
+                .filter(|c| matches!(c.rule, ActivationRule::Compensate(_)))
+                .map(|c| c.name.clone())
+                .collect(),
             outputs: headline_outputs().iter().map(|o| o.key.clone()).collect(),
             claims_file: claims.file.clone(),
             claims: claims
@@ -150,6 +176,8 @@ impl Plan {
                     holds: c.holds.clone(),
                 })
                 .collect(),
+            tolerance: claims.tolerance,
+            min_excess_att_mm: claims.min_excess_att_mm,
             reference,
         }
     }

@@ -15,7 +15,7 @@ use super::expression::{ClaimOutcome, Undefined};
 use super::record::{KneeRecord, KneeResult, KneeStudy, Plan};
 use super::stats::{percentile_rank, quantile, spearman};
 use crate::outputs::{self, Output};
-use crate::report::aligned_with;
+use crate::report::{aligned_with, format_number};
 
 /// How many parameters a tornado chart shows (the JSON has them all).
 pub const TORNADO_ROWS: usize = 8;
@@ -42,6 +42,8 @@ pub struct Spread {
 pub struct Tally {
     pub holds: usize,
     pub fails: usize,
+    /// Knees for which a tie within the tolerance decides it.
+    pub ties: usize,
     /// Knees for which it is undefined, by reason (every reason, in order).
     pub undefined: Vec<(Undefined, usize)>,
     /// On the scenario's own study.
@@ -52,11 +54,14 @@ pub struct Tally {
 }
 
 impl Tally {
+    /// The knees for which it is defined: it holds, fails or ties.
     pub fn defined(&self) -> usize {
-        self.holds + self.fails
+        self.holds + self.fails + self.ties
     }
 
-    /// The fraction of the knees for which it is defined that it holds for.
+    /// The fraction of the knees for which it is defined that it holds for:
+    /// holds / (holds + fails + ties). A tie does not hold: the values it
+    /// compares are not told apart.
     pub fn fraction(&self) -> Option<f64> {
         let defined = self.defined();
         (defined > 0).then(|| self.holds as f64 / defined as f64)
@@ -96,6 +101,10 @@ pub struct Analysis {
     pub sensitivities: Vec<Sensitivity>,
     /// Per condition.
     pub failures: Vec<Failures>,
+    /// Per compensated condition (by its index among the plan's conditions):
+    /// the knees whose excess ATT reaches the plan's `min_excess_att_mm`,
+    /// which claims compare it for.
+    pub to_compensate: Vec<(usize, usize)>,
 }
 
 /// Analyses the knees' records (every knee of the plan, in order).
@@ -160,18 +169,23 @@ pub fn analyse(plan: &Plan, records: &[KneeRecord]) -> Analysis {
                 .map(|(i, (_, s))| (i, s.claims[c]))
                 .collect();
             let count = |o: ClaimOutcome| outcomes.iter().filter(|(_, x)| *x == o).count();
-            let (holds, fails) = (count(ClaimOutcome::Holds), count(ClaimOutcome::Fails));
+            let (holds, fails, ties) = (
+                count(ClaimOutcome::Holds),
+                count(ClaimOutcome::Fails),
+                count(ClaimOutcome::Tie),
+            );
             let undefined = Undefined::ALL
                 .iter()
                 .map(|&why| (why, count(ClaimOutcome::Undefined(why))))
                 .collect();
             let mut deciders = Vec::new();
-            if holds > 0 && fails > 0 {
+            // Holding (1) against not holding (0: fails or ties), as the fraction counts.
+            if holds > 0 && fails + ties > 0 {
                 let (knees, truth): (Vec<usize>, Vec<f64>) = outcomes
                     .iter()
                     .filter_map(|&(i, o)| match o {
                         ClaimOutcome::Holds => Some((i, 1.0)),
-                        ClaimOutcome::Fails => Some((i, 0.0)),
+                        ClaimOutcome::Fails | ClaimOutcome::Tie => Some((i, 0.0)),
                         ClaimOutcome::Undefined(_) => None,
                     })
                     .unzip();
@@ -185,6 +199,7 @@ pub fn analyse(plan: &Plan, records: &[KneeRecord]) -> Analysis {
             Tally {
                 holds,
                 fails,
+                ties,
                 undefined,
                 scenario: plan.reference.claims[c],
                 deciders,
@@ -208,8 +223,24 @@ pub fn analyse(plan: &Plan, records: &[KneeRecord]) -> Analysis {
         })
         .collect();
 
+    let to_compensate = (0..plan.conditions.len())
+        .filter(|&c| plan.compensated.contains(&plan.conditions[c]))
+        .map(|c| {
+            let enough = studied
+                .iter()
+                .filter(|(_, s)| {
+                    s.conditions[c]
+                        .excess_att_mm
+                        .is_some_and(|e| e >= plan.min_excess_att_mm)
+                })
+                .count();
+            (c, enough)
+        })
+        .collect();
+
     Analysis {
         plan: plan.clone(),
+        to_compensate,
         studied: studied.len(),
         rejected: records.len() - studied.len(),
         first_rejection,
@@ -364,13 +395,35 @@ pub fn table(a: &Analysis) -> String {
     }
     out += &aligned_with(&rows, 2);
 
-    out.push_str("\nClaims: the fraction of knees for which each holds, among those for which it is defined\n\n");
+    let tol = plan.tolerance;
+    let _ = writeln!(
+        out,
+        "\nClaims: per claim, the knees for which it holds, fails, and ties (a < or > between values within the tolerance, |a − b| ≤ max({}, {} · max(|a|, |b|)), decides it), and those for which it is not defined, and why; its fraction is the knees for which it holds among those for which it is defined (holds, fails or ties)",
+        format_number(tol.absolute),
+        format_number(tol.relative)
+    );
+    if !a.to_compensate.is_empty() {
+        let counts: Vec<String> = a
+            .to_compensate
+            .iter()
+            .map(|&(c, n)| format!("{} in {n} of {} knees", plan.conditions[c], a.studied))
+            .collect();
+        let _ = writeln!(
+            out,
+            "A compensated condition is compared where its excess ATT (the deficient knee's ATT over the healthy one's, at its peak in the window) is at least {} mm: {}",
+            format_number(plan.min_excess_att_mm),
+            counts.join(", ")
+        );
+    }
+    out.push('\n');
     let mut rows = vec![
         [
             "claim",
             "holds",
-            "of knees",
+            "fails",
+            "ties",
             "not defined (why)",
+            "fraction",
             "scenario",
         ]
         .map(String::from)
@@ -385,14 +438,16 @@ pub fn table(a: &Analysis) -> String {
             .collect();
         rows.push(vec![
             c.name.clone(),
-            t.fraction()
-                .map_or("—".to_string(), |f| format!("{:.1}%", 100.0 * f)),
-            t.defined().to_string(),
+            t.holds.to_string(),
+            t.fails.to_string(),
+            t.ties.to_string(),
             if why.is_empty() {
                 "0".to_string()
             } else {
                 why.join(", ")
             },
+            t.fraction()
+                .map_or("—".to_string(), |f| format!("{:.1}%", 100.0 * f)),
             match t.scenario {
                 ClaimOutcome::Undefined(_) => "undefined".to_string(),
                 o => o.describe(),
@@ -484,6 +539,7 @@ pub fn to_json(a: &Analysis) -> Value {
                 "holds": c.holds,
                 "knees_holding": t.holds,
                 "knees_failing": t.fails,
+                "knees_tied": t.ties,
                 "fraction": num(t.fraction()),
                 "undefined": undefined,
                 "scenario": serde_json::to_value(t.scenario).expect("outcomes serialise"),
@@ -532,6 +588,9 @@ pub fn to_json(a: &Analysis) -> Value {
         "samples": plan.samples,
         "seed": plan.seed,
         "claims_file": plan.claims_file,
+        "tolerance": {"relative": plan.tolerance.relative, "absolute": plan.tolerance.absolute},
+        "min_excess_att_mm": plan.min_excess_att_mm,
+        "knees_to_compensate": a.to_compensate.iter().map(|&(c, n)| (plan.conditions[c].clone(), Value::from(n))).collect::<serde_json::Map<_, _>>(),
         "parameters": plan.parameters.iter().map(|p| json!({
             "path": p.path, "min": p.min, "max": p.max, "scenario": p.value
         })).collect::<Vec<_>>(),
@@ -546,98 +605,4 @@ pub fn to_json(a: &Analysis) -> Value {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::robustness::record::{ClaimText, ConditionRecord};
-    use crate::scenario::FreeParameter;
-
-    fn knee(knee: usize, values: [f64; 2], att: Option<f64>, claim: ClaimOutcome) -> KneeRecord {
-        KneeRecord {
-            knee,
-            values: values.to_vec(),
-            result: KneeResult::Studied(KneeStudy {
-                conditions: vec![ConditionRecord {
-                    solved: 69,
-                    infeasible: 1,
-                    unreachable: 0,
-                    peaks: vec![att],
-                }],
-                claims: vec![claim],
-            }),
-        }
-    }
-
-    #[test]
-    fn spreads_fractions_and_sensitivities_of_known_knees() {
-        let parameter = |path: &str| FreeParameter {
-            path: path.into(),
-            min: 0.0,
-            max: 10.0,
-            value: 5.0,
-        };
-        let plan = Plan {
-            scenario: "s".into(),
-            source: "s.toml".into(),
-            scenario_sha256: String::new(),
-            table: "robustness".into(),
-            samples: 6,
-            seed: 1,
-            parameters: vec![parameter("a"), parameter("b")],
-            conditions: vec!["healthy".into()],
-            outputs: vec!["att_mm".into()],
-            claims_file: "c.toml".into(),
-            claims: vec![ClaimText {
-                name: "c".into(),
-                sentence: "".into(),
-                holds: "healthy.att_mm > 2".into(),
-            }],
-            reference: KneeStudy {
-                conditions: vec![ConditionRecord {
-                    solved: 70,
-                    infeasible: 0,
-                    unreachable: 0,
-                    peaks: vec![Some(2.5)],
-                }],
-                claims: vec![ClaimOutcome::Holds],
-            },
-        };
-        use ClaimOutcome::{Fails, Holds, Undefined as U};
-        // ATT rises with `a` and mostly falls with `b` (ρ = 1 − 6·18/(4·15) = −0.8);
-        // the claim holds where a > 1.5.
-        let records = vec![
-            knee(0, [1.0, 9.0], Some(1.0), Fails),
-            knee(1, [2.0, 4.0], Some(2.0), Holds),
-            knee(2, [3.0, 7.0], Some(3.0), Holds),
-            knee(3, [4.0, 1.0], Some(4.0), Holds),
-            knee(4, [5.0, 5.0], None, U(Undefined::Infeasible)),
-            KneeRecord {
-                knee: 5,
-                values: vec![11.0, 0.0],
-                result: KneeResult::Rejected("too big".into()),
-            },
-        ];
-        let a = analyse(&plan, &records);
-        assert_eq!((a.studied, a.rejected), (5, 1));
-        assert_eq!(a.first_rejection, Some((5, "too big".to_string())));
-        let s = &a.spreads[0];
-        assert_eq!(s.knees, 4);
-        assert_eq!(s.median, Some(2.5));
-        assert!((s.p5.unwrap() - 1.15).abs() < 1e-12);
-        assert_eq!(s.percentile, Some(50.0));
-        let rho = &a.sensitivities[0].rho;
-        assert!((rho[0].unwrap() - 1.0).abs() < 1e-12, "{rho:?}");
-        assert!((rho[1].unwrap() + 0.8).abs() < 1e-12, "{rho:?}");
-        let t = &a.claims[0];
-        assert_eq!((t.holds, t.fails, t.defined()), (3, 1, 4));
-        assert_eq!(t.fraction(), Some(0.75));
-        assert_eq!(t.undefined[0], (Undefined::Infeasible, 1));
-        assert_eq!(t.deciders[0].0, 0, "`a` decides it: {:?}", t.deciders);
-        let f = &a.failures[0];
-        assert_eq!((f.samples, f.infeasible, f.infeasible_knees), (350, 5, 5));
-        let text = table(&a);
-        assert!(text.contains("5 knees studied, 1 rejected"), "{text}");
-        assert!(text.contains("75.0%"), "{text}");
-        assert!(text.contains("1 infeasible samples"), "{text}");
-        assert_eq!(to_json(&a)["claims"][0]["fraction"], 0.75);
-    }
-}
+mod tests;

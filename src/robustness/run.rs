@@ -62,7 +62,7 @@ impl Robustness {
         let bounds: Vec<(f64, f64)> = parameters.iter().map(|p| (p.min, p.max)).collect();
         let knees = LatinHypercube::new(&bounds, samples, seed);
         let mut document = scenario.document();
-        let reference = KneeStudy::of(&scenario.run_study(), &claims, &mut document);
+        let reference = KneeStudy::of(&scenario.run_study(), &scenario, &claims, &mut document);
         Ok(Self {
             plan: Plan::new(&scenario, &claims, samples, seed, reference),
             base: scenario,
@@ -85,9 +85,12 @@ impl Robustness {
                 .expect("bounds name numbers of the scenario (checked at load)");
         }
         let result = match self.base.reparse(&doc.to_string()) {
-            Ok(scenario) => {
-                KneeResult::Studied(KneeStudy::of(&scenario.run_study(), &self.claims, &mut doc))
-            }
+            Ok(scenario) => KneeResult::Studied(KneeStudy::of(
+                &scenario.run_study(),
+                &scenario,
+                &self.claims,
+                &mut doc,
+            )),
             Err(e) => KneeResult::Rejected(e.to_string()),
         };
         KneeRecord {

@@ -16,7 +16,7 @@ use crate::error::{InputError, Location};
 use crate::outputs;
 
 /// The header line's format tag.
-pub const FORMAT: &str = "kneesim robustness shard 2";
+pub const FORMAT: &str = "kneesim robustness shard 3";
 
 /// One slice of a run: the `index`-th (from 1) of `count`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
