@@ -1,7 +1,9 @@
 //! `kneesim robustness`, end to end, on few knees: the seed decides the
 //! output byte for byte; with every bound collapsed every knee is the
 //! scenario's own study; merged shards are the unsharded run; a claim false
-//! by construction holds for no knee; knees the scenario refuses are counted;
+//! by construction holds for no knee; peaks equal by construction but solved
+//! along different paths are ties; a compensated condition with too little
+//! excess ATT is not compared; knees the scenario refuses are counted;
 //! and every malformed claims file under tests/fixtures/claims/ is reported
 //! with its file, line and field (`# expect:` lines).
 
@@ -67,7 +69,9 @@ fn the_seed_decides_the_output_byte_for_byte() {
     let text = String::from_utf8(first).unwrap();
     for part in [
         "12 knees, a Latin hypercube (seed 7) within the 26 bounds of the scenario's [calibration] table",
-        "Claims: the fraction of knees",
+        "Claims: per claim, the knees for which it holds, fails, and ties",
+        "|a − b| ≤ max(1e-6, 1e-6 · max(|a|, |b|))",
+        "is at least 1.0 mm: comp50 in ",
         "total-compensation-possible",
         "tibiofemoral contact force (N), comp100 (Spearman's ρ",
         "Samples that do not solve",
@@ -79,16 +83,7 @@ fn the_seed_decides_the_output_byte_for_byte() {
 #[test]
 fn with_every_bound_collapsed_every_knee_is_the_scenario_itself() {
     let dir = scratch("collapsed");
-    let paper = Scenario::embedded();
-    let table: String = paper
-        .calibration
-        .iter()
-        .map(|p| {
-            let v = format_number(p.value);
-            format!("\"{}\" = [{v}, {v}]\n", p.path)
-        })
-        .collect();
-    let scenario = with_robustness(&dir, &table);
+    let scenario = with_robustness(&dir, &collapsed_bounds());
     let report = json(&[
         "robustness",
         "--scenario",
@@ -110,7 +105,7 @@ fn with_every_bound_collapsed_every_knee_is_the_scenario_itself() {
     for c in claims {
         let expected = match c["scenario"].as_str() {
             Some("holds") => 1.0,
-            Some("fails") => 0.0,
+            Some("fails" | "tie") => 0.0,
             _ => panic!("the published study defines every claim: {c}"),
         };
         assert_eq!(c["fraction"], expected, "{c}");
@@ -245,18 +240,155 @@ holds = "healthy.att_mm = healthy.att_mm"
     ]);
     let claims = report["claims"].as_array().unwrap();
     let studied = report["knees_studied"].as_u64().unwrap();
+    let count = |c: &Value, what: &str| c[what].as_u64().unwrap();
     let defined =
-        |c: &Value| c["knees_holding"].as_u64().unwrap() + c["knees_failing"].as_u64().unwrap();
+        |c: &Value| count(c, "knees_holding") + count(c, "knees_failing") + count(c, "knees_tied");
     assert_eq!(claims[0]["fraction"], 0.0, "{}", claims[0]);
     assert_eq!(
         defined(&claims[0]),
         studied,
         "the acld knee solves somewhere in every knee"
     );
-    assert_eq!(claims[0]["scenario"], "fails");
+    // Its force is 0, and 0 > 0 is a tie.
+    assert_eq!(count(&claims[0], "knees_tied"), studied, "{}", claims[0]);
+    assert_eq!(claims[0]["scenario"], "tie");
     assert_eq!(claims[1]["fraction"], 0.0, "{}", claims[1]);
+    assert_eq!(count(&claims[1], "knees_failing"), 0, "{}", claims[1]);
     // Where healthy solves nowhere the claim is undefined, not true.
     assert_eq!(claims[2]["fraction"], 1.0, "{}", claims[2]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Claims on `scenario`, as a JSON report of `samples` knees.
+fn claims_report(dir: &Path, scenario: &str, samples: &str, claims: &str) -> Value {
+    let file = dir.join("claims.toml");
+    std::fs::write(&file, claims).unwrap();
+    json(&[
+        "robustness",
+        "--scenario",
+        scenario,
+        "--samples",
+        samples,
+        "--claims",
+        file.to_str().unwrap(),
+        "--format",
+        "json",
+    ])
+}
+
+/// Every bound of the published study collapsed to its value: every knee is the
+/// scenario's own.
+fn collapsed_bounds() -> String {
+    Scenario::embedded()
+        .calibration
+        .iter()
+        .map(|p| {
+            let v = format_number(p.value);
+            format!("\"{}\" = [{v}, {v}]\n", p.path)
+        })
+        .collect()
+}
+
+#[test]
+fn peaks_equal_by_construction_along_different_paths_are_ties() {
+    let dir = scratch("ties");
+    // Every knee is the published study, whose comp50 PF peak falls in swing, where
+    // compensation leaves the ACL-deficient knee at the normal activation and the ACL is
+    // slack: it is the healthy knee's peak, solved as another knee (2e-12 N apart).
+    // comp0 compensates nothing: the ACL-deficient knee solved again from its solution.
+    let scenario = with_robustness(
+        &dir,
+        &format!(
+            "{}\n[[conditions]]\nname = \"comp0\"\nknee = \"acl-deficient\"\nactivation = {{ compensate = {{ fraction = 0.0, window-pct = [7.0, 60.0], healthy = \"healthy\", deficient = \"acld\" }} }}\n",
+            collapsed_bounds()
+        ),
+    );
+    let claim = |name: &str, holds: &str| {
+        format!("[[claim]]\nname = \"{name}\"\nsentence = \"s\"\nholds = \"{holds}\"\n\n")
+    };
+    let claims = |meta: &str| {
+        format!(
+            "[claims]\nname = \"by construction\"\n{meta}\n\n{}{}{}{}",
+            claim("lt", "comp50.pf_contact_n < healthy.pf_contact_n"),
+            claim("gt", "comp50.pf_contact_n > healthy.pf_contact_n"),
+            claim("eq", "comp50.pf_contact_n = healthy.pf_contact_n"),
+            claim("again", "comp0.att_mm > acld.att_mm"),
+        )
+    };
+    let outcomes = |c: &Value| {
+        ["knees_holding", "knees_failing", "knees_tied"].map(|k| c[k].as_u64().unwrap())
+    };
+    let report = claims_report(&dir, &scenario, "3", &claims(""));
+    let c = report["claims"].as_array().unwrap();
+    assert_eq!(outcomes(&c[0]), [0, 0, 3], "{}", c[0]);
+    assert_eq!(c[0]["scenario"], "tie");
+    assert_eq!(c[0]["fraction"], 0.0, "a tie does not hold");
+    assert_eq!(outcomes(&c[1]), [0, 0, 3], "{}", c[1]);
+    assert_eq!(outcomes(&c[2]), [3, 0, 0], "{}", c[2]);
+    assert_eq!(outcomes(&c[3]), [0, 0, 3], "{}", c[3]);
+    // Compared exactly, the round-off decides: one of < and > holds, = fails.
+    let exact = claims_report(
+        &dir,
+        &scenario,
+        "3",
+        &claims("tolerance = { relative = 0, absolute = 0 }"),
+    );
+    let c = exact["claims"].as_array().unwrap();
+    assert_eq!(exact["tolerance"]["absolute"], 0.0);
+    let (lt, gt) = (outcomes(&c[0]), outcomes(&c[1]));
+    assert!(
+        (lt, gt) == ([3, 0, 0], [0, 3, 0]) || (lt, gt) == ([0, 3, 0], [3, 0, 0]),
+        "{lt:?} {gt:?}"
+    );
+    assert_eq!(outcomes(&c[2]), [0, 3, 0], "{}", c[2]);
+    // Within a tolerance just below their difference, it decides again; within one
+    // just above, a tie.
+    let h = &exact["peaks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["condition"] == "healthy" && p["output"] == "pf_contact_n")
+        .unwrap()["scenario"];
+    let c50 = &exact["peaks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["condition"] == "comp50" && p["output"] == "pf_contact_n")
+        .unwrap()["scenario"];
+    let gap = (h.as_f64().unwrap() - c50.as_f64().unwrap()).abs();
+    assert!(gap > 0.0 && gap < 1e-9, "{gap}");
+    for (absolute, tied) in [(gap * 0.99, 0), (gap * 1.01, 3)] {
+        let meta = format!("tolerance = {{ relative = 0, absolute = {absolute:e} }}");
+        let report = claims_report(&dir, &scenario, "3", &claims(&meta));
+        assert_eq!(outcomes(&report["claims"][0])[2], tied, "{meta}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_compensated_condition_with_too_little_excess_att_is_not_compared() {
+    let dir = scratch("excess");
+    let scenario = with_robustness(&dir, "\"hamstrings.long-head.mif-n\" = [1500.0, 2500.0]\n");
+    let claims = |threshold: &str| {
+        format!(
+            "[claims]\nname = \"excess\"\n{threshold}\n\n[[claim]]\nname = \"total\"\nsentence = \"s\"\nholds = \"comp100.unreachable = 0\"\n\n[[claim]]\nname = \"att\"\nsentence = \"s\"\nholds = \"acld.att_mm > healthy.att_mm\"\n"
+        )
+    };
+    // No knee's ACL-deficient ATT exceeds the healthy one's by 100 mm.
+    let report = claims_report(&dir, &scenario, "4", &claims("min-excess-att-mm = 100"));
+    assert_eq!(report["min_excess_att_mm"], 100.0);
+    assert_eq!(report["knees_to_compensate"]["comp100"], 0);
+    let total = &report["claims"][0];
+    assert_eq!(total["undefined"]["too_little_excess_att"], 4, "{total}");
+    assert_eq!(total["fraction"], Value::Null, "{total}");
+    assert_eq!(total["scenario"]["undefined"], "little-excess", "{total}");
+    // The claim that names no compensated condition is compared.
+    assert_eq!(report["claims"][1]["undefined"]["too_little_excess_att"], 0);
+    // At the default, 1 mm, these knees all have enough to compensate.
+    let report = claims_report(&dir, &scenario, "4", &claims(""));
+    assert_eq!(report["min_excess_att_mm"], 1.0);
+    assert_eq!(report["knees_to_compensate"]["comp100"], 4);
+    assert_eq!(report["claims"][0]["undefined"]["too_little_excess_att"], 0);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -531,7 +531,12 @@ pub fn to_json(a: &Analysis) -> Value {
             let undefined: serde_json::Map<String, Value> = t
                 .undefined
                 .iter()
-                .map(|(w, n)| (w.describe().replace(' ', "_"), Value::from(*n)))
+                .map(|(w, n)| {
+                    (
+                        w.describe().replace(' ', "_").to_lowercase(),
+                        Value::from(*n),
+                    )
+                })
                 .collect();
             json!({
                 "name": c.name,
