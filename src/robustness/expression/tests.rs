@@ -206,7 +206,7 @@ fn a_tie_decides_neither_lt_nor_gt_and_satisfies_le_ge_and_eq() {
             .evaluate(&mut Pair(gap), Tolerance::DEFAULT)
     };
     // 0.1 * 3.0 is 0.30000000000000004: exactly, `a > b` would hold.
-    assert!(0.1 * 3.0 > 0.3);
+    assert!(std::hint::black_box(0.1) * 3.0 > 0.3);
     for (text, tied) in [
         ("a.att_mm > b.att_mm", Tie),
         ("a.att_mm < b.att_mm", Tie),
