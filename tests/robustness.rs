@@ -69,7 +69,8 @@ fn the_seed_decides_the_output_byte_for_byte() {
     let text = String::from_utf8(first).unwrap();
     for part in [
         "12 knees, a Latin hypercube (seed 7) within the 26 bounds of the scenario's [calibration] table",
-        "Claims: per claim, the knees for which it holds, fails, and ties",
+        "Claims: the knees for which each holds, fails, ties",
+        "its fraction is holds / (holds + fails + ties)",
         "|a − b| ≤ max(1e-6, 1e-6 · max(|a|, |b|))",
         "is at least 1.0 mm: comp50 in ",
         "total-compensation-possible",
@@ -473,7 +474,7 @@ fn bad_arguments_are_refused() {
 #[test]
 fn every_bad_claims_file_is_reported_with_file_line_and_field() {
     let files = fixtures("claims");
-    assert!(files.len() >= 22, "{} fixtures", files.len());
+    assert!(files.len() >= 25, "{} fixtures", files.len());
     for path in files {
         assert_fixture_refused(&path, &["robustness", "--samples", "1", "--claims"]);
     }

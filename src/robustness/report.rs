@@ -398,7 +398,7 @@ pub fn table(a: &Analysis) -> String {
     let tol = plan.tolerance;
     let _ = writeln!(
         out,
-        "\nClaims: per claim, the knees for which it holds, fails, and ties (a < or > between values within the tolerance, |a − b| ≤ max({}, {} · max(|a|, |b|)), decides it), and those for which it is not defined, and why; its fraction is the knees for which it holds among those for which it is defined (holds, fails or ties)",
+        "\nClaims: the knees for which each holds, fails, ties (a < or > between values within the tolerance decides it: |a − b| ≤ max({}, {} · max(|a|, |b|))) and is not defined, and why; its fraction is holds / (holds + fails + ties)",
         format_number(tol.absolute),
         format_number(tol.relative)
     );
@@ -410,7 +410,7 @@ pub fn table(a: &Analysis) -> String {
             .collect();
         let _ = writeln!(
             out,
-            "A compensated condition is compared where its excess ATT (the deficient knee's ATT over the healthy one's, at its peak in the window) is at least {} mm: {}",
+            "A compensated condition is compared only where its excess ATT (the deficient knee's ATT over the healthy one's, at its peak in the window) is at least {} mm: {}",
             format_number(plan.min_excess_att_mm),
             counts.join(", ")
         );
