@@ -642,3 +642,43 @@ fn only_the_live_status_line_has_timings() {
     let live = last(frame(&mut a, 80, 24, PLAIN));
     assert!(live.starts_with("solved in 4.9 ms │"), "{live}");
 }
+
+/// A condition's compensated window, as a scenario has it.
+fn window_of(s: &Scenario, name: &str) -> (f64, f64) {
+    let i = s.condition_index(name).unwrap();
+    match &s.conditions[i].rule {
+        kneesim::study::ActivationRule::Compensate(c) => c.window_pct,
+        other => panic!("{name} is not compensated: {other:?}"),
+    }
+}
+
+/// Under "compensation: comp100" the window controls move comp100's window
+/// and no other, in the interface and in the saved file.
+#[test]
+fn a_window_edit_changes_only_the_condition_it_names() {
+    let dir = std::env::temp_dir().join(format!("kneesim-tui-window-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut a = app();
+    keys(&mut a, "4");
+    a.focus = Focus::Controls;
+    a.select_control(Control::WindowEnd);
+    keys(&mut a, "<Right>");
+    a.select_control(Control::WindowStart);
+    keys(&mut a, "<Left>");
+    assert_eq!(window_of(&a.scenario, "comp100"), (6.0, 61.0));
+    assert_eq!(window_of(&a.scenario, "comp50"), (7.0, 60.0));
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("compensation: comp100"), "{text}");
+    assert!(text.contains("knee (every condition)"), "{text}");
+    apply(&mut a, Action::Save, Some(&dir));
+    let saved = Scenario::load(&dir.join("kneesim-edited.toml")).unwrap();
+    let original = Scenario::embedded();
+    for (was, now) in original.conditions.iter().zip(&saved.conditions) {
+        if was.name == "comp100" {
+            assert_eq!(window_of(&saved, "comp100-edited"), (6.0, 61.0));
+        } else {
+            assert_eq!(was.rule, now.rule, "{} changed", was.name);
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

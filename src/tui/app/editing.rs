@@ -35,9 +35,11 @@ impl App {
                 self.edit_numbers(control, spec, &[path], up, big, (f64::MIN, f64::MAX));
             }
             Control::WindowStart | Control::WindowEnd => {
-                let Some(comp) = self
+                // The window of the condition the compensation group names,
+                // and no other.
+                let Some((i, comp)) = self
                     .compensated_condition()
-                    .and_then(|i| compensation(&self.scenario, i))
+                    .and_then(|i| Some((i, compensation(&self.scenario, i)?)))
                 else {
                     self.message = Some("the scenario has no compensated condition".into());
                     return;
@@ -50,12 +52,9 @@ impl App {
                 } else {
                     (f64::MIN, end_pct)
                 };
-                let paths: Vec<String> = (0..self.scenario.conditions.len())
-                    .filter(|&i| compensation(&self.scenario, i).is_some())
-                    .map(|i| format!("conditions[{i}].activation.compensate.window-pct[{end}]"))
-                    .collect();
+                let path = format!("conditions[{i}].activation.compensate.window-pct[{end}]");
                 let spec = control.number().expect("a number");
-                self.edit_numbers(control, spec, &paths, up, big, limits);
+                self.edit_numbers(control, spec, &[path], up, big, limits);
             }
             Control::Ligament(l) => {
                 self.extra_cuts = if self.extra_cuts.contains(l) {
