@@ -393,7 +393,7 @@ fn compensation_raised_from_50_to_75_percent() {
     keys(&mut a, "<Right><Right><Right><Right><Right>");
     let at_75 = frame(&mut a, 80, 24, PLAIN);
     assert!(at_50.contains("fraction           50 %"), "{at_50}");
-    assert!(at_75.contains("fraction           75 %"), "{at_75}");
+    assert!(at_75.contains("fraction  75 % (was 50)"), "{at_75}");
     assert!(
         at_75.contains("comp50 [75%]"),
         "an edited condition says its value\n{at_75}"
@@ -414,7 +414,7 @@ fn ligament_cut() {
     a.select_control(Control::Ligament(Ligament::Mcl));
     keys(&mut a, "<Right>");
     let text = frame(&mut a, 80, 24, PLAIN);
-    assert!(text.contains("MCL                 cut"), "{text}");
+    assert!(text.contains("MCL        cut (was on)"), "{text}");
     snapshot!("keys-cut-mcl", text);
 }
 
@@ -470,7 +470,7 @@ fn control_c_quits_at_once_even_with_unsaved_edits() {
     a.focus = Focus::Controls;
     a.select_control(Control::Slope);
     keys(&mut a, "<Right>");
-    assert!(a.unsaved);
+    assert!(a.unsaved());
     keys(&mut a, "<C-c>");
     assert!(a.quit);
 }
@@ -533,7 +533,7 @@ fn export_and_save_write_new_files_that_load_back() {
     let mut edited = a.study.clone();
     // The saved file names the edited condition for what it now is.
     edited.conditions[2].name = "comp75".into();
-    for action in [Action::Save, Action::Save, Action::Export] {
+    for action in [Action::Save, Action::Export] {
         apply(&mut a, action, Some(&dir));
         assert!(
             a.message
@@ -543,7 +543,13 @@ fn export_and_save_write_new_files_that_load_back() {
             a.message
         );
     }
-    // Saving twice writes a second file: nothing is overwritten.
+    // Saving after an edit writes a second file: nothing is overwritten.
+    a.select_control(Control::Slope);
+    keys(&mut a, "<Right><Left>");
+    apply(&mut a, Action::Save, Some(&dir));
+    assert!(a.message.as_deref().unwrap().contains("nothing changed"));
+    keys(&mut a, "<Right>");
+    apply(&mut a, Action::Save, Some(&dir));
     assert!(dir.join("kneesim-edited.toml").exists() && dir.join("kneesim-edited-2.toml").exists());
     let reloaded = Scenario::load(&dir.join("kneesim-edited.toml")).unwrap();
     assert_eq!(
@@ -680,5 +686,154 @@ fn a_window_edit_changes_only_the_condition_it_names() {
             assert_eq!(was.rule, now.rule, "{} changed", was.name);
         }
     }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Every edit can be undone (`u`) and redone (`Ctrl-R`), the status line
+/// saying what; a value moved up and back is no edit, and quitting does not
+/// warn of one.
+#[test]
+fn undo_and_redo_every_edit() {
+    let mut a = app();
+    keys(&mut a, "4");
+    a.focus = Focus::Controls;
+    a.select_control(Control::WindowEnd);
+    keys(&mut a, "<Right>");
+    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 61.0));
+    assert!(a.unsaved());
+    keys(&mut a, "u");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("undid: comp100 window end 61 → 60 %")
+    );
+    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 60.0));
+    assert!(!a.unsaved(), "undone: nothing differs");
+    keys(&mut a, "<C-r>");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("redid: comp100 window end 60 → 61 %")
+    );
+    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 61.0));
+    // A cut, then a number, undone newest first.
+    a.select_control(Control::Ligament(Ligament::Mcl));
+    keys(&mut a, "<Right>");
+    a.select_control(Control::Slope);
+    keys(&mut a, "<S-Right>");
+    keys(&mut a, "u");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("undid: plateau slope 10.0 → 8.0°")
+    );
+    keys(&mut a, "u");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("undid: MCL (every condition) cut → on")
+    );
+    assert!(!a.scenario.conditions[0].cut.contains(Ligament::Mcl));
+    // A reset, undone, brings the edits back.
+    keys(&mut a, "rr");
+    assert!(!a.unsaved());
+    keys(&mut a, "u");
+    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 61.0));
+    assert!(a.message.as_deref().unwrap().starts_with("undid: reset"));
+    keys(&mut a, "uu");
+    assert_eq!(a.message.as_deref(), Some("nothing to undo"));
+    // Up and back down: no edit, and `q` quits at once.
+    a.select_control(Control::Peak);
+    keys(&mut a, "<Right><Left>");
+    assert!(!a.unsaved(), "a value moved up and back is unchanged");
+    keys(&mut a, "q");
+    assert!(a.quit, "{:?}", a.message);
+}
+
+/// An edited control says what it was (or is marked `*` where that does not
+/// fit), in the controls as drawn.
+#[test]
+fn edited_controls_show_what_they_were() {
+    let mut a = app();
+    keys(&mut a, "4");
+    a.focus = Focus::Controls;
+    a.select_control(Control::Compensation);
+    keys(&mut a, "<Left>");
+    a.select_control(Control::Slope);
+    keys(&mut a, "<S-Right>");
+    a.select_control(Control::Ligament(Ligament::Mcl));
+    keys(&mut a, "<Right>");
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("fraction 95 % (was 100)"), "{text}");
+    assert!(text.contains("plateau slope    10.0°*"), "{text}");
+    assert!(text.contains("MCL        cut (was on)"), "{text}");
+    assert!(text.contains("pACL"), "{text}");
+    snapshot!("edited-controls-80x24", text);
+}
+
+/// `r` with edits asks first: a second `r` or `y` resets, any other key
+/// keeps them, and says so.
+#[test]
+fn reset_asks_first() {
+    let mut a = app();
+    a.focus = Focus::Controls;
+    a.select_control(Control::Slope);
+    keys(&mut a, "<Right>");
+    keys(&mut a, "r");
+    assert!(a.message.as_deref().unwrap().contains("r or y resets"));
+    keys(&mut a, "p");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("reset cancelled: the edits are kept")
+    );
+    assert!(
+        a.unsaved() && a.plot == PlotKind::Att,
+        "the key only cancels"
+    );
+    keys(&mut a, "ry");
+    assert!(!a.unsaved());
+    keys(&mut a, "r");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("nothing to reset: every value is the scenario's")
+    );
+}
+
+/// Holding `e` or `s` writes one file per change, not one per key repeat.
+#[test]
+fn repeated_export_and_save_write_once_per_change() {
+    let dir = std::env::temp_dir().join(format!("kneesim-tui-repeat-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let count = |ext: &str| {
+        std::fs::read_dir(&dir)
+            .unwrap()
+            .filter(|e| e.as_ref().unwrap().path().extension().unwrap() == ext)
+            .count()
+    };
+    let mut a = app();
+    for _ in 0..20 {
+        apply(&mut a, Action::Export, Some(&dir));
+        apply(&mut a, Action::Save, Some(&dir));
+    }
+    assert_eq!((count("csv"), count("toml")), (1, 1));
+    assert_eq!(
+        a.message.as_deref(),
+        Some("scenario already written to {}/kneesim-edited.toml (nothing changed since)")
+            .map(|m| m.replace("{}", &dir.display().to_string()))
+            .as_deref()
+    );
+    apply(&mut a, Action::Export, Some(&dir));
+    assert!(
+        a.message
+            .as_deref()
+            .unwrap()
+            .starts_with("results already written to"),
+        "{:?}",
+        a.message
+    );
+    a.focus = Focus::Controls;
+    a.select_control(Control::Slope);
+    keys(&mut a, "<Right>");
+    for _ in 0..5 {
+        apply(&mut a, Action::Export, Some(&dir));
+        apply(&mut a, Action::Save, Some(&dir));
+    }
+    assert_eq!((count("csv"), count("toml")), (2, 2));
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -8,33 +8,19 @@
 use std::io;
 use std::path::{Path, PathBuf};
 
-use super::app::{App, Control};
+use super::app::App;
 use crate::ligament::LigamentSet;
 use crate::output::{Destination, fresh_path};
 use crate::provenance::{Edit, Provenance};
 use crate::study::ActivationRule;
-
-/// The dotted paths of every number the controls can edit.
-fn editable_paths(app: &App) -> Vec<String> {
-    let mut paths: Vec<String> = Control::all()
-        .into_iter()
-        .filter_map(Control::scenario_path)
-        .map(str::to_string)
-        .collect();
-    for i in 0..app.scenario.conditions.len() {
-        for key in ["fraction", "window-pct[0]", "window-pct[1]"] {
-            paths.push(format!("conditions[{i}].activation.compensate.{key}"));
-        }
-    }
-    paths
-}
 
 /// Every value edited away from the scenario's text, in the order of the
 /// controls: numbers, then the ligaments cut in every condition.
 pub fn edits(app: &App) -> Vec<Edit> {
     let mut doc = app.document();
     let mut before = app.original().document();
-    let mut edits: Vec<Edit> = editable_paths(app)
+    let mut edits: Vec<Edit> = app
+        .editable_paths()
         .into_iter()
         .filter_map(|p| {
             let (was, now) = (before.number(&p).ok()?, doc.number(&p).ok()?);

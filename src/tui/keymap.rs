@@ -45,6 +45,10 @@ pub enum Action {
     Slower,
     Faster,
     Reset,
+    /// Yes to a question (a reset).
+    Confirm,
+    Undo,
+    Redo,
     Export,
     Save,
 }
@@ -258,7 +262,22 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Char('r')],
         action: Action::Reset,
-        help: "reset every parameter to the scenario's",
+        help: "reset every parameter to the scenario's (asks first)",
+    },
+    Binding {
+        keys: &[Char('y')],
+        action: Action::Confirm,
+        help: "yes, reset (after r)",
+    },
+    Binding {
+        keys: &[Char('u')],
+        action: Action::Undo,
+        help: "undo the last edit (a step, a cut, a reset)",
+    },
+    Binding {
+        keys: &[Ctrl('r')],
+        action: Action::Redo,
+        help: "redo what u undid",
     },
     Binding {
         keys: &[Char('e')],
@@ -299,7 +318,7 @@ pub fn help_lines() -> Vec<(String, &'static str)> {
 
 /// Parses a key sequence as `kneesim render --keys` takes it: characters stand
 /// for themselves; `<Tab>`, `<S-Tab>`, `<Left>`, `<Right>`, `<Up>`, `<Down>`,
-/// `<Esc>`, `<Space>`, `<S-Left>`, `<S-Right>`, `<C-c>` for the others.
+/// `<Esc>`, `<Space>`, `<S-Left>`, `<S-Right>`, `<C-c>`, `<C-r>` for the others.
 pub fn parse_keys(keys: &str) -> Result<Vec<KeyEvent>, String> {
     let mut out = Vec::new();
     let mut chars = keys.chars();
@@ -321,10 +340,11 @@ pub fn parse_keys(keys: &str) -> Result<Vec<KeyEvent>, String> {
             "Esc" => KeyEvent::new(KeyCode::Esc, KeyModifiers::NONE),
             "Space" => KeyEvent::new(KeyCode::Char(' '), KeyModifiers::NONE),
             "C-c" => KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL),
+            "C-r" => KeyEvent::new(KeyCode::Char('r'), KeyModifiers::CONTROL),
             "lt" => KeyEvent::new(KeyCode::Char('<'), KeyModifiers::NONE),
             other => {
                 return Err(format!(
-                    "unknown key <{other}> (expected Tab, S-Tab, Left, Right, S-Left, S-Right, Up, Down, Esc, Space, C-c or lt)"
+                    "unknown key <{other}> (expected Tab, S-Tab, Left, Right, S-Left, S-Right, Up, Down, Esc, Space, C-c, C-r or lt)"
                 ));
             }
         };

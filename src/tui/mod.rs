@@ -24,7 +24,7 @@ use ratatui::crossterm::execute;
 use ratatui::crossterm::terminal::{LeaveAlternateScreen, disable_raw_mode};
 use ratatui::{DefaultTerminal, Terminal};
 
-use app::App;
+use app::{App, FileKind};
 use event::{Event, Input, Interrupts};
 use keymap::{Action, action_for};
 use theme::Theme;
@@ -94,7 +94,7 @@ pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<Left> {
         std::mem::forget(terminal);
     }
     let left = |signal| Left {
-        unsaved: app.unsaved,
+        unsaved: app.unsaved(),
         signal,
     };
     match ended {
@@ -197,27 +197,34 @@ pub fn fit(app: &mut App, width: u16, height: u16, theme: Theme) {
 /// the caller (the runtime hands it to the worker threads).
 pub fn apply(app: &mut App, action: Action, out_dir: Option<&Path>) {
     app.update(action);
-    match (action, out_dir) {
-        (Action::Export | Action::Save, None) => {
+    // The model says whether a file is to be written: not when it would
+    // hold what the last one written holds.
+    match (app.take_write(), out_dir) {
+        (Some(_), None) => {
             app.message =
                 Some("export and save write files only in the interactive interface".into());
         }
-        (Action::Export, Some(dir)) => {
+        (Some(kind @ FileKind::Results), Some(dir)) => {
             app.message = Some(match files::export(app, dir) {
-                Ok(path) => format!("results written to {}", path.display()),
+                Ok(path) => {
+                    let text = format!("results written to {}", path.display());
+                    app.written(kind, path);
+                    text
+                }
                 Err(e) => format!("export failed: {e}"),
             });
         }
-        (Action::Save, Some(dir)) => {
+        (Some(kind @ FileKind::Scenario), Some(dir)) => {
             app.message = Some(match files::save(app, dir) {
                 Ok(path) => {
-                    app.unsaved = false;
-                    format!("scenario written to {}", path.display())
+                    let text = format!("scenario written to {}", path.display());
+                    app.written(kind, path);
+                    text
                 }
                 Err(e) => format!("save failed: {e}"),
             });
         }
-        _ => {}
+        (None, _) => {}
     }
 }
 

@@ -68,6 +68,18 @@ impl NumberSpec {
         format!("{clamped:.digits$}").parse().unwrap_or(clamped)
     }
 
+    /// A value without its unit, as `(was 60)` shows it.
+    pub fn show_bare(&self, v: f64) -> String {
+        crate::outputs::fixed(v * self.scale, self.decimals)
+    }
+
+    /// A change from `a` to `b`: `60 → 61 %`, `8.0 → 10.0°`.
+    pub fn show_change(&self, a: f64, b: f64) -> String {
+        let to = self.show(b);
+        let unit = to.strip_prefix(&self.show_bare(b)).unwrap_or("");
+        format!("{} → {}{unit}", self.show_bare(a), self.show_bare(b))
+    }
+
     pub fn show(&self, v: f64) -> String {
         let text = crate::outputs::fixed(v * self.scale, self.decimals);
         match self.unit {
@@ -186,5 +198,10 @@ mod tests {
         assert_eq!(a0.show(0.6), "0.60 MIF");
         assert_eq!(Control::Compensation.number().unwrap().show(0.5), "50 %");
         assert_eq!(Control::Slope.number().unwrap().show(8.0), "8.0°");
+        assert_eq!(start.show_change(60.0, 61.0), "60 → 61 %");
+        assert_eq!(
+            Control::Slope.number().unwrap().show_change(8.0, 10.0),
+            "8.0 → 10.0°"
+        );
     }
 }

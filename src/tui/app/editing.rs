@@ -11,7 +11,7 @@ impl App {
     pub(super) fn adjust(&mut self, control: Control, up: bool, big: bool) {
         if let (Some(path), Some(spec)) = (control.scenario_path(), control.number()) {
             self.edit_numbers(
-                control,
+                (control, control.label()),
                 spec,
                 &[path.to_string()],
                 up,
@@ -32,7 +32,15 @@ impl App {
                 };
                 let path = format!("conditions[{i}].activation.compensate.fraction");
                 let spec = control.number().expect("a number");
-                self.edit_numbers(control, spec, &[path], up, big, (f64::MIN, f64::MAX));
+                let subject = format!("{} {}", self.scenario.conditions[i].name, control.label());
+                self.edit_numbers(
+                    (control, subject),
+                    spec,
+                    &[path],
+                    up,
+                    big,
+                    (f64::MIN, f64::MAX),
+                );
             }
             Control::WindowStart | Control::WindowEnd => {
                 // The window of the condition the compensation group names,
@@ -54,9 +62,12 @@ impl App {
                 };
                 let path = format!("conditions[{i}].activation.compensate.window-pct[{end}]");
                 let spec = control.number().expect("a number");
-                self.edit_numbers(control, spec, &[path], up, big, limits);
+                let subject = format!("{} {}", self.scenario.conditions[i].name, control.label());
+                self.edit_numbers((control, subject), spec, &[path], up, big, limits);
             }
             Control::Ligament(l) => {
+                let before = self.values();
+                let was = self.control_value(control);
                 self.extra_cuts = if self.extra_cuts.contains(l) {
                     self.message = Some(format!("{} restored where its knee has it", l.label()));
                     self.extra_cuts.iter().filter(|x| *x != l).collect()
@@ -64,8 +75,14 @@ impl App {
                     self.message = Some(format!("{} cut in every condition", l.label()));
                     self.extra_cuts.with(l)
                 };
-                self.unsaved = true;
                 self.reload();
+                let now = self.control_value(control);
+                let subject = format!("{} (every condition)", l.label());
+                self.record(
+                    before,
+                    format!("{subject} {was} → {now}"),
+                    format!("{subject} {now} → {was}"),
+                );
             }
             _ => {}
         }
@@ -75,7 +92,7 @@ impl App {
     /// grid, within its bounds and `limits`.
     fn edit_numbers(
         &mut self,
-        control: Control,
+        (control, subject): (Control, String),
         spec: NumberSpec,
         paths: &[String],
         up: bool,
@@ -98,21 +115,25 @@ impl App {
             ));
             return;
         }
-        let before = self.doc.clone();
+        let before = self.values();
         for path in paths {
             if let Err(e) = self.doc.set_number(path, next, None) {
-                self.doc = before;
+                self.doc = before.doc;
                 self.message = Some(e.to_string());
                 return;
             }
         }
         match Scenario::from_document(&self.doc, self.dir.as_deref()) {
             Ok(scenario) => {
-                self.unsaved = true;
                 self.solve(scenario);
+                self.record(
+                    before,
+                    format!("{subject} {}", spec.show_change(current, next)),
+                    format!("{subject} {}", spec.show_change(next, current)),
+                );
             }
             Err(e) => {
-                self.doc = before;
+                self.doc = before.doc;
                 self.message = Some(format!("not applied: {}", e.message));
             }
         }

@@ -7,6 +7,7 @@
 mod choices;
 mod controls;
 mod editing;
+mod history;
 mod work;
 
 use std::path::{Path, PathBuf};
@@ -14,6 +15,7 @@ use std::time::Duration;
 
 pub use choices::{Focus, PLAY_SPEEDS_MS, Panel, PlotKind, PlotMode};
 pub use controls::{Control, Group, NumberSpec};
+pub use history::FileKind;
 pub use work::{Finished, Job, TradeOffState};
 
 use crate::ligament::LigamentSet;
@@ -73,9 +75,19 @@ pub struct App {
     /// nothing here).
     pub message: Option<String>,
     pub quit: bool,
-    /// Edits not yet saved, and whether the user was told so on a quit.
-    pub unsaved: bool,
+    /// Whether the user was told of unsaved edits on a quit.
     quit_warned: bool,
+    /// The edits, to undo and redo.
+    history: history::History,
+    /// The values as last saved (as loaded, before a save), and the values
+    /// and file of the last save and of the last export.
+    saved: history::Values,
+    saved_file: Option<(history::Values, PathBuf)>,
+    exported: Option<(history::Values, PathBuf)>,
+    /// A file the last key asked the runtime to write.
+    write: Option<FileKind>,
+    /// `r` asked whether to reset; the next key answers.
+    reset_pending: bool,
     /// Work asked for and not yet handed to the runtime.
     jobs: Vec<Job>,
     /// The newest study asked for, and the one shown.
@@ -88,6 +100,7 @@ impl App {
     /// An interface on a scenario; `dir` is where relative gait paths resolve.
     pub fn new(scenario: Scenario, dir: Option<&Path>) -> Self {
         let doc = scenario.document();
+        let saved_doc = doc.clone();
         let started = std::time::Instant::now();
         let study = scenario.run_study();
         let solve_time = started.elapsed();
@@ -125,8 +138,16 @@ impl App {
             large: false,
             message: None,
             quit: false,
-            unsaved: false,
             quit_warned: false,
+            history: history::History::default(),
+            saved: history::Values {
+                doc: saved_doc,
+                cuts: LigamentSet::EMPTY,
+            },
+            saved_file: None,
+            exported: None,
+            write: None,
+            reset_pending: false,
             jobs: Vec::new(),
             latest_solve: 0,
             shown_solve: 0,
@@ -259,11 +280,31 @@ impl App {
 
     /// A control's value, as shown.
     pub fn control_value(&self, control: Control) -> String {
-        let n = &self.scenario.normal_activation;
+        self.value_in(&self.scenario, self.extra_cuts, control, false)
+    }
+
+    /// A control's value as the scenario was loaded, where it is edited
+    /// (numbers without their unit: `60` for `61 % (was 60)`).
+    pub fn control_was(&self, control: Control) -> Option<String> {
+        if control == Control::Condition {
+            return None;
+        }
+        let was = self.value_in(&self.original, LigamentSet::EMPTY, control, false);
+        (was != self.control_value(control))
+            .then(|| self.value_in(&self.original, LigamentSet::EMPTY, control, true))
+    }
+
+    fn value_in(&self, s: &Scenario, cuts: LigamentSet, control: Control, bare: bool) -> String {
+        let n = &s.normal_activation;
         let comp = self
             .compensated_condition()
-            .and_then(|i| compensation(&self.scenario, i));
-        let number = |v: f64| control.number().map_or(String::new(), |s| s.show(v));
+            .and_then(|i| compensation(s, i));
+        let number =
+            |v: f64| {
+                control.number().map_or(String::new(), |s| {
+                    if bare { s.show_bare(v) } else { s.show(v) }
+                })
+            };
         match control {
             Control::Condition => self.condition_label(self.condition),
             Control::Compensation => comp.map_or("—".into(), |c| number(c.fraction)),
@@ -272,10 +313,10 @@ impl App {
             Control::Peak => number(n.peak),
             Control::PeakPct => number(n.peak_pct),
             Control::Width => number(n.width_pct),
-            Control::Slope => number(self.scenario.model.params.slope_rad.to_degrees()),
+            Control::Slope => number(s.model.params.slope_rad.to_degrees()),
             Control::Ligament(l) => {
                 let own = self.original.conditions[self.condition].cut.contains(l);
-                if self.extra_cuts.contains(l) {
+                if cuts.contains(l) {
                     "cut".into()
                 } else if own {
                     "cut (knee)".into()
@@ -291,6 +332,14 @@ impl App {
         let had_message = self.message.take().is_some();
         if !matches!(action, Action::Quit | Action::Escape) {
             self.quit_warned = false;
+        }
+        if std::mem::take(&mut self.reset_pending) {
+            match action {
+                Action::Reset | Action::Confirm => self.reset(),
+                Action::ForceQuit => self.quit = true,
+                _ => self.message = Some("reset cancelled: the edits are kept".into()),
+            }
+            return;
         }
         if self.help && matches!(action, Action::Up | Action::Down) {
             self.help_scroll = if action == Action::Down {
@@ -312,7 +361,7 @@ impl App {
             // Esc closes a message, the warning about unsaved edits too: the
             // next Esc warns again, so Esc alone never loses edits.
             Action::Escape if had_message => self.quit_warned = false,
-            Action::Quit | Action::Escape if self.unsaved && !self.quit_warned => {
+            Action::Quit | Action::Escape if self.unsaved() && !self.quit_warned => {
                 self.quit_warned = true;
                 self.message =
                     Some("unsaved edits: s saves them; q again quits without saving".into());
@@ -387,15 +436,14 @@ impl App {
             Action::TogglePlay => self.playing = !self.playing,
             Action::Slower => self.speed = self.speed.saturating_sub(1),
             Action::Faster => self.speed = (self.speed + 1).min(PLAY_SPEEDS_MS.len() - 1),
-            Action::Reset => {
-                self.doc = self.original.document();
-                self.extra_cuts = LigamentSet::EMPTY;
-                self.unsaved = false;
-                self.reload();
-                self.message = Some("reset to the scenario's values".into());
-            }
-            // Files are written by the runtime (`tui::apply`).
-            Action::Export | Action::Save => {}
+            Action::Reset => self.ask_reset(),
+            Action::Confirm => self.message = Some("nothing to confirm".into()),
+            Action::Undo => self.undo(),
+            Action::Redo => self.redo(),
+            // Files are written by the runtime (`tui::apply`), when they
+            // would say something new.
+            Action::Export => self.ask_write(FileKind::Results),
+            Action::Save => self.ask_write(FileKind::Scenario),
         }
         self.note_hidden_plot(action);
     }

@@ -22,6 +22,8 @@ fn adjusting_a_control_re_solves() {
     assert_eq!(app.control_value(Control::Slope), "10.0°");
     assert_ne!(att(&app), before);
     act(&mut app, Action::Reset);
+    assert_ne!(att(&app), before, "a reset asks first");
+    act(&mut app, Action::Reset);
     assert_eq!(att(&app), before);
 }
 

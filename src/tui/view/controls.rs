@@ -31,7 +31,17 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         group = Some(c.group());
         let selected = i == app.control;
         let pointer = if selected && focused { "▶" } else { " " };
-        let value = app.control_value(c);
+        let mut value = app.control_value(c);
+        // An edited value says what it was where the label still fits whole,
+        // and is marked `*` where not.
+        if let Some(was) = app.control_was(c) {
+            let long = format!("{value} (was {was})");
+            value = if c.label().chars().count() + long.chars().count() + 2 <= width {
+                long
+            } else {
+                format!("{value}*")
+            };
+        }
         let label_width = width.saturating_sub(value.chars().count() + 2);
         let label = truncate(&c.label(), label_width);
         let text = format!("{pointer}{label:<label_width$} {value}");

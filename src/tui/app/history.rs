@@ -1,0 +1,220 @@
+//! What the edits did, so they can be taken back: every change of a value
+//! (a number's step, a ligament cut, a reset) as the values before and after
+//! it, undone with `u` and redone with `Ctrl-R`; whether anything differs
+//! from the scenario as loaded or as last written, by comparing values (a
+//! number moved up and back down is unchanged); and the reset that asks
+//! first when there are edits to lose.
+
+use std::path::PathBuf;
+
+use super::App;
+use super::controls::Control;
+use crate::ligament::LigamentSet;
+use crate::scenario::ScenarioDocument;
+
+/// Every value the controls edit: the file's numbers and the ligaments cut
+/// in every condition.
+#[derive(Debug, Clone)]
+pub(super) struct Values {
+    pub doc: ScenarioDocument,
+    pub cuts: LigamentSet,
+}
+
+/// One change of the values, and how to say it either way.
+#[derive(Debug, Clone)]
+pub(super) struct Change {
+    pub before: Values,
+    pub after: Values,
+    /// What changed, from before to after (`comp100 window end 60 → 61 %`),
+    /// and back (`comp100 window end 61 → 60 %`).
+    pub forward: String,
+    pub backward: String,
+}
+
+/// The changes that can be undone, newest last, and those undone that can
+/// be redone.
+#[derive(Debug, Clone, Default)]
+pub(super) struct History {
+    pub undo: Vec<Change>,
+    pub redo: Vec<Change>,
+}
+
+/// Which file a key asks to write.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileKind {
+    /// Every condition's per-sample results (`e`).
+    Results,
+    /// The edited scenario (`s`).
+    Scenario,
+}
+
+impl FileKind {
+    fn what(self) -> &'static str {
+        match self {
+            FileKind::Results => "results",
+            FileKind::Scenario => "scenario",
+        }
+    }
+}
+
+impl App {
+    /// The dotted paths of every number the controls can edit.
+    pub fn editable_paths(&self) -> Vec<String> {
+        let mut paths: Vec<String> = Control::all()
+            .into_iter()
+            .filter_map(Control::scenario_path)
+            .map(str::to_string)
+            .collect();
+        for i in 0..self.scenario.conditions.len() {
+            for key in ["fraction", "window-pct[0]", "window-pct[1]"] {
+                paths.push(format!("conditions[{i}].activation.compensate.{key}"));
+            }
+        }
+        paths
+    }
+
+    pub(super) fn values(&self) -> Values {
+        Values {
+            doc: self.doc.clone(),
+            cuts: self.extra_cuts,
+        }
+    }
+
+    /// Whether two sets of values hold the same numbers and cuts.
+    pub(super) fn same(&self, a: &Values, b: &Values) -> bool {
+        let (mut a_doc, mut b_doc) = (a.doc.clone(), b.doc.clone());
+        a.cuts == b.cuts
+            && self
+                .editable_paths()
+                .iter()
+                .all(|p| a_doc.number(p).ok() == b_doc.number(p).ok())
+    }
+
+    /// Whether any value differs from the scenario as loaded.
+    pub fn edited(&self) -> bool {
+        !self.same(&self.values(), &self.original_values())
+    }
+
+    /// Whether any value differs from the scenario as last saved (as
+    /// loaded, before a save).
+    pub fn unsaved(&self) -> bool {
+        !self.same(&self.values(), &self.saved)
+    }
+
+    pub(super) fn original_values(&self) -> Values {
+        Values {
+            doc: self.original.document(),
+            cuts: LigamentSet::EMPTY,
+        }
+    }
+
+    /// Records a change just made (from `before` to the values now).
+    pub(super) fn record(&mut self, before: Values, forward: String, backward: String) {
+        self.history.undo.push(Change {
+            before,
+            after: self.values(),
+            forward,
+            backward,
+        });
+        self.history.redo.clear();
+    }
+
+    fn restore(&mut self, values: Values) {
+        self.doc = values.doc;
+        self.extra_cuts = values.cuts;
+        self.reload();
+    }
+
+    pub(super) fn undo(&mut self) {
+        let Some(change) = self.history.undo.pop() else {
+            self.message = Some("nothing to undo".into());
+            return;
+        };
+        self.restore(change.before.clone());
+        self.message = Some(format!("undid: {}", change.backward));
+        self.history.redo.push(change);
+    }
+
+    pub(super) fn redo(&mut self) {
+        let Some(change) = self.history.redo.pop() else {
+            self.message = Some("nothing to redo".into());
+            return;
+        };
+        self.restore(change.after.clone());
+        self.message = Some(format!("redid: {}", change.forward));
+        self.history.undo.push(change);
+    }
+
+    /// `r`: with edits, asks first; a second `r` (or `y`) resets.
+    pub(super) fn ask_reset(&mut self) {
+        if !self.edited() {
+            self.message = Some("nothing to reset: every value is the scenario's".into());
+        } else {
+            self.reset_pending = true;
+            self.message = Some(
+                "reset every edit? r or y resets (u undoes it); any other key keeps them".into(),
+            );
+        }
+    }
+
+    pub(super) fn reset(&mut self) {
+        let before = self.values();
+        let count = self
+            .editable_paths()
+            .iter()
+            .filter(|p| {
+                let (mut a, mut b) = (self.doc.clone(), self.original.document());
+                a.number(p).ok() != b.number(p).ok()
+            })
+            .count()
+            + self.extra_cuts.iter().count();
+        self.doc = self.original.document();
+        self.extra_cuts = LigamentSet::EMPTY;
+        self.reload();
+        self.record(
+            before,
+            format!("reset of {count} edited value(s)"),
+            format!("reset of {count} edited value(s)"),
+        );
+        self.message = Some(format!(
+            "reset {count} edited value(s) to the scenario's (u undoes it)"
+        ));
+    }
+
+    /// `e`, `s`: asks the runtime to write the file, unless the values are
+    /// those it last wrote, which it says instead.
+    pub(super) fn ask_write(&mut self, kind: FileKind) {
+        let last = match kind {
+            FileKind::Results => &self.exported,
+            FileKind::Scenario => &self.saved_file,
+        };
+        if let Some((values, path)) = last
+            && self.same(values, &self.values())
+        {
+            self.message = Some(format!(
+                "{} already written to {} (nothing changed since)",
+                kind.what(),
+                path.display()
+            ));
+            return;
+        }
+        self.write = Some(kind);
+    }
+
+    /// The file the last key asked to write, if it is to be written.
+    pub fn take_write(&mut self) -> Option<FileKind> {
+        self.write.take()
+    }
+
+    /// Notes a file written with the values now.
+    pub fn written(&mut self, kind: FileKind, path: PathBuf) {
+        let values = self.values();
+        match kind {
+            FileKind::Results => self.exported = Some((values, path)),
+            FileKind::Scenario => {
+                self.saved = values.clone();
+                self.saved_file = Some((values, path));
+            }
+        }
+    }
+}
