@@ -837,3 +837,36 @@ fn repeated_export_and_save_write_once_per_change() {
     assert_eq!((count("csv"), count("toml")), (2, 2));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Esc leaves presentation, the trade-off and the help before it quits;
+/// only from the plain view does it quit.
+#[test]
+fn escape_leaves_a_view_before_it_quits() {
+    for (open, left) in [
+        ("f", "presentation"),
+        ("t", "trade-off"),
+        ("?", "help"),
+        ("ft", "trade-off in presentation"),
+        ("f?", "help in presentation"),
+    ] {
+        let mut a = app();
+        keys(&mut a, open);
+        let mut presses = 0;
+        while !a.quit && presses < 5 {
+            keys(&mut a, "<Esc>");
+            presses += 1;
+        }
+        assert_eq!(
+            presses,
+            open.len() + 1,
+            "{left}: Esc once per view, then quits"
+        );
+        assert!(!a.presentation && !a.tradeoff_open && !a.help, "{left}");
+    }
+    // With edits, Esc from the plain view asks as q does.
+    let mut a = app();
+    a.focus = Focus::Controls;
+    a.select_control(Control::Slope);
+    keys(&mut a, "<Right>f<Esc><Esc>");
+    assert!(!a.quit && a.message.as_deref().unwrap().contains("unsaved edits"));
+}

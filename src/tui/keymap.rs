@@ -8,7 +8,8 @@ use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 pub enum Action {
     /// Quit, asking once first if there are unsaved edits.
     Quit,
-    /// Close the help or a message; with neither open, quit.
+    /// Close the help, a message, the trade-off or the presentation
+    /// layout; with none open, quit.
     Escape,
     /// Quit at once.
     ForceQuit,
@@ -122,7 +123,7 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Code(KeyCode::Esc)],
         action: Action::Escape,
-        help: "close the help or a message; else quit",
+        help: "close the help, a message, t or f; else quit",
     },
     Binding {
         keys: &[Ctrl('c')],

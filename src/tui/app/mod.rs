@@ -361,6 +361,9 @@ impl App {
             // Esc closes a message, the warning about unsaved edits too: the
             // next Esc warns again, so Esc alone never loses edits.
             Action::Escape if had_message => self.quit_warned = false,
+            // Esc leaves a view before it can quit.
+            Action::Escape if self.tradeoff_open => self.tradeoff_open = false,
+            Action::Escape if self.presentation => self.presentation = false,
             Action::Quit | Action::Escape if self.unsaved() && !self.quit_warned => {
                 self.quit_warned = true;
                 self.message =
