@@ -139,11 +139,10 @@ fn event_loop(
             events.recv().map_err(|_| RecvTimeoutError::Disconnected)
         };
         match event {
-            Ok(Event::Key(key)) => {
-                if let Some(action) = action_for(key) {
-                    apply(app, action, Some(out_dir));
-                }
-            }
+            Ok(Event::Key(key)) => match action_for(key) {
+                Some(action) => apply(app, action, Some(out_dir)),
+                None => app.unbound_key(),
+            },
             Ok(Event::Resize) => {}
             Ok(Event::Finished(done)) => app.receive(*done),
             Ok(Event::Failed(e)) => return Err(io::Error::other(e)),

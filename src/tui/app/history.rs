@@ -157,6 +157,13 @@ impl App {
         }
     }
 
+    /// A key bound to nothing: it answers a reset's question with no.
+    pub fn unbound_key(&mut self) {
+        if std::mem::take(&mut self.reset_pending) {
+            self.message = Some("reset cancelled: the edits are kept".into());
+        }
+    }
+
     pub(super) fn reset(&mut self) {
         let before = self.values();
         let count = self
