@@ -786,6 +786,12 @@ fn reset_asks_first() {
         a.unsaved() && a.plot == PlotKind::Att,
         "the key only cancels"
     );
+    keys(&mut a, "r");
+    a.unbound_key();
+    assert_eq!(
+        a.message.as_deref(),
+        Some("reset cancelled: the edits are kept")
+    );
     keys(&mut a, "ry");
     assert!(!a.unsaved());
     keys(&mut a, "r");
@@ -869,4 +875,30 @@ fn escape_leaves_a_view_before_it_quits() {
     a.select_control(Control::Slope);
     keys(&mut a, "<Right>f<Esc><Esc>");
     assert!(!a.quit && a.message.as_deref().unwrap().contains("unsaved edits"));
+}
+
+/// The views a frame can show, by the keys that open them.
+const VIEWS: [&str; 8] = ["", "v", "vv", "vvv", "t", "?", "f", "m"];
+
+/// The light theme paints its white ground in every panel: no cell is left
+/// on the terminal's own background, the knee's picture included.
+#[test]
+fn the_light_theme_paints_every_panel() {
+    for view in VIEWS {
+        for (w, h) in [(80, 24), (160, 48)] {
+            let mut a = app();
+            keys(&mut a, view);
+            let buffer = render_buffer(&a, w, h, LIGHT);
+            for y in 0..h {
+                for x in 0..w {
+                    assert_ne!(
+                        buffer[(x, y)].bg,
+                        Color::Reset,
+                        "keys {view:?} at {w}x{h}: cell ({x}, {y}) on the terminal's background\n{}",
+                        kneesim::tui::buffer_text(&buffer)
+                    );
+                }
+            }
+        }
+    }
 }

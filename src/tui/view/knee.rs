@@ -68,6 +68,8 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         } else {
             Marker::Braille
         })
+        // The theme's ground, not the terminal's: the light theme's white.
+        .background_color(theme.base().bg.unwrap_or(ratatui::style::Color::Reset))
         .x_bounds(bounds.0)
         .y_bounds(bounds.1)
         .paint(move |ctx| paint(ctx, &knee, &theme, mm_per_cell, bounds));
