@@ -902,3 +902,59 @@ fn the_light_theme_paints_every_panel() {
         }
     }
 }
+
+/// With `--ascii` every frame is plain ASCII: every view, at two sizes,
+/// after an edit and its undo (whose message names a change).
+#[test]
+fn ascii_frames_are_ascii() {
+    let mut leaks = std::collections::BTreeMap::<char, String>::new();
+    for view in VIEWS {
+        for (w, h) in [(80, 24), (160, 48)] {
+            let mut a = app();
+            keys(
+                &mut a,
+                &format!("4<Tab><Down><Down><Down><Right>u<Tab>{view}"),
+            );
+            let text = frame(&mut a, w, h, ASCII);
+            for c in text.chars().filter(|c| !c.is_ascii()) {
+                leaks
+                    .entry(c)
+                    .or_insert_with(|| format!("keys {view:?} at {w}x{h}\n{text}"));
+            }
+        }
+    }
+    let chars: String = leaks.keys().collect();
+    assert!(
+        leaks.is_empty(),
+        "not ASCII: {chars}\n{}",
+        leaks.values().next().unwrap()
+    );
+}
+
+/// In ASCII no glyph means two things: a condition's glyph is no border,
+/// sign, mark or other condition's glyph.
+#[test]
+fn ascii_glyphs_mean_one_thing() {
+    let marks = [
+        ASCII.infeasible_glyph(),
+        ASCII.unreachable_glyph(),
+        ASCII.target_glyph(),
+        ASCII.dashed_vertical(),
+        ASCII.dashed_horizontal(),
+    ];
+    // Borders (`+ - |`, focused `= #`), the `*` above 1 × MIF, signs and
+    // units, the cursor's `^` and the knee's dots.
+    let others = "+-|=#*%^<>v.:";
+    for i in 0..8 {
+        let g = ASCII.glyph(i);
+        assert!(g.is_ascii(), "{g}");
+        assert!(
+            !others.contains(g) && !marks.contains(&g),
+            "{g} means two things"
+        );
+        assert!(
+            (0..i).all(|k| ASCII.glyph(k) != g),
+            "{g} is two conditions'"
+        );
+    }
+}

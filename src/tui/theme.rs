@@ -61,7 +61,10 @@ const LIGHT_SERIES: [Color; 8] = [
 ];
 
 const UNICODE_GLYPHS: [char; 8] = ['●', '◆', '■', '▲', '○', '◇', '□', '△'];
-const ASCII_GLYPHS: [char; 8] = ['o', '+', '#', '*', '@', '%', '&', '='];
+/// No ASCII glyph means anything else in an ASCII frame: not `+` (a
+/// corner, a sign), `#` and `=` (the focused border), `*` (above 1 × MIF),
+/// `%`, `!`, `X`, `-`, `:`, `.`, `^`, `<`, `>`, `v`.
+const ASCII_GLYPHS: [char; 8] = ['o', '@', '&', '$', '~', 'z', 'n', 'w'];
 
 impl Theme {
     pub const PLAIN: Theme = Theme {
@@ -146,6 +149,30 @@ impl Theme {
     /// A dashed horizontal line (zero, 1 × MIF).
     pub fn dashed_horizontal(&self) -> char {
         if self.ascii { '-' } else { '┄' }
+    }
+
+    /// A degree sign as the theme writes it after a number.
+    pub fn degrees(&self) -> &'static str {
+        if self.ascii { " deg" } else { "°" }
+    }
+
+    /// What stands in an ASCII frame for a character that is not ASCII
+    /// (text the model writes, such as an arrow in a message or a unit).
+    pub fn ascii_for(c: char) -> char {
+        match c {
+            '·' | '•' => '.',
+            '–' | '—' | '─' | '┄' | '╌' | '═' => '-',
+            '│' | '┊' | '║' => '|',
+            '←' | '∠' => '<',
+            '→' | '▶' => '>',
+            '↑' => '^',
+            '↓' => 'v',
+            '°' => 'd',
+            '×' | '✕' => 'x',
+            '…' => '~',
+            c if c.is_ascii() => c,
+            _ => '?',
+        }
     }
 
     pub fn text(&self) -> Style {

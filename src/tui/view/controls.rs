@@ -31,7 +31,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         group = Some(c.group());
         let selected = i == app.control;
         let pointer = if selected && focused { "▶" } else { " " };
-        let mut value = app.control_value(c);
+        let mut value = app.control_value(c).replace('°', theme.degrees());
         // An edited value says what it was where the label still fits whole,
         // and is marked `*` where not.
         if let Some(was) = app.control_was(c) {

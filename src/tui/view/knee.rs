@@ -25,10 +25,11 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let c = app.condition;
     let s = &app.study.conditions[c].samples[app.cursor];
     let title = format!(
-        "{} knee at {:.1}% of cycle (flexion {:.0}°)",
+        "{} knee at {:.1}% of cycle (flexion {:.0}{})",
         app.condition_label(c),
         s.pct,
-        s.flexion_deg
+        s.flexion_deg,
+        theme.degrees()
     );
     let block = pane(title, false, theme);
     let Some(eq) = s.equilibrium else {

@@ -134,6 +134,24 @@ pub fn scroll_limits(app: &App, width: u16, height: u16, theme: &Theme) -> (u16,
 
 /// Draws the whole interface.
 pub fn draw(frame: &mut Frame, app: &App, theme: Theme) {
+    draw_views(frame, app, theme);
+    if theme.ascii {
+        // Whatever text a panel was given, an ASCII frame holds only ASCII.
+        let buffer = frame.buffer_mut();
+        let area = buffer.area;
+        for y in area.top()..area.bottom() {
+            for x in area.left()..area.right() {
+                let cell = &mut buffer[(x, y)];
+                if !cell.symbol().is_ascii() {
+                    let plain: String = cell.symbol().chars().map(Theme::ascii_for).collect();
+                    cell.set_symbol(&plain);
+                }
+            }
+        }
+    }
+}
+
+fn draw_views(frame: &mut Frame, app: &App, theme: Theme) {
     let area = frame.area();
     frame.buffer_mut().set_style(area, theme.base());
     if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
