@@ -131,6 +131,20 @@ fn interface_runs_in_a_terminal_and_restores_it() {
         closed.contains("trade-off of comp50"),
         "Esc closed the help only:\n{closed}"
     );
+    // Esc again leaves the trade-off, not the interface.
+    send(&["Escape"]);
+    tmux.wait_for_absence("trade-off of comp50");
+    tmux.wait_for("hamstring activation (MIF)");
+    // r asks first; a key bound to nothing keeps the edits.
+    send(&["r"]);
+    tmux.wait_for("reset every edit?");
+    send(&["x"]);
+    tmux.wait_for("reset cancelled: the edits are kept");
+    // u undoes a step, Ctrl-R redoes it, each saying which.
+    send(&["u"]);
+    tmux.wait_for("undid: comp50 fraction 75 → 70 %");
+    send(&["C-r"]);
+    tmux.wait_for("redid: comp50 fraction 70 → 75 %");
     // Unsaved edits: q asks once, q again quits.
     send(&["q"]);
     tmux.wait_for("unsaved edits");
