@@ -923,6 +923,13 @@ fn ascii_frames_are_ascii() {
             }
         }
     }
+    let mut a = app();
+    keys(&mut a, "4<Tab><Down><Down><Down><Right>u");
+    let text = frame(&mut a, 80, 24, ASCII);
+    assert!(
+        text.contains("undid: comp100 window end 61 -> 60 %"),
+        "{text}"
+    );
     let chars: String = leaks.keys().collect();
     assert!(
         leaks.is_empty(),

@@ -70,7 +70,15 @@ pub fn draw(frame: &mut Frame, area: Rect, message_area: Option<Rect>, app: &App
     let width = area.width as usize;
     let mut left = state(app);
     let mut style = theme.text();
-    match (&app.message, message_area) {
+    // In ASCII a change reads `61 -> 60 %`, not `61 > 60 %`.
+    let message = app.message.as_ref().map(|m| {
+        if theme.ascii {
+            m.replace('→', "->")
+        } else {
+            m.clone()
+        }
+    });
+    match (&message, message_area) {
         (Some(m), Some(rect)) => {
             // Cut at the width, words or not: a path must show whole.
             let inner = rect.width.saturating_sub(2).max(1) as usize;
