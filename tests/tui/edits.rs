@@ -1,0 +1,332 @@
+//! Edits and what they do: each changes exactly what its control names,
+//! is undone and redone, resets only when asked twice, and is written once
+//! per change; Esc leaves a view before it quits; the light theme's ground
+//! under every panel, and ASCII frames that hold only ASCII.
+
+use super::*;
+
+/// As `snapshot!`, from this folder.
+macro_rules! snapshot {
+    ($name:expr, $text:expr) => {
+        insta::with_settings!({ snapshot_path => "../../snapshots", prepend_module_to_snapshot => false }, {
+            insta::assert_snapshot!($name, $text);
+        })
+    };
+}
+
+/// A condition's compensated window, as a scenario has it.
+fn window_of(s: &Scenario, name: &str) -> (f64, f64) {
+    let i = s.condition_index(name).unwrap();
+    match &s.conditions[i].rule {
+        kneesim::study::ActivationRule::Compensate(c) => c.window_pct,
+        other => panic!("{name} is not compensated: {other:?}"),
+    }
+}
+
+/// Under "compensation: comp100" the window controls move comp100's window
+/// and no other, in the interface and in the saved file.
+#[test]
+fn a_window_edit_changes_only_the_condition_it_names() {
+    let dir = std::env::temp_dir().join(format!("kneesim-tui-window-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut a = app();
+    keys(&mut a, "4");
+    a.focus = Focus::Controls;
+    a.select_control(Control::WindowEnd);
+    keys(&mut a, "<Right>");
+    a.select_control(Control::WindowStart);
+    keys(&mut a, "<Left>");
+    assert_eq!(window_of(&a.scenario, "comp100"), (6.0, 61.0));
+    assert_eq!(window_of(&a.scenario, "comp50"), (7.0, 60.0));
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("compensation: comp100"), "{text}");
+    assert!(text.contains("knee (every condition)"), "{text}");
+    apply(&mut a, Action::Save, Some(&dir));
+    let saved = Scenario::load(&dir.join("kneesim-edited.toml")).unwrap();
+    let original = Scenario::embedded();
+    for (was, now) in original.conditions.iter().zip(&saved.conditions) {
+        if was.name == "comp100" {
+            assert_eq!(window_of(&saved, "comp100-edited"), (6.0, 61.0));
+        } else {
+            assert_eq!(was.rule, now.rule, "{} changed", was.name);
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Every edit can be undone (`u`) and redone (`Ctrl-R`), the status line
+/// saying what; a value moved up and back is no edit, and quitting does not
+/// warn of one.
+#[test]
+fn undo_and_redo_every_edit() {
+    let mut a = app();
+    keys(&mut a, "4");
+    a.focus = Focus::Controls;
+    a.select_control(Control::WindowEnd);
+    keys(&mut a, "<Right>");
+    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 61.0));
+    assert!(a.unsaved());
+    keys(&mut a, "u");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("undid: comp100 window end 61 → 60 %")
+    );
+    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 60.0));
+    assert!(!a.unsaved(), "undone: nothing differs");
+    keys(&mut a, "<C-r>");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("redid: comp100 window end 60 → 61 %")
+    );
+    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 61.0));
+    // A cut, then a number, undone newest first.
+    a.select_control(Control::Ligament(Ligament::Mcl));
+    keys(&mut a, "<Right>");
+    a.select_control(Control::Slope);
+    keys(&mut a, "<S-Right>");
+    keys(&mut a, "u");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("undid: plateau slope 10.0 → 8.0°")
+    );
+    keys(&mut a, "u");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("undid: MCL (every condition) cut → on")
+    );
+    assert!(!a.scenario.conditions[0].cut.contains(Ligament::Mcl));
+    // A reset, undone, brings the edits back.
+    keys(&mut a, "rr");
+    assert!(!a.unsaved());
+    keys(&mut a, "u");
+    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 61.0));
+    assert!(a.message.as_deref().unwrap().starts_with("undid: reset"));
+    keys(&mut a, "uu");
+    assert_eq!(a.message.as_deref(), Some("nothing to undo"));
+    // Up and back down: no edit, and `q` quits at once.
+    a.select_control(Control::Peak);
+    keys(&mut a, "<Right><Left>");
+    assert!(!a.unsaved(), "a value moved up and back is unchanged");
+    keys(&mut a, "q");
+    assert!(a.quit, "{:?}", a.message);
+}
+
+/// An edited control says what it was (or is marked `*` where that does not
+/// fit), in the controls as drawn.
+#[test]
+fn edited_controls_show_what_they_were() {
+    let mut a = app();
+    keys(&mut a, "4");
+    a.focus = Focus::Controls;
+    a.select_control(Control::Compensation);
+    keys(&mut a, "<Left>");
+    a.select_control(Control::Slope);
+    keys(&mut a, "<S-Right>");
+    a.select_control(Control::Ligament(Ligament::Mcl));
+    keys(&mut a, "<Right>");
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("fraction 95 % (was 100)"), "{text}");
+    assert!(text.contains("plateau slope    10.0°*"), "{text}");
+    assert!(text.contains("MCL        cut (was on)"), "{text}");
+    assert!(text.contains("pACL"), "{text}");
+    snapshot!("edited-controls-80x24", text);
+}
+
+/// `r` with edits asks first: a second `r` or `y` resets, any other key
+/// keeps them, and says so.
+#[test]
+fn reset_asks_first() {
+    let mut a = app();
+    a.focus = Focus::Controls;
+    a.select_control(Control::Slope);
+    keys(&mut a, "<Right>");
+    keys(&mut a, "r");
+    assert!(a.message.as_deref().unwrap().contains("r or y resets"));
+    keys(&mut a, "p");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("reset cancelled: the edits are kept")
+    );
+    assert!(
+        a.unsaved() && a.plot == PlotKind::Att,
+        "the key only cancels"
+    );
+    keys(&mut a, "r");
+    a.unbound_key();
+    assert_eq!(
+        a.message.as_deref(),
+        Some("reset cancelled: the edits are kept")
+    );
+    keys(&mut a, "ry");
+    assert!(!a.unsaved());
+    keys(&mut a, "r");
+    assert_eq!(
+        a.message.as_deref(),
+        Some("nothing to reset: every value is the scenario's")
+    );
+}
+
+/// Holding `e` or `s` writes one file per change, not one per key repeat.
+#[test]
+fn repeated_export_and_save_write_once_per_change() {
+    let dir = std::env::temp_dir().join(format!("kneesim-tui-repeat-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let count = |ext: &str| {
+        std::fs::read_dir(&dir)
+            .unwrap()
+            .filter(|e| e.as_ref().unwrap().path().extension().unwrap() == ext)
+            .count()
+    };
+    let mut a = app();
+    for _ in 0..20 {
+        apply(&mut a, Action::Export, Some(&dir));
+        apply(&mut a, Action::Save, Some(&dir));
+    }
+    assert_eq!((count("csv"), count("toml")), (1, 1));
+    assert_eq!(
+        a.message.as_deref(),
+        Some("scenario already written to {}/kneesim-edited.toml (nothing changed since)")
+            .map(|m| m.replace("{}", &dir.display().to_string()))
+            .as_deref()
+    );
+    apply(&mut a, Action::Export, Some(&dir));
+    assert!(
+        a.message
+            .as_deref()
+            .unwrap()
+            .starts_with("results already written to"),
+        "{:?}",
+        a.message
+    );
+    a.focus = Focus::Controls;
+    a.select_control(Control::Slope);
+    keys(&mut a, "<Right>");
+    for _ in 0..5 {
+        apply(&mut a, Action::Export, Some(&dir));
+        apply(&mut a, Action::Save, Some(&dir));
+    }
+    assert_eq!((count("csv"), count("toml")), (2, 2));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Esc leaves presentation, the trade-off and the help before it quits;
+/// only from the plain view does it quit.
+#[test]
+fn escape_leaves_a_view_before_it_quits() {
+    for (open, left) in [
+        ("f", "presentation"),
+        ("t", "trade-off"),
+        ("?", "help"),
+        ("ft", "trade-off in presentation"),
+        ("f?", "help in presentation"),
+    ] {
+        let mut a = app();
+        keys(&mut a, open);
+        let mut presses = 0;
+        while !a.quit && presses < 5 {
+            keys(&mut a, "<Esc>");
+            presses += 1;
+        }
+        assert_eq!(
+            presses,
+            open.len() + 1,
+            "{left}: Esc once per view, then quits"
+        );
+        assert!(!a.presentation && !a.tradeoff_open && !a.help, "{left}");
+    }
+    // With edits, Esc from the plain view asks as q does.
+    let mut a = app();
+    a.focus = Focus::Controls;
+    a.select_control(Control::Slope);
+    keys(&mut a, "<Right>f<Esc><Esc>");
+    assert!(!a.quit && a.message.as_deref().unwrap().contains("unsaved edits"));
+}
+
+/// The views a frame can show, by the keys that open them.
+const VIEWS: [&str; 8] = ["", "v", "vv", "vvv", "t", "?", "f", "m"];
+
+/// The light theme paints its white ground in every panel: no cell is left
+/// on the terminal's own background, the knee's picture included.
+#[test]
+fn the_light_theme_paints_every_panel() {
+    for view in VIEWS {
+        for (w, h) in [(80, 24), (160, 48)] {
+            let mut a = app();
+            keys(&mut a, view);
+            let buffer = render_buffer(&a, w, h, LIGHT);
+            for y in 0..h {
+                for x in 0..w {
+                    assert_ne!(
+                        buffer[(x, y)].bg,
+                        Color::Reset,
+                        "keys {view:?} at {w}x{h}: cell ({x}, {y}) on the terminal's background\n{}",
+                        kneesim::tui::buffer_text(&buffer)
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// With `--ascii` every frame is plain ASCII: every view, at two sizes,
+/// after an edit and its undo (whose message names a change).
+#[test]
+fn ascii_frames_are_ascii() {
+    let mut leaks = std::collections::BTreeMap::<char, String>::new();
+    for view in VIEWS {
+        for (w, h) in [(80, 24), (160, 48)] {
+            let mut a = app();
+            keys(
+                &mut a,
+                &format!("4<Tab><Down><Down><Down><Right>u<Tab>{view}"),
+            );
+            let text = frame(&mut a, w, h, ASCII);
+            for c in text.chars().filter(|c| !c.is_ascii()) {
+                leaks
+                    .entry(c)
+                    .or_insert_with(|| format!("keys {view:?} at {w}x{h}\n{text}"));
+            }
+        }
+    }
+    let mut a = app();
+    keys(&mut a, "4<Tab><Down><Down><Down><Right>u");
+    let text = frame(&mut a, 80, 24, ASCII);
+    assert!(
+        text.contains("undid: comp100 window end 61 -> 60 %"),
+        "{text}"
+    );
+    let chars: String = leaks.keys().collect();
+    assert!(
+        leaks.is_empty(),
+        "not ASCII: {chars}\n{}",
+        leaks.values().next().unwrap()
+    );
+}
+
+/// In ASCII no glyph means two things: a condition's glyph is no border,
+/// sign, mark or other condition's glyph.
+#[test]
+fn ascii_glyphs_mean_one_thing() {
+    let marks = [
+        ASCII.infeasible_glyph(),
+        ASCII.unreachable_glyph(),
+        ASCII.target_glyph(),
+        ASCII.dashed_vertical(),
+        ASCII.dashed_horizontal(),
+    ];
+    // Borders (`+ - |`, focused `= #`), the `*` above 1 × MIF, signs and
+    // units, the cursor's `^` and the knee's dots.
+    let others = "+-|=#*%^<>v.:";
+    for i in 0..8 {
+        let g = ASCII.glyph(i);
+        assert!(g.is_ascii(), "{g}");
+        assert!(
+            !others.contains(g) && !marks.contains(&g),
+            "{g} means two things"
+        );
+        assert!(
+            (0..i).all(|k| ASCII.glyph(k) != g),
+            "{g} is two conditions'"
+        );
+    }
+}
