@@ -124,6 +124,11 @@ macro_rules! snapshot {
     };
 }
 
+/// Edits and their undoing, Esc, repeated writes, the light ground and
+/// ASCII frames.
+#[path = "tui/edits.rs"]
+mod edits;
+
 /// Every plot with the four conditions on it, at 80×24 and 160×48, without
 /// colour and with it; each condition's glyph stands in its legend entry.
 #[test]
@@ -393,7 +398,7 @@ fn compensation_raised_from_50_to_75_percent() {
     keys(&mut a, "<Right><Right><Right><Right><Right>");
     let at_75 = frame(&mut a, 80, 24, PLAIN);
     assert!(at_50.contains("fraction           50 %"), "{at_50}");
-    assert!(at_75.contains("fraction           75 %"), "{at_75}");
+    assert!(at_75.contains("fraction  75 % (was 50)"), "{at_75}");
     assert!(
         at_75.contains("comp50 [75%]"),
         "an edited condition says its value\n{at_75}"
@@ -414,7 +419,7 @@ fn ligament_cut() {
     a.select_control(Control::Ligament(Ligament::Mcl));
     keys(&mut a, "<Right>");
     let text = frame(&mut a, 80, 24, PLAIN);
-    assert!(text.contains("MCL                 cut"), "{text}");
+    assert!(text.contains("MCL        cut (was on)"), "{text}");
     snapshot!("keys-cut-mcl", text);
 }
 
@@ -470,7 +475,7 @@ fn control_c_quits_at_once_even_with_unsaved_edits() {
     a.focus = Focus::Controls;
     a.select_control(Control::Slope);
     keys(&mut a, "<Right>");
-    assert!(a.unsaved);
+    assert!(a.unsaved());
     keys(&mut a, "<C-c>");
     assert!(a.quit);
 }
@@ -533,7 +538,7 @@ fn export_and_save_write_new_files_that_load_back() {
     let mut edited = a.study.clone();
     // The saved file names the edited condition for what it now is.
     edited.conditions[2].name = "comp75".into();
-    for action in [Action::Save, Action::Save, Action::Export] {
+    for action in [Action::Save, Action::Export] {
         apply(&mut a, action, Some(&dir));
         assert!(
             a.message
@@ -543,7 +548,13 @@ fn export_and_save_write_new_files_that_load_back() {
             a.message
         );
     }
-    // Saving twice writes a second file: nothing is overwritten.
+    // Saving after an edit writes a second file: nothing is overwritten.
+    a.select_control(Control::Slope);
+    keys(&mut a, "<Right><Left>");
+    apply(&mut a, Action::Save, Some(&dir));
+    assert!(a.message.as_deref().unwrap().contains("nothing changed"));
+    keys(&mut a, "<Right>");
+    apply(&mut a, Action::Save, Some(&dir));
     assert!(dir.join("kneesim-edited.toml").exists() && dir.join("kneesim-edited-2.toml").exists());
     let reloaded = Scenario::load(&dir.join("kneesim-edited.toml")).unwrap();
     assert_eq!(

@@ -25,10 +25,11 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let c = app.condition;
     let s = &app.study.conditions[c].samples[app.cursor];
     let title = format!(
-        "{} knee at {:.1}% of cycle (flexion {:.0}°)",
+        "{} knee at {:.1}% of cycle (flexion {:.0}{})",
         app.condition_label(c),
         s.pct,
-        s.flexion_deg
+        s.flexion_deg,
+        theme.degrees()
     );
     let block = pane(title, false, theme);
     let Some(eq) = s.equilibrium else {
@@ -68,6 +69,8 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         } else {
             Marker::Braille
         })
+        // The theme's ground, not the terminal's: the light theme's white.
+        .background_color(theme.base().bg.unwrap_or(ratatui::style::Color::Reset))
         .x_bounds(bounds.0)
         .y_bounds(bounds.1)
         .paint(move |ctx| paint(ctx, &knee, &theme, mm_per_cell, bounds));
