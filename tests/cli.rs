@@ -6,7 +6,7 @@ mod common;
 
 use std::process::Command;
 
-use common::{Table, assert_fixture_refused, fixtures, kneesim, stderr, stdout};
+use common::{Table, assert_fixture_refused, fixtures, kneesim, kneesim_ok, stderr, stdout};
 use kneesim::outputs::{Presence, catalogue};
 
 #[test]
@@ -242,5 +242,21 @@ fn built_in_scenarios_are_listed_and_run_by_name_from_anywhere() {
         stderr(&out).contains("kneesim scenarios"),
         "{}",
         stderr(&out)
+    );
+}
+
+/// `kneesim render --keys` answers a pending reset as the live interface
+/// does: a key bound to nothing keeps the edits.
+#[test]
+fn render_answers_a_reset_as_the_interface_does() {
+    let frame = kneesim_ok(&["render", "--keys", "<Tab><Down><Right>rx"]);
+    assert!(
+        frame.contains("reset cancelled: the edits are kept"),
+        "{frame}"
+    );
+    let frame = kneesim_ok(&["render", "--keys", "<Tab><Down><Right>rr"]);
+    assert!(
+        !frame.contains("(was 50)"),
+        "the reset was not made: {frame}"
     );
 }

@@ -89,9 +89,14 @@ pub fn run(args: &Args) -> Outcome {
     let (w, h) = args.size;
     let theme = theme(args.ascii, args.theme);
     for key in keys {
-        if let Some(action) = keymap::action_for(key) {
-            tui::fit(&mut app, w, h, theme);
-            tui::press(&mut app, action, None);
+        match keymap::action_for(key) {
+            Some(action) => {
+                tui::fit(&mut app, w, h, theme);
+                tui::press(&mut app, action, None);
+            }
+            // As in the live interface: a key bound to nothing answers a
+            // pending question (a reset) with no.
+            None => app.unbound_key(),
         }
     }
     let text = tui::render_text(&app, w, h, theme);
