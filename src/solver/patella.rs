@@ -260,7 +260,13 @@ impl PatellaProblem {
             ));
         }
         let mut s = if slope.is_finite() && slope != 0.0 {
-            previous.s - previous.residual / slope
+            // Settled already when the Newton step with the carried slope is
+            // below the tolerance: the hint was the root of a pose this close.
+            let step = previous.residual / slope;
+            if step.abs() <= S_TOLERANCE {
+                return Some((previous, PatellaHint { s: previous.s, slope }));
+            }
+            previous.s - step
         } else {
             previous.s + FIRST_STEP
         };
