@@ -197,5 +197,8 @@ fn the_comparison_can_fail() {
     let near_zero = stored.replacen("1000.0,0.0,solved", "1000.0,3e-7,solved", 1);
     assert_eq!(differences("t", stored, &near_zero).len(), 1, "near zero");
     let within = stored.replacen("1000.0,0.0,solved", "1000.0,1e-7,solved", 1);
-    assert!(differences("t", stored, &within).is_empty(), "within the floor");
+    assert!(
+        differences("t", stored, &within).is_empty(),
+        "within the floor"
+    );
 }

@@ -264,7 +264,13 @@ impl PatellaProblem {
             // below the tolerance: the hint was the root of a pose this close.
             let step = previous.residual / slope;
             if step.abs() <= S_TOLERANCE {
-                return Some((previous, PatellaHint { s: previous.s, slope }));
+                return Some((
+                    previous,
+                    PatellaHint {
+                        s: previous.s,
+                        slope,
+                    },
+                ));
             }
             previous.s - step
         } else {
