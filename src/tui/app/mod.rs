@@ -4,6 +4,7 @@
 //! runtime does it off the input thread and hands back a [`Finished`], and
 //! results older than the newest request are dropped.
 
+mod changes;
 mod choices;
 mod controls;
 mod editing;
@@ -13,9 +14,9 @@ mod work;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
+pub use changes::FileKind;
 pub use choices::{Focus, PLAY_SPEEDS_MS, Panel, PlotKind, PlotMode};
 pub use controls::{Control, Group, NumberSpec};
-pub use history::FileKind;
 pub use work::{Finished, Job, TradeOffState};
 
 use crate::ligament::LigamentSet;
@@ -78,12 +79,12 @@ pub struct App {
     /// Whether the user was told of unsaved edits on a quit.
     quit_warned: bool,
     /// The edits, to undo and redo.
-    history: history::History,
+    history: changes::History,
     /// The values as last saved (as loaded, before a save), and the values
     /// and file of the last save and of the last export.
-    saved: history::Values,
-    saved_file: Option<(history::Values, PathBuf)>,
-    exported: Option<(history::Values, PathBuf)>,
+    saved: changes::Values,
+    saved_file: Option<(changes::Values, PathBuf)>,
+    exported: Option<(changes::Values, PathBuf)>,
     /// A file the last key asked the runtime to write.
     write: Option<FileKind>,
     /// `r` asked whether to reset; the next key answers.
@@ -139,8 +140,8 @@ impl App {
             message: None,
             quit: false,
             quit_warned: false,
-            history: history::History::default(),
-            saved: history::Values {
+            history: changes::History::default(),
+            saved: changes::Values {
                 doc: saved_doc,
                 cuts: LigamentSet::EMPTY,
             },

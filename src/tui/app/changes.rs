@@ -1,0 +1,50 @@
+//! The values the edits change and the changes made, as data: what
+//! `history` undoes and redoes, and which file a key asks to write.
+
+use crate::ligament::LigamentSet;
+use crate::scenario::ScenarioDocument;
+
+/// Every value the controls edit: the file's numbers and the ligaments cut
+/// in every condition.
+#[derive(Debug, Clone)]
+pub(super) struct Values {
+    pub doc: ScenarioDocument,
+    pub cuts: LigamentSet,
+}
+
+/// One change of the values, and how to say it either way.
+#[derive(Debug, Clone)]
+pub(super) struct Change {
+    pub before: Values,
+    pub after: Values,
+    /// What changed, from before to after (`comp100 window end 60 → 61 %`),
+    /// and back (`comp100 window end 61 → 60 %`).
+    pub forward: String,
+    pub backward: String,
+}
+
+/// The changes that can be undone, newest last, and those undone that can
+/// be redone.
+#[derive(Debug, Clone, Default)]
+pub(super) struct History {
+    pub undo: Vec<Change>,
+    pub redo: Vec<Change>,
+}
+
+/// Which file a key asks to write.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileKind {
+    /// Every condition's per-sample results (`e`).
+    Results,
+    /// The edited scenario (`s`).
+    Scenario,
+}
+
+impl FileKind {
+    pub(super) fn what(self) -> &'static str {
+        match self {
+            FileKind::Results => "results",
+            FileKind::Scenario => "scenario",
+        }
+    }
+}
