@@ -51,19 +51,34 @@ impl Destination {
         self.path.display().to_string()
     }
 
+    /// The file that is replaced: the path, or where a link at the path
+    /// leads (so that the link stays a link).
+    fn file(&self) -> PathBuf {
+        let is_link = std::fs::symlink_metadata(&self.path).is_ok_and(|m| m.is_symlink());
+        match is_link.then(|| std::fs::canonicalize(&self.path)) {
+            Some(Ok(target)) => target,
+            _ => self.path.clone(),
+        }
+    }
+
     /// The folder the file goes in (`.` for a bare name).
     fn folder(&self) -> PathBuf {
-        match self.path.parent() {
+        let file = self.file();
+        match file.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
         }
     }
 
     /// Whether the path names something other than a regular file that
-    /// exists (a terminal, a pipe, `/dev/null`): written in place, as there is
-    /// no file to replace.
+    /// exists (a terminal, a pipe, `/dev/null`), or a file reached through
+    /// `/dev` or `/proc` (`/dev/stdout` redirected to a file): written in
+    /// place, as there is no file of its own to replace.
     fn is_special(&self) -> bool {
-        std::fs::metadata(&self.path).is_ok_and(|m| !m.is_file())
+        let through_the_system = |p: &Path| p.starts_with("/dev") || p.starts_with("/proc");
+        through_the_system(&self.path)
+            || through_the_system(&self.file())
+            || std::fs::metadata(&self.path).is_ok_and(|m| !m.is_file())
     }
 
     /// Checks, before any work: the output is none of `inputs` (compared as
@@ -88,7 +103,8 @@ impl Destination {
         if self.is_special() {
             return Ok(());
         }
-        if self.path.exists() && !self.replace {
+        // A link counts as there, even one that leads nowhere.
+        if std::fs::symlink_metadata(&self.path).is_ok() && !self.replace {
             return Err(OutputError::Exists(self.shown()));
         }
         // A file made and removed in the folder proves it takes one.
@@ -114,8 +130,9 @@ impl Destination {
             source,
         };
         if self.is_special() {
+            // Appending writes where a redirection (`>`, `>>`) left off.
             let mut file = std::fs::OpenOptions::new()
-                .write(true)
+                .append(true)
                 .open(&self.path)
                 .map_err(failed)?;
             return write(&mut file).map_err(failed);
@@ -127,7 +144,7 @@ impl Destination {
         #[cfg(unix)]
         {
             use std::os::unix::fs::PermissionsExt;
-            builder.permissions(match std::fs::metadata(&self.path) {
+            builder.permissions(match std::fs::metadata(self.file()) {
                 Ok(old) => old.permissions(),
                 Err(_) => std::fs::Permissions::from_mode(0o666),
             });
@@ -139,9 +156,9 @@ impl Destination {
         }
         temp.as_file().sync_all().map_err(failed)?;
         let persisted = if self.replace {
-            temp.persist(&self.path)
+            temp.persist(self.file())
         } else {
-            temp.persist_noclobber(&self.path)
+            temp.persist_noclobber(self.file())
         };
         // On failure the temporary file is removed as `persisted`'s error drops.
         persisted.map(drop).map_err(|e| {
@@ -277,6 +294,35 @@ mod tests {
         assert!(matches!(e, OutputError::NotWritable { .. }), "{e}");
         let e = Destination::new(dir.path(), true).check(&[]).unwrap_err();
         assert!(e.to_string().contains("a folder, not a file"), "{e}");
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn a_link_stays_a_link_and_a_dangling_one_is_there() {
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("target.csv");
+        std::fs::write(&target, "old").unwrap();
+        let link = dir.path().join("link.csv");
+        std::os::unix::fs::symlink(&target, &link).unwrap();
+        Destination::new(&link, true)
+            .write(|w| w.write_all(b"new"))
+            .unwrap();
+        assert!(std::fs::symlink_metadata(&link).unwrap().is_symlink());
+        assert_eq!(text(&target), "new");
+        let dangling = dir.path().join("dangling.csv");
+        std::os::unix::fs::symlink(dir.path().join("nowhere"), &dangling).unwrap();
+        assert!(matches!(
+            Destination::new(&dangling, false).check(&[]),
+            Err(OutputError::Exists(_))
+        ));
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn a_path_through_dev_is_written_in_place() {
+        assert!(Destination::new("/dev/stdout", true).is_special());
+        assert!(Destination::new("/proc/self/fd/1", true).is_special());
+        assert!(!Destination::new("out.csv", true).is_special());
     }
 
     #[test]

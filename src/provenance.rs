@@ -123,7 +123,9 @@ impl Provenance {
         for e in &self.edits {
             lines.push(format!("# edit: {} = {} (was {})", e.path, e.new, e.old));
         }
-        lines
+        // A newline in a value (a path, a description) must not end the
+        // comment: control characters are written escaped (`\n`).
+        lines.iter().map(|l| one_line(l)).collect()
     }
 
     /// Reads back the lines of [`Provenance::comment_lines`] from the start of
@@ -153,6 +155,19 @@ impl Provenance {
         }
         scenario.map(|s| (s, edits))
     }
+}
+
+/// `text` with its control characters escaped, on one line.
+fn one_line(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// A command line as one string, each word quoted where a shell would need
@@ -193,6 +208,28 @@ mod tests {
         assert_eq!(read, edits);
         assert!(text.starts_with(&format!("# kneesim {}", env!("CARGO_PKG_VERSION"))));
         assert_eq!(Provenance::read_comment_lines("pct,att_mm\n"), None);
+    }
+
+    #[test]
+    fn a_newline_in_a_value_stays_in_its_comment() {
+        let edits = vec![Edit {
+            path: "scenario.description".into(),
+            old: "\"x\"".into(),
+            new: "\"a\nb\"".into(),
+        }];
+        let p = Provenance::of(
+            &Scenario::embedded(),
+            "kneesim study --out 'a\nb.csv'",
+            edits,
+        );
+        let lines = p.comment_lines();
+        assert!(
+            lines
+                .iter()
+                .all(|l| l.starts_with("# ") && !l.contains('\n')),
+            "{lines:?}"
+        );
+        assert!(lines.iter().any(|l| l.contains(r"a\nb.csv")), "{lines:?}");
     }
 
     #[test]

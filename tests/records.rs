@@ -214,6 +214,45 @@ fn merge_writes_over_none_of_its_shards() {
         report.contains("# shard: s1.jsonl (sha256 ") && report.contains("# shard: s2.jsonl"),
         "{report}"
     );
+    // Shards run with an edit: the merged report names the scenario as read
+    // and the edit, as the unsharded run's would.
+    let set = "conditions[3].activation.compensate.fraction=0.7";
+    for k in ["1", "2"] {
+        let out = run_in(
+            &dir,
+            &[
+                "robustness",
+                "--samples",
+                "4",
+                "--set",
+                set,
+                "--shard",
+                &format!("{k}/2"),
+                "--out",
+                &format!("e{k}.jsonl"),
+            ],
+        );
+        assert!(out.status.success(), "{}", stderr(&out));
+    }
+    let out = run_in(
+        &dir,
+        &[
+            "robustness",
+            "merge",
+            "e1.jsonl",
+            "e2.jsonl",
+            "--out",
+            "edited.txt",
+        ],
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let report = std::fs::read_to_string(dir.join("edited.txt")).unwrap();
+    let sha = Scenario::embedded().sha256();
+    assert!(report.contains(&format!("(sha256 {sha})")), "{report}");
+    assert!(
+        report.contains("# edit: conditions[3].activation.compensate.fraction = 0.7 (was 1.0)"),
+        "{report}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -513,6 +552,40 @@ fn an_exported_result_runs_again_from_its_provenance() {
         .map(|c| c.name.as_str())
         .collect();
     assert_eq!(names, ["healthy", "acld", "comp50", "comp70"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// An output named by bytes that are not Unicode is written, and its
+/// provenance shows the name; a newline in a value stays in its comment.
+#[test]
+fn odd_names_and_values_keep_the_provenance_whole() {
+    use std::os::unix::ffi::OsStrExt;
+    let dir = workspace("odd");
+    let name = std::ffi::OsStr::from_bytes(b"r\xff.csv");
+    let out = Command::new(env!("CARGO_BIN_EXE_kneesim"))
+        .args(["study", "--format", "csv", "--set"])
+        .arg("scenario.description=\"\"\"two\nlines\"\"\"")
+        .arg("--out")
+        .arg(name)
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = String::from_utf8_lossy(&std::fs::read(dir.join(name)).unwrap()).into_owned();
+    let comments: Vec<&str> = text.lines().take_while(|l| l.starts_with('#')).collect();
+    assert!(
+        comments.iter().any(|l| l.contains("r\u{fffd}.csv")),
+        "{comments:?}"
+    );
+    assert!(
+        comments.iter().any(|l| l.contains(r"two\nlines")),
+        "{comments:?}"
+    );
+    let rows = Table::parse(&text).rows;
+    assert!(
+        rows.iter().all(|r| !r["condition"].starts_with("lines")),
+        "a comment broke"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

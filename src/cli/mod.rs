@@ -216,7 +216,10 @@ pub fn open_for_results(
 
 /// This process's command line, for provenance.
 pub fn command_line() -> String {
-    let words = std::iter::once("kneesim".to_string()).chain(std::env::args().skip(1));
+    // `args_os`: an argument that is not Unicode is shown, not a panic.
+    let args = std::env::args_os().skip(1);
+    let words = std::iter::once("kneesim".to_string())
+        .chain(args.map(|a| a.to_string_lossy().into_owned()));
     kneesim::provenance::command_line(words)
 }
 

@@ -113,7 +113,7 @@ pub fn run(args: &Args) -> Outcome {
             knees.len()
         )));
     }
-    let study = Robustness::new(scenario, claims, args.samples as usize, args.seed).map_err(
+    let mut study = Robustness::new(scenario, claims, args.samples as usize, args.seed).map_err(
         |e| match (&args.claims, e) {
             (None, robustness::RobustnessError::Input(e)) => Failure::input(format!(
                 "{e}\n(the built-in claims are the published study's: give --claims FILE for a scenario with other conditions)"
@@ -121,6 +121,7 @@ pub fn run(args: &Args) -> Outcome {
             (_, e) => Failure::from(e),
         },
     )?;
+    study.record_origin(&provenance.scenario.sha256, &provenance.edits);
     let done = AtomicUsize::new(0);
     let records = counting("knees", knees.len(), &done, || study.run(knees, &done));
     match args.shard {
@@ -159,7 +160,7 @@ fn run_merge(args: &MergeArgs) -> Outcome {
             sha256: plan.scenario_sha256.clone(),
         },
         gait: None,
-        edits: Vec::new(),
+        edits: plan.edits.clone(),
         inputs: Vec::new(),
     };
     for (file, text) in &texts {

@@ -38,9 +38,13 @@ pub struct Plan {
     /// The scenario's name and where it was read from.
     pub scenario: String,
     pub source: String,
-    /// The SHA-256 of the scenario's text: shards of different texts do not
-    /// merge, whatever their names.
+    /// The SHA-256 of the scenario's text as read (before `edits`): shards of
+    /// different texts do not merge, whatever their names.
     pub scenario_sha256: String,
+    /// The values changed from that text for the run (`--set`), so that a
+    /// merged report says what its knees were sampled around.
+    #[serde(default)]
+    pub edits: Vec<crate::provenance::Edit>,
     /// The table the bounds come from (`calibration` or `robustness`).
     pub table: String,
     pub samples: usize,
@@ -154,6 +158,7 @@ impl Plan {
             scenario: scenario.name.clone(),
             source: scenario.source.clone(),
             scenario_sha256: scenario.sha256(),
+            edits: Vec::new(),
             table: table.name().to_string(),
             samples,
             seed,

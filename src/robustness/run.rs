@@ -76,6 +76,14 @@ impl Robustness {
         &self.plan
     }
 
+    /// Records what the scenario was before the run's edits: the SHA-256 of
+    /// the text as read and the values changed from it (the scenario given
+    /// to [`Robustness::new`] is the edited one).
+    pub fn record_origin(&mut self, sha256: &str, edits: &[crate::provenance::Edit]) {
+        self.plan.scenario_sha256 = sha256.to_string();
+        self.plan.edits = edits.to_vec();
+    }
+
     /// The `knee`-th knee's study.
     pub fn knee(&self, knee: usize) -> KneeRecord {
         let values = self.knees.point(knee);

@@ -108,7 +108,8 @@ impl LatinHypercube {
                 let stratum = pairing.at(i as u64) as f64;
                 // 53 random bits: a uniform place in [0, 1).
                 let place = (mix(jitter ^ mix(i as u64)) >> 11) as f64 / (1u64 << 53) as f64;
-                let u = (stratum + place) / self.n as f64;
+                // Rounding may carry the top of the last stratum to 1: kept below.
+                let u = ((stratum + place) / self.n as f64).min(1.0 - f64::EPSILON / 2.0);
                 // `lo + (hi − lo) u` is exactly `lo` when the bounds are collapsed.
                 if lo == hi { lo } else { lo + (hi - lo) * u }
             })

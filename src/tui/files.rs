@@ -98,7 +98,9 @@ fn renamed(name: &str, old: f64, new: f64, same_window: bool) -> String {
 
 /// The provenance of what the interface writes.
 fn provenance(app: &App) -> Provenance {
-    let command = std::iter::once("kneesim".to_string()).chain(std::env::args().skip(1));
+    let args = std::env::args_os().skip(1);
+    let command = std::iter::once("kneesim".to_string())
+        .chain(args.map(|a| a.to_string_lossy().into_owned()));
     Provenance::of(
         app.original(),
         &format!(

@@ -34,6 +34,7 @@ fn spreads_fractions_and_sensitivities_of_known_knees() {
         scenario: "s".into(),
         source: "s.toml".into(),
         scenario_sha256: String::new(),
+        edits: Vec::new(),
         table: "robustness".into(),
         samples: 6,
         seed: 1,
