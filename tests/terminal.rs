@@ -43,6 +43,22 @@ impl Tmux {
 }
 
 impl Tmux {
+    /// Runs `script` in a new 100×30 session and waits for the interface.
+    fn start(&self, script: &str) {
+        self.run(&[
+            "new-session",
+            "-d",
+            "-s",
+            "kneesim",
+            "-x",
+            "100",
+            "-y",
+            "30",
+            script,
+        ]);
+        self.wait_for("controls");
+    }
+
     /// Waits until the screen no longer shows `text`.
     fn wait_for_absence(&self, text: &str) -> String {
         let started = Instant::now();
@@ -227,18 +243,7 @@ fn a_signal_ends_the_interface_and_restores_the_terminal() {
             pid = pid_file.display(),
             modes = modes.display(),
         );
-        tmux.run(&[
-            "new-session",
-            "-d",
-            "-s",
-            "kneesim",
-            "-x",
-            "100",
-            "-y",
-            "30",
-            &script,
-        ]);
-        tmux.wait_for("controls");
+        tmux.start(&script);
         if edited {
             // Focus the controls and raise the compensation: an unsaved edit.
             tmux.run(&["send-keys", "-t", "kneesim", "Tab", "Down", "Right"]);
@@ -312,18 +317,7 @@ fn a_hung_up_terminal_ends_the_interface() {
         pid = pid_file.display(),
         status = status_file.display(),
     );
-    tmux.run(&[
-        "new-session",
-        "-d",
-        "-s",
-        "kneesim",
-        "-x",
-        "100",
-        "-y",
-        "30",
-        &script,
-    ]);
-    tmux.wait_for("controls");
+    tmux.start(&script);
     let pid = read_when_written(&pid_file);
     let _ = std::fs::remove_file(&pid_file);
     tmux.run(&["kill-server"]);
