@@ -108,9 +108,7 @@ impl Destination {
             return Err(OutputError::Exists(self.shown()));
         }
         // A file made and removed in the folder proves it takes one.
-        tempfile::Builder::new()
-            .prefix(".kneesim-")
-            .suffix(".tmp")
+        temporary()
             .tempfile_in(self.folder())
             .map(drop)
             .map_err(|source| OutputError::NotWritable {
@@ -137,8 +135,7 @@ impl Destination {
                 .map_err(failed)?;
             return write(&mut file).map_err(failed);
         }
-        let mut builder = tempfile::Builder::new();
-        builder.prefix(".kneesim-").suffix(".tmp");
+        let mut builder = temporary();
         // The permissions a file created in place would have (a replaced
         // file keeps its own), not a temporary file's private ones.
         #[cfg(unix)]
@@ -169,6 +166,14 @@ impl Destination {
             }
         })
     }
+}
+
+/// How kneesim's temporary files are named: `.kneesim-….tmp`, hidden and
+/// recognisable.
+fn temporary() -> tempfile::Builder<'static, 'static> {
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".kneesim-").suffix(".tmp");
+    builder
 }
 
 /// A path in `dir` named `stem.ext`, or `stem-2.ext`, … if that exists, for

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{kneesim, stderr};
+use common::{assert_refused_as_bad_input, kneesim};
 
 #[test]
 fn every_bad_command_line_is_refused_by_name() {
@@ -24,11 +24,6 @@ fn every_bad_command_line_is_refused_by_name() {
     assert!(cases.len() >= 40, "{} cases", cases.len());
     for (args, says) in cases {
         let words: Vec<&str> = args.split(' ').collect();
-        let out = kneesim(&words);
-        let err = stderr(&out);
-        assert_eq!(out.status.code(), Some(2), "{args}: {err}");
-        assert!(out.stdout.is_empty(), "{args}: printed results");
-        assert!(!err.contains("panicked"), "{args}: {err}");
-        assert!(err.contains(says), "{args}: expected {says:?} in\n{err}");
+        assert_refused_as_bad_input(&kneesim(&words), args, &[says]);
     }
 }

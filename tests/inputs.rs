@@ -11,7 +11,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{kneesim, stderr, stdout};
+use common::{assert_refused_as_bad_input, kneesim, stderr, stdout};
 use kneesim::calibrate::TargetSet;
 use kneesim::gait::GaitCycle;
 
@@ -137,17 +137,6 @@ fn every_bad_shard_is_refused_with_file_line_and_field() {
         let expected: Vec<&str> = expect.lines().filter(|l| !l.is_empty()).collect();
         assert!(!expected.is_empty(), "{name}: nothing expected");
         let out = kneesim(&["robustness", "merge", &name, &second]);
-        let err = stderr(&out);
-        assert!(!out.status.success(), "{name}: accepted");
-        assert_eq!(
-            out.status.code(),
-            Some(2),
-            "{name}: bad input is status 2: {err}"
-        );
-        assert!(out.stdout.is_empty(), "{name}: printed a report");
-        assert!(!err.contains("panicked"), "{name}: {err}");
-        for x in expected {
-            assert!(err.contains(x), "{name}: expected {x:?} in\n{err}");
-        }
+        assert_refused_as_bad_input(&out, &name, &expected);
     }
 }

@@ -288,7 +288,13 @@ pub fn assert_fixture_refused(fixture: &Path, args: &[&str]) {
     let name = fixture.display();
     assert!(!expected.is_empty(), "{name}: no `# expect:` lines");
     let out = kneesim(&[args, &[fixture.to_str().unwrap()]].concat());
-    let err = stderr(&out);
+    assert_refused_as_bad_input(&out, &name.to_string(), &expected);
+}
+
+/// A run refused as bad input: status 2, nothing on standard output, no
+/// panic, and every one of `expected` in its message.
+pub fn assert_refused_as_bad_input(out: &Output, name: &str, expected: &[&str]) {
+    let err = stderr(out);
     assert!(!out.status.success(), "{name}: accepted");
     assert_eq!(
         out.status.code(),
