@@ -65,7 +65,24 @@ pub struct Output {
     pub summarised: bool,
     pub presence: Presence,
     read: Read,
+    /// What a value is divided by as read: 1, or one body weight in N for
+    /// a force shown in body weights (see [`Units`]).
+    divisor: f64,
 }
+
+/// The unit forces are given in.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub enum Units {
+    #[default]
+    Newtons,
+    /// Body weights of this many N (the scenario's subject: mass × g).
+    BodyWeights(f64),
+}
+
+/// A force's unit in body weights, and the ending of its key (`tf_contact_bw`).
+pub const BODY_WEIGHTS: &str = "BW";
+const NEWTON_KEY: &str = "_n";
+const BODY_WEIGHT_KEY: &str = "_bw";
 
 impl Output {
     fn new(key: &str, label: &str, short: &str, unit: &'static str, read: Read) -> Self {
@@ -85,6 +102,7 @@ impl Output {
             summarised: true,
             presence: Presence::Always,
             read,
+            divisor: 1.0,
         }
     }
 
@@ -119,7 +137,24 @@ impl Output {
             Read::Tension(l) => eq.map(|e| e.ligament_tensions[l.index()]),
             Read::Ap(l) => eq.map(|e| e.ligament_forces[l.index()].x),
         }
+        .map(|v| v / self.divisor)
         .filter(|v| v.is_finite())
+    }
+
+    /// This output in `units`: a force in body weights is keyed `…_bw`, in
+    /// `BW` with two decimals, its values divided by one body weight; any
+    /// other output is itself.
+    pub fn in_units(&self, units: Units) -> Output {
+        match units {
+            Units::BodyWeights(bw) if self.unit == "N" => Output {
+                key: body_weight_key(&self.key),
+                unit: BODY_WEIGHTS,
+                precision: Precision::Fixed(2),
+                divisor: bw,
+                ..self.clone()
+            },
+            _ => self.clone(),
+        }
     }
 
     /// A value with this output's precision, without its unit. A value that
@@ -179,6 +214,28 @@ pub fn find(key: &str) -> Option<&'static Output> {
     catalogue().iter().find(|o| o.key == key)
 }
 
+/// A force's key in body weights: `tf_contact_n` → `tf_contact_bw`.
+fn body_weight_key(key: &str) -> String {
+    format!(
+        "{}{BODY_WEIGHT_KEY}",
+        key.strip_suffix(NEWTON_KEY).unwrap_or(key)
+    )
+}
+
+/// The output with this key, a force in body weights (`…_bw`) included; its
+/// values are read in N unless `units` says otherwise.
+pub fn find_in(key: &str, units: Units) -> Option<Output> {
+    if let Some(o) = find(key) {
+        return Some(o.in_units(units));
+    }
+    let newton_key = format!("{}{NEWTON_KEY}", key.strip_suffix(BODY_WEIGHT_KEY)?);
+    let units = match units {
+        Units::Newtons => Units::BodyWeights(1.0),
+        bw => bw,
+    };
+    find(&newton_key).map(|o| o.in_units(units))
+}
+
 /// The first `count` headline outputs, in their rank (ATT, the hamstring and
 /// quadriceps activations, TF and PF contact, the ACL bundles' AP forces, …).
 pub fn headlines(count: usize) -> Vec<&'static Output> {
@@ -215,6 +272,11 @@ pub fn summarised<'s>(
         .collect();
     out.sort_by_key(|o| o.headline.unwrap_or(usize::MAX));
     out
+}
+
+/// Outputs in `units` (see [`Output::in_units`]).
+pub fn in_units(outputs: &[&Output], units: Units) -> Vec<Output> {
+    outputs.iter().map(|o| o.in_units(units)).collect()
 }
 
 fn build() -> Vec<Output> {

@@ -7,13 +7,22 @@ use std::io::Write;
 
 use serde_json::{Map, Value};
 
-use crate::outputs::present;
+use crate::outputs::{Units, in_units, present};
 use crate::solver::SampleSolution;
 
 /// Writes the samples as CSV: a header row of the outputs they have (the
 /// catalogue's, docs/model.md §7), then one row per sample.
 pub fn write_csv(out: impl Write, samples: &[SampleSolution]) -> std::io::Result<()> {
-    write_rows(out, None, &[("", samples)])
+    write_csv_in(out, samples, Units::Newtons)
+}
+
+/// [`write_csv`] with forces in `units` (body weights: `…_bw` columns).
+pub fn write_csv_in(
+    out: impl Write,
+    samples: &[SampleSolution],
+    units: Units,
+) -> std::io::Result<()> {
+    write_rows(out, None, &[("", samples)], units)
 }
 
 /// Writes several conditions' samples as one CSV, with a leading `condition`
@@ -22,7 +31,7 @@ pub fn write_conditions_csv(
     out: impl Write,
     conditions: &[(&str, &[SampleSolution])],
 ) -> std::io::Result<()> {
-    write_rows(out, Some("condition"), conditions)
+    write_rows(out, Some("condition"), conditions, Units::Newtons)
 }
 
 /// The header, then a row per sample, each led by its group's label when
@@ -31,8 +40,12 @@ fn write_rows(
     out: impl Write,
     label: Option<&str>,
     groups: &[(&str, &[SampleSolution])],
+    units: Units,
 ) -> std::io::Result<()> {
-    let cols = present(groups.iter().flat_map(|(_, samples)| samples.iter()));
+    let cols = in_units(
+        &present(groups.iter().flat_map(|(_, samples)| samples.iter())),
+        units,
+    );
     let mut w = csv::Writer::from_writer(out);
     let mut header: Vec<&str> = label.into_iter().collect();
     header.extend(cols.iter().map(|c| c.key.as_str()));
@@ -114,7 +127,12 @@ pub fn round_significant(v: f64, digits: usize) -> f64 {
 
 /// The samples as JSON: `{"samples": [{COLUMN: number|null, …, "status": …}]}`.
 pub fn to_json(samples: &[SampleSolution]) -> Value {
-    let cols = present(samples);
+    to_json_in(samples, Units::Newtons)
+}
+
+/// [`to_json`] with forces in `units`.
+pub fn to_json_in(samples: &[SampleSolution], units: Units) -> Value {
+    let cols = in_units(&present(samples), units);
     let rows: Vec<Value> = samples
         .iter()
         .map(|s| {

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 
 use serde_json::{Map, Value, json};
 
-use crate::outputs::{self, Output};
+use crate::outputs::{self, Output, Units};
 use crate::report;
 use crate::solver::{SampleSolution, Status};
 use crate::study::StudyResult;
@@ -64,7 +64,15 @@ pub fn change_pct(peak: Option<Peak>, baseline: Option<Peak>) -> Option<f64> {
 }
 
 pub fn summarise(study: &StudyResult) -> Vec<ConditionSummary> {
-    let cols = outputs::summarised(study.conditions.iter().flat_map(|c| &c.samples));
+    summarise_in(study, Units::Newtons)
+}
+
+/// [`summarise`] with forces in `units` (body weights: `…_bw` columns).
+pub fn summarise_in(study: &StudyResult, units: Units) -> Vec<ConditionSummary> {
+    let cols = outputs::in_units(
+        &outputs::summarised(study.conditions.iter().flat_map(|c| &c.samples)),
+        units,
+    );
     let baseline = study.condition(BASELINE);
     study
         .conditions
@@ -203,7 +211,8 @@ pub fn table(summaries: &[ConditionSummary]) -> String {
         return String::new();
     };
     for (k, (column, _)) in first.peaks.iter().enumerate() {
-        let output = outputs::find(column).expect("summaries hold catalogue outputs");
+        let output =
+            outputs::find_in(column, Units::Newtons).expect("summaries hold catalogue outputs");
         let mut row = vec![output.label_with_unit()];
         for s in summaries {
             let cell = match s.peaks[k].1 {

@@ -52,11 +52,12 @@ pub struct Evaluation {
 }
 
 impl Calibration {
-    pub fn new(base: Scenario, targets: TargetSet) -> Result<Self, CalibrationError> {
+    pub fn new(base: Scenario, mut targets: TargetSet) -> Result<Self, CalibrationError> {
         if base.calibration.is_empty() {
             return Err(CalibrationError::NoFreeParameters(base.source.clone()));
         }
         targets.check_conditions(&base.conditions)?;
+        targets.resolve_units(base.body_weight_n(), &base.source)?;
         Ok(Self {
             document: base.document(),
             parameters: base.calibration.clone(),

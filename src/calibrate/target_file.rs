@@ -4,7 +4,9 @@
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::targets::{DEFAULT_TOLERANCE, Penalties, Target, TargetKind, TargetSet};
+use super::targets::{
+    BODY_WEIGHT_UNIT, DEFAULT_TOLERANCE, Penalties, Target, TargetKind, TargetSet,
+};
 use crate::error::InputError;
 use crate::outputs::catalogue;
 use crate::scenario::checks::{Checker, Num, Rule, Window, parse_toml, read_input, shown};
@@ -58,7 +60,7 @@ struct RawTarget {
     #[serde(default)]
     max: Option<Num>,
     #[serde(default)]
-    unit: String,
+    unit: Option<Spanned<String>>,
     weight: Num,
 }
 
@@ -124,6 +126,32 @@ impl TargetSet {
                     unknown.to_string(),
                 ));
             }
+        }
+        Ok(())
+    }
+
+    /// Sets what one unit of each target in body weights is in N, from the
+    /// scenario's subject (`body_weight_n`); an error at the first such
+    /// target where the scenario gives no subject mass.
+    pub fn resolve_units(
+        &mut self,
+        body_weight_n: Option<f64>,
+        scenario: &str,
+    ) -> Result<(), InputError> {
+        for (i, t) in self.targets.iter_mut().enumerate() {
+            if t.unit != BODY_WEIGHT_UNIT {
+                continue;
+            }
+            let Some(bw) = body_weight_n else {
+                return Err(InputError::new(
+                    t.unit_location.clone(),
+                    Some(&format!("target[{i}].unit")),
+                    format!(
+                        "a target in body weights needs the subject's mass, and {scenario} gives none: add `[subject] mass-kg = …` to it"
+                    ),
+                ));
+            };
+            t.per_unit = bw;
         }
         Ok(())
     }
@@ -262,15 +290,60 @@ fn target(ck: &Checker<'_>, i: usize, t: &RawTarget) -> Result<Target, InputErro
             ));
         }
     };
+    let unit = t.unit.as_ref().map_or("", |u| u.get_ref().as_str());
+    let unit_span = t.unit.as_ref().map_or(t.kind.span(), |u| u.span());
+    check_unit(
+        ck,
+        &field("unit"),
+        unit_span.clone(),
+        unit,
+        t.output.get_ref(),
+        &kind,
+    )?;
     Ok(Target {
         name: t.name.get_ref().clone(),
         condition: t.condition.get_ref().clone(),
         output: t.output.get_ref().clone(),
         kind,
-        unit: t.unit.clone(),
+        unit: unit.to_string(),
+        per_unit: 1.0,
+        unit_location: ck.location(unit_span),
         weight: ck.num(&t.weight, &field("weight"), Rule::NonNegative)?,
         condition_location: ck.location(t.condition.span()),
     })
+}
+
+/// A target's unit is its output's (`%` for a peak's timing), `BW` for a
+/// force in body weights, or not given.
+fn check_unit(
+    ck: &Checker<'_>,
+    field: &str,
+    span: std::ops::Range<usize>,
+    unit: &str,
+    output: &str,
+    kind: &TargetKind,
+) -> Result<(), InputError> {
+    let Some(column) = crate::outputs::find(output) else {
+        return Ok(());
+    };
+    let own = match kind {
+        TargetKind::PeakPct { .. } => "%",
+        _ => column.unit,
+    };
+    let force = column.unit == "N" && !matches!(kind, TargetKind::PeakPct { .. });
+    if unit.is_empty() || unit == own || (force && unit == BODY_WEIGHT_UNIT) {
+        return Ok(());
+    }
+    let expected = if force {
+        format!("{own:?} or {BODY_WEIGHT_UNIT:?} (body weights)")
+    } else {
+        format!("{own:?}")
+    };
+    Err(ck.error(
+        span,
+        field,
+        format!("unit {unit:?} does not fit {output} here: expected {expected}, or no unit"),
+    ))
 }
 
 /// `a` or `an`, as a kind's name is read aloud (`an at target`).

@@ -53,11 +53,20 @@ pub struct Target {
     pub output: String,
     pub kind: TargetKind,
     pub unit: String,
+    /// Newtons per unit of the target's figures: one body weight for a
+    /// target in `BW` (set from the scenario's subject, see
+    /// [`TargetSet::resolve_units`]), else 1.
+    pub per_unit: f64,
     pub weight: f64,
     /// Where its `condition` is written, for the error when the scenario has
     /// no such condition.
     pub condition_location: Location,
+    /// Where its `unit` is written (or its kind, where it has none).
+    pub unit_location: Location,
 }
+
+/// A force target's unit that scales with the subject: body weights.
+pub const BODY_WEIGHT_UNIT: &str = "BW";
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum TargetKind {
@@ -159,6 +168,8 @@ impl Target {
             return undefined;
         };
         let samples = &condition.samples;
+        // The model's values in the target's unit (a force in BW).
+        let per_unit = self.per_unit;
         let within = |w: (f64, f64)| move |s: &&SampleSolution| in_window(s.pct, w);
         let relative = |fitted: f64, value: f64, scale: f64| TargetResult {
             fitted: Some(fitted),
@@ -171,7 +182,7 @@ impl Target {
                 scale,
                 window,
             } => match peak(column, samples.iter().filter(within(window))) {
-                Some(p) => relative(p.value.abs(), value, scale),
+                Some(p) => relative(p.value.abs() / per_unit, value, scale),
                 None => undefined,
             },
             TargetKind::PeakPct {
@@ -190,7 +201,7 @@ impl Target {
                     .filter(|s| s.status == Status::Solved)
                     .and_then(|s| column.value(s))
                 {
-                    Some(v) => relative(v, value, scale),
+                    Some(v) => relative(v / per_unit, value, scale),
                     None => undefined,
                 }
             }
@@ -203,8 +214,8 @@ impl Target {
                 for s in &in_window {
                     // An output a solved sample leaves undefined (no minimum
                     // activation where none is needed) counts as 0.
-                    let value =
-                        (s.status == Status::Solved).then(|| column.value(s).unwrap_or(0.0));
+                    let value = (s.status == Status::Solved)
+                        .then(|| column.value(s).unwrap_or(0.0) / per_unit);
                     match value {
                         Some(v) => {
                             let excess = (min - v).max(v - max);

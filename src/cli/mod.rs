@@ -13,6 +13,7 @@ pub mod signals;
 pub mod solve;
 pub mod study;
 pub mod sweep;
+pub mod units;
 
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};

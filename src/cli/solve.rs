@@ -4,6 +4,7 @@ use clap::ValueEnum;
 use kneesim::report;
 use kneesim::study::{ActivationRule, Condition};
 
+use super::units::UnitArgs;
 use super::{
     Failure, OutArgs, Outcome, ScenarioArg, SetArgs, open_for_results, print_warnings, say,
     summary_line,
@@ -25,6 +26,8 @@ pub struct Args {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Csv)]
     pub format: Format,
+    #[command(flatten)]
+    pub unit: UnitArgs,
     #[command(flatten)]
     pub out: OutArgs,
 }
@@ -51,6 +54,7 @@ fn parse_activation(s: &str) -> Result<f64, String> {
 pub fn run(args: &Args) -> Outcome {
     let (scenario, provenance, inputs) = open_for_results(&args.scenario, &args.set)?;
     args.out.check(&inputs)?;
+    let units = args.unit.units(&scenario)?;
     let index = scenario
         .condition_index(&args.condition)
         .map_err(|e| Failure::input(format!("{}: {e}", scenario.source)))?;
@@ -67,10 +71,12 @@ pub fn run(args: &Args) -> Outcome {
         .condition(&condition.name)
         .expect("the condition was run");
     match args.format {
-        Format::Csv => args
+        Format::Csv => args.out.text(&provenance, |w| {
+            report::write_csv_in(w, &result.samples, units)
+        }),
+        Format::Json => args
             .out
-            .text(&provenance, |w| report::write_csv(w, &result.samples)),
-        Format::Json => args.out.json(&provenance, report::to_json(&result.samples)),
+            .json(&provenance, report::to_json_in(&result.samples, units)),
     }?;
     print_warnings(&study);
     say(&summary_line(&scenario, result));

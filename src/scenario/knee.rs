@@ -5,7 +5,7 @@
 use super::checks::{Checker, Num, Plausible, Rule};
 use super::schema::{
     RawCircle, RawGastrocnemius, RawHamstringUnit, RawLigament, RawNormalActivation,
-    RawQuadricepsUnit, RawScenario,
+    RawQuadricepsUnit, RawScenario, RawSubject,
 };
 use crate::activation::NormalActivation;
 use crate::error::InputError;
@@ -32,6 +32,8 @@ const STIFFNESS: Plausible = Plausible::new(1.0, 2000.0, "N/mm", "a ligament's s
 const TOE_STIFFNESS: Plausible =
     Plausible::new(0.1, 500.0, "N/mm²", "a ligament's toe-region coefficient");
 const SHANK_MASS: Plausible = Plausible::new(0.5, 20.0, "kg", "a shank's mass");
+/// A walking adult's mass (the gait data's subject).
+const SUBJECT_MASS: Plausible = Plausible::new(20.0, 250.0, "kg", "a walking subject's mass");
 const SHANK_INERTIA: Plausible = Plausible::new(0.001, 1.0, "kg·m²", "a shank's inertia");
 /// The calcaneal insertion's distance from the heel marker toward the ankle
 /// marker: Winter's two markers are about 74 mm apart.
@@ -334,4 +336,10 @@ fn law_warnings(file: &str, raw: &RawScenario, model: &KneeModel, warnings: &mut
             ));
         }
     }
+}
+
+/// The subject's mass, where the scenario gives one (`[subject] mass-kg`).
+pub fn subject_mass(ck: &Checker, raw: Option<&RawSubject>) -> Result<Option<f64>, InputError> {
+    raw.map(|s| ck.plausible(&s.mass_kg, "subject.mass-kg", Rule::Positive, SUBJECT_MASS))
+        .transpose()
 }

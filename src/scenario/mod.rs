@@ -48,6 +48,9 @@ pub struct Scenario {
     pub model: KneeModel,
     pub gait: GaitCycle,
     pub normal_activation: NormalActivation,
+    /// The walking subject's mass (`[subject] mass-kg`), for forces in body
+    /// weights; `None` where the file does not give it.
+    pub subject_mass_kg: Option<f64>,
     /// The study's conditions, in the file's order.
     pub conditions: Vec<Condition>,
     /// The parameters a calibration may fit, with their bounds, in the file's
@@ -147,6 +150,7 @@ impl Scenario {
         let model = knee::knee(&ck, &raw, &mut warnings)?;
         let normal_activation = knee::normal_activation(&ck, &raw.activation.normal)?;
         let conditions = conditions::conditions(&ck, &raw.conditions)?;
+        let subject_mass_kg = knee::subject_mass(&ck, raw.subject.as_ref())?;
         let calibration = bounds::calibration(&ck, &raw.calibration, &mut warnings)?;
         let robustness =
             bounds::free_parameters(&ck, BoundsTable::Robustness, &raw.robustness, &mut warnings)?;
@@ -172,6 +176,7 @@ impl Scenario {
             model,
             gait,
             normal_activation,
+            subject_mass_kg,
             conditions,
             calibration,
             robustness,
@@ -199,6 +204,12 @@ impl Scenario {
         } else {
             (BoundsTable::Robustness, &self.robustness)
         }
+    }
+
+    /// One body weight of the walking subject in N (`mass × g`), or `None`
+    /// where the scenario gives no `[subject] mass-kg`.
+    pub fn body_weight_n(&self) -> Option<f64> {
+        self.subject_mass_kg.map(|m| m * crate::loads::GRAVITY)
     }
 
     pub fn condition(&self, name: &str) -> Option<&Condition> {

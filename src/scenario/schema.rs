@@ -31,6 +31,10 @@ pub struct RawScenario {
     /// (docs/model.md §4.1); absent, the published model.
     #[serde(default)]
     pub gastrocnemius: Option<RawGastrocnemius>,
+    /// The walking subject whose gait data the scenario uses; optional, and
+    /// needed only for results in body weights.
+    #[serde(default)]
+    pub subject: Option<RawSubject>,
     /// Free parameters of a calibration: dotted path → `[min, max]`.
     #[serde(default)]
     pub calibration: BTreeMap<String, Bounds>,
@@ -151,6 +155,12 @@ pub struct RawQuadriceps {
 pub struct RawQuadricepsUnit {
     pub mif_n: Num,
     pub origin_mm: Point,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct RawSubject {
+    pub mass_kg: Num,
 }
 
 #[derive(Deserialize)]
