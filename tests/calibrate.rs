@@ -293,6 +293,79 @@ fn the_calibrated_knee_with_a_gastrocnemius_is_the_documented_calibration() {
     assert_written_by_its_header("scenarios/paper-gastrocnemius.toml");
 }
 
+#[test]
+fn the_physiological_knee_is_the_documented_calibration() {
+    assert_written_by_its_header("scenarios/physiological.toml");
+}
+
+/// The built-in physiological knee meets every in-vivo target within the
+/// targets' tolerance, its forces read in the subject's body weights.
+#[test]
+fn the_physiological_knee_carries_what_a_living_knee_carries() {
+    let scenario =
+        Scenario::from_builtin(kneesim::scenario::builtin::builtin("physiological").unwrap());
+    let mut targets =
+        TargetSet::load(&root().join("scenarios/targets/in-vivo-walking.toml")).unwrap();
+    let body_weight = scenario.body_weight_n().expect("a subject mass");
+    assert!((body_weight - 56.7 * 9.81).abs() < 1e-9);
+    targets
+        .resolve_units(Some(body_weight), &scenario.source)
+        .unwrap();
+    let study = scenario.run_study();
+    for t in &targets.targets {
+        let r = t.evaluate(&study);
+        assert!(
+            r.error.abs() <= targets.tolerance,
+            "{}: fitted {:?} ({}), error {:+.1}%",
+            t.name,
+            r.fitted,
+            t.published(),
+            r.error * 100.0
+        );
+    }
+    // The forces are compared in body weights: the late-stance peak is
+    // 2.1-2.9 BW, not 2.1-2.9 N.
+    let late = targets
+        .targets
+        .iter()
+        .find(|t| t.name == "TF peak, late stance")
+        .unwrap();
+    let fitted = late.evaluate(&study).fitted.unwrap();
+    assert!((2.1..=2.9).contains(&fitted), "{fitted}");
+}
+
+/// A target in body weights needs the scenario's subject: without one the
+/// calibration is refused before it starts, naming the target.
+#[test]
+fn targets_in_body_weights_need_the_subject_mass() {
+    let dir = temp_dir("no-subject");
+    let text =
+        std::fs::read_to_string(root().join("scenarios/substitute-physiological.toml")).unwrap();
+    let start = text.find("[subject]").unwrap();
+    let end = start + text[start..].find("[plateau]").unwrap();
+    let scenario = dir.join("no-subject.toml");
+    std::fs::write(
+        &scenario,
+        with_absolute_gait(&format!("{}{}", &text[..start], &text[end..])),
+    )
+    .unwrap();
+    let o = kneesim(&[
+        "calibrate",
+        "--scenario",
+        scenario.to_str().unwrap(),
+        "--targets",
+        "scenarios/targets/in-vivo-walking.toml",
+        "--out",
+        dir.join("fit.toml").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.contains("in-vivo-walking.toml:"), "{e}");
+    assert!(e.contains("`target[0].unit`"), "{e}");
+    assert!(e.contains("add `[subject] mass-kg"), "{e}");
+    assert!(!dir.join("fit.toml").exists());
+}
+
 fn assert_written_by_its_header(file: &str) {
     let paper = std::fs::read_to_string(root().join(file)).unwrap();
     let command = paper

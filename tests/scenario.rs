@@ -270,17 +270,23 @@ fn built_in_scenarios_load_cleanly() {
     }
 }
 
-/// The physiological knee is the calibrated knee with a gastrocnemius; only
-/// its name, description and the hamstring activation of its healthy and
-/// ACL-deficient conditions differ.
+/// The physiological knee starts from the knee with a gastrocnemius: before
+/// its calibration (scenarios/substitute-physiological.toml) only its name,
+/// description, the hamstring activation of its healthy and ACL-deficient
+/// conditions and its bounds differ.
 #[test]
-fn the_physiological_knee_differs_only_in_its_activation() {
-    let by_name = |n: &str| Scenario::from_builtin(kneesim::scenario::builtin::builtin(n).unwrap());
-    let physiological = by_name("physiological");
-    let calibrated = by_name("paper-gastrocnemius");
-    assert_eq!(physiological.model, calibrated.model);
-    assert_eq!(physiological.gait, calibrated.gait);
-    for (p, c) in physiological.conditions.iter().zip(&calibrated.conditions) {
+fn the_physiological_knee_starts_from_the_knee_with_a_gastrocnemius() {
+    let start = Scenario::load(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios/substitute-physiological.toml"),
+    )
+    .unwrap();
+    let knee = Scenario::from_builtin(builtin::builtin("substitute-gastrocnemius").unwrap());
+    assert_eq!(start.model, knee.model);
+    assert_eq!(start.gait, knee.gait);
+    assert_eq!(start.subject_mass_kg, Some(56.7));
+    assert_eq!(start.conditions.len(), knee.conditions.len());
+    for (p, c) in start.conditions.iter().zip(&knee.conditions) {
         assert_eq!((&p.name, p.cut), (&c.name, c.cut));
         match p.name.as_str() {
             "healthy" | "acld" => {
@@ -290,4 +296,6 @@ fn the_physiological_knee_differs_only_in_its_activation() {
             _ => assert_eq!(p.rule, c.rule),
         }
     }
+    // What a fit may change, and what a robustness study samples, are bounded.
+    assert!(!start.calibration.is_empty() && !start.robustness.is_empty());
 }

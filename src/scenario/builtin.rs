@@ -49,7 +49,7 @@ pub const BUILTINS: &[Builtin] = &[
     ),
     builtin!(
         "physiological",
-        "that knee with the hamstring activation walking needs, to compare with loads measured in vivo"
+        "beyond the published model: a knee with a gastrocnemius calibrated to loads measured in vivo in level walking (TF 2.5-2.8 BW), the hamstrings at the activation walking needs"
     ),
     builtin!(
         "substitute-gastrocnemius",
