@@ -20,8 +20,15 @@ fn marked_blocks(text: &str) -> Vec<(Vec<String>, Vec<&str>)> {
             continue;
         };
         let command = rest.trim_end_matches("-->").trim();
-        let args = command.split_whitespace().map(|a| a.replace('\'', "")).collect();
-        assert_eq!(lines.next().map(str::trim), Some("```"), "{command}: a block follows");
+        let args = command
+            .split_whitespace()
+            .map(|a| a.replace('\'', ""))
+            .collect();
+        assert_eq!(
+            lines.next().map(str::trim),
+            Some("```"),
+            "{command}: a block follows"
+        );
         let block: Vec<&str> = lines.by_ref().take_while(|l| l.trim() != "```").collect();
         blocks.push((args, block));
     }
@@ -43,7 +50,12 @@ fn the_readmes_result_blocks_are_what_the_commands_print() {
         }
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let o = kneesim(&args);
-        assert!(o.status.success(), "kneesim {}: {}", args.join(" "), stderr(&o));
+        assert!(
+            o.status.success(),
+            "kneesim {}: {}",
+            args.join(" "),
+            stderr(&o)
+        );
         let printed = stdout(&o);
         let mut printed_lines = printed.lines().map(str::trim_end);
         for line in block {
