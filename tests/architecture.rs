@@ -338,6 +338,39 @@ fn the_science_knows_nothing_of_the_terminal() {
     }
 }
 
+/// The interface's model (`tui::app`) knows no terminal: it names no
+/// terminal crate, and imports none of the interface around it (the keys,
+/// the view, the runtime's threads), which depend on it instead. Actions
+/// come in as its own `Action`, and what it wants done goes out as effects.
+#[test]
+fn the_interface_model_knows_nothing_of_the_terminal() {
+    let modules = library();
+    let graph = import_graph(&modules);
+    let model = ["tui".to_string(), "app".to_string()];
+    let in_model = |m: &ModulePath| m.starts_with(&model);
+    let found: Vec<&ModulePath> = modules.keys().filter(|m| in_model(m)).collect();
+    assert!(found.len() > 5, "found only {} model modules", found.len());
+    for name in found {
+        let file = &modules[name].file;
+        let text = std::fs::read_to_string(file).unwrap();
+        for terminal in ["crossterm", "ratatui"] {
+            assert!(
+                !text.contains(terminal),
+                "{} names {terminal}",
+                file.display()
+            );
+        }
+        for (t, path) in &graph[name] {
+            assert!(
+                in_model(t) || t.first().is_none_or(|n| n != "tui"),
+                "{} imports {} ({path})",
+                show(name),
+                show(t)
+            );
+        }
+    }
+}
+
 /// One job per file: `main.rs` only parses arguments and dispatches, and no
 /// file under `src/` is over 700 lines.
 #[test]

@@ -14,7 +14,7 @@ use kneesim::provenance::Provenance;
 use kneesim::scenario::Scenario;
 use kneesim::tui::app::{App, Control, Focus};
 use kneesim::tui::keymap::{Action, action_for, parse_keys};
-use kneesim::tui::{apply, press};
+use kneesim::tui::press;
 
 const BAD_INPUT: i32 = 2;
 const WORK_FAILED: i32 = 1;
@@ -496,13 +496,12 @@ fn keys(app: &mut App, keys: &str) {
 #[test]
 fn an_exported_result_runs_again_from_its_provenance() {
     let dir = workspace("export");
-    let mut app = App::new(Scenario::embedded(), None);
+    let mut app = App::new(Scenario::embedded(), None).with_focus(Focus::Controls);
     keys(&mut app, "4");
-    app.focus = Focus::Controls;
     app.select_control(Control::Compensation);
     keys(&mut app, "<Left><Left><Left><Left><Left><Left>");
-    apply(&mut app, Action::Export, Some(&dir));
-    apply(&mut app, Action::Save, Some(&dir));
+    press(&mut app, Action::Export, Some(&dir));
+    press(&mut app, Action::Save, Some(&dir));
     let csv = std::fs::read_to_string(dir.join("kneesim-results.csv")).unwrap();
     let (source, edits) = Provenance::read_comment_lines(&csv).expect("provenance lines");
     assert_eq!(source.sha256, Scenario::embedded().sha256());

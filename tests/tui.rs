@@ -12,11 +12,13 @@ use kneesim::outputs;
 use kneesim::scenario::Scenario;
 use kneesim::solver::Status;
 use kneesim::summary;
-use kneesim::tui::app::{App, Control, Focus, Panel, PlotKind, PlotMode};
+use kneesim::tui::app::{
+    App, Control, FileKind, Finished, Focus, Knee, Panel, PlotKind, PlotMode, Written,
+};
 use kneesim::tui::keymap::{Action, action_for, parse_keys};
 use kneesim::tui::theme::{Palette, Theme};
 use kneesim::tui::view::plot::{SeriesKind, series};
-use kneesim::tui::{apply, press, render_buffer, render_text};
+use kneesim::tui::{press, render_buffer, render_text};
 use proptest::prelude::*;
 use ratatui::buffer::Buffer;
 use ratatui::style::{Color, Modifier};
@@ -42,13 +44,15 @@ fn app() -> App {
     App::new(Scenario::embedded(), None)
 }
 
-/// Presses keys as `kneesim render --keys` does.
-fn keys(app: &mut App, keys: &str) {
+/// Presses keys as `kneesim render --keys` does; says whether one quit.
+fn keys(app: &mut App, keys: &str) -> bool {
+    let mut quit = false;
     for key in parse_keys(keys).unwrap() {
         if let Some(action) = action_for(key) {
-            press(app, action, None);
+            quit |= press(app, action, None);
         }
     }
+    quit
 }
 
 /// A frame's text (headless: no solve time, which varies from run to run).
@@ -129,18 +133,22 @@ macro_rules! snapshot {
 #[path = "tui/edits.rs"]
 mod edits;
 
+/// Two knees compared, and the scenario picker.
+#[path = "tui/compare.rs"]
+mod compare;
+
 /// Every plot with the four conditions on it, at 80×24 and 160×48, without
 /// colour and with it; each condition's glyph stands in its legend entry.
 #[test]
 fn every_plot_with_the_four_conditions() {
     for plot in PlotKind::ALL {
         let mut a = app();
-        a.plot = plot;
-        a.cursor = 20;
+        a = a.with_plot(plot);
+        a = a.with_cursor(20);
         for (w, h) in [(80, 24), (160, 48)] {
             let text = frame(&mut a, w, h, PLAIN);
             if plot != PlotKind::Ligaments {
-                for (i, c) in a.scenario.conditions.iter().enumerate() {
+                for (i, c) in a.scenario().conditions.iter().enumerate() {
                     let entry = format!("{} {}", PLAIN.glyph(i), c.name);
                     assert!(text.contains(&entry), "{entry:?} not in the legend\n{text}");
                 }
@@ -160,8 +168,8 @@ fn every_plot_with_the_four_conditions() {
 fn unreachable_samples_are_marked_not_drawn() {
     let mut a = app();
     keys(&mut a, "3ppp");
-    a.cursor = 21;
-    assert_eq!(a.plot, PlotKind::TfContact);
+    a = a.with_cursor(21);
+    assert_eq!(a.plot(), PlotKind::TfContact);
     let text = frame(&mut a, 80, 24, PLAIN);
     assert!(text.contains("■ comp50 (4!)"), "{text}");
     // The rug of comp50: its glyph in the gutter, a mark under each sample
@@ -189,14 +197,15 @@ fn unreachable_samples_are_marked_not_drawn() {
 fn plots_draw_only_solved_samples_and_agree_with_the_peaks() {
     let mut a = app();
     for plot in PlotKind::ALL {
-        a.plot = plot;
-        for (k, condition) in a.study.conditions.iter().enumerate() {
-            a.condition = k;
+        a = a.with_plot(plot);
+        let study = a.study().clone();
+        for (k, condition) in study.conditions.iter().enumerate() {
+            a = a.with_condition(k);
             for s in series(&a, &PLAIN) {
                 for (i, v) in s.values.iter().enumerate() {
                     let sample = match s.kind {
                         SeriesKind::Condition(c) | SeriesKind::Minimum(c) => {
-                            &a.study.conditions[c].samples[i]
+                            &a.study().conditions[c].samples[i]
                         }
                         SeriesKind::Ligament(_) => &condition.samples[i],
                     };
@@ -222,7 +231,7 @@ fn plots_draw_only_solved_samples_and_agree_with_the_peaks() {
                         Some(m) if m.abs() >= v.abs() => Some(m),
                         _ => Some(v),
                     });
-                let peak = summary::peak(output, &a.study.conditions[c].samples).map(|p| p.value);
+                let peak = summary::peak(output, &a.study().conditions[c].samples).map(|p| p.value);
                 assert_eq!(largest, peak, "{plot:?} {}", s.label);
             }
         }
@@ -232,12 +241,12 @@ fn plots_draw_only_solved_samples_and_agree_with_the_peaks() {
 #[test]
 fn small_multiples_and_differences() {
     let mut a = app();
-    a.cursor = 20;
+    a = a.with_cursor(20);
     keys(&mut a, "m");
-    assert_eq!(a.mode, PlotMode::Strips);
+    assert_eq!(a.mode(), PlotMode::Strips);
     snapshot!("plot-att-strips-160x48", frame(&mut a, 160, 48, PLAIN));
     keys(&mut a, "m");
-    assert_eq!(a.mode, PlotMode::Difference);
+    assert_eq!(a.mode(), PlotMode::Difference);
     let text = frame(&mut a, 80, 24, PLAIN);
     assert!(text.contains("difference from healthy"), "{text}");
     let legend = text.lines().nth(1).unwrap();
@@ -251,7 +260,7 @@ fn small_multiples_and_differences() {
 #[test]
 fn the_comparison_readout() {
     let mut a = app();
-    a.cursor = 14;
+    a = a.with_cursor(14);
     let text = frame(&mut a, 80, 24, PLAIN);
     for c in ["● healthy", "◆ acld", "■ comp50", "▲ comp100", "vs ●"] {
         assert!(text.contains(c), "{c:?}\n{text}");
@@ -264,17 +273,17 @@ fn the_comparison_readout() {
     }
     snapshot!("readout-compare-80x24", text);
     keys(&mut a, "v");
-    assert_eq!(a.panel, Panel::Detail);
+    assert_eq!(a.panel(), Panel::Detail);
     snapshot!("readout-detail-80x24", frame(&mut a, 80, 24, PLAIN));
 }
 
 #[test]
 fn the_peaks_show_every_condition() {
     let mut a = app();
-    a.panel = Panel::Peaks;
+    a = a.with_panel(Panel::Peaks);
     for (w, h) in [(80, 24), (120, 36)] {
         let text = frame(&mut a, w, h, PLAIN);
-        for (i, c) in a.scenario.conditions.iter().enumerate() {
+        for (i, c) in a.scenario().conditions.iter().enumerate() {
             let header = format!("{} {}", PLAIN.glyph(i), c.name);
             assert!(text.contains(&header), "{w}x{h}: {header:?}\n{text}");
         }
@@ -282,7 +291,7 @@ fn the_peaks_show_every_condition() {
     }
     // Focused, the peaks scroll past the headline rows.
     let before = frame(&mut a, 80, 24, PLAIN);
-    a.focus = Focus::Peaks;
+    a = a.with_focus(Focus::Peaks);
     for _ in 0..5 {
         press(&mut a, Action::Down, None);
     }
@@ -312,8 +321,8 @@ fn the_trade_off() {
 fn knee_schematic_at_three_samples() {
     for sample in [2usize, 30, 55] {
         let mut a = app();
-        a.cursor = sample - 1;
-        a.panel = Panel::Knee;
+        a = a.with_cursor(sample - 1);
+        a = a.with_panel(Panel::Knee);
         let text = frame(&mut a, 80, 24, PLAIN);
         for word in [
             "femur",
@@ -332,15 +341,15 @@ fn knee_schematic_at_three_samples() {
         );
     }
     let mut a = app();
-    a.panel = Panel::Knee;
-    a.cursor = 19;
+    a = a.with_panel(Panel::Knee);
+    a = a.with_cursor(19);
     snapshot!("knee-sample-20-ascii", frame(&mut a, 80, 24, ASCII));
 }
 
 #[test]
 fn the_light_theme() {
     let mut a = app();
-    a.cursor = 20;
+    a = a.with_cursor(20);
     let text = coloured(&mut a, 80, 24, LIGHT);
     assert!(
         text.contains("bg white"),
@@ -352,7 +361,7 @@ fn the_light_theme() {
 #[test]
 fn presentation_layout() {
     let mut a = app();
-    a.cursor = 20;
+    a = a.with_cursor(20);
     keys(&mut a, "fp");
     let text = frame(&mut a, 80, 24, PLAIN);
     assert!(!text.contains("controls"), "{text}");
@@ -370,10 +379,10 @@ fn help_overlay() {
         text.contains("toe-off"),
         "the help scrolls to its glossary\n{text}"
     );
-    assert!(a.help);
-    keys(&mut a, "<Esc>");
+    assert!(a.help());
+    let quit = keys(&mut a, "<Esc>");
     assert!(
-        !a.help && !a.quit,
+        !a.help() && !quit,
         "Esc closes the help and the program goes on"
     );
 }
@@ -391,9 +400,9 @@ fn compensation_raised_from_50_to_75_percent() {
     // comp50, the hamstring plot, the compensation control, and the cursor in
     // the compensation window (27.5% of the cycle).
     keys(&mut a, "3p");
-    a.focus = Focus::Controls;
+    a = a.with_focus(Focus::Controls);
     a.select_control(Control::Compensation);
-    a.cursor = 19;
+    a = a.with_cursor(19);
     let at_50 = frame(&mut a, 80, 24, PLAIN);
     keys(&mut a, "<Right><Right><Right><Right><Right>");
     let at_75 = frame(&mut a, 80, 24, PLAIN);
@@ -415,7 +424,7 @@ fn compensation_raised_from_50_to_75_percent() {
 #[test]
 fn ligament_cut() {
     let mut a = app();
-    a.focus = Focus::Controls;
+    a = a.with_focus(Focus::Controls);
     a.select_control(Control::Ligament(Ligament::Mcl));
     keys(&mut a, "<Right>");
     let text = frame(&mut a, 80, 24, PLAIN);
@@ -428,7 +437,7 @@ fn ligament_cut() {
 #[test]
 fn big_steps_land_on_the_grid_and_clamp() {
     let mut a = app();
-    a.focus = Focus::Controls;
+    a = a.with_focus(Focus::Controls);
     for control in Control::all() {
         let Some(spec) = control.number() else {
             continue;
@@ -437,7 +446,7 @@ fn big_steps_land_on_the_grid_and_clamp() {
         for action in [Action::IncreaseMore, Action::DecreaseMore] {
             for _ in 0..60 {
                 press(&mut a, action, None);
-                let m = a.message.clone().unwrap_or_default();
+                let m = a.message().unwrap_or_default();
                 assert!(
                     !m.contains("not applied") && !m.contains("expected"),
                     "{control:?}: {m}"
@@ -472,12 +481,11 @@ fn number_of(a: &App, control: Control) -> f64 {
 #[test]
 fn control_c_quits_at_once_even_with_unsaved_edits() {
     let mut a = app();
-    a.focus = Focus::Controls;
+    a = a.with_focus(Focus::Controls);
     a.select_control(Control::Slope);
     keys(&mut a, "<Right>");
     assert!(a.unsaved());
-    keys(&mut a, "<C-c>");
-    assert!(a.quit);
+    assert!(keys(&mut a, "<C-c>"));
 }
 
 /// Every size from 1×1 to 300×100 draws without panicking.
@@ -493,7 +501,7 @@ fn no_size_panics() {
     // The other panels too, at the sizes around the smallest.
     for panel in Panel::ALL {
         let mut a = app();
-        a.panel = panel;
+        a = a.with_panel(panel);
         for (w, h) in [(80, 24), (81, 25), (139, 39), (140, 40), (300, 100)] {
             render_text(&a, w, h, ASCII);
         }
@@ -530,31 +538,29 @@ fn export_and_save_write_new_files_that_load_back() {
     let mut a = app();
     // Edit: comp50 at 75%, and cut the MCL everywhere.
     keys(&mut a, "3");
-    a.focus = Focus::Controls;
+    a = a.with_focus(Focus::Controls);
     a.select_control(Control::Compensation);
     keys(&mut a, "<Right><Right><Right><Right><Right>");
     a.select_control(Control::Ligament(Ligament::Mcl));
     keys(&mut a, "<Right>");
-    let mut edited = a.study.clone();
+    let mut edited = a.study().clone();
     // The saved file names the edited condition for what it now is.
     edited.conditions[2].name = "comp75".into();
     for action in [Action::Save, Action::Export] {
-        apply(&mut a, action, Some(&dir));
+        press(&mut a, action, Some(&dir));
         assert!(
-            a.message
-                .as_deref()
-                .is_some_and(|m| m.contains("written to")),
+            a.message().is_some_and(|m| m.contains("written to")),
             "{:?}",
-            a.message
+            a.message()
         );
     }
     // Saving after an edit writes a second file: nothing is overwritten.
     a.select_control(Control::Slope);
     keys(&mut a, "<Right><Left>");
-    apply(&mut a, Action::Save, Some(&dir));
-    assert!(a.message.as_deref().unwrap().contains("nothing changed"));
+    press(&mut a, Action::Save, Some(&dir));
+    assert!(a.message().unwrap().contains("nothing changed"));
     keys(&mut a, "<Right>");
-    apply(&mut a, Action::Save, Some(&dir));
+    press(&mut a, Action::Save, Some(&dir));
     assert!(dir.join("kneesim-edited.toml").exists() && dir.join("kneesim-edited-2.toml").exists());
     let reloaded = Scenario::load(&dir.join("kneesim-edited.toml")).unwrap();
     assert_eq!(
@@ -577,10 +583,11 @@ fn export_and_save_write_new_files_that_load_back() {
 #[test]
 fn long_messages_wrap() {
     let mut a = app();
-    a.message = Some(format!(
-        "scenario written to /{}/kneesim-edited.toml",
-        "a-long-folder".repeat(8)
-    ));
+    let path = format!("/{}/kneesim-edited.toml", "a-long-folder".repeat(8));
+    let _ = a.receive(Finished::Wrote {
+        kind: FileKind::Scenario,
+        result: Written::To(path.into()),
+    });
     let text = frame(&mut a, 80, 24, PLAIN);
     assert!(text.contains("message (Esc closes)"), "{text}");
     assert!(text.contains("kneesim-edited.toml"), "{text}");
@@ -645,11 +652,17 @@ fn headless_frames_are_the_same_on_every_run() {
 #[test]
 fn only_the_live_status_line_has_timings() {
     let mut a = app();
-    a.solve_time = Duration::from_micros(4900);
+    // The study shown, as if it had taken 4.9 ms.
+    let _ = a.receive(Finished::Solved {
+        knee: Knee::Edited,
+        generation: 0,
+        study: a.study().clone(),
+        time: Duration::from_micros(4900),
+    });
     let last = |text: String| text.lines().last().unwrap_or_default().to_string();
     let headless = last(frame(&mut a, 80, 24, PLAIN));
     assert!(headless.starts_with("solved │"), "{headless}");
-    a.timings = true;
+    a = a.with_timings(true);
     let live = last(frame(&mut a, 80, 24, PLAIN));
     assert!(live.starts_with("solved in 4.9 ms │"), "{live}");
 }

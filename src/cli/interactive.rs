@@ -1,12 +1,70 @@
 //! `kneesim` and `kneesim tui`: the interactive interface, in a terminal.
 
 use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
 
 use kneesim::tui::{self, app::App};
 
 use kneesim::tui::theme::Palette;
 
 use super::{Failure, Outcome, ScenarioArg, open_scenario, parse_palette, say, status, theme};
+
+/// The scenarios the interface opens: one to explore and edit, and maybe a
+/// second to compare it with.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct Scenarios {
+    /// Scenario: a TOML file, or a built-in scenario's name (`kneesim
+    /// scenarios` lists them); default: the built-in published study. Given
+    /// twice, the second is compared with the first, as --compare.
+    #[arg(id = "scenario", long = "scenario", value_name = "FILE|NAME", action = clap::ArgAction::Append)]
+    pub names: Vec<String>,
+    /// A second scenario to compare the first with, read-only: a TOML file,
+    /// or a built-in scenario's name.
+    #[arg(long, value_name = "FILE|NAME")]
+    pub compare: Option<String>,
+}
+
+impl Scenarios {
+    /// The interface on the first scenario, comparing with the second if
+    /// there is one; every scenario file named is offered in the picker too.
+    pub fn app(&self) -> Result<App, Failure> {
+        let (first, second) = match (&self.names[..], &self.compare) {
+            ([], compare) => (None, compare.as_ref()),
+            ([one], compare) => (Some(one), compare.as_ref()),
+            ([one, two], None) => (Some(one), Some(two)),
+            _ => {
+                return Err(Failure::input(
+                    "at most two scenarios: --scenario, and --compare or a second --scenario",
+                ));
+            }
+        };
+        let arg = |name: Option<&String>| ScenarioArg {
+            name: name.cloned(),
+        };
+        let (scenario, dir) = open_scenario(&arg(first))?;
+        let compared = match second {
+            Some(name) => Some(
+                open_scenario(&arg(Some(name)))
+                    .map_err(|e| {
+                        Failure::with_status(e.status, format!("--compare: {}", e.message))
+                    })?
+                    .0,
+            ),
+            None => None,
+        };
+        let names = first.into_iter().chain(second);
+        let files: Vec<PathBuf> = names
+            .map(|n| Path::new(n.as_str()))
+            .filter(|p| p.is_file())
+            .map(Path::to_path_buf)
+            .collect();
+        let app = App::new(scenario, dir.as_deref()).with_files(files);
+        Ok(match compared {
+            Some(c) => app.with_comparison(c),
+            None => app,
+        })
+    }
+}
 
 /// The exit status of an interface ended by signal `n`: 128 + n, as a shell
 /// reports a command a signal ended.
@@ -17,7 +75,7 @@ pub fn signal_status(n: i32) -> u8 {
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
-    pub scenario: ScenarioArg,
+    pub scenarios: Scenarios,
     /// Plain characters only, for fonts without Braille and symbols.
     #[arg(long)]
     pub ascii: bool,
@@ -33,8 +91,7 @@ pub fn run(args: &Args) -> Outcome {
             "the interface needs a terminal (over SSH, `ssh -t`); without one, `kneesim render` draws it as text and `kneesim study` prints the results",
         ));
     }
-    let (scenario, dir) = open_scenario(&args.scenario)?;
-    let app = App::new(scenario, dir.as_deref());
+    let app = args.scenarios.app()?.with_timings(true);
     let here = std::env::current_dir()
         .map_err(|e| Failure::work(format!("cannot find the current folder: {e}")))?;
     let left = tui::run(app, theme(args.ascii, args.theme), &here)

@@ -3,17 +3,18 @@
 //! before the next, and no wall-clock figure is drawn unless asked for, so
 //! every run prints the same bytes.
 
-use kneesim::tui::app::{App, PlotKind};
+use kneesim::tui::app::PlotKind;
 use kneesim::tui::{self, keymap};
 
 use kneesim::tui::theme::Palette;
 
-use super::{Outcome, ScenarioArg, emit, open_scenario, parse_palette, theme};
+use super::interactive::Scenarios;
+use super::{Outcome, emit, parse_palette, theme};
 
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
-    pub scenario: ScenarioArg,
+    pub scenarios: Scenarios,
     /// The condition to select.
     #[arg(long, value_name = "NAME")]
     pub condition: Option<String>,
@@ -27,7 +28,8 @@ pub struct Args {
     #[arg(long, value_name = "WxH", default_value = "80x24", value_parser = parse_size)]
     pub size: (u16, u16),
     /// Keys to press first: characters, and <Tab>, <S-Tab>, <Left>, <Right>,
-    /// <Up>, <Down>, <S-Left>, <S-Right>, <Space>, <Esc>, <C-c>, <lt> (for <).
+    /// <Up>, <Down>, <S-Left>, <S-Right>, <Space>, <Esc>, <Enter>, <C-c>,
+    /// <C-r>, <lt> (for <).
     #[arg(long, value_name = "KEYS", default_value = "")]
     pub keys: String,
     /// Plain characters only, for fonts without Braille and symbols.
@@ -61,7 +63,8 @@ fn parse_size(s: &str) -> Result<(u16, u16), String> {
 }
 
 pub fn run(args: &Args) -> Outcome {
-    let (scenario, dir) = open_scenario(&args.scenario)?;
+    let app = args.scenarios.app()?;
+    let scenario = app.scenario();
     let plot = PlotKind::from_key(&args.plot).ok_or_else(|| {
         let names: Vec<&str> = PlotKind::ALL.iter().map(|p| p.key()).collect();
         format!(
@@ -79,12 +82,12 @@ pub fn run(args: &Args) -> Outcome {
         Some(name) => scenario.condition_index(name).map_err(|e| e.to_string())?,
     };
     let keys = keymap::parse_keys(&args.keys).map_err(|e| format!("--keys: {e}"))?;
-    let mut app = App::new(scenario, dir.as_deref());
-    app.condition = condition;
-    app.plot = plot;
-    app.timings = args.timings;
+    let mut app = app
+        .with_condition(condition)
+        .with_plot(plot)
+        .with_timings(args.timings);
     if let Some(n) = args.sample {
-        app.cursor = n - 1;
+        app = app.with_cursor(n - 1);
     }
     let (w, h) = args.size;
     let theme = theme(args.ascii, args.theme);
@@ -92,7 +95,8 @@ pub fn run(args: &Args) -> Outcome {
         match keymap::action_for(key) {
             Some(action) => {
                 tui::fit(&mut app, w, h, theme);
-                tui::press(&mut app, action, None);
+                // Keys after a quit are pressed too: the frame shows them.
+                let _quits = tui::press(&mut app, action, None);
             }
             // As in the live interface: a key bound to nothing answers a
             // pending question (a reset) with no.

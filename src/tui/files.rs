@@ -31,12 +31,12 @@ pub fn edits(app: &App) -> Vec<Edit> {
             })
         })
         .collect();
-    if app.extra_cuts != LigamentSet::EMPTY {
+    if app.extra_cuts() != LigamentSet::EMPTY {
         for (i, (was, now)) in app
             .original()
             .conditions
             .iter()
-            .zip(&app.scenario.conditions)
+            .zip(&app.scenario().conditions)
             .enumerate()
         {
             let keys = |cut: LigamentSet| cut.iter().map(|l| l.key()).collect::<Vec<_>>();
@@ -58,7 +58,7 @@ pub fn edits(app: &App) -> Vec<Edit> {
 pub fn condition_names(app: &App) -> Vec<String> {
     let original = &app.original().conditions;
     let mut names: Vec<String> = Vec::new();
-    for (was, now) in original.iter().zip(&app.scenario.conditions) {
+    for (was, now) in original.iter().zip(&app.scenario().conditions) {
         let name = match (&was.rule, &now.rule) {
             (ActivationRule::Compensate(a), ActivationRule::Compensate(b)) if a != b => renamed(
                 &was.name,
@@ -121,7 +121,7 @@ pub fn export(app: &App, dir: &Path) -> io::Result<PathBuf> {
     let path = fresh_path(dir, "kneesim-results", "csv");
     let names = condition_names(app);
     let groups: Vec<(&str, &[crate::solver::SampleSolution])> = app
-        .study
+        .study()
         .conditions
         .iter()
         .zip(&names)
@@ -166,7 +166,7 @@ pub fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
             renames.push(format!("{} is now {name}", c.name));
         }
     }
-    let cuts: Vec<&str> = app.extra_cuts.iter().map(|l| l.key()).collect();
+    let cuts: Vec<&str> = app.extra_cuts().iter().map(|l| l.key()).collect();
     let numbers = edits
         .iter()
         .filter(|e| !e.path.ends_with(".knee.cut"))
@@ -188,8 +188,8 @@ pub fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
     )];
     header.push(String::new());
     doc.prepend_comment(&header);
-    if app.extra_cuts != LigamentSet::EMPTY {
-        for (i, c) in app.scenario.conditions.iter().enumerate() {
+    if app.extra_cuts() != LigamentSet::EMPTY {
+        for (i, c) in app.scenario().conditions.iter().enumerate() {
             doc.set_knee_cut(i, c.cut).map_err(io::Error::other)?;
         }
     }

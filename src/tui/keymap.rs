@@ -3,56 +3,7 @@
 
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
-/// Everything a key can ask for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Action {
-    /// Quit, asking once first if there are unsaved edits.
-    Quit,
-    /// Close the help, a message, the trade-off or the presentation
-    /// layout; with none open, quit.
-    Escape,
-    /// Quit at once.
-    ForceQuit,
-    ToggleHelp,
-    FocusNext,
-    FocusPrevious,
-    /// Up/down: the previous/next control, plot or peaks row, by focus.
-    Up,
-    Down,
-    /// Left/right: adjust the focused control, or move the cursor.
-    Decrease,
-    Increase,
-    DecreaseMore,
-    IncreaseMore,
-    /// Move the cursor whatever has focus.
-    CursorBack,
-    CursorOn,
-    CursorBackMore,
-    CursorOnMore,
-    /// Pick the n-th condition (0-based).
-    SelectCondition(usize),
-    /// Show or hide the selected condition on the plot.
-    ToggleShown,
-    ShowAll,
-    ShowOnly,
-    NextPlot,
-    PreviousPlot,
-    /// Overlay, strips, difference from healthy.
-    NextMode,
-    ToggleTradeOff,
-    NextPanel,
-    TogglePresentation,
-    TogglePlay,
-    Slower,
-    Faster,
-    Reset,
-    /// Yes to a question (a reset).
-    Confirm,
-    Undo,
-    Redo,
-    Export,
-    Save,
-}
+pub use super::app::Action;
 
 /// A key, as bindings name it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -123,7 +74,7 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Code(KeyCode::Esc)],
         action: Action::Escape,
-        help: "close the help, a message, t or f; else quit",
+        help: "close the help, picker, message, t, f, C; else quit",
     },
     Binding {
         keys: &[Ctrl('c')],
@@ -290,6 +241,21 @@ pub const BINDINGS: &[Binding] = &[
         action: Action::Save,
         help: "save the edited parameters (scenario TOML)",
     },
+    Binding {
+        keys: &[Char('O')],
+        action: Action::OpenPicker,
+        help: "open another scenario (the scenario picker)",
+    },
+    Binding {
+        keys: &[Code(KeyCode::Enter)],
+        action: Action::Choose,
+        help: "in the picker: open the picked one (asks if unsaved)",
+    },
+    Binding {
+        keys: &[Char('C')],
+        action: Action::Compare,
+        help: "in the picker: compare with it; else stop comparing",
+    },
 ];
 
 /// The action of a key press, if it has one.
@@ -319,7 +285,8 @@ pub fn help_lines() -> Vec<(String, &'static str)> {
 
 /// Parses a key sequence as `kneesim render --keys` takes it: characters stand
 /// for themselves; `<Tab>`, `<S-Tab>`, `<Left>`, `<Right>`, `<Up>`, `<Down>`,
-/// `<Esc>`, `<Space>`, `<S-Left>`, `<S-Right>`, `<C-c>`, `<C-r>` for the others.
+/// `<Esc>`, `<Enter>`, `<Space>`, `<S-Left>`, `<S-Right>`, `<C-c>`, `<C-r>`
+/// for the others.
 pub fn parse_keys(keys: &str) -> Result<Vec<KeyEvent>, String> {
     let mut out = Vec::new();
     let mut chars = keys.chars();
@@ -339,13 +306,14 @@ pub fn parse_keys(keys: &str) -> Result<Vec<KeyEvent>, String> {
             "Up" => KeyEvent::new(KeyCode::Up, KeyModifiers::NONE),
             "Down" => KeyEvent::new(KeyCode::Down, KeyModifiers::NONE),
             "Esc" => KeyEvent::new(KeyCode::Esc, KeyModifiers::NONE),
+            "Enter" => KeyEvent::new(KeyCode::Enter, KeyModifiers::NONE),
             "Space" => KeyEvent::new(KeyCode::Char(' '), KeyModifiers::NONE),
             "C-c" => KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL),
             "C-r" => KeyEvent::new(KeyCode::Char('r'), KeyModifiers::CONTROL),
             "lt" => KeyEvent::new(KeyCode::Char('<'), KeyModifiers::NONE),
             other => {
                 return Err(format!(
-                    "unknown key <{other}> (expected Tab, S-Tab, Left, Right, S-Left, S-Right, Up, Down, Esc, Space, C-c, C-r or lt)"
+                    "unknown key <{other}> (expected Tab, S-Tab, Left, Right, S-Left, S-Right, Up, Down, Esc, Enter, Space, C-c, C-r or lt)"
                 ));
             }
         };

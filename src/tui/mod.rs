@@ -13,6 +13,7 @@ pub mod theme;
 pub mod view;
 mod worker;
 
+use std::collections::VecDeque;
 use std::io;
 use std::path::Path;
 use std::sync::mpsc::{Receiver, RecvTimeoutError, Sender, channel};
@@ -24,9 +25,9 @@ use ratatui::crossterm::execute;
 use ratatui::crossterm::terminal::{LeaveAlternateScreen, disable_raw_mode};
 use ratatui::{DefaultTerminal, Terminal};
 
-use app::{App, FileKind};
+use app::{Action, App, Effect, FileKind, Finished, Written};
 use event::{Event, Input, Interrupts};
-use keymap::{Action, action_for};
+use keymap::action_for;
 use theme::Theme;
 use worker::Worker;
 
@@ -75,7 +76,6 @@ pub use event::signal_name;
 /// (SIGHUP, SIGINT, SIGTERM) ends it; the terminal is restored on every exit,
 /// signals and panics included (ratatui's hook).
 pub fn run(mut app: App, theme: Theme, out_dir: &Path) -> io::Result<Left> {
-    app.timings = true;
     let (tx, events) = channel::<Event>();
     // Signals are caught before the terminal changes: none can leave it raw.
     let _interrupts = Interrupts::start(tx.clone())?;
@@ -125,6 +125,10 @@ fn event_loop(
     events: &Receiver<Event>,
 ) -> io::Result<Ended> {
     let worker = Worker::start(tx.clone());
+    let runner = Runner {
+        worker: Some(&worker),
+        out_dir: Some(out_dir),
+    };
     let _input = Input::start(tx);
     let mut next_tick = Instant::now() + app.play_interval();
     loop {
@@ -133,32 +137,33 @@ fn event_loop(
         terminal.draw(|frame| view::draw(frame, app, theme))?;
         // Nothing on screen changes by itself but playback: otherwise the
         // next frame waits for a key, a resize, finished work or a signal.
-        let event = if app.playing {
+        let event = if app.playing() {
             events.recv_timeout(next_tick.saturating_duration_since(Instant::now()))
         } else {
             events.recv().map_err(|_| RecvTimeoutError::Disconnected)
         };
-        match event {
+        let effects = match event {
             Ok(Event::Key(key)) => match action_for(key) {
-                Some(action) => apply(app, action, Some(out_dir)),
-                None => app.unbound_key(),
+                Some(action) => app.update(action),
+                None => {
+                    app.unbound_key();
+                    Vec::new()
+                }
             },
-            Ok(Event::Resize) => {}
+            Ok(Event::Resize) => Vec::new(),
             Ok(Event::Finished(done)) => app.receive(*done),
             Ok(Event::Failed(e)) => return Err(io::Error::other(e)),
             Ok(Event::Signal(n)) => return Ok(Ended::Signal(n)),
             Err(RecvTimeoutError::Timeout) => {
-                if app.playing && Instant::now() >= next_tick {
+                if app.playing() && Instant::now() >= next_tick {
                     app.tick();
                     next_tick = Instant::now() + app.play_interval();
                 }
+                Vec::new()
             }
             Err(RecvTimeoutError::Disconnected) => return Ok(Ended::Quit),
-        }
-        for job in app.take_jobs() {
-            worker.submit(job);
-        }
-        if app.quit {
+        };
+        if perform(app, effects, &runner) {
             return Ok(Ended::Quit);
         }
     }
@@ -191,45 +196,73 @@ pub fn fit(app: &mut App, width: u16, height: u16, theme: Theme) {
     app.set_scroll_limits(help, peaks, view::is_large(width, height));
 }
 
-/// Applies an action; export and save write files in `out_dir` (none, as in
-/// headless rendering: nothing is written). The work it asks for is left for
-/// the caller (the runtime hands it to the worker threads).
-pub fn apply(app: &mut App, action: Action, out_dir: Option<&Path>) {
-    app.update(action);
-    // The model says whether a file is to be written: not when it would
-    // hold what the last one written holds.
-    match (app.take_write(), out_dir) {
-        (Some(_), None) => {
-            app.message =
-                Some("export and save write files only in the interactive interface".into());
-        }
-        (Some(kind @ FileKind::Results), Some(dir)) => {
-            app.message = Some(match files::export(app, dir) {
-                Ok(path) => {
-                    let text = format!("results written to {}", path.display());
-                    app.written(kind, path);
-                    text
+/// Where the executor does what the model asks for.
+struct Runner<'w> {
+    /// The worker threads that take slow work (the live interface); with
+    /// none, it is done here and now (headless rendering and tests).
+    worker: Option<&'w Worker>,
+    /// The folder files are written in; with none, no file is written
+    /// (headless rendering).
+    out_dir: Option<&'w Path>,
+}
+
+/// The one executor of the model's effects: work goes to the worker (or is
+/// done at once), files are written, and what comes of each is handed back
+/// to the model, whose own effects are performed in turn. Returns whether
+/// the interface is to end.
+fn perform(app: &mut App, effects: Vec<Effect>, runner: &Runner) -> bool {
+    let mut queue = VecDeque::from(effects);
+    let mut quit = false;
+    while let Some(effect) = queue.pop_front() {
+        let finished = match effect {
+            Effect::Quit => {
+                quit = true;
+                continue;
+            }
+            Effect::Run(job) => match runner.worker {
+                Some(worker) => {
+                    worker.submit(job);
+                    continue;
                 }
-                Err(e) => format!("export failed: {e}"),
-            });
-        }
-        (Some(kind @ FileKind::Scenario), Some(dir)) => {
-            app.message = Some(match files::save(app, dir) {
-                Ok(path) => {
-                    let text = format!("scenario written to {}", path.display());
-                    app.written(kind, path);
-                    text
-                }
-                Err(e) => format!("save failed: {e}"),
-            });
-        }
-        (None, _) => {}
+                None => job.run(),
+            },
+            Effect::Write(kind) => Finished::Wrote {
+                kind,
+                result: match runner.out_dir {
+                    Some(dir) => write(app, kind, dir),
+                    None => Written::NotHere,
+                },
+            },
+        };
+        queue.extend(app.receive(finished));
+    }
+    quit
+}
+
+/// Writes the file the model asked for, in `dir`.
+fn write(app: &App, kind: FileKind, dir: &Path) -> Written {
+    let written = match kind {
+        FileKind::Results => files::export(app, dir),
+        FileKind::Scenario => files::save(app, dir),
+    };
+    match written {
+        Ok(path) => Written::To(path),
+        Err(e) => Written::Failed(e.to_string()),
     }
 }
 
-/// Applies an action as headless use does (`kneesim render`, tests): as
-/// [`apply`], then the work it asks for, at once.
-pub fn press(app: &mut App, action: Action, out_dir: Option<&Path>) {
-    apply(app, action, out_dir);
-    app.run_jobs_now();
+/// Applies an action as headless use does (`kneesim render`, tests): the
+/// model's update, then every effect it asks for, at once; export and save
+/// write files in `out_dir` (none, as in headless rendering: nothing is
+/// written). Returns whether the action ends the interface.
+pub fn press(app: &mut App, action: Action, out_dir: Option<&Path>) -> bool {
+    let effects = app.update(action);
+    perform(
+        app,
+        effects,
+        &Runner {
+            worker: None,
+            out_dir,
+        },
+    )
 }

@@ -1,6 +1,7 @@
 //! Doing the interface's slow work off the input thread: one thread for
-//! studies and one for trade-off sweeps, each doing only the newest request
-//! waiting, and sending what it finishes into the interface's event loop.
+//! studies (solves and scenarios to open) and one for trade-off sweeps, each
+//! doing only the newest request waiting for each knee, and sending what it
+//! finishes into the interface's event loop.
 
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::thread;
@@ -25,7 +26,7 @@ impl Worker {
 
     /// Hands a job to its thread.
     pub fn submit(&self, job: Job) {
-        let inbox = if job.is_solve() {
+        let inbox = if job.is_study() {
             &self.solves
         } else {
             &self.sweeps
@@ -41,14 +42,23 @@ fn spawn(events: Sender<Event>) -> Sender<Job> {
     tx
 }
 
-/// Takes jobs until the interface goes; of several waiting, only the newest
-/// is done (the others' results would be dropped anyway).
+/// Takes jobs until the interface goes; of several waiting for one slot (a
+/// knee's study, a knee's trade-off), only the newest is done (the others'
+/// results would be dropped anyway), and every slot's newest is done.
 fn work(jobs: &Receiver<Job>, events: &Sender<Event>) {
-    while let Ok(mut job) = jobs.recv() {
-        while let Ok(newer) = jobs.try_recv() {
-            job = newer;
+    let mut pending: Vec<Job> = Vec::new();
+    loop {
+        if pending.is_empty() {
+            match jobs.recv() {
+                Ok(job) => pending.push(job),
+                Err(_) => return,
+            }
         }
-        let finished: Finished = job.run();
+        while let Ok(newer) = jobs.try_recv() {
+            pending.retain(|j| j.slot() != newer.slot());
+            pending.push(newer);
+        }
+        let finished: Finished = pending.remove(0).run();
         if events.send(Event::Finished(Box::new(finished))).is_err() {
             return;
         }
@@ -58,7 +68,8 @@ fn work(jobs: &Receiver<Job>, events: &Sender<Event>) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scenario::Scenario;
+    use crate::scenario::{BUILTINS, Scenario};
+    use crate::tui::app::{Choice, Knee};
     use std::time::Duration;
 
     #[test]
@@ -68,6 +79,7 @@ mod tests {
         let scenario = Scenario::embedded();
         for generation in 1..=3 {
             worker.submit(Job::Solve {
+                knee: Knee::Edited,
                 generation,
                 scenario: Box::new(scenario.clone()),
             });
@@ -78,6 +90,45 @@ mod tests {
             match rx.recv_timeout(Duration::from_secs(30)).expect("a result") {
                 Event::Finished(f) => match *f {
                     Finished::Solved { generation, .. } => last = generation,
+                    other => panic!("{other:?}"),
+                },
+                other => panic!("{other:?}"),
+            }
+        }
+    }
+
+    /// A newer study of one knee does not drop the other knee's: each
+    /// knee's newest request is answered.
+    #[test]
+    fn each_knees_newest_is_done() {
+        let (tx, rx) = channel();
+        let worker = Worker::start(tx);
+        worker.submit(Job::Open {
+            knee: Knee::Compared,
+            generation: 1,
+            choice: Choice::Builtin(&BUILTINS[0]),
+        });
+        for generation in 1..=2 {
+            worker.submit(Job::Solve {
+                knee: Knee::Edited,
+                generation,
+                scenario: Box::new(Scenario::embedded()),
+            });
+        }
+        let (mut compared, mut edited) = (false, 0);
+        while !(compared && edited == 2) {
+            match rx.recv_timeout(Duration::from_secs(30)).expect("a result") {
+                Event::Finished(f) => match *f {
+                    Finished::Opened {
+                        knee: Knee::Compared,
+                        generation: 1,
+                        ..
+                    } => compared = true,
+                    Finished::Solved {
+                        knee: Knee::Edited,
+                        generation,
+                        ..
+                    } => edited = generation,
                     other => panic!("{other:?}"),
                 },
                 other => panic!("{other:?}"),

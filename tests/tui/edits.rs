@@ -31,17 +31,17 @@ fn a_window_edit_changes_only_the_condition_it_names() {
     std::fs::create_dir_all(&dir).unwrap();
     let mut a = app();
     keys(&mut a, "4");
-    a.focus = Focus::Controls;
+    a = a.with_focus(Focus::Controls);
     a.select_control(Control::WindowEnd);
     keys(&mut a, "<Right>");
     a.select_control(Control::WindowStart);
     keys(&mut a, "<Left>");
-    assert_eq!(window_of(&a.scenario, "comp100"), (6.0, 61.0));
-    assert_eq!(window_of(&a.scenario, "comp50"), (7.0, 60.0));
+    assert_eq!(window_of(a.scenario(), "comp100"), (6.0, 61.0));
+    assert_eq!(window_of(a.scenario(), "comp50"), (7.0, 60.0));
     let text = frame(&mut a, 80, 24, PLAIN);
     assert!(text.contains("compensation: comp100"), "{text}");
     assert!(text.contains("knee (every condition)"), "{text}");
-    apply(&mut a, Action::Save, Some(&dir));
+    press(&mut a, Action::Save, Some(&dir));
     let saved = Scenario::load(&dir.join("kneesim-edited.toml")).unwrap();
     let original = Scenario::embedded();
     for (was, now) in original.conditions.iter().zip(&saved.conditions) {
@@ -61,54 +61,41 @@ fn a_window_edit_changes_only_the_condition_it_names() {
 fn undo_and_redo_every_edit() {
     let mut a = app();
     keys(&mut a, "4");
-    a.focus = Focus::Controls;
+    a = a.with_focus(Focus::Controls);
     a.select_control(Control::WindowEnd);
     keys(&mut a, "<Right>");
-    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 61.0));
+    assert_eq!(window_of(a.scenario(), "comp100"), (7.0, 61.0));
     assert!(a.unsaved());
     keys(&mut a, "u");
-    assert_eq!(
-        a.message.as_deref(),
-        Some("undid: comp100 window end 61 → 60 %")
-    );
-    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 60.0));
+    assert_eq!(a.message(), Some("undid: comp100 window end 61 → 60 %"));
+    assert_eq!(window_of(a.scenario(), "comp100"), (7.0, 60.0));
     assert!(!a.unsaved(), "undone: nothing differs");
     keys(&mut a, "<C-r>");
-    assert_eq!(
-        a.message.as_deref(),
-        Some("redid: comp100 window end 60 → 61 %")
-    );
-    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 61.0));
+    assert_eq!(a.message(), Some("redid: comp100 window end 60 → 61 %"));
+    assert_eq!(window_of(a.scenario(), "comp100"), (7.0, 61.0));
     // A cut, then a number, undone newest first.
     a.select_control(Control::Ligament(Ligament::Mcl));
     keys(&mut a, "<Right>");
     a.select_control(Control::Slope);
     keys(&mut a, "<S-Right>");
     keys(&mut a, "u");
-    assert_eq!(
-        a.message.as_deref(),
-        Some("undid: plateau slope 10.0 → 8.0°")
-    );
+    assert_eq!(a.message(), Some("undid: plateau slope 10.0 → 8.0°"));
     keys(&mut a, "u");
-    assert_eq!(
-        a.message.as_deref(),
-        Some("undid: MCL (every condition) cut → on")
-    );
-    assert!(!a.scenario.conditions[0].cut.contains(Ligament::Mcl));
+    assert_eq!(a.message(), Some("undid: MCL (every condition) cut → on"));
+    assert!(!a.scenario().conditions[0].cut.contains(Ligament::Mcl));
     // A reset, undone, brings the edits back.
     keys(&mut a, "rr");
     assert!(!a.unsaved());
     keys(&mut a, "u");
-    assert_eq!(window_of(&a.scenario, "comp100"), (7.0, 61.0));
-    assert!(a.message.as_deref().unwrap().starts_with("undid: reset"));
+    assert_eq!(window_of(a.scenario(), "comp100"), (7.0, 61.0));
+    assert!(a.message().unwrap().starts_with("undid: reset"));
     keys(&mut a, "uu");
-    assert_eq!(a.message.as_deref(), Some("nothing to undo"));
+    assert_eq!(a.message(), Some("nothing to undo"));
     // Up and back down: no edit, and `q` quits at once.
     a.select_control(Control::Peak);
     keys(&mut a, "<Right><Left>");
     assert!(!a.unsaved(), "a value moved up and back is unchanged");
-    keys(&mut a, "q");
-    assert!(a.quit, "{:?}", a.message);
+    assert!(keys(&mut a, "q"), "{:?}", a.message());
 }
 
 /// An edited control says what it was (or is marked `*` where that does not
@@ -117,7 +104,7 @@ fn undo_and_redo_every_edit() {
 fn edited_controls_show_what_they_were() {
     let mut a = app();
     keys(&mut a, "4");
-    a.focus = Focus::Controls;
+    a = a.with_focus(Focus::Controls);
     a.select_control(Control::Compensation);
     keys(&mut a, "<Left>");
     a.select_control(Control::Slope);
@@ -137,31 +124,25 @@ fn edited_controls_show_what_they_were() {
 #[test]
 fn reset_asks_first() {
     let mut a = app();
-    a.focus = Focus::Controls;
+    a = a.with_focus(Focus::Controls);
     a.select_control(Control::Slope);
     keys(&mut a, "<Right>");
     keys(&mut a, "r");
-    assert!(a.message.as_deref().unwrap().contains("r or y resets"));
+    assert!(a.message().unwrap().contains("r or y resets"));
     keys(&mut a, "p");
-    assert_eq!(
-        a.message.as_deref(),
-        Some("reset cancelled: the edits are kept")
-    );
+    assert_eq!(a.message(), Some("reset cancelled: the edits are kept"));
     assert!(
-        a.unsaved() && a.plot == PlotKind::Att,
+        a.unsaved() && a.plot() == PlotKind::Att,
         "the key only cancels"
     );
     keys(&mut a, "r");
     a.unbound_key();
-    assert_eq!(
-        a.message.as_deref(),
-        Some("reset cancelled: the edits are kept")
-    );
+    assert_eq!(a.message(), Some("reset cancelled: the edits are kept"));
     keys(&mut a, "ry");
     assert!(!a.unsaved());
     keys(&mut a, "r");
     assert_eq!(
-        a.message.as_deref(),
+        a.message(),
         Some("nothing to reset: every value is the scenario's")
     );
 }
@@ -179,31 +160,30 @@ fn repeated_export_and_save_write_once_per_change() {
     };
     let mut a = app();
     for _ in 0..20 {
-        apply(&mut a, Action::Export, Some(&dir));
-        apply(&mut a, Action::Save, Some(&dir));
+        press(&mut a, Action::Export, Some(&dir));
+        press(&mut a, Action::Save, Some(&dir));
     }
     assert_eq!((count("csv"), count("toml")), (1, 1));
     assert_eq!(
-        a.message.as_deref(),
+        a.message(),
         Some("scenario already written to {}/kneesim-edited.toml (nothing changed since)")
             .map(|m| m.replace("{}", &dir.display().to_string()))
             .as_deref()
     );
-    apply(&mut a, Action::Export, Some(&dir));
+    press(&mut a, Action::Export, Some(&dir));
     assert!(
-        a.message
-            .as_deref()
+        a.message()
             .unwrap()
             .starts_with("results already written to"),
         "{:?}",
-        a.message
+        a.message()
     );
-    a.focus = Focus::Controls;
+    a = a.with_focus(Focus::Controls);
     a.select_control(Control::Slope);
     keys(&mut a, "<Right>");
     for _ in 0..5 {
-        apply(&mut a, Action::Export, Some(&dir));
-        apply(&mut a, Action::Save, Some(&dir));
+        press(&mut a, Action::Export, Some(&dir));
+        press(&mut a, Action::Save, Some(&dir));
     }
     assert_eq!((count("csv"), count("toml")), (2, 2));
     std::fs::remove_dir_all(&dir).unwrap();
@@ -222,9 +202,9 @@ fn escape_leaves_a_view_before_it_quits() {
     ] {
         let mut a = app();
         keys(&mut a, open);
-        let mut presses = 0;
-        while !a.quit && presses < 5 {
-            keys(&mut a, "<Esc>");
+        let (mut presses, mut quit) = (0, false);
+        while !quit && presses < 5 {
+            quit = keys(&mut a, "<Esc>");
             presses += 1;
         }
         assert_eq!(
@@ -232,14 +212,17 @@ fn escape_leaves_a_view_before_it_quits() {
             open.len() + 1,
             "{left}: Esc once per view, then quits"
         );
-        assert!(!a.presentation && !a.tradeoff_open && !a.help, "{left}");
+        assert!(
+            !a.presentation() && !a.tradeoff_open() && !a.help(),
+            "{left}"
+        );
     }
     // With edits, Esc from the plain view asks as q does.
     let mut a = app();
-    a.focus = Focus::Controls;
+    a = a.with_focus(Focus::Controls);
     a.select_control(Control::Slope);
-    keys(&mut a, "<Right>f<Esc><Esc>");
-    assert!(!a.quit && a.message.as_deref().unwrap().contains("unsaved edits"));
+    let quit = keys(&mut a, "<Right>f<Esc><Esc>");
+    assert!(!quit && a.message().unwrap().contains("unsaved edits"));
 }
 
 /// The views a frame can show, by the keys that open them.

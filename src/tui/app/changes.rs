@@ -1,15 +1,13 @@
 //! The values the edits change and the changes made, as data: what
 //! `history` undoes and redoes, and which file a key asks to write.
 
-use crate::ligament::LigamentSet;
 use crate::scenario::ScenarioDocument;
 
-/// Every value the controls edit: the file's numbers and the ligaments cut
-/// in every condition.
+/// Every value the controls edit: the file's numbers and the conditions'
+/// knees (where a ligament is cut in every condition), all in the document.
 #[derive(Debug, Clone)]
 pub(super) struct Values {
     pub doc: ScenarioDocument,
-    pub cuts: LigamentSet,
 }
 
 /// One change of the values, and how to say it either way.

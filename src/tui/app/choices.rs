@@ -1,5 +1,6 @@
 //! What the interface can show: the plots, how conditions share a plot, the
-//! panels, which pane has the keys, and the play speeds.
+//! panels, which pane has the keys, the play speeds, and where the scenario
+//! picker stands.
 
 use crate::outputs::{self, Output};
 
@@ -100,3 +101,12 @@ pub enum Focus {
 
 /// Play speeds: the time between samples.
 pub const PLAY_SPEEDS_MS: [u64; 5] = [320, 160, 80, 40, 20];
+
+/// Where the open scenario picker stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) struct Picker {
+    /// An index into the choices.
+    pub selected: usize,
+    /// Enter was told of unsaved edits; a second Enter opens anyway.
+    pub asked: bool,
+}

@@ -1,14 +1,20 @@
-//! Editing from the controls: a step of a number on its grid, written into
-//! the scenario's document and loaded again; a ligament cut for every
-//! condition; and the study (and trade-off) the edit asks for.
+//! Editing from the controls: a step of a number on its grid, or a ligament
+//! cut for every condition, written into the scenario's document, from
+//! which the scenario is read again; and the study (and trade-off) the edit
+//! asks for. An edit the document refuses, or that does not load, is undone
+//! and said.
 
 use super::controls::{Control, NumberSpec};
-use super::work::Job;
+use super::work::{Effect, Job, Knee};
 use super::{App, compensation};
-use crate::scenario::Scenario;
+use crate::ligament::LigamentSet;
+use crate::scenario::{EditError, Scenario, ScenarioDocument};
 
 impl App {
     pub(super) fn adjust(&mut self, control: Control, up: bool, big: bool) {
+        if control != Control::Condition && self.edits_wait() {
+            return;
+        }
         if let (Some(path), Some(spec)) = (control.scenario_path(), control.number()) {
             self.edit_numbers(
                 (control, control.label()),
@@ -68,14 +74,31 @@ impl App {
             Control::Ligament(l) => {
                 let before = self.values();
                 let was = self.control_value(control);
-                self.extra_cuts = if self.extra_cuts.contains(l) {
-                    self.message = Some(format!("{} restored where its knee has it", l.label()));
-                    self.extra_cuts.iter().filter(|x| *x != l).collect()
+                let extra = self.extra_cuts();
+                let (extra, said) = if extra.contains(l) {
+                    let fewer = extra.iter().filter(|x| *x != l).collect();
+                    (
+                        fewer,
+                        format!("{} restored where its knee has it", l.label()),
+                    )
                 } else {
-                    self.message = Some(format!("{} cut in every condition", l.label()));
-                    self.extra_cuts.with(l)
+                    (
+                        extra.with(l),
+                        format!("{} cut in every condition", l.label()),
+                    )
                 };
-                self.reload();
+                match self.with_cuts(extra) {
+                    Ok(doc) => self.doc = doc,
+                    Err(e) => {
+                        self.message = Some(format!("not applied: {e}"));
+                        return;
+                    }
+                }
+                if !self.reload() {
+                    self.doc = before.doc;
+                    return;
+                }
+                self.message = Some(said);
                 let now = self.control_value(control);
                 let subject = format!("{} (every condition)", l.label());
                 self.record(
@@ -139,25 +162,54 @@ impl App {
         }
     }
 
-    /// Re-reads the edited document and re-solves the whole study.
-    pub(super) fn reload(&mut self) {
-        if let Ok(scenario) = Scenario::from_document(&self.doc, self.dir.as_deref()) {
-            self.solve(scenario);
+    /// The document with `extra` cut in every condition on top of each
+    /// condition's own cuts, and the numbers as edited: a condition whose
+    /// cuts are its own keeps its knee as the file wrote it.
+    fn with_cuts(&self, extra: LigamentSet) -> Result<ScenarioDocument, EditError> {
+        let mut doc = self.original.document();
+        let mut now = self.doc.clone();
+        for path in self.editable_paths() {
+            if let (Ok(was), Ok(value)) = (doc.number(&path), now.number(&path))
+                && was != value
+            {
+                doc.set_number(&path, value, None)?;
+            }
+        }
+        for (i, c) in self.original.conditions.iter().enumerate() {
+            let cut = c.cut.union(extra);
+            if cut != c.cut {
+                doc.set_knee_cut(i, cut)?;
+            }
+        }
+        Ok(doc)
+    }
+
+    /// Re-reads the edited document and re-solves the whole study; where
+    /// it does not load, says why and returns `false`.
+    pub(super) fn reload(&mut self) -> bool {
+        match Scenario::from_document(&self.doc, self.dir.as_deref()) {
+            Ok(scenario) => {
+                self.solve(scenario);
+                true
+            }
+            Err(e) => {
+                self.message = Some(format!("not applied: {}", e.message));
+                false
+            }
         }
     }
 
-    /// Asks for the study of an edited scenario, with the ligaments cut here
-    /// applied to every condition; the controls show the edit at once.
-    fn solve(&mut self, mut scenario: Scenario) {
-        for c in &mut scenario.conditions {
-            c.cut = c.cut.union(self.extra_cuts);
-        }
+    /// Asks for the study of the scenario read from the edited document;
+    /// the controls show the edit at once.
+    fn solve(&mut self, scenario: Scenario) {
         self.scenario = scenario;
-        self.latest_solve += 1;
-        self.jobs.push(Job::Solve {
-            generation: self.latest_solve,
+        let k = Knee::Edited.index();
+        self.latest_study[k] += 1;
+        self.effects.push(Effect::Run(Job::Solve {
+            knee: Knee::Edited,
+            generation: self.latest_study[k],
             scenario: Box::new(self.scenario.clone()),
-        });
+        }));
         if self.tradeoff_open {
             self.request_tradeoff();
         }

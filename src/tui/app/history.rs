@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use super::App;
 use super::changes::{Change, FileKind, Values};
 use super::controls::Control;
-use crate::ligament::LigamentSet;
+use super::work::Effect;
 
 impl App {
     /// The dotted paths of every number the controls can edit.
@@ -31,18 +31,20 @@ impl App {
     pub(super) fn values(&self) -> Values {
         Values {
             doc: self.doc.clone(),
-            cuts: self.extra_cuts,
         }
     }
 
-    /// Whether two sets of values hold the same numbers and cuts.
+    /// Whether two sets of values hold the same numbers and each condition
+    /// the same knee (the same cuts).
     pub(super) fn same(&self, a: &Values, b: &Values) -> bool {
         let (mut a_doc, mut b_doc) = (a.doc.clone(), b.doc.clone());
-        a.cuts == b.cuts
-            && self
-                .editable_paths()
-                .iter()
-                .all(|p| a_doc.number(p).ok() == b_doc.number(p).ok())
+        self.editable_paths()
+            .iter()
+            .all(|p| a_doc.number(p).ok() == b_doc.number(p).ok())
+            && (0..self.original.conditions.len()).all(|i| {
+                let knee = format!("conditions[{i}].knee");
+                a_doc.value_text(&knee).ok() == b_doc.value_text(&knee).ok()
+            })
     }
 
     /// Whether any value differs from the scenario as loaded.
@@ -59,7 +61,6 @@ impl App {
     pub(super) fn original_values(&self) -> Values {
         Values {
             doc: self.original.document(),
-            cuts: LigamentSet::EMPTY,
         }
     }
 
@@ -74,34 +75,54 @@ impl App {
         self.history.redo.clear();
     }
 
-    fn restore(&mut self, values: Values) {
-        self.doc = values.doc;
-        self.extra_cuts = values.cuts;
-        self.reload();
+    /// Puts back values recorded before or after a change; `false` where
+    /// they no longer load (said).
+    fn restore(&mut self, values: Values) -> bool {
+        let now = std::mem::replace(&mut self.doc, values.doc);
+        let loaded = self.reload();
+        if !loaded {
+            self.doc = now;
+        }
+        loaded
     }
 
     pub(super) fn undo(&mut self) {
+        if self.edits_wait() {
+            return;
+        }
         let Some(change) = self.history.undo.pop() else {
             self.message = Some("nothing to undo".into());
             return;
         };
-        self.restore(change.before.clone());
+        if !self.restore(change.before.clone()) {
+            self.history.undo.push(change);
+            return;
+        }
         self.message = Some(format!("undid: {}", change.backward));
         self.history.redo.push(change);
     }
 
     pub(super) fn redo(&mut self) {
+        if self.edits_wait() {
+            return;
+        }
         let Some(change) = self.history.redo.pop() else {
             self.message = Some("nothing to redo".into());
             return;
         };
-        self.restore(change.after.clone());
+        if !self.restore(change.after.clone()) {
+            self.history.redo.push(change);
+            return;
+        }
         self.message = Some(format!("redid: {}", change.forward));
         self.history.undo.push(change);
     }
 
     /// `r`: with edits, asks first; a second `r` (or `y`) resets.
     pub(super) fn ask_reset(&mut self) {
+        if self.edits_wait() {
+            return;
+        }
         if !self.edited() {
             self.message = Some("nothing to reset: every value is the scenario's".into());
         } else {
@@ -129,10 +150,10 @@ impl App {
                 a.number(p).ok() != b.number(p).ok()
             })
             .count()
-            + self.extra_cuts.iter().count();
-        self.doc = self.original.document();
-        self.extra_cuts = LigamentSet::EMPTY;
-        self.reload();
+            + self.extra_cuts().iter().count();
+        if !self.restore(self.original_values()) {
+            return;
+        }
         self.record(
             before,
             format!("reset of {count} edited value(s)"),
@@ -160,16 +181,11 @@ impl App {
             ));
             return;
         }
-        self.write = Some(kind);
-    }
-
-    /// The file the last key asked to write, if it is to be written.
-    pub fn take_write(&mut self) -> Option<FileKind> {
-        self.write.take()
+        self.effects.push(Effect::Write(kind));
     }
 
     /// Notes a file written with the values now.
-    pub fn written(&mut self, kind: FileKind, path: PathBuf) {
+    pub(super) fn written(&mut self, kind: FileKind, path: PathBuf) {
         let values = self.values();
         match kind {
             FileKind::Results => self.exported = Some((values, path)),

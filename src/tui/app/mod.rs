@@ -1,81 +1,89 @@
-//! The interface's model: the scenario being edited, what is selected and
-//! shown, the latest results, and `update`, which applies an action. Work that
-//! takes time (a study, a trade-off sweep) is asked for as a [`Job`]; the
-//! runtime does it off the input thread and hands back a [`Finished`], and
-//! results older than the newest request are dropped.
+//! The interface's model: the scenario being edited (its document is the one
+//! source of every value), what is selected and shown, the latest results,
+//! an optional second knee to compare with, and `update`, which applies an
+//! action and returns the [`Effect`]s it wants: work that takes time (a
+//! study, a scenario to open, a trade-off sweep) as a [`Job`], files to
+//! write, the end. The runtime performs them and hands back a
+//! [`Finished`]; results older than the newest request for their knee are
+//! dropped.
 
+mod action;
 mod changes;
 mod choices;
+mod compare;
+mod comparison;
 mod controls;
 mod editing;
 mod history;
+mod picker;
+mod receive;
+mod update;
 mod work;
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
+pub use action::Action;
 pub use changes::FileKind;
+use choices::Picker;
 pub use choices::{Focus, PLAY_SPEEDS_MS, Panel, PlotKind, PlotMode};
+pub use comparison::Comparison;
 pub use controls::{Control, Group, NumberSpec};
-pub use work::{Finished, Job, TradeOffState};
+pub use work::{Choice, Effect, Finished, Job, Knee, Opened, Slot, TradeOffState, Written};
 
-use crate::ligament::LigamentSet;
-use crate::scenario::{Scenario, ScenarioDocument};
+use crate::ligament::{Ligament, LigamentSet};
+use crate::scenario::{BUILTINS, Scenario, ScenarioDocument};
 use crate::study::{ActivationRule, Compensation, StudyResult};
 use crate::summary::{self, ConditionSummary};
 
-use super::keymap::Action;
-
 /// The interface's whole state.
 pub struct App {
-    /// The scenario as loaded, for `r` and to tell edited conditions.
+    /// The scenario as loaded, for `r` and to tell edited values.
     original: Scenario,
     dir: Option<PathBuf>,
-    /// The edited file: the source of truth for every number.
+    /// The edited file: the source of truth for every value the controls
+    /// edit, numbers and ligament cuts alike.
     doc: ScenarioDocument,
-    /// The edited scenario, with the cut ligaments applied to every condition.
-    pub scenario: Scenario,
-    /// Ligaments cut in every condition, on top of each condition's own cuts.
-    pub extra_cuts: LigamentSet,
-    pub study: StudyResult,
-    pub summaries: Vec<ConditionSummary>,
-    pub solve_time: Duration,
+    /// The edited scenario, as read from `doc` (kept, not re-read per frame).
+    scenario: Scenario,
+    study: StudyResult,
+    summaries: Vec<ConditionSummary>,
+    solve_time: Duration,
     /// Whether the status line says how long the last solve took: in the
     /// live interface; not in headless frames, which must be the same on
     /// every run.
-    pub timings: bool,
+    timings: bool,
     /// The selected condition (the readout's detail, the ligament plot, the
     /// conditions the compensation controls edit).
-    pub condition: usize,
+    condition: usize,
     /// Which conditions the plot shows.
-    pub shown: Vec<bool>,
-    pub plot: PlotKind,
-    pub mode: PlotMode,
-    pub panel: Panel,
-    pub cursor: usize,
-    pub focus: Focus,
-    pub control: usize,
-    pub playing: bool,
+    shown: Vec<bool>,
+    plot: PlotKind,
+    mode: PlotMode,
+    panel: Panel,
+    cursor: usize,
+    focus: Focus,
+    control: usize,
+    playing: bool,
     /// An index into [`PLAY_SPEEDS_MS`].
-    pub speed: usize,
-    pub help: bool,
+    speed: usize,
+    help: bool,
     /// How far the help is scrolled, and how far it can be (the view says,
     /// for the terminal's size: see [`App::set_scroll_limits`]).
-    pub help_scroll: u16,
+    help_scroll: u16,
     help_limit: u16,
     /// The plot large and the controls hidden, for a room.
-    pub presentation: bool,
+    presentation: bool,
     /// The compensation trade-off in place of the cycle plot.
-    pub tradeoff_open: bool,
-    pub tradeoff: TradeOffState,
-    pub peaks_scroll: usize,
+    tradeoff_open: bool,
+    tradeoff: TradeOffState,
+    peaks_scroll: usize,
     peaks_limit: usize,
     /// Whether the frame is large enough to show every panel at once.
     large: bool,
     /// The last thing to tell the user (a file written, a key that does
     /// nothing here).
-    pub message: Option<String>,
-    pub quit: bool,
+    message: Option<String>,
     /// Whether the user was told of unsaved edits on a quit.
     quit_warned: bool,
     /// The edits, to undo and redo.
@@ -85,20 +93,28 @@ pub struct App {
     saved: changes::Values,
     saved_file: Option<(changes::Values, PathBuf)>,
     exported: Option<(changes::Values, PathBuf)>,
-    /// A file the last key asked the runtime to write.
-    write: Option<FileKind>,
     /// `r` asked whether to reset; the next key answers.
     reset_pending: bool,
-    /// Work asked for and not yet handed to the runtime.
-    jobs: Vec<Job>,
-    /// The newest study asked for, and the one shown.
-    latest_solve: u64,
-    shown_solve: u64,
-    latest_tradeoff: u64,
+    /// What the current action or result asks the runtime to do.
+    effects: Vec<Effect>,
+    /// Per knee ([`Knee::index`]): the newest study asked for (a solve or
+    /// an open), the one shown, and the newest trade-off asked for.
+    latest_study: [u64; 2],
+    shown_study: [u64; 2],
+    latest_tradeoff: [u64; 2],
+    /// The scenario asked for in place of the edited one, until it arrives
+    /// (edits wait for it).
+    opening: Option<String>,
+    /// The knee compared with the edited one (read-only).
+    compare: Option<Comparison>,
+    /// What the scenario picker offers, and where it stands when open.
+    choices: Vec<Choice>,
+    picker: Option<Picker>,
 }
 
 impl App {
-    /// An interface on a scenario; `dir` is where relative gait paths resolve.
+    /// An interface on a scenario; `dir` is where relative gait paths
+    /// resolve. The study is solved here, before the first frame.
     pub fn new(scenario: Scenario, dir: Option<&Path>) -> Self {
         let doc = scenario.document();
         let saved_doc = doc.clone();
@@ -113,7 +129,6 @@ impl App {
             dir: dir.map(Path::to_path_buf),
             doc,
             scenario,
-            extra_cuts: LigamentSet::EMPTY,
             study,
             summaries,
             solve_time,
@@ -138,22 +153,76 @@ impl App {
             peaks_limit: usize::MAX,
             large: false,
             message: None,
-            quit: false,
             quit_warned: false,
             history: changes::History::default(),
-            saved: changes::Values {
-                doc: saved_doc,
-                cuts: LigamentSet::EMPTY,
-            },
+            saved: changes::Values { doc: saved_doc },
             saved_file: None,
             exported: None,
-            write: None,
             reset_pending: false,
-            jobs: Vec::new(),
-            latest_solve: 0,
-            shown_solve: 0,
-            latest_tradeoff: 0,
+            effects: Vec::new(),
+            latest_study: [0; 2],
+            shown_study: [0; 2],
+            latest_tradeoff: [0; 2],
+            opening: None,
+            compare: None,
+            choices: BUILTINS.iter().map(Choice::Builtin).collect(),
+            picker: None,
         }
+    }
+
+    /// Opens on condition `i` (the first if there is no such condition).
+    pub fn with_condition(mut self, i: usize) -> Self {
+        if i < self.scenario.conditions.len() {
+            self.condition = i;
+        }
+        self
+    }
+
+    pub fn with_plot(mut self, plot: PlotKind) -> Self {
+        self.plot = plot;
+        self
+    }
+
+    /// Opens with the cursor at sample `i` (0-based; the last past the end).
+    pub fn with_cursor(mut self, i: usize) -> Self {
+        self.cursor = i.min(self.samples() - 1);
+        self
+    }
+
+    pub fn with_panel(mut self, panel: Panel) -> Self {
+        self.panel = panel;
+        self
+    }
+
+    pub fn with_focus(mut self, focus: Focus) -> Self {
+        self.focus = focus;
+        self
+    }
+
+    /// Whether the status line says how long the last solve took (the live
+    /// interface; a headless frame must be the same on every run).
+    pub fn with_timings(mut self, on: bool) -> Self {
+        self.timings = on;
+        self
+    }
+
+    /// Offers these scenario files in the picker too, after the built-in
+    /// scenarios (those given on the command line).
+    pub fn with_files(mut self, files: impl IntoIterator<Item = PathBuf>) -> Self {
+        for file in files {
+            let choice = Choice::File(file);
+            if !self.choices.contains(&choice) {
+                self.choices.push(choice);
+            }
+        }
+        self
+    }
+
+    /// Opens comparing with `scenario` (solved here, as the first is).
+    pub fn with_comparison(mut self, scenario: Scenario) -> Self {
+        let study = scenario.run_study();
+        self.compare = Some(Comparison::new(scenario, study));
+        self
     }
 
     /// The edited scenario file.
@@ -166,13 +235,120 @@ impl App {
         &self.original
     }
 
+    /// The edited scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The study shown: the newest that has arrived.
+    pub fn study(&self) -> &StudyResult {
+        &self.study
+    }
+
+    pub fn summaries(&self) -> &[ConditionSummary] {
+        &self.summaries
+    }
+
+    /// How long the study shown took.
+    pub fn solve_time(&self) -> Duration {
+        self.solve_time
+    }
+
+    pub fn timings(&self) -> bool {
+        self.timings
+    }
+
+    /// The selected condition.
+    pub fn condition(&self) -> usize {
+        self.condition
+    }
+
+    pub fn plot(&self) -> PlotKind {
+        self.plot
+    }
+
+    pub fn mode(&self) -> PlotMode {
+        self.mode
+    }
+
+    pub fn panel(&self) -> Panel {
+        self.panel
+    }
+
+    /// The cursor's sample (0-based).
+    pub fn cursor(&self) -> usize {
+        self.cursor
+    }
+
+    pub fn focus(&self) -> Focus {
+        self.focus
+    }
+
+    /// The selected control, an index into [`Control::all`].
+    pub fn control(&self) -> usize {
+        self.control
+    }
+
+    pub fn playing(&self) -> bool {
+        self.playing
+    }
+
+    /// The play speed, an index into [`PLAY_SPEEDS_MS`].
+    pub fn speed(&self) -> usize {
+        self.speed
+    }
+
+    /// Whether the help is open.
+    pub fn help(&self) -> bool {
+        self.help
+    }
+
+    pub fn help_scroll(&self) -> u16 {
+        self.help_scroll
+    }
+
+    pub fn presentation(&self) -> bool {
+        self.presentation
+    }
+
+    /// Whether the trade-off shows in place of the cycle plot.
+    pub fn tradeoff_open(&self) -> bool {
+        self.tradeoff_open
+    }
+
+    /// The edited knee's trade-off.
+    pub fn tradeoff(&self) -> &TradeOffState {
+        &self.tradeoff
+    }
+
+    pub fn peaks_scroll(&self) -> usize {
+        self.peaks_scroll
+    }
+
+    /// What to tell the user, if anything.
+    pub fn message(&self) -> Option<&str> {
+        self.message.as_deref()
+    }
+
+    /// The ligaments cut in every condition on top of each condition's own
+    /// cuts (read from the document: the cuts are written there).
+    pub fn extra_cuts(&self) -> LigamentSet {
+        Ligament::ALL
+            .into_iter()
+            .filter(|l| {
+                self.scenario.conditions.iter().all(|c| c.cut.contains(*l))
+                    && self.original.conditions.iter().any(|c| !c.cut.contains(*l))
+            })
+            .collect()
+    }
+
     pub fn samples(&self) -> usize {
         self.scenario.gait.len()
     }
 
-    /// Whether a study asked for has not arrived yet.
+    /// Whether a study asked for the edited knee has not arrived yet.
     pub fn solving(&self) -> bool {
-        self.latest_solve != self.shown_solve
+        self.latest_study[0] != self.shown_study[0]
     }
 
     /// How far the help and the peaks can scroll at the terminal's size, so
@@ -184,56 +360,6 @@ impl App {
         self.help_scroll = self.help_scroll.min(help);
         self.peaks_scroll = self.peaks_scroll.min(peaks);
     }
-
-    /// The work asked for since the last call, for the runtime to do.
-    pub fn take_jobs(&mut self) -> Vec<Job> {
-        std::mem::take(&mut self.jobs)
-    }
-
-    /// Does the work asked for here and now (headless rendering and tests).
-    pub fn run_jobs_now(&mut self) {
-        for job in self.take_jobs() {
-            let finished = job.run();
-            self.receive(finished);
-        }
-    }
-
-    /// Takes a finished piece of work; one older than the newest request of
-    /// its kind is dropped.
-    pub fn receive(&mut self, finished: Finished) {
-        match finished {
-            Finished::Solved {
-                generation,
-                study,
-                time,
-            } => {
-                if generation == self.latest_solve {
-                    self.shown_solve = generation;
-                    self.solve_time = time;
-                    self.summaries = summary::summarise(&study);
-                    self.study = study;
-                }
-            }
-            Finished::TradeOff {
-                generation,
-                condition,
-                result,
-                time,
-            } => {
-                if generation == self.latest_tradeoff {
-                    self.tradeoff = match result {
-                        Ok(points) => TradeOffState::Ready {
-                            condition,
-                            points,
-                            time,
-                        },
-                        Err(message) => TradeOffState::Failed(message),
-                    };
-                }
-            }
-        }
-    }
-
     /// A condition's name as shown: with its current fraction where it was
     /// edited (`comp100 [50%]`), so a name never says what it no longer is.
     pub fn condition_label(&self, i: usize) -> String {
@@ -281,7 +407,7 @@ impl App {
 
     /// A control's value, as shown.
     pub fn control_value(&self, control: Control) -> String {
-        self.value_in(&self.scenario, self.extra_cuts, control, false)
+        self.value_in(&self.scenario, self.extra_cuts(), control, false)
     }
 
     /// A control's value as the scenario was loaded, where it is edited
@@ -326,263 +452,6 @@ impl App {
                 }
             }
         }
-    }
-
-    /// Applies one action.
-    pub fn update(&mut self, action: Action) {
-        let had_message = self.message.take().is_some();
-        if !matches!(action, Action::Quit | Action::Escape) {
-            self.quit_warned = false;
-        }
-        if std::mem::take(&mut self.reset_pending) {
-            match action {
-                Action::Reset | Action::Confirm => self.reset(),
-                Action::ForceQuit => self.quit = true,
-                _ => self.message = Some("reset cancelled: the edits are kept".into()),
-            }
-            return;
-        }
-        if self.help && matches!(action, Action::Up | Action::Down) {
-            self.help_scroll = if action == Action::Down {
-                (self.help_scroll + 1).min(self.help_limit)
-            } else {
-                self.help_scroll.saturating_sub(1)
-            };
-            return;
-        }
-        if self.help && !matches!(action, Action::Quit | Action::ForceQuit) {
-            // Any other key closes the help; only the keys that close it stop
-            // there.
-            self.help = false;
-            if matches!(action, Action::ToggleHelp | Action::Escape) {
-                return;
-            }
-        }
-        match action {
-            // Esc closes a message, the warning about unsaved edits too: the
-            // next Esc warns again, so Esc alone never loses edits.
-            Action::Escape if had_message => self.quit_warned = false,
-            // Esc leaves a view before it can quit.
-            Action::Escape if self.tradeoff_open => self.tradeoff_open = false,
-            Action::Escape if self.presentation => self.presentation = false,
-            Action::Quit | Action::Escape if self.unsaved() && !self.quit_warned => {
-                self.quit_warned = true;
-                self.message =
-                    Some("unsaved edits: s saves them; q again quits without saving".into());
-            }
-            Action::Quit | Action::Escape | Action::ForceQuit => self.quit = true,
-            Action::ToggleHelp => {
-                self.help = true;
-                self.help_scroll = 0;
-            }
-            Action::FocusNext => self.cycle_focus(true),
-            Action::FocusPrevious => self.cycle_focus(false),
-            Action::Up | Action::Down => self.up_down(action == Action::Down),
-            Action::Decrease | Action::Increase | Action::DecreaseMore | Action::IncreaseMore => {
-                let up = matches!(action, Action::Increase | Action::IncreaseMore);
-                let big = matches!(action, Action::DecreaseMore | Action::IncreaseMore);
-                if self.tradeoff_open && self.focus != Focus::Controls {
-                    // In the trade-off, ← and → move along its axis: the
-                    // compensation itself.
-                    self.adjust(Control::Compensation, up, big);
-                } else if self.focus == Focus::Controls && !self.presentation {
-                    self.adjust(Control::all()[self.control], up, big);
-                } else {
-                    self.move_cursor(if up { 1 } else { -1 } * if big { 10 } else { 1 });
-                }
-            }
-            Action::CursorBack => self.move_cursor(-1),
-            Action::CursorOn => self.move_cursor(1),
-            Action::CursorBackMore => self.move_cursor(-10),
-            Action::CursorOnMore => self.move_cursor(10),
-            Action::SelectCondition(i) => self.select_condition(i),
-            Action::ToggleShown => {
-                let i = self.condition;
-                self.shown[i] = !self.shown[i];
-                if self.shown_conditions().is_empty() {
-                    self.shown[i] = true;
-                    self.message = Some("the plot shows at least one condition".into());
-                }
-            }
-            Action::ShowAll => self.shown.iter_mut().for_each(|s| *s = true),
-            Action::ShowOnly => {
-                let i = self.condition;
-                for (k, s) in self.shown.iter_mut().enumerate() {
-                    *s = k == i;
-                }
-            }
-            Action::NextPlot | Action::PreviousPlot => self.next_plot(action == Action::NextPlot),
-            Action::NextMode => {
-                self.mode = match self.mode {
-                    PlotMode::Overlay => PlotMode::Strips,
-                    PlotMode::Strips => PlotMode::Difference,
-                    PlotMode::Difference => PlotMode::Overlay,
-                }
-            }
-            Action::ToggleTradeOff => self.toggle_tradeoff(),
-            Action::NextPanel => {
-                // A large frame shows the knee and the peaks at all times:
-                // there `v` swaps only the readouts.
-                let panels: &[Panel] = if self.large {
-                    &[Panel::Compare, Panel::Detail]
-                } else {
-                    &Panel::ALL
-                };
-                let i = panels.iter().position(|p| *p == self.panel).unwrap_or(0);
-                self.panel = panels[(i + 1) % panels.len()];
-            }
-            Action::TogglePresentation => {
-                self.presentation = !self.presentation;
-                if self.presentation && self.focus == Focus::Controls {
-                    self.focus = Focus::Plot;
-                }
-            }
-            Action::TogglePlay => self.playing = !self.playing,
-            Action::Slower => self.speed = self.speed.saturating_sub(1),
-            Action::Faster => self.speed = (self.speed + 1).min(PLAY_SPEEDS_MS.len() - 1),
-            Action::Reset => self.ask_reset(),
-            Action::Confirm => self.message = Some("nothing to confirm".into()),
-            Action::Undo => self.undo(),
-            Action::Redo => self.redo(),
-            // Files are written by the runtime (`tui::apply`), when they
-            // would say something new.
-            Action::Export => self.ask_write(FileKind::Results),
-            Action::Save => self.ask_write(FileKind::Scenario),
-        }
-        self.note_hidden_plot(action);
-    }
-
-    /// What a key does while the trade-off hides the cycle plot: it acts,
-    /// and says how to see it.
-    fn note_hidden_plot(&mut self, action: Action) {
-        let hidden = matches!(
-            action,
-            Action::NextPlot
-                | Action::PreviousPlot
-                | Action::NextMode
-                | Action::ToggleShown
-                | Action::ShowAll
-                | Action::ShowOnly
-                | Action::CursorBack
-                | Action::CursorOn
-                | Action::CursorBackMore
-                | Action::CursorOnMore
-                | Action::TogglePlay
-        );
-        if self.tradeoff_open && hidden && self.message.is_none() {
-            self.message = Some("the trade-off hides the cycle plot: t closes it".into());
-        }
-    }
-
-    /// One animation step.
-    pub fn tick(&mut self) {
-        if self.playing {
-            self.cursor = (self.cursor + 1) % self.samples();
-        }
-    }
-
-    /// The time between animation steps.
-    pub fn play_interval(&self) -> Duration {
-        Duration::from_millis(PLAY_SPEEDS_MS[self.speed])
-    }
-
-    fn cycle_focus(&mut self, forward: bool) {
-        let mut order = vec![Focus::Plot];
-        if !self.presentation {
-            order.push(Focus::Controls);
-        }
-        order.push(Focus::Peaks);
-        let i = order.iter().position(|f| *f == self.focus).unwrap_or(0);
-        let n = order.len();
-        self.focus = order[if forward {
-            (i + 1) % n
-        } else {
-            (i + n - 1) % n
-        }];
-        if self.focus == Focus::Peaks && self.panel != Panel::Peaks {
-            self.panel = Panel::Peaks;
-        }
-    }
-
-    fn up_down(&mut self, down: bool) {
-        match self.focus {
-            Focus::Controls => {
-                let n = Control::all().len();
-                self.control = if down {
-                    (self.control + 1) % n
-                } else {
-                    (self.control + n - 1) % n
-                };
-            }
-            Focus::Peaks => {
-                self.peaks_scroll = if down {
-                    (self.peaks_scroll + 1).min(self.peaks_limit)
-                } else {
-                    self.peaks_scroll.saturating_sub(1)
-                };
-            }
-            Focus::Plot => self.next_plot(down),
-        }
-    }
-
-    fn next_plot(&mut self, forward: bool) {
-        let n = PlotKind::ALL.len();
-        let i = PlotKind::ALL
-            .iter()
-            .position(|p| *p == self.plot)
-            .unwrap_or(0);
-        self.plot = PlotKind::ALL[if forward {
-            (i + 1) % n
-        } else {
-            (i + n - 1) % n
-        }];
-    }
-
-    fn move_cursor(&mut self, by: i64) {
-        let n = self.samples() as i64;
-        self.cursor = (self.cursor as i64 + by).clamp(0, n - 1) as usize;
-    }
-
-    fn select_condition(&mut self, i: usize) {
-        let n = self.scenario.conditions.len();
-        if i >= n {
-            self.message = Some(format!(
-                "no condition {}: this scenario has {n} (keys 1–{n})",
-                i + 1
-            ));
-            return;
-        }
-        self.condition = i;
-        self.shown[i] = true;
-        if self.tradeoff_open && compensation(&self.scenario, i).is_some() {
-            self.request_tradeoff();
-        }
-    }
-
-    fn toggle_tradeoff(&mut self) {
-        if self.tradeoff_open {
-            self.tradeoff_open = false;
-            return;
-        }
-        if self.compensated_condition().is_none() {
-            self.message = Some("the trade-off needs a compensated condition".into());
-            return;
-        }
-        self.tradeoff_open = true;
-        self.request_tradeoff();
-    }
-
-    fn request_tradeoff(&mut self) {
-        let Some(condition) = self.compensated_condition() else {
-            return;
-        };
-        self.latest_tradeoff += 1;
-        self.tradeoff = TradeOffState::Computing { condition };
-        self.jobs.push(Job::TradeOff {
-            generation: self.latest_tradeoff,
-            scenario: Box::new(self.scenario.clone()),
-            condition,
-        });
     }
 }
 

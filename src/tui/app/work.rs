@@ -1,41 +1,161 @@
-//! The interface's slow work, as data: what is asked for (a study, a
-//! trade-off sweep) and what comes back, tagged with the request it answers.
+//! The interface's effects and slow work, as data: what `update` asks the
+//! runtime to do ([`Effect`]: work, a file to write, the end), the work
+//! itself (a study, a scenario to open, a trade-off sweep), and what comes
+//! back ([`Finished`]), tagged with the knee and the request it answers.
 
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use crate::scenario::Scenario;
+use crate::scenario::{Builtin, Scenario};
 use crate::study::StudyResult;
 use crate::tradeoff::{TradeOffPoint, trade_off};
+
+use super::changes::FileKind;
+
+/// Which knee a piece of work is for: the one explored and edited, or the
+/// one it is compared with (read-only).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Knee {
+    Edited,
+    Compared,
+}
+
+impl Knee {
+    pub(super) fn index(self) -> usize {
+        match self {
+            Knee::Edited => 0,
+            Knee::Compared => 1,
+        }
+    }
+}
+
+/// What `update` asks the runtime to do; the runtime's one executor does it
+/// and hands what comes of it back to the model ([`Finished`]).
+#[derive(Debug, Clone)]
+pub enum Effect {
+    /// Work that takes time, off the input thread.
+    Run(Job),
+    /// Write a file (the model asks only when it would hold something new).
+    Write(FileKind),
+    /// End the interface.
+    Quit,
+}
+
+/// A scenario the picker offers: a built-in one, or a file named on the
+/// command line.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Choice {
+    Builtin(&'static Builtin),
+    File(PathBuf),
+}
+
+impl Choice {
+    /// How the picker names it.
+    pub fn name(&self) -> String {
+        match self {
+            Choice::Builtin(b) => b.name.to_string(),
+            Choice::File(path) => path.display().to_string(),
+        }
+    }
+
+    /// What it is, in a line.
+    pub fn summary(&self) -> &str {
+        match self {
+            Choice::Builtin(b) => b.summary,
+            Choice::File(_) => "a scenario file named on the command line",
+        }
+    }
+
+    /// The `source` of the scenario it reads, to tell which choice a
+    /// scenario came from.
+    pub fn source(&self) -> String {
+        match self {
+            Choice::Builtin(b) => b.source(),
+            Choice::File(path) => path.display().to_string(),
+        }
+    }
+
+    /// Reads it: the scenario and the folder its relative paths resolve in
+    /// (none for a built-in one).
+    pub fn load(&self) -> Result<(Scenario, Option<PathBuf>), String> {
+        match self {
+            Choice::Builtin(b) => Ok((Scenario::from_builtin(b), None)),
+            Choice::File(path) => {
+                let scenario = Scenario::load(path).map_err(|e| e.to_string())?;
+                let dir = path.parent().map(PathBuf::from).unwrap_or_default();
+                Ok((scenario, Some(dir)))
+            }
+        }
+    }
+}
 
 /// Work the interface asks for.
 #[derive(Debug, Clone)]
 pub enum Job {
     /// The whole study of an edited scenario.
     Solve {
+        knee: Knee,
         generation: u64,
         scenario: Box<Scenario>,
     },
+    /// A scenario to read and study, for a knee.
+    Open {
+        knee: Knee,
+        generation: u64,
+        choice: Choice,
+    },
     /// The compensation trade-off of one compensated condition.
     TradeOff {
+        knee: Knee,
         generation: u64,
         scenario: Box<Scenario>,
         condition: usize,
     },
 }
 
+/// A scenario read and studied.
+#[derive(Debug, Clone)]
+pub struct Opened {
+    pub scenario: Scenario,
+    pub dir: Option<PathBuf>,
+    pub study: StudyResult,
+}
+
+/// How a file the model asked for went.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Written {
+    To(PathBuf),
+    Failed(String),
+    /// Headless use (`kneesim render`) writes no file.
+    NotHere,
+}
+
 /// Work done.
 #[derive(Debug, Clone)]
 pub enum Finished {
     Solved {
+        knee: Knee,
         generation: u64,
         study: StudyResult,
         time: Duration,
     },
+    Opened {
+        knee: Knee,
+        generation: u64,
+        name: String,
+        result: Result<Box<Opened>, String>,
+        time: Duration,
+    },
     TradeOff {
+        knee: Knee,
         generation: u64,
         condition: usize,
         result: Result<Vec<TradeOffPoint>, String>,
         time: Duration,
+    },
+    Wrote {
+        kind: FileKind,
+        result: Written,
     },
 }
 
@@ -54,10 +174,27 @@ pub enum TradeOffState {
     Failed(String),
 }
 
+/// The kinds of work that supersede one another: the newest of a slot is
+/// the only one worth doing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Slot {
+    /// A knee's study (a solve or an open: both replace what it shows).
+    Study(Knee),
+    TradeOff(Knee),
+}
+
 impl Job {
-    /// Whether it is a study (the newest of which supersedes the others).
-    pub fn is_solve(&self) -> bool {
-        matches!(self, Job::Solve { .. })
+    /// The slot it competes in.
+    pub fn slot(&self) -> Slot {
+        match self {
+            Job::Solve { knee, .. } | Job::Open { knee, .. } => Slot::Study(*knee),
+            Job::TradeOff { knee, .. } => Slot::TradeOff(*knee),
+        }
+    }
+
+    /// Whether it is a study (a solve or an open), not a sweep.
+    pub fn is_study(&self) -> bool {
+        matches!(self.slot(), Slot::Study(_))
     }
 
     /// Does the work.
@@ -65,18 +202,40 @@ impl Job {
         let started = Instant::now();
         match self {
             Job::Solve {
+                knee,
                 generation,
                 scenario,
             } => Finished::Solved {
+                knee,
                 generation,
                 study: scenario.run_study(),
                 time: started.elapsed(),
             },
+            Job::Open {
+                knee,
+                generation,
+                choice,
+            } => Finished::Opened {
+                knee,
+                generation,
+                name: choice.name(),
+                result: choice.load().map(|(scenario, dir)| {
+                    let study = scenario.run_study();
+                    Box::new(Opened {
+                        scenario,
+                        dir,
+                        study,
+                    })
+                }),
+                time: started.elapsed(),
+            },
             Job::TradeOff {
+                knee,
                 generation,
                 scenario,
                 condition,
             } => Finished::TradeOff {
+                knee,
                 generation,
                 condition,
                 result: trade_off(&scenario, condition).map_err(|e| e.to_string()),

@@ -13,7 +13,7 @@ use crate::tui::app::{App, Control, Focus, Group};
 use crate::tui::theme::Theme;
 
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let focused = app.focus == Focus::Controls;
+    let focused = app.focus() == Focus::Controls;
     let width = area.width.saturating_sub(2) as usize;
     let mut lines: Vec<Line> = Vec::new();
     let mut group: Option<Group> = None;
@@ -21,7 +21,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         if group != Some(c.group()) && c.group() != Group::Study {
             let title = match c.group() {
                 Group::Compensation => match app.compensated_condition() {
-                    Some(k) => format!("compensation: {}", app.scenario.conditions[k].name),
+                    Some(k) => format!("compensation: {}", app.scenario().conditions[k].name),
                     None => "compensation (none)".to_string(),
                 },
                 g => g.title().to_string(),
@@ -29,7 +29,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             lines.push(Line::styled(truncate(&title, width), theme.heading()));
         }
         group = Some(c.group());
-        let selected = i == app.control;
+        let selected = i == app.control();
         let pointer = if selected && focused { "▶" } else { " " };
         let mut value = app.control_value(c).replace('°', theme.degrees());
         // An edited value says what it was where the label still fits whole,

@@ -22,8 +22,8 @@ use crate::tui::theme::Theme;
 const LONGEST_ARROW_MM: f64 = 40.0;
 
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let c = app.condition;
-    let s = &app.study.conditions[c].samples[app.cursor];
+    let c = app.condition();
+    let s = &app.study().conditions[c].samples[app.cursor()];
     let title = format!(
         "{} knee at {:.1}% of cycle (flexion {:.0}{})",
         app.condition_label(c),
@@ -43,8 +43,8 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         return;
     }
     let knee = schematic(
-        &app.scenario.model,
-        app.study.conditions[c].cut,
+        &app.scenario().model,
+        app.study().conditions[c].cut,
         s.flexion_deg.to_radians(),
         &eq,
     );

@@ -4,11 +4,13 @@
 //! `kneesim render`.
 
 mod axes;
+mod compare;
 mod controls;
 mod frame;
 mod help;
 mod knee;
 mod peaks;
+mod picker;
 pub mod plot;
 mod raster;
 pub mod readout;
@@ -58,7 +60,7 @@ pub fn areas(app: &App, area: Rect) -> Areas {
         status: status_line,
         ..Areas::default()
     };
-    let right = if app.presentation {
+    let right = if app.presentation() {
         main
     } else {
         let width = if area.width >= 120 { 32 } else { 26 };
@@ -78,24 +80,24 @@ pub fn areas(app: &App, area: Rect) -> Areas {
         out.plot = Some(plot);
         out.knee = Some(knee);
         out.peaks = Some(peaks);
-        match app.panel {
+        match app.panel() {
             Panel::Detail => out.detail = Some(left),
             _ => out.compare = Some(left),
         }
         return out;
     }
-    if app.tradeoff_open {
+    if app.tradeoff_open() {
         // The trade-off needs the height: it takes the whole side.
         out.plot = Some(right);
         return out;
     }
-    match app.panel {
+    match app.panel() {
         // The detail and the knee need the room: they take the whole side.
         Panel::Detail => out.detail = Some(right),
         Panel::Knee => out.knee = Some(right),
         Panel::Compare | Panel::Peaks => {
             // The readout takes the rows it needs, the plot the rest.
-            let lower_rows = match app.panel {
+            let lower_rows = match app.panel() {
                 Panel::Peaks => right.height * 45 / 100,
                 _ => readout::compare_height(app).min(right.height / 2),
             };
@@ -103,7 +105,7 @@ pub fn areas(app: &App, area: Rect) -> Areas {
                 Layout::vertical([Constraint::Fill(1), Constraint::Length(lower_rows)])
                     .areas(right);
             out.plot = Some(top);
-            match app.panel {
+            match app.panel() {
                 Panel::Peaks => out.peaks = Some(lower),
                 _ => out.compare = Some(lower),
             }
@@ -163,7 +165,7 @@ fn draw_views(frame: &mut Frame, app: &App, theme: Theme) {
         controls::draw(frame, r, app, &theme);
     }
     if let Some(r) = a.plot {
-        if app.tradeoff_open {
+        if app.tradeoff_open() {
             tradeoff::draw(frame, r, app, &theme);
         } else {
             plot::draw(frame, r, app, &theme);
@@ -182,8 +184,11 @@ fn draw_views(frame: &mut Frame, app: &App, theme: Theme) {
         peaks::draw(frame, r, app, &theme);
     }
     status::draw(frame, a.status, a.message, app, &theme);
-    if app.help {
-        help::draw(frame, area, app.help_scroll, &theme);
+    let below = a.message.unwrap_or(a.status);
+    compare::draw(frame, a.controls, below, app, &theme);
+    picker::draw(frame, area, app, &theme);
+    if app.help() {
+        help::draw(frame, area, app.help_scroll(), &theme);
     }
 }
 

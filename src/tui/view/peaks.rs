@@ -36,7 +36,7 @@ struct Row {
 }
 
 fn rows(app: &App, long_labels: bool) -> Vec<Row> {
-    let s = &app.summaries;
+    let s = &app.summaries();
     let mut out: Vec<Row> = [("solved", 0usize), ("infeasible", 1), ("unreachable", 2)]
         .into_iter()
         .map(|(label, k)| Row {
@@ -90,7 +90,7 @@ fn rows(app: &App, long_labels: bool) -> Vec<Row> {
 /// The panel's header and its quantities' lines (one or two each) for
 /// `area`.
 fn content(app: &App, area: Rect, theme: &Theme) -> (Line<'static>, Vec<Vec<Line<'static>>>) {
-    let n = app.summaries.len().max(1);
+    let n = app.summaries().len().max(1);
     let inner_width = area.width.saturating_sub(2) as usize;
     let long = inner_width >= 30 + 18 * n;
     let all = rows(app, long);
@@ -109,7 +109,7 @@ fn content(app: &App, area: Rect, theme: &Theme) -> (Line<'static>, Vec<Vec<Line
         Form::TwoLines
     };
     let mut header = vec![Span::raw(format!("{:label_width$}", ""))];
-    for i in 0..app.summaries.len() {
+    for i in 0..app.summaries().len() {
         let name: String = format!("{} {}", theme.glyph(i), app.condition_label(i))
             .chars()
             .take(cell.saturating_sub(1))
@@ -162,14 +162,14 @@ pub fn max_scroll(app: &App, area: Rect) -> usize {
     last_start(&body, room(area))
 }
 
-/// Draws the panel; `app.peaks_scroll` quantities are scrolled past.
+/// Draws the panel; `app.peaks_scroll()` quantities are scrolled past.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let inner_width = area.width.saturating_sub(2) as usize;
     let (header, body) = content(app, area, theme);
-    let focused = app.focus == Focus::Peaks;
+    let focused = app.focus() == Focus::Peaks;
     let room = room(area);
     // Scroll by whole quantities, never past the last screenful.
-    let start = app.peaks_scroll.min(last_start(&body, room));
+    let start = app.peaks_scroll().min(last_start(&body, room));
     let mut lines = vec![header];
     let mut shown = 0;
     for group in &body[start..] {

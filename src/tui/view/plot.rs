@@ -58,9 +58,9 @@ impl Series {
 /// The series the plot draws, in drawing order (the selected condition last,
 /// on top).
 pub fn series(app: &App, theme: &Theme) -> Vec<Series> {
-    let study = &app.study;
-    if app.plot == PlotKind::Ligaments {
-        let c = &study.conditions[app.condition];
+    let study = &app.study();
+    if app.plot() == PlotKind::Ligaments {
+        let c = &study.conditions[app.condition()];
         return Ligament::ALL
             .into_iter()
             .filter(|l| !c.cut.contains(*l))
@@ -84,8 +84,8 @@ pub fn series(app: &App, theme: &Theme) -> Vec<Series> {
             })
             .collect();
     }
-    let output = app.plot.output().expect("a condition plot has an output");
-    let baseline = match app.mode {
+    let output = app.plot().output().expect("a condition plot has an output");
+    let baseline = match app.mode() {
         PlotMode::Difference => app.baseline(),
         _ => None,
     };
@@ -97,7 +97,7 @@ pub fn series(app: &App, theme: &Theme) -> Vec<Series> {
     };
     let mut shown = app.shown_conditions();
     // The selected condition is drawn last, on top of the others.
-    if let Some(p) = shown.iter().position(|&i| i == app.condition) {
+    if let Some(p) = shown.iter().position(|&i| i == app.condition()) {
         let selected = shown.remove(p);
         shown.push(selected);
     }
@@ -114,7 +114,7 @@ pub fn series(app: &App, theme: &Theme) -> Vec<Series> {
                 None => value_of(i, k),
             })
             .collect();
-        let targets = match (app.plot, baseline) {
+        let targets = match (app.plot(), baseline) {
             (PlotKind::Att, None) => c.samples.iter().map(|s| s.att_target).collect(),
             _ => vec![None; n],
         };
@@ -129,13 +129,13 @@ pub fn series(app: &App, theme: &Theme) -> Vec<Series> {
             targets,
         });
     }
-    if app.plot == PlotKind::Hamstring && baseline.is_none() {
-        let c = &study.conditions[app.condition];
+    if app.plot() == PlotKind::Hamstring && baseline.is_none() {
+        let c = &study.conditions[app.condition()];
         out.insert(
             0,
             Series {
-                kind: SeriesKind::Minimum(app.condition),
-                label: format!("minimum ({})", app.condition_label(app.condition)),
+                kind: SeriesKind::Minimum(app.condition()),
+                label: format!("minimum ({})", app.condition_label(app.condition())),
                 glyph: if theme.ascii { '.' } else { '·' },
                 style: theme.dim(),
                 pct: c.samples.iter().map(|s| s.pct).collect(),
@@ -158,20 +158,20 @@ fn unsolved(samples: &[crate::solver::SampleSolution]) -> Vec<Option<Status>> {
 /// The plot's title, with the output's short label where the long one does
 /// not fit in `width`.
 fn title(app: &App, width: u16) -> String {
-    let long = title_with(app, app.plot.title());
+    let long = title_with(app, app.plot().title());
     if long.chars().count() + 6 <= width as usize {
         return long;
     }
-    match app.plot.output() {
+    match app.plot().output() {
         Some(o) => title_with(app, o.short_with_unit()),
         None => long,
     }
 }
 
 fn title_with(app: &App, what: String) -> String {
-    match (app.mode, app.plot) {
+    match (app.mode(), app.plot()) {
         (_, PlotKind::Ligaments) => {
-            format!("{what} — {}", app.condition_label(app.condition))
+            format!("{what} — {}", app.condition_label(app.condition()))
         }
         (PlotMode::Difference, _) => {
             let base = app
@@ -274,7 +274,7 @@ fn legend(series: &[Series], theme: &Theme, width: u16, max_lines: usize) -> Vec
 
 /// Draws the plot into `area`.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let block = pane(title(app, area.width), app.focus == Focus::Plot, theme);
+    let block = pane(title(app, area.width), app.focus() == Focus::Plot, theme);
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let series = series(app, theme);
@@ -286,7 +286,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         if inner.height >= 16 { 2 } else { 1 },
     );
     let phase_row = inner.height >= 9;
-    let strips = app.mode == PlotMode::Strips && series.len() > 1;
+    let strips = app.mode() == PlotMode::Strips && series.len() > 1;
     // A row under the graph for each series with samples not drawn, marked
     // where they are: the rug.
     let rugs: Vec<&Series> = if strips {
@@ -324,8 +324,8 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .iter()
         .flat_map(|s| s.values.iter().chain(&s.targets).flatten().copied())
         .collect();
-    if matches!(app.plot, PlotKind::Hamstring | PlotKind::Quadriceps)
-        && app.mode != PlotMode::Difference
+    if matches!(app.plot(), PlotKind::Hamstring | PlotKind::Quadriceps)
+        && app.mode() != PlotMode::Difference
     {
         values.push(1.0);
     }
@@ -391,7 +391,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         theme,
     );
     // The cursor's place on the axis, for a frame read without its styles.
-    let cursor_pct = app.scenario.gait.samples[app.cursor].pct;
+    let cursor_pct = app.scenario().gait.samples[app.cursor()].pct;
     buf.set_string(
         plot_rect.x + column(&raster, cursor_pct),
         below,
@@ -451,7 +451,7 @@ fn graph_raster(
         for (order, s) in series.iter().enumerate() {
             // Staggered so that series do not share them; the selected
             // condition (drawn last) twice as often, in bold.
-            let selected = matches!(s.kind, SeriesKind::Condition(i) if i == app.condition);
+            let selected = matches!(s.kind, SeriesKind::Condition(i) if i == app.condition());
             let (every, style) = if selected {
                 (7, s.style.add_modifier(Modifier::BOLD))
             } else {
@@ -475,7 +475,7 @@ fn graph_raster(
     }
     // A strip marks its series' unsolved samples on its bottom row.
     if let [s] = series
-        && app.mode == PlotMode::Strips
+        && app.mode() == PlotMode::Strips
     {
         let bottom = rect.height.saturating_sub(1);
         for (k, u) in s.unsolved.iter().enumerate() {
@@ -494,8 +494,8 @@ fn graph_raster(
         }
     };
     horizontal(0.0, &mut r);
-    if matches!(app.plot, PlotKind::Hamstring | PlotKind::Quadriceps)
-        && app.mode != PlotMode::Difference
+    if matches!(app.plot(), PlotKind::Hamstring | PlotKind::Quadriceps)
+        && app.mode() != PlotMode::Difference
     {
         // Named at its right end, where the cells are free.
         if scale.min < 1.0 && 1.0 < scale.max {
@@ -512,7 +512,7 @@ fn graph_raster(
         }
         horizontal(1.0, &mut r);
     }
-    if let Some(t) = app.scenario.gait.toe_off_pct {
+    if let Some(t) = app.scenario().gait.toe_off_pct {
         let c = column(&r, t);
         for row in 0..rect.height {
             r.underlay_cell(c, row, theme.dashed_vertical(), theme.axis());
@@ -528,7 +528,7 @@ fn graph_raster(
         buf.set_style(ground, theme.window());
     }
     r.render(buf, rect);
-    let cursor_pct = app.scenario.gait.samples[app.cursor].pct;
+    let cursor_pct = app.scenario().gait.samples[app.cursor()].pct;
     let cursor = Rect {
         x: rect.x + column(&r, cursor_pct),
         width: 1,
@@ -566,7 +566,7 @@ fn rug(
             buf.set_string(row.x + c, row.y, glyph.to_string(), s.style);
         }
     }
-    let cursor_pct = app.scenario.gait.samples[app.cursor].pct;
+    let cursor_pct = app.scenario().gait.samples[app.cursor()].pct;
     let c = column(raster, cursor_pct);
     buf.set_style(
         Rect {
@@ -582,7 +582,7 @@ fn rug(
 fn window(app: &App) -> Option<(f64, f64)> {
     app.shown_conditions()
         .into_iter()
-        .filter_map(|i| match &app.scenario.conditions[i].rule {
+        .filter_map(|i| match &app.scenario().conditions[i].rule {
             crate::study::ActivationRule::Compensate(c) => Some(c.window_pct),
             _ => None,
         })
@@ -639,7 +639,7 @@ fn phases(buf: &mut Buffer, rect: Rect, raster: &Raster, app: &App, theme: &Them
     let w = rect.width as usize;
     let mut row: Vec<char> = vec!['─'; w];
     let toe_off = app
-        .scenario
+        .scenario()
         .gait
         .toe_off_pct
         .map(|t| column(raster, t) as usize);

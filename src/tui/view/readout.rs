@@ -26,13 +26,13 @@ pub const COMPARED: [&str; 6] = [
 
 /// Where the cursor is, in words: `29.0% of cycle (sample 21) · stance`.
 pub fn cursor_words(app: &App) -> String {
-    let pct = app.scenario.gait.samples[app.cursor].pct;
-    let phase = match app.scenario.gait.toe_off_pct {
+    let pct = app.scenario().gait.samples[app.cursor()].pct;
+    let phase = match app.scenario().gait.toe_off_pct {
         Some(t) if pct >= t => " · swing",
         Some(_) => " · stance",
         None => "",
     };
-    format!("{pct:.1}% of cycle (sample {}){phase}", app.cursor + 1)
+    format!("{pct:.1}% of cycle (sample {}){phase}", app.cursor() + 1)
 }
 
 /// The comparison readout's lines for `width` columns.
@@ -57,7 +57,7 @@ pub fn compare_lines(app: &App, theme: &Theme, width: usize) -> Vec<Line<'static
     };
     let mut lines = vec![head(&|o| o.short.clone()), head(&|o| o.unit.to_string())];
     let baseline = app.baseline();
-    let sample = |i: usize| &app.study.conditions[i].samples[app.cursor];
+    let sample = |i: usize| &app.study().conditions[i].samples[app.cursor()];
     let value =
         |s: &SampleSolution, o: &Output| (s.status == Status::Solved).then(|| o.value(s)).flatten();
     for i in app.shown_conditions() {
@@ -134,7 +134,7 @@ pub fn draw_compare(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
 pub fn draw_detail(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let title = format!(
         "{} at {}",
-        app.condition_label(app.condition),
+        app.condition_label(app.condition()),
         cursor_words(app)
     );
     let block = pane(title, false, theme);
@@ -152,8 +152,8 @@ pub fn draw_detail(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
 /// in compact form (short labels, several to a line), so that nothing is left
 /// out at 80×24.
 pub fn readout_lines(app: &App, width: usize, height: usize) -> Vec<String> {
-    let samples = &app.study.conditions[app.condition].samples;
-    let s = &samples[app.cursor];
+    let samples = &app.study().conditions[app.condition()].samples;
+    let s = &samples[app.cursor()];
     // A solved sample needs no word; the others say what they are.
     let status = match s.status {
         Status::Solved => None,

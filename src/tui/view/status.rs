@@ -19,26 +19,26 @@ fn state(app: &App) -> String {
     let mut parts = Vec::new();
     if app.solving() {
         parts.push("solving…".to_string());
-    } else if app.timings {
+    } else if app.timings() {
         parts.push(format!(
             "solved in {:.1} ms",
-            app.solve_time.as_secs_f64() * 1000.0
+            app.solve_time().as_secs_f64() * 1000.0
         ));
     } else {
         parts.push("solved".to_string());
     }
-    if app.playing {
+    if app.playing() {
         // Where the cursor is, for panels that do not show it.
-        let pct = app.scenario.gait.samples[app.cursor].pct;
+        let pct = app.scenario().gait.samples[app.cursor()].pct;
         parts.push(format!(
             "▶ {pct:.0}% speed {}/{}",
-            app.speed + 1,
+            app.speed() + 1,
             PLAY_SPEEDS_MS.len()
         ));
     }
     for status in [Status::Infeasible, Status::Unreachable] {
         let counts: Vec<String> = app
-            .study
+            .study()
             .conditions
             .iter()
             .enumerate()
@@ -49,15 +49,15 @@ fn state(app: &App) -> String {
             parts.push(format!("{}: {}", status.name(), counts.join(", ")));
         }
     }
-    if !app.study.warnings.is_empty() {
-        parts.push(format!("{} warning(s)", app.study.warnings.len()));
+    if !app.study().warnings.is_empty() {
+        parts.push(format!("{} warning(s)", app.study().warnings.len()));
     }
     parts.join(" │ ")
 }
 
 /// The rows a message needs above the status line (0 when it fits on it).
 pub fn message_height(app: &App, width: u16) -> u16 {
-    match &app.message {
+    match &app.message() {
         Some(m) if m.chars().count() + HELP.len() > width as usize => {
             let inner = width.saturating_sub(2).max(1) as usize;
             (m.chars().count().div_ceil(inner) as u16 + 2).min(6)
@@ -71,11 +71,11 @@ pub fn draw(frame: &mut Frame, area: Rect, message_area: Option<Rect>, app: &App
     let mut left = state(app);
     let mut style = theme.text();
     // In ASCII a change reads `61 -> 60 %`, not `61 > 60 %`.
-    let message = app.message.as_ref().map(|m| {
+    let message = app.message().map(|m| {
         if theme.ascii {
             m.replace('→', "->")
         } else {
-            m.clone()
+            m.to_string()
         }
     });
     match (&message, message_area) {

@@ -18,7 +18,7 @@ use crate::tui::app::{App, TradeOffState};
 use crate::tui::theme::Theme;
 
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let (condition, body) = match &app.tradeoff {
+    let (condition, body) = match &app.tradeoff() {
         TradeOffState::Ready {
             condition, points, ..
         } => (Some(*condition), Ok(points)),
@@ -38,7 +38,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     } else {
         format!("trade-off of {name}, 0–100 % (← → t)")
     };
-    let block = pane(title, app.focus == crate::tui::app::Focus::Plot, theme);
+    let block = pane(title, app.focus() == crate::tui::app::Focus::Plot, theme);
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let points = match body {
@@ -48,7 +48,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             return;
         }
     };
-    let current = condition.and_then(|c| match &app.scenario.conditions[c].rule {
+    let current = condition.and_then(|c| match &app.scenario().conditions[c].rule {
         ActivationRule::Compensate(comp) => Some(comp.fraction),
         _ => None,
     });

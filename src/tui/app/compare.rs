@@ -1,0 +1,78 @@
+//! Comparing with a second knee: what the view asks of it, leaving compare
+//! mode, and the compared knee's trade-off.
+
+use super::comparison::Comparison;
+use super::work::TradeOffState;
+use super::{App, Knee};
+
+impl App {
+    /// The knee compared with the edited one, if there is one.
+    pub fn comparison(&self) -> Option<&Comparison> {
+        self.compare.as_ref()
+    }
+
+    /// The compared knee's condition of the selected condition's name, if
+    /// comparing and it has one.
+    pub fn compared_condition(&self) -> Option<usize> {
+        let name = &self.scenario.conditions[self.condition].name;
+        self.compare.as_ref()?.condition_named(name)
+    }
+
+    /// What a title says when comparing: `comparing paper with
+    /// paper-gastrocnemius`.
+    pub fn comparison_title(&self) -> Option<String> {
+        self.compare
+            .as_ref()
+            .map(|c| format!("comparing {} with {}", self.scenario.name, c.name()))
+    }
+
+    /// Whether a scenario asked for as the comparison has not arrived yet.
+    pub fn comparison_pending(&self) -> bool {
+        let k = Knee::Compared.index();
+        self.latest_study[k] != self.shown_study[k]
+    }
+
+    /// Esc or `C` while comparing: the edited knee alone again. Work still
+    /// coming for the compared knee is dropped when it arrives.
+    pub(super) fn stop_comparing(&mut self) {
+        let k = Knee::Compared.index();
+        let name = self.compare.take().map(|c| c.name().to_string());
+        self.latest_study[k] += 1;
+        self.shown_study[k] = self.latest_study[k];
+        self.latest_tradeoff[k] += 1;
+        if let Some(name) = name {
+            self.message = Some(format!(
+                "stopped comparing with {name}: {} alone",
+                self.scenario.name
+            ));
+        }
+    }
+
+    /// Asks for the compared knee's trade-off, for the condition of the
+    /// edited knee's trade-off (by name), while comparing.
+    pub(super) fn request_compared_tradeoff(&mut self) {
+        let name = self
+            .compensated_condition()
+            .map(|i| self.scenario.conditions[i].name.clone());
+        let Some(c) = &mut self.compare else {
+            return;
+        };
+        let k = Knee::Compared.index();
+        self.latest_tradeoff[k] += 1;
+        match c.compensated_condition(name.as_deref()) {
+            Some(condition) => {
+                c.tradeoff = TradeOffState::Computing { condition };
+                self.effects.push(super::Effect::Run(super::Job::TradeOff {
+                    knee: Knee::Compared,
+                    generation: self.latest_tradeoff[k],
+                    scenario: Box::new(c.scenario.clone()),
+                    condition,
+                }));
+            }
+            None => {
+                c.tradeoff =
+                    TradeOffState::Failed(format!("{} has no compensated condition", c.name()));
+            }
+        }
+    }
+}

@@ -1,0 +1,80 @@
+//! The knee compared with the edited one: a scenario of its own, read-only,
+//! with its study, summaries and trade-off; its conditions are matched to
+//! the edited knee's by name.
+
+use super::work::TradeOffState;
+use crate::scenario::Scenario;
+use crate::study::{ActivationRule, StudyResult};
+use crate::summary::{self, ConditionSummary};
+
+/// A second knee, shown beside the edited one and never edited.
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    pub(super) scenario: Scenario,
+    study: StudyResult,
+    summaries: Vec<ConditionSummary>,
+    pub(super) tradeoff: TradeOffState,
+}
+
+impl Comparison {
+    pub(super) fn new(scenario: Scenario, study: StudyResult) -> Self {
+        let summaries = summary::summarise(&study);
+        Self {
+            scenario,
+            study,
+            summaries,
+            tradeoff: TradeOffState::Idle,
+        }
+    }
+
+    /// The scenario's name (`paper-gastrocnemius`).
+    pub fn name(&self) -> &str {
+        &self.scenario.name
+    }
+
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    pub fn study(&self) -> &StudyResult {
+        &self.study
+    }
+
+    /// Every condition's peaks, as [`App::summaries`] has the edited knee's.
+    pub fn summaries(&self) -> &[ConditionSummary] {
+        &self.summaries
+    }
+
+    /// Its trade-off, computed while the edited knee's is open.
+    pub fn tradeoff(&self) -> &TradeOffState {
+        &self.tradeoff
+    }
+
+    /// Its condition named `name`, if it has one.
+    pub fn condition_named(&self, name: &str) -> Option<usize> {
+        self.scenario.conditions.iter().position(|c| c.name == name)
+    }
+
+    /// The compensated condition its trade-off is for: the one named
+    /// `name` if that is compensated, else its first compensated one.
+    pub(super) fn compensated_condition(&self, name: Option<&str>) -> Option<usize> {
+        let is_comp = |i: &usize| {
+            matches!(
+                self.scenario.conditions[*i].rule,
+                ActivationRule::Compensate(_)
+            )
+        };
+        name.and_then(|n| self.condition_named(n))
+            .filter(is_comp)
+            .or_else(|| (0..self.scenario.conditions.len()).find(is_comp))
+    }
+
+    pub(super) fn set_study(&mut self, study: StudyResult) {
+        self.summaries = summary::summarise(&study);
+        self.study = study;
+    }
+
+    pub(super) fn set_tradeoff(&mut self, state: TradeOffState) {
+        self.tradeoff = state;
+    }
+}
