@@ -66,6 +66,10 @@ const UNICODE_GLYPHS: [char; 8] = ['●', '◆', '■', '▲', '○', '◇', '�
 /// `%`, `!`, `X`, `-`, `:`, `.`, `^`, `<`, `>`, `v`.
 const ASCII_GLYPHS: [char; 8] = ['o', '@', '&', '$', '~', 'z', 'n', 'w'];
 
+/// Each ligament's glyph on the ligament plot: letters, so that none is
+/// mistaken for a condition's (aACL, pACL, aPCL, pPCL, MCL, LCL, capsule).
+const LIGAMENT_GLYPHS: [char; 7] = ['a', 'p', 'A', 'P', 'M', 'L', 'C'];
+
 impl Theme {
     pub const PLAIN: Theme = Theme {
         color: false,
@@ -124,6 +128,49 @@ impl Theme {
         } else {
             Marker::Braille
         }
+    }
+
+    /// A ligament's glyph on the ligament plot (the same in both fonts).
+    pub fn ligament_glyph(&self, l: crate::ligament::Ligament) -> char {
+        LIGAMENT_GLYPHS[l.index()]
+    }
+
+    /// The minimum activation's line on the hamstring plot.
+    pub fn minimum_glyph(&self) -> char {
+        if self.ascii { '.' } else { '·' }
+    }
+
+    /// The cursor's mark under an axis.
+    pub fn cursor_mark(&self) -> &'static str {
+        if self.ascii { "^" } else { "↑" }
+    }
+
+    /// A tick on a vertical axis, after its label.
+    pub fn tick(&self) -> char {
+        if self.ascii { '|' } else { '┤' }
+    }
+
+    /// The line under a plot's axis, and the compensation window on it.
+    pub fn axis_line(&self) -> char {
+        if self.ascii { '-' } else { '─' }
+    }
+
+    pub fn window_line(&self) -> char {
+        if self.ascii { '=' } else { '═' }
+    }
+
+    /// Arrows that say rows are hidden above or below.
+    pub fn more_below(&self) -> &'static str {
+        if self.ascii { "v" } else { "↓" }
+    }
+
+    pub fn more_above(&self) -> &'static str {
+        if self.ascii { "^" } else { "↑" }
+    }
+
+    /// The name of the line at 1 × the maximal isometric force.
+    pub fn mif_label(&self) -> &'static str {
+        if self.ascii { "1 x MIF" } else { "1 × MIF" }
     }
 
     /// The mark of a sample with no equilibrium.

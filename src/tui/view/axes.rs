@@ -1,5 +1,13 @@
 //! Axes a room can read: bounds and ticks on round values (1, 2 or 5 × 10ⁿ),
-//! always including zero, and tick labels without a `-0`.
+//! always including zero, and tick labels without a `-0`; the labels drawn
+//! beside a surface and under it, with the cursor's mark and the gait's
+//! phases.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+
+use super::raster::Raster;
+use crate::tui::theme::Theme;
 
 /// An axis: its bounds and its ticks, all on multiples of `step`.
 #[derive(Debug, Clone, PartialEq)]
@@ -77,6 +85,133 @@ fn nice_step(raw: f64) -> f64 {
 /// `v` without the last-bit noise of a multiple of a step.
 fn tidy(v: f64) -> f64 {
     crate::report::round_significant(v, 11)
+}
+
+/// Tick labels left of the surface, on the rows where the ticks fall.
+pub fn y_labels(
+    buf: &mut Buffer,
+    rect: Rect,
+    gutter: u16,
+    scale: &Scale,
+    raster: &Raster,
+    theme: &Theme,
+    every: bool,
+) {
+    let ticks: Vec<f64> = if every {
+        scale.ticks.clone()
+    } else {
+        vec![scale.min, scale.max]
+    };
+    let mut used = Vec::new();
+    for t in ticks {
+        let row = raster.cell(0.0, scale.fraction(t)).1;
+        if row >= rect.height || used.contains(&row) {
+            continue;
+        }
+        used.push(row);
+        let label = format!("{:>w$}", scale.label(t), w = gutter as usize - 1);
+        let tick = theme.tick();
+        buf.set_string(
+            rect.x - gutter,
+            rect.y + row,
+            format!("{label}{tick}"),
+            theme.axis(),
+        );
+    }
+}
+
+/// % of cycle every 10 (or 20 where narrow), each under its column, and
+/// the cursor's `↑` in its own column: a label it would touch is left out
+/// rather than overwritten (`2↑`).
+pub fn x_labels(buf: &mut Buffer, rect: Rect, raster: &Raster, cursor: Option<f64>, theme: &Theme) {
+    let every = if rect.width >= 50 { 10 } else { 20 };
+    let cursor = cursor.map(|pct| column(raster, pct) as i32);
+    for pct in (0..=100).step_by(every) {
+        let label = pct.to_string();
+        let col = column(raster, pct as f64) as i32;
+        let w = label.len() as i32;
+        let x = (col - w / 2).clamp(0, rect.width as i32 - w);
+        if cursor.is_some_and(|c| x - 1 <= c && c <= x + w) {
+            continue;
+        }
+        buf.set_string(rect.x + x as u16, rect.y, &label, theme.axis());
+    }
+    if let Some(c) = cursor {
+        buf.set_string(
+            rect.x + c as u16,
+            rect.y,
+            theme.cursor_mark(),
+            theme.cursor(),
+        );
+    }
+}
+
+/// The column of a % of cycle on a surface.
+fn column(raster: &Raster, pct: f64) -> u16 {
+    raster.cell(pct / 100.0, 0.0).0
+}
+
+/// Stance and swing, toe-off, and the compensation window (`window`, in %
+/// of cycle), under the axis; each word whole where it fits, the longest
+/// form first (`toe-off · swing`, `swing`), never over another.
+pub fn phases(
+    buf: &mut Buffer,
+    rect: Rect,
+    raster: &Raster,
+    toe_off: Option<f64>,
+    window: Option<(f64, f64)>,
+    theme: &Theme,
+) {
+    let w = rect.width as usize;
+    let mut row: Vec<char> = vec![theme.axis_line(); w];
+    let toe_off = toe_off.map(|t| column(raster, t) as usize);
+    if let Some((start, end)) = window {
+        let (a, b) = (column(raster, start) as usize, column(raster, end) as usize);
+        for c in row.iter_mut().take(b.min(w - 1) + 1).skip(a) {
+            *c = theme.window_line();
+        }
+    }
+    if let Some(t) = toe_off.filter(|t| *t < w) {
+        row[t] = theme.dashed_vertical();
+    }
+    let mut put = |at: usize, text: &str| {
+        for (k, ch) in text.chars().enumerate() {
+            if at + k < w {
+                row[at + k] = ch;
+            }
+        }
+    };
+    // From the right: the window's key, then toe-off, then stance, each
+    // ending before the next begins.
+    let mut free_until = w;
+    if window.is_some() {
+        let label = format!(" {} window ", theme.window_line());
+        let forms = [label.as_str(), " window "];
+        if let Some(f) = forms.iter().find(|f| f.chars().count() + 8 <= w) {
+            let at = w - f.chars().count();
+            put(at, f);
+            free_until = at;
+        }
+    }
+    if let Some(t) = toe_off {
+        let swing = if theme.ascii {
+            " toe-off . swing "
+        } else {
+            " toe-off · swing "
+        };
+        if let Some(f) = [swing, " swing "]
+            .into_iter()
+            .find(|f| t + 1 + f.chars().count() <= free_until)
+        {
+            put(t + 1, f);
+        }
+        free_until = free_until.min(t);
+    }
+    if " stance ".len() <= free_until {
+        put(0, " stance ");
+    }
+    let text: String = row.into_iter().collect();
+    buf.set_string(rect.x, rect.y, text, theme.axis());
 }
 
 #[cfg(test)]

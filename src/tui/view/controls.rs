@@ -56,13 +56,13 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         };
         lines.push(Line::styled(text, style));
     }
-    let title = if focused {
-        "controls"
+    let forms: &[&str] = if focused {
+        &["controls"]
     } else {
-        "controls (Tab)"
+        &["controls (Tab)", "controls"]
     };
     frame.render_widget(
-        Paragraph::new(lines).block(pane(title.to_string(), focused, theme)),
+        Paragraph::new(lines).block(pane(forms, area.width, focused, theme)),
         area,
     );
 }

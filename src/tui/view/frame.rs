@@ -1,9 +1,12 @@
-//! A panel's frame, the same for every panel.
+//! A panel's frame, the same for every panel, with a title that shortens by
+//! the labels' rule and, where rows are hidden, a mark on its bottom border.
 
 use ratatui::style::Modifier;
 use ratatui::symbols::border;
+use ratatui::text::Line;
 use ratatui::widgets::{Block, BorderType};
 
+use super::labels;
 use crate::tui::theme::Theme;
 
 /// Plain-character borders, for `--ascii`; the focused pane's are `=` and `#`.
@@ -25,9 +28,22 @@ const ASCII_FOCUSED: border::Set = border::Set {
     ..ASCII
 };
 
-/// A panel's frame: the focused one has a double border and a `▶` in its
-/// title, which read without colour.
-pub fn pane(title: String, focused: bool, theme: &Theme) -> Block<'static> {
+/// The columns a pane `width` wide leaves its title: the corners, a space
+/// each side and, focused, the `▶ `.
+pub fn title_room(width: u16, focused: bool) -> usize {
+    (width as usize).saturating_sub(if focused { 6 } else { 4 })
+}
+
+/// A panel's frame, titled by the first of `forms` (longest first) that fits
+/// its `width` whole (see `labels`): the focused one has a double border and
+/// a `▶` in its title, which read without colour.
+pub fn pane<S: AsRef<str>>(
+    forms: &[S],
+    width: u16,
+    focused: bool,
+    theme: &Theme,
+) -> Block<'static> {
+    let title = labels::fit(forms, title_room(width, focused));
     let block = Block::bordered()
         .border_style(theme.axis())
         .style(theme.base());
@@ -42,5 +58,14 @@ pub fn pane(title: String, focused: bool, theme: &Theme) -> Block<'static> {
             .title(format!(" > {title} ")),
         (false, false) => block.title(format!(" {title} ")),
         (false, true) => block.border_set(ASCII).title(format!(" {title} ")),
+    }
+}
+
+/// A mark on a pane's bottom border, right-aligned: what it does not show
+/// (`↓ 3 more`).
+pub fn with_mark(block: Block<'static>, mark: Option<String>) -> Block<'static> {
+    match mark {
+        Some(m) => block.title_bottom(Line::from(format!(" {m} ")).right_aligned()),
+        None => block,
     }
 }

@@ -24,14 +24,16 @@ const LONGEST_ARROW_MM: f64 = 40.0;
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let c = app.condition;
     let s = &app.study.conditions[c].samples[app.cursor];
-    let title = format!(
-        "{} knee at {:.1}% of cycle (flexion {:.0}{})",
-        app.condition_label(c),
-        s.pct,
-        s.flexion_deg,
-        theme.degrees()
-    );
-    let block = pane(title, false, theme);
+    let (name, pct, deg) = (app.condition_label(c), s.pct, theme.degrees());
+    let flexion = format!("flexion {:.0}{deg}", s.flexion_deg);
+    let forms = [
+        format!("{name} knee at {pct:.1}% of cycle ({flexion})"),
+        format!("{name} knee at {pct:.1}% ({flexion})"),
+        format!("{name} at {pct:.1}%, {flexion}"),
+        format!("{name} at {pct:.1}%"),
+        "knee".to_string(),
+    ];
+    let block = pane(&forms, area.width, false, theme);
     let Some(eq) = s.equilibrium else {
         let text = "no equilibrium at this sample: nothing to draw";
         frame.render_widget(Paragraph::new(text).block(block), area);
@@ -120,7 +122,8 @@ fn legend(knee: &Schematic, theme: &Theme, width: usize) -> Vec<ratatui::text::L
         })
         .collect();
     items.push(Span::styled(
-        match knee.most_loaded() {
+        // A force that rounds to 0 N is no load worth naming.
+        match knee.most_loaded().filter(|l| l.tension >= 0.5) {
             Some(l) => format!("most loaded: {} {:.0} N", l.ligament.label(), l.tension),
             None => "no ligament loaded".to_string(),
         },
@@ -268,11 +271,17 @@ fn paint(
     let name = theme.bold().patch(theme.bone());
     // A word ends well behind its bone: it is written from its left end.
     let behind = |p: Vec2, word: &str| p - (22.0 + mm_per_cell * word.len() as f64) * knee.anterior;
-    let f = behind(knee.femur_label, "femur");
+    // A word whole in the picture: moved in from an edge it would cross.
+    let whole = |p: Vec2, word: &str| {
+        let length = mm_per_cell * (word.len() + 1) as f64;
+        let p = inside(p);
+        Vec2::new(p.x.min(bounds.0[1] - length).max(bounds.0[0]), p.y)
+    };
+    let f = whole(behind(knee.femur_label, "femur"), "femur");
     ctx.print(f.x, f.y, Span::styled("femur", name));
-    let t = behind(knee.tibia_label, "tibia");
+    let t = whole(behind(knee.tibia_label, "tibia"), "tibia");
     ctx.print(t.x, t.y, Span::styled("tibia", name));
-    let p = knee.patella_label + 14.0 * knee.anterior;
+    let p = whole(knee.patella_label + 14.0 * knee.anterior, "patella");
     ctx.print(
         p.x,
         p.y,

@@ -1,13 +1,16 @@
 //! The pure view: draws the model into a frame, and nothing else; one file
 //! per panel (controls, plot, trade-off, readouts, knee, peaks, status,
-//! help), in the theme's styles. The same drawing serves the terminal and
-//! `kneesim render`.
+//! help), in the theme's styles, placed by `layout`, every title and header
+//! shortened by one rule (`labels`). The same drawing serves the terminal
+//! and `kneesim render`.
 
 mod axes;
 mod controls;
 mod frame;
 mod help;
 mod knee;
+mod labels;
+mod layout;
 mod peaks;
 pub mod plot;
 mod raster;
@@ -16,116 +19,38 @@ mod status;
 mod tradeoff;
 
 use ratatui::Frame;
-use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::layout::Rect;
 use ratatui::widgets::{Paragraph, Wrap};
 
-pub use help::glossary;
+pub use help::{END as HELP_END, glossary};
 pub use readout::readout_lines;
 
-use super::app::{App, Panel};
+use super::app::App;
 use super::theme::Theme;
 
-/// The smallest terminal the interface draws in.
-pub const MIN_WIDTH: u16 = 80;
-pub const MIN_HEIGHT: u16 = 24;
+pub use layout::{Areas, MIN_HEIGHT, MIN_WIDTH, areas, is_large};
 
-/// Where each panel goes in a frame of `area` (none where a panel is not
-/// shown): drawing and the scroll limits read the same layout.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Areas {
-    pub controls: Option<Rect>,
-    /// The cycle plot or, when open, the trade-off.
-    pub plot: Option<Rect>,
-    pub compare: Option<Rect>,
-    pub detail: Option<Rect>,
-    pub knee: Option<Rect>,
-    pub peaks: Option<Rect>,
-    pub message: Option<Rect>,
-    pub status: Rect,
-}
-
-/// The layout of the interface in `area` (at least the smallest size).
-pub fn areas(app: &App, area: Rect) -> Areas {
-    let message_rows = status::message_height(app, area.width);
-    let [main, message, status_line] = Layout::vertical([
-        Constraint::Fill(1),
-        Constraint::Length(message_rows),
-        Constraint::Length(1),
-    ])
-    .areas(area);
-    let mut out = Areas {
-        message: (message_rows > 0).then_some(message),
-        status: status_line,
-        ..Areas::default()
-    };
-    let right = if app.presentation {
-        main
-    } else {
-        let width = if area.width >= 120 { 32 } else { 26 };
-        let [controls, right] =
-            Layout::horizontal([Constraint::Length(width), Constraint::Fill(1)]).areas(main);
-        out.controls = Some(controls);
-        right
-    };
-    if is_large(area.width, area.height) {
-        // The plot beside the knee; under them, the readout beside the peaks.
-        let [top, lower] =
-            Layout::vertical([Constraint::Percentage(58), Constraint::Fill(1)]).areas(right);
-        let [plot, knee] =
-            Layout::horizontal([Constraint::Percentage(64), Constraint::Fill(1)]).areas(top);
-        let [left, peaks] =
-            Layout::horizontal([Constraint::Length(58), Constraint::Fill(1)]).areas(lower);
-        out.plot = Some(plot);
-        out.knee = Some(knee);
-        out.peaks = Some(peaks);
-        match app.panel {
-            Panel::Detail => out.detail = Some(left),
-            _ => out.compare = Some(left),
-        }
-        return out;
+/// The rows the cycle plot's graph gets in a `width × height` frame, if
+/// the frame shows the cycle plot.
+pub fn plot_graph_rows(app: &App, width: u16, height: u16, theme: &Theme) -> Option<u16> {
+    if width < MIN_WIDTH || height < MIN_HEIGHT || app.tradeoff_open || app.help {
+        return None;
     }
-    if app.tradeoff_open {
-        // The trade-off needs the height: it takes the whole side.
-        out.plot = Some(right);
-        return out;
-    }
-    match app.panel {
-        // The detail and the knee need the room: they take the whole side.
-        Panel::Detail => out.detail = Some(right),
-        Panel::Knee => out.knee = Some(right),
-        Panel::Compare | Panel::Peaks => {
-            // The readout takes the rows it needs, the plot the rest.
-            let lower_rows = match app.panel {
-                Panel::Peaks => right.height * 45 / 100,
-                _ => readout::compare_height(app).min(right.height / 2),
-            };
-            let [top, lower] =
-                Layout::vertical([Constraint::Fill(1), Constraint::Length(lower_rows)])
-                    .areas(right);
-            out.plot = Some(top);
-            match app.panel {
-                Panel::Peaks => out.peaks = Some(lower),
-                _ => out.compare = Some(lower),
-            }
-        }
-    }
-    out
-}
-
-/// Whether a frame shows every panel at once.
-pub fn is_large(width: u16, height: u16) -> bool {
-    width >= 140 && height >= 40
+    let area = Rect::new(0, 0, width, height);
+    areas(app, area, theme)
+        .plot
+        .map(|rect| plot::graph_rows(app, rect, theme))
 }
 
 /// How far the help and the peaks can scroll in a frame of `width ×
 /// height`: the runtime tells the model before each frame.
 pub fn scroll_limits(app: &App, width: u16, height: u16, theme: &Theme) -> (u16, usize) {
     let area = Rect::new(0, 0, width, height);
-    let help = help::max_scroll(area, theme);
+    let help = help::max_scroll(app, area, theme);
     let peaks = if width < MIN_WIDTH || height < MIN_HEIGHT {
         0
     } else {
-        areas(app, area)
+        areas(app, area, theme)
             .peaks
             .map_or(0, |rect| peaks::max_scroll(app, rect))
     };
@@ -158,7 +83,7 @@ fn draw_views(frame: &mut Frame, app: &App, theme: Theme) {
         too_small(frame, area, &theme);
         return;
     }
-    let a = areas(app, area);
+    let a = areas(app, area, &theme);
     if let Some(r) = a.controls {
         controls::draw(frame, r, app, &theme);
     }
@@ -183,7 +108,7 @@ fn draw_views(frame: &mut Frame, app: &App, theme: Theme) {
     }
     status::draw(frame, a.status, a.message, app, &theme);
     if app.help {
-        help::draw(frame, area, app.help_scroll, &theme);
+        help::draw(frame, area, app, &theme);
     }
 }
 

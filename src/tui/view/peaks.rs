@@ -8,7 +8,8 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
-use super::frame::pane;
+use super::frame::{pane, with_mark};
+use super::labels;
 use crate::outputs;
 use crate::summary::signed_percent;
 use crate::summary::{BASELINE, Peak};
@@ -29,39 +30,48 @@ enum Form {
     TwoLines,
 }
 
-/// One quantity's row(s): its label and, per condition, the value and change.
+/// One quantity's row(s): its label's forms and, per condition, the value
+/// and change.
 struct Row {
-    label: String,
+    labels: Vec<String>,
     cells: Vec<(String, Option<String>, Option<f64>)>,
 }
 
-fn rows(app: &App, long_labels: bool) -> Vec<Row> {
+/// The samples each condition solved, then those it did not, marked as on
+/// the plot: `66 4!`, `68 1✕ 1!`.
+fn rows(app: &App, long_labels: bool, theme: &Theme) -> Vec<Row> {
     let s = &app.summaries;
-    let mut out: Vec<Row> = [("solved", 0usize), ("infeasible", 1), ("unreachable", 2)]
-        .into_iter()
-        .map(|(label, k)| Row {
-            label: label.to_string(),
-            cells: s
-                .iter()
-                .map(|c| {
-                    let n = [c.solved, c.infeasible, c.unreachable][k];
-                    (n.to_string(), None, None)
-                })
-                .collect(),
-        })
-        .collect();
+    let mut out = vec![Row {
+        labels: vec!["solved".to_string()],
+        cells: s
+            .iter()
+            .map(|c| {
+                let mut text = c.solved.to_string();
+                for (n, glyph) in [
+                    (c.infeasible, theme.infeasible_glyph()),
+                    (c.unreachable, theme.unreachable_glyph()),
+                ] {
+                    if n > 0 {
+                        text.push_str(&format!(" {n}{glyph}"));
+                    }
+                }
+                (text, None, None)
+            })
+            .collect(),
+    }];
     let Some(first) = s.first() else {
         return out;
     };
     for (k, (key, _)) in first.peaks.iter().enumerate() {
         let output = outputs::find(key).expect("summaries hold catalogue outputs");
+        let [long, short_with_unit, short] = labels::output(output);
         out.push(Row {
-            label: if long_labels {
-                output.label_with_unit()
-            } else if output.short_with_unit().chars().count() <= SHORT_LABEL {
-                output.short_with_unit()
+            labels: if long_labels {
+                vec![long, short_with_unit, short]
+            } else if labels::width(&short_with_unit) <= SHORT_LABEL {
+                vec![short_with_unit, short]
             } else {
-                output.short.clone()
+                vec![short]
             },
             cells: s
                 .iter()
@@ -87,47 +97,78 @@ fn rows(app: &App, long_labels: bool) -> Vec<Row> {
     out
 }
 
-/// The panel's header and its quantities' lines (one or two each) for
-/// `area`.
-fn content(app: &App, area: Rect, theme: &Theme) -> (Line<'static>, Vec<Vec<Line<'static>>>) {
+/// A cell's text in a form.
+fn cell_text(form: Form, value: &str, change: &Option<String>, pct: &Option<f64>) -> String {
+    match (form, change, pct) {
+        (Form::Full, Some(c), Some(p)) => format!("{value} ({p:.0}%) {c}"),
+        (Form::Full, None, Some(p)) => format!("{value} ({p:.0}%)"),
+        (Form::Change, Some(c), _) => format!("{value} {c}"),
+        _ => value.to_string(),
+    }
+}
+
+/// The panel's titles, longest first, each saying what a cell holds.
+fn titles(form: Form) -> [&'static str; 3] {
+    match form {
+        Form::Full => [
+            "peaks over solved samples: peak (% of cycle at it) change vs healthy",
+            "peak (% of cycle at it) change vs healthy",
+            "peak (% cycle) change vs healthy",
+        ],
+        Form::Change => [
+            "peaks over solved samples, each with its change vs healthy",
+            "peaks, each with its change vs healthy",
+            "peak and change vs healthy",
+        ],
+        Form::TwoLines => [
+            "peaks over solved samples; under each, its change vs healthy",
+            "peaks; under each, its change vs healthy",
+            "peaks; under each, change vs healthy",
+        ],
+    }
+}
+
+/// The panel's header (the conditions, and what a cell holds) and its
+/// quantities' lines (one or two each) for `area`. Every column is wider
+/// than its widest cell: no two numbers touch.
+fn content(app: &App, area: Rect, theme: &Theme) -> (Form, Line<'static>, Vec<Vec<Line<'static>>>) {
     let n = app.summaries.len().max(1);
     let inner_width = area.width.saturating_sub(2) as usize;
     let long = inner_width >= 30 + 18 * n;
-    let all = rows(app, long);
+    let all = rows(app, long, theme);
     let label_width = all
         .iter()
-        .map(|r| r.label.chars().count())
+        .map(|r| labels::width(&labels::fit(&r.labels, inner_width / 3)))
         .max()
-        .unwrap_or(0)
-        .min(inner_width / 3);
+        .unwrap_or(0);
     let cell = (inner_width.saturating_sub(label_width)) / n;
-    let form = if cell >= 19 {
-        Form::Full
-    } else if cell >= 11 {
-        Form::Change
-    } else {
-        Form::TwoLines
+    let widest = |form: Form| {
+        all.iter()
+            .flat_map(|r| &r.cells)
+            .map(|(v, c, p)| labels::width(&cell_text(form, v, c, p)))
+            .max()
+            .unwrap_or(0)
     };
+    let form = [Form::Full, Form::Change]
+        .into_iter()
+        .find(|f| widest(*f) < cell)
+        .unwrap_or(Form::TwoLines);
+    let names: Vec<[String; 2]> = (0..app.summaries.len())
+        .map(|i| labels::condition(theme.glyph(i), &app.condition_label(i)))
+        .collect();
+    let full = names.iter().all(|f| labels::width(&f[0]) < cell);
     let mut header = vec![Span::raw(format!("{:label_width$}", ""))];
-    for i in 0..app.summaries.len() {
-        let name: String = format!("{} {}", theme.glyph(i), app.condition_label(i))
-            .chars()
-            .take(cell.saturating_sub(1))
-            .collect();
+    for (i, forms) in names.iter().enumerate() {
+        let name = if full { &forms[0] } else { &forms[1] };
         header.push(Span::styled(format!("{name:>cell$}"), theme.series(i)));
     }
     let mut body: Vec<Vec<Line>> = Vec::new();
     for row in &all {
-        let label: String = row.label.chars().take(label_width).collect();
+        let label = labels::fit(&row.labels, label_width);
         let mut first = format!("{label:label_width$}");
         let mut second = format!("{:label_width$}", "");
         for (value, change, pct) in &row.cells {
-            let text = match (form, change, pct) {
-                (Form::Full, Some(c), Some(p)) => format!("{value} ({p:.0}%) {c}"),
-                (Form::Full, None, Some(p)) => format!("{value} ({p:.0}%)"),
-                (Form::Change, Some(c), _) => format!("{value} {c}"),
-                _ => value.clone(),
-            };
+            let text = cell_text(form, value, change, pct);
             first.push_str(&format!("{text:>cell$}"));
             second.push_str(&format!("{:>cell$}", change.clone().unwrap_or_default()));
         }
@@ -137,7 +178,7 @@ fn content(app: &App, area: Rect, theme: &Theme) -> (Line<'static>, Vec<Vec<Line
         }
         body.push(lines);
     }
-    (Line::from(header), body)
+    (form, Line::from(header), body)
 }
 
 /// The rows of quantities under the header.
@@ -158,46 +199,46 @@ fn last_start(body: &[Vec<Line<'static>>], room: usize) -> usize {
 
 /// How far the panel in `area` can scroll.
 pub fn max_scroll(app: &App, area: Rect) -> usize {
-    let (_, body) = content(app, area, &Theme::PLAIN);
+    let (_, _, body) = content(app, area, &Theme::PLAIN);
     last_start(&body, room(area))
 }
 
-/// Draws the panel; `app.peaks_scroll` quantities are scrolled past.
+/// Draws the panel; `app.peaks_scroll` quantities are scrolled past, and
+/// the bottom border says which are shown and how to see the others.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let inner_width = area.width.saturating_sub(2) as usize;
-    let (header, body) = content(app, area, theme);
+    let (form, header, body) = content(app, area, theme);
     let focused = app.focus == Focus::Peaks;
     let room = room(area);
     // Scroll by whole quantities, never past the last screenful.
     let start = app.peaks_scroll.min(last_start(&body, room));
     let mut lines = vec![header];
+    let mut used = 0;
     let mut shown = 0;
     for group in &body[start..] {
-        if lines.len() - 1 + group.len() > room {
+        if used + group.len() > room {
             break;
         }
         lines.extend(group.iter().cloned());
+        used += group.len();
         shown += 1;
     }
-    let more = if start + shown < body.len() || start > 0 {
+    let mark = (start + shown < body.len() || start > 0).then(|| {
+        let arrows = match (start > 0, start + shown < body.len()) {
+            (true, true) => format!("{}{}", theme.more_above(), theme.more_below()),
+            (true, false) => theme.more_above().to_string(),
+            _ => theme.more_below().to_string(),
+        };
         format!(
-            " · {}–{} of {} ({})",
+            "{}–{} of {} ({}{arrows})",
             start + 1,
             start + shown,
             body.len(),
-            if focused { "↑↓" } else { "Tab, ↑↓" }
+            if focused { "" } else { "Tab, " }
         )
-    } else {
-        String::new()
-    };
-    let what = if inner_width >= 70 {
-        "peaks over solved samples · change vs healthy"
-    } else {
-        "peaks (solved samples) vs healthy"
-    };
-    let title = format!("{what}{more}");
+    });
+    let forms = titles(form);
     frame.render_widget(
-        Paragraph::new(lines).block(pane(title, focused, theme)),
+        Paragraph::new(lines).block(with_mark(pane(&forms, area.width, focused, theme), mark)),
         area,
     );
 }

@@ -7,7 +7,8 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
-use super::frame::pane;
+use super::frame::{pane, with_mark};
+use super::labels;
 use crate::outputs::{self, Output, present};
 use crate::solver::{SampleSolution, Status};
 use crate::summary::signed_percent;
@@ -24,84 +25,172 @@ pub const COMPARED: [&str; 6] = [
     "acl_n",
 ];
 
-/// Where the cursor is, in words: `29.0% of cycle (sample 21) · stance`.
-pub fn cursor_words(app: &App) -> String {
+/// Where the cursor is, in words, longest first: `29.0% of cycle (sample
+/// 21) · stance`, `29.0% of cycle`, `29.0%`.
+pub fn cursor_forms(app: &App) -> [String; 3] {
     let pct = app.scenario.gait.samples[app.cursor].pct;
     let phase = match app.scenario.gait.toe_off_pct {
         Some(t) if pct >= t => " · swing",
         Some(_) => " · stance",
         None => "",
     };
-    format!("{pct:.1}% of cycle (sample {}){phase}", app.cursor + 1)
+    [
+        format!("{pct:.1}% of cycle (sample {}){phase}", app.cursor + 1),
+        format!("{pct:.1}% of cycle"),
+        format!("{pct:.1}%"),
+    ]
 }
 
-/// The comparison readout's lines for `width` columns.
-pub fn compare_lines(app: &App, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+/// One shown condition's rows in the comparison: its values and, under
+/// it, its change against the healthy knee.
+struct Group {
+    condition: usize,
+    lines: Vec<Line<'static>>,
+}
+
+/// The comparison readout for `width` columns: its two header lines and a
+/// group of lines per shown condition. Each column is as wide as its widest
+/// entry and a space, so that no two numbers touch; the names take what is
+/// left, glyph alone where the name does not fit (the legend names it).
+fn compare_table(app: &App, theme: &Theme, width: usize) -> (Vec<Line<'static>>, Vec<Group>) {
     let outputs: Vec<&Output> = COMPARED.iter().filter_map(|k| outputs::find(k)).collect();
-    // The names as wide as the longest needs (`▲ comp100 [50%]`), the values
-    // in what is left, at least 6 columns each.
-    let longest = app
-        .shown_conditions()
-        .iter()
-        .map(|&i| app.condition_label(i).chars().count() + 3)
-        .max()
-        .unwrap_or(8);
-    let name_width = longest.min(width.saturating_sub(6 * outputs.len())).max(6);
-    let cell = ((width.saturating_sub(name_width)) / outputs.len()).clamp(6, 9);
-    let head = |f: &dyn Fn(&Output) -> String| {
-        let mut text = format!("{:name_width$}", "");
-        for o in &outputs {
-            text.push_str(&format!("{:>cell$}", f(o)));
-        }
-        Line::styled(text, theme.heading())
-    };
-    let mut lines = vec![head(&|o| o.short.clone()), head(&|o| o.unit.to_string())];
     let baseline = app.baseline();
     let sample = |i: usize| &app.study.conditions[i].samples[app.cursor];
     let value =
         |s: &SampleSolution, o: &Output| (s.status == Status::Solved).then(|| o.value(s)).flatten();
+    // Every cell's text first, to size the columns.
+    enum Row {
+        Values(usize, Vec<(String, ratatui::style::Style)>),
+        Message(usize, String),
+        Change(usize, Vec<String>),
+    }
+    let mut rows = Vec::new();
     for i in app.shown_conditions() {
         let s = sample(i);
-        let name: String = format!("{} {}", theme.glyph(i), app.condition_label(i))
-            .chars()
-            .take(name_width.saturating_sub(1))
-            .collect();
-        let mut spans = vec![Span::styled(format!("{name:name_width$}"), theme.series(i))];
         match s.status {
-            Status::Solved => {
-                for o in &outputs {
-                    let (text, style) = match value(s, o) {
+            Status::Solved => rows.push(Row::Values(
+                i,
+                outputs
+                    .iter()
+                    .map(|o| match value(s, o) {
                         Some(v) => beyond_strength(o, v, theme),
                         None => ("—".to_string(), theme.text()),
-                    };
-                    spans.push(Span::styled(format!("{text:>cell$}"), style));
-                }
-            }
-            Status::Unreachable => spans.push(Span::styled(
-                format!("{} target not reached", theme.unreachable_glyph()),
-                theme.dim(),
+                    })
+                    .collect(),
             )),
-            Status::Infeasible => spans.push(Span::styled(
+            Status::Unreachable => rows.push(Row::Message(
+                i,
+                format!("{} target not reached", theme.unreachable_glyph()),
+            )),
+            Status::Infeasible => rows.push(Row::Message(
+                i,
                 format!("{} no equilibrium", theme.infeasible_glyph()),
-                theme.dim(),
             )),
         }
-        lines.push(Line::from(spans));
-        // The change against the healthy knee, under every other condition.
         if let Some(b) = baseline.filter(|b| *b != i && s.status == Status::Solved) {
             let base = sample(b);
-            let mut text = format!("{:name_width$}", format!("  vs {}", theme.glyph(b)));
-            for o in &outputs {
-                let change = match (value(s, o), value(base, o)) {
-                    (Some(v), Some(w)) if w != 0.0 => signed_percent((v - w) / w.abs() * 100.0),
-                    (Some(0.0), Some(_)) => "+0%".to_string(),
-                    _ => "—".to_string(),
-                };
-                text.push_str(&format!("{change:>cell$}"));
-            }
-            lines.push(Line::styled(text, theme.text()));
+            rows.push(Row::Change(
+                b,
+                outputs
+                    .iter()
+                    .map(|o| match (value(s, o), value(base, o)) {
+                        (Some(v), Some(w)) if w != 0.0 => signed_percent((v - w) / w.abs() * 100.0),
+                        (Some(0.0), Some(_)) => "+0%".to_string(),
+                        _ => "—".to_string(),
+                    })
+                    .collect(),
+            ));
         }
     }
+    let mut columns: Vec<usize> = outputs
+        .iter()
+        .map(|o| labels::width(&o.short).max(labels::width(o.unit)) + 1)
+        .collect();
+    for row in &rows {
+        let texts: Vec<usize> = match row {
+            Row::Values(_, cells) => cells.iter().map(|c| labels::width(&c.0)).collect(),
+            Row::Change(_, cells) => cells.iter().map(|c| labels::width(c)).collect(),
+            Row::Message(..) => continue,
+        };
+        for (c, w) in columns.iter_mut().zip(texts) {
+            *c = (*c).max(w + 1);
+        }
+    }
+    let values: usize = columns.iter().sum();
+    let shown = app.shown_conditions();
+    let full_names = shown
+        .iter()
+        .map(|&i| labels::width(&labels::condition(theme.glyph(i), &app.condition_label(i))[0]))
+        .max()
+        .unwrap_or(0);
+    // `  vs ●` under each: the names' column is never narrower.
+    let short_names = 6;
+    let (full, name_width) = if values + full_names.max(short_names) < width {
+        (true, full_names.max(short_names) + 1)
+    } else {
+        (false, short_names + 1)
+    };
+    // What is left widens the narrowest columns, up to 9, as far as it goes.
+    let mut spare = width.saturating_sub(name_width + values);
+    while spare > 0 {
+        let Some(c) = columns.iter_mut().filter(|c| **c < 9).min_by_key(|c| **c) else {
+            break;
+        };
+        *c += 1;
+        spare -= 1;
+    }
+    let head = |f: &dyn Fn(&Output) -> String| {
+        let mut text = format!("{:name_width$}", "");
+        for (o, w) in outputs.iter().zip(&columns) {
+            text.push_str(&format!("{:>w$}", f(o)));
+        }
+        Line::styled(text, theme.heading())
+    };
+    let header = vec![head(&|o| o.short.clone()), head(&|o| o.unit.to_string())];
+    let mut groups: Vec<Group> = Vec::new();
+    for row in rows {
+        match row {
+            Row::Values(i, cells) => {
+                let mut spans = vec![name_span(app, theme, i, full, name_width)];
+                for ((text, style), w) in cells.into_iter().zip(&columns) {
+                    spans.push(Span::styled(format!("{text:>w$}"), style));
+                }
+                groups.push(Group {
+                    condition: i,
+                    lines: vec![Line::from(spans)],
+                });
+            }
+            Row::Message(i, text) => groups.push(Group {
+                condition: i,
+                lines: vec![Line::from(vec![
+                    name_span(app, theme, i, full, name_width),
+                    Span::styled(text, theme.dim()),
+                ])],
+            }),
+            Row::Change(b, cells) => {
+                let mut text = format!("{:name_width$}", format!("  vs {}", theme.glyph(b)));
+                for (c, w) in cells.iter().zip(&columns) {
+                    text.push_str(&format!("{c:>w$}"));
+                }
+                if let Some(g) = groups.last_mut() {
+                    g.lines.push(Line::styled(text, theme.text()));
+                }
+            }
+        }
+    }
+    (header, groups)
+}
+
+fn name_span(app: &App, theme: &Theme, i: usize, full: bool, width: usize) -> Span<'static> {
+    let forms = labels::condition(theme.glyph(i), &app.condition_label(i));
+    let name = if full { &forms[0] } else { &forms[1] };
+    Span::styled(format!("{name:width$}"), theme.series(i))
+}
+
+/// The comparison readout's lines for `width` columns, all of them.
+pub fn compare_lines(app: &App, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+    let (mut lines, groups) = compare_table(app, theme, width);
+    lines.extend(groups.into_iter().flat_map(|g| g.lines));
     lines
 }
 
@@ -118,26 +207,68 @@ pub fn beyond_strength(o: &Output, v: f64, theme: &Theme) -> (String, ratatui::s
 /// The rows the comparison readout needs with its border: two of headers,
 /// one per shown condition and one per change line.
 pub fn compare_height(app: &App) -> u16 {
-    let shown = app.shown_conditions();
-    let baseline_shown = app.baseline().is_some_and(|b| shown.contains(&b));
-    let changes = if baseline_shown { shown.len() - 1 } else { 0 };
-    (2 + shown.len() + changes + 2) as u16
+    (compare_lines(app, &Theme::PLAIN, 200).len() + 2) as u16
 }
 
+/// The first group shown where `room` rows hold the groups from there: the
+/// first, unless the selected condition's rows would not show.
+fn first_shown(groups: &[Group], selected: usize, room: usize) -> usize {
+    let Some(target) = groups.iter().position(|g| g.condition == selected) else {
+        return 0;
+    };
+    let rows_to =
+        |from: usize, to: usize| -> usize { groups[from..=to].iter().map(|g| g.lines.len()).sum() };
+    (0..=target)
+        .find(|&start| rows_to(start, target) <= room)
+        .unwrap_or(target)
+}
+
+/// Draws the comparison: the rows that fit, those of the selected condition
+/// among them, and on the bottom border how many more there are above and
+/// below and the keys that show them (the condition keys).
 pub fn draw_compare(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let block = pane(format!("at {}", cursor_words(app)), false, theme);
+    let forms: Vec<String> = cursor_forms(app)
+        .iter()
+        .map(|w| format!("at {w}"))
+        .collect();
+    let block = pane(&forms, area.width, false, theme);
     let inner = block.inner(area);
-    let lines = compare_lines(app, theme, inner.width as usize);
-    frame.render_widget(Paragraph::new(lines).block(block), area);
+    let (mut lines, groups) = compare_table(app, theme, inner.width as usize);
+    let room = (inner.height as usize).saturating_sub(lines.len());
+    let start = first_shown(&groups, app.condition, room);
+    let above: usize = groups[..start].iter().map(|g| g.lines.len()).sum();
+    let mut shown = 0;
+    for g in &groups[start..] {
+        for line in &g.lines {
+            if shown < room {
+                lines.push(line.clone());
+                shown += 1;
+            }
+        }
+    }
+    let total: usize = groups.iter().map(|g| g.lines.len()).sum();
+    let below = total - above - shown;
+    let mut marks = Vec::new();
+    if above > 0 {
+        marks.push(format!("{} {above} more", theme.more_above()));
+    }
+    if below > 0 {
+        marks.push(format!("{} {below} more", theme.more_below()));
+    }
+    let mark = (!marks.is_empty()).then(|| {
+        let n = app.scenario.conditions.len();
+        format!("{} (keys 1–{n})", marks.join(" · "))
+    });
+    frame.render_widget(Paragraph::new(lines).block(with_mark(block, mark)), area);
 }
 
 pub fn draw_detail(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let title = format!(
-        "{} at {}",
-        app.condition_label(app.condition),
-        cursor_words(app)
-    );
-    let block = pane(title, false, theme);
+    let name = app.condition_label(app.condition);
+    let forms: Vec<String> = cursor_forms(app)
+        .iter()
+        .map(|w| format!("{name} at {w}"))
+        .collect();
+    let block = pane(&forms, area.width, false, theme);
     let inner = block.inner(area);
     let lines: Vec<Line> = readout_lines(app, inner.width as usize, inner.height as usize)
         .into_iter()

@@ -14,27 +14,45 @@ use crate::tui::theme::Theme;
 
 const HELP: &str = " │ ? help";
 
-/// The status line's text, the message aside.
-fn state(app: &App) -> String {
-    let mut parts = Vec::new();
+/// The status line's text for `room` columns, the message aside: each
+/// part's longest form while the whole fits (the counts of unsolved samples
+/// shorten to their totals first).
+fn state(app: &App, room: usize) -> String {
+    let parts = state_parts(app);
+    let level = |k: usize| -> String {
+        parts
+            .iter()
+            .map(|forms| forms[k.min(forms.len() - 1)].clone())
+            .collect::<Vec<_>>()
+            .join(" │ ")
+    };
+    (0..2)
+        .map(level)
+        .find(|t| t.chars().count() <= room)
+        .unwrap_or_else(|| level(1))
+}
+
+/// The status line's parts, each with its forms, longest first.
+fn state_parts(app: &App) -> Vec<Vec<String>> {
+    let mut parts: Vec<Vec<String>> = Vec::new();
     if app.solving() {
-        parts.push("solving…".to_string());
+        parts.push(vec!["solving…".to_string()]);
     } else if app.timings {
-        parts.push(format!(
+        parts.push(vec![format!(
             "solved in {:.1} ms",
             app.solve_time.as_secs_f64() * 1000.0
-        ));
+        )]);
     } else {
-        parts.push("solved".to_string());
+        parts.push(vec!["solved".to_string()]);
     }
     if app.playing {
         // Where the cursor is, for panels that do not show it.
         let pct = app.scenario.gait.samples[app.cursor].pct;
-        parts.push(format!(
+        parts.push(vec![format!(
             "▶ {pct:.0}% speed {}/{}",
             app.speed + 1,
             PLAY_SPEEDS_MS.len()
-        ));
+        )]);
     }
     for status in [Status::Infeasible, Status::Unreachable] {
         let counts: Vec<String> = app
@@ -46,13 +64,19 @@ fn state(app: &App) -> String {
             .map(|(i, c)| format!("{} {}", app.condition_label(i), c.count(status)))
             .collect();
         if !counts.is_empty() {
-            parts.push(format!("{}: {}", status.name(), counts.join(", ")));
+            let total: usize = app.study.conditions.iter().map(|c| c.count(status)).sum();
+            parts.push(vec![
+                format!("{}: {}", status.name(), counts.join(", ")),
+                format!("{} {total}", status.name()),
+            ]);
         }
     }
-    if !app.study.warnings.is_empty() {
-        parts.push(format!("{} warning(s)", app.study.warnings.len()));
+    match super::help::warnings(app).len() {
+        0 => {}
+        1 => parts.push(vec!["1 warning (? to read)".to_string()]),
+        n => parts.push(vec![format!("{n} warnings (? to read)")]),
     }
-    parts.join(" │ ")
+    parts
 }
 
 /// The rows a message needs above the status line (0 when it fits on it).
@@ -68,7 +92,7 @@ pub fn message_height(app: &App, width: u16) -> u16 {
 
 pub fn draw(frame: &mut Frame, area: Rect, message_area: Option<Rect>, app: &App, theme: &Theme) {
     let width = area.width as usize;
-    let mut left = state(app);
+    let mut left = state(app, width.saturating_sub(HELP.chars().count()));
     let mut style = theme.text();
     // In ASCII a change reads `61 -> 60 %`, not `61 > 60 %`.
     let message = app.message.as_ref().map(|m| {
@@ -90,7 +114,8 @@ pub fn draw(frame: &mut Frame, area: Rect, message_area: Option<Rect>, app: &App
             frame.render_widget(Clear, rect);
             frame.render_widget(
                 Paragraph::new(lines).style(theme.warning()).block(pane(
-                    "message (Esc closes)".into(),
+                    &["message (Esc closes)", "message"],
+                    rect.width,
                     false,
                     theme,
                 )),

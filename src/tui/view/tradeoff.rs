@@ -30,15 +30,20 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         TradeOffState::Idle => (None, Err("t opens the trade-off".to_string())),
     };
     let name = condition.map_or("—".to_string(), |c| app.condition_label(c));
-    let long = format!(
-        "trade-off of {name}: the share of the extra ATT it aims to take back, 0 to 100 % (← → change it, t closes)"
+    let forms = [
+        format!(
+            "trade-off of {name}: the share of the extra ATT it aims to take back, 0 to 100 % (← → change it, t closes)"
+        ),
+        format!("trade-off of {name}, 0–100 % (← → t)"),
+        format!("trade-off of {name}"),
+        "trade-off".to_string(),
+    ];
+    let block = pane(
+        &forms,
+        area.width,
+        app.focus == crate::tui::app::Focus::Plot,
+        theme,
     );
-    let title = if long.chars().count() + 6 <= area.width as usize {
-        long
-    } else {
-        format!("trade-off of {name}, 0–100 % (← → t)")
-    };
-    let block = pane(title, app.focus == crate::tui::app::Focus::Plot, theme);
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let points = match body {
@@ -52,7 +57,9 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         ActivationRule::Compensate(comp) => Some(comp.fraction),
         _ => None,
     });
-    let strips: Vec<(String, Vec<Option<f64>>)> = COSTS
+    // Each strip's label, its values, and whether it is an activation (its
+    // axis then reaches 1 × MIF, drawn as a reference line).
+    let strips: Vec<(String, Vec<Option<f64>>, bool)> = COSTS
         .iter()
         .enumerate()
         .map(|(k, key)| {
@@ -60,12 +67,14 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             (
                 format!("peak {}", o.label_with_unit()),
                 points.iter().map(|p| p.peaks[k].map(|p| p.value)).collect(),
+                o.unit == "MIF",
             )
         })
         .chain([
             (
                 "extra ATT taken back (%)".to_string(),
                 points.iter().map(|p| p.att_reduction_pct).collect(),
+                false,
             ),
             // Why the peaks above jump: they leave out the samples that do
             // not reach their target, and these change with the fraction.
@@ -75,11 +84,16 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                     points.first().map_or(0, |p| p.targets)
                 ),
                 points.iter().map(|p| Some(p.unreachable as f64)).collect(),
+                false,
             ),
         ])
         .collect();
     let rows = inner.height.saturating_sub(1);
-    let strip = rows / strips.len() as u16;
+    let n = strips.len() as u16;
+    let strip = rows / n;
+    // The strips share the rows: the first ones a row more where they do
+    // not divide evenly.
+    let heights: Vec<u16> = (0..n).map(|k| strip + u16::from(k < rows % n)).collect();
     if strip < 2 || inner.width < 30 {
         frame.render_widget(
             Paragraph::new("(enlarge the terminal to see the trade-off)").style(theme.dim()),
@@ -97,13 +111,16 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let glyph = condition.map_or('*', |c| theme.glyph(c));
     let style = condition.map_or(theme.text(), |c| theme.series(c));
     let mut raster = Raster::new(plot.width, strip, !theme.ascii);
-    for (k, (label, values)) in strips.iter().enumerate() {
+    let mut y = inner.y;
+    for ((label, values, activation), &h) in strips.iter().zip(&heights) {
         let rect = Rect {
-            y: inner.y + k as u16 * strip,
-            height: strip,
+            y,
+            height: h,
             ..plot
         };
-        let scale = Scale::nice(values.iter().flatten().copied(), 5);
+        y += h;
+        let reference = activation.then_some(1.0);
+        let scale = Scale::nice(values.iter().flatten().copied().chain(reference), 5);
         raster = Raster::new(rect.width, rect.height, !theme.ascii);
         let at = |p: &TradeOffPoint, v: f64| (p.fraction, scale.fraction(v));
         for (i, p) in points.iter().enumerate() {
@@ -114,6 +131,22 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                 // A lone point between gaps is a dot of its own.
                 None if prev.is_none() => raster.mark(at(p, v), glyph, style),
                 None => {}
+            }
+        }
+        // 1 × MIF, where the data leave its cells free, named at its right end.
+        if let Some(v) = reference.filter(|v| scale.min < *v && *v < scale.max) {
+            let row = raster.cell(0.0, scale.fraction(v)).1;
+            let label = theme.mif_label();
+            let n = label.chars().count() as u16;
+            let start = rect.width.saturating_sub(n + 1);
+            let free = (start..start + n).all(|c| raster.is_empty_cell(c, row));
+            if free {
+                for (c, ch) in (start..).zip(label.chars()) {
+                    raster.underlay_cell(c, row, ch, theme.axis());
+                }
+            }
+            for c in 0..rect.width {
+                raster.underlay_cell(c, row, theme.dashed_horizontal(), theme.axis());
             }
         }
         raster.render(buf, rect);
@@ -157,17 +190,22 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         );
     }
     let axis = Rect {
-        y: inner.y + strips.len() as u16 * strip,
+        y: inner.y + heights.iter().sum::<u16>(),
         height: 1,
         ..plot
     };
     let mut text = vec![' '; axis.width as usize];
+    // The current fraction's column: a label it would touch is left out.
+    let marked = current.map(|f| raster.cell(f, 0.0).0 as usize);
     for pct in (0..=100).step_by(20) {
         let label = pct.to_string();
         let (c, _) = raster.cell(pct as f64 / 100.0, 0.0);
         let x = (c as usize)
             .saturating_sub(label.len() / 2)
             .min(text.len().saturating_sub(label.len()));
+        if marked.is_some_and(|m| m + 1 >= x && m <= x + label.len()) {
+            continue;
+        }
         for (k, ch) in label.chars().enumerate() {
             text[x + k] = ch;
         }
@@ -182,7 +220,6 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     // styles.
     if let Some(f) = current {
         let (c, _) = raster.cell(f, 0.0);
-        let mark = if theme.ascii { "^" } else { "↑" };
-        buf.set_string(axis.x + c, axis.y, mark, theme.cursor());
+        buf.set_string(axis.x + c, axis.y, theme.cursor_mark(), theme.cursor());
     }
 }

@@ -1,0 +1,300 @@
+//! The cycle plot: one output over the gait cycle for every shown condition,
+//! told apart by colour and by glyph, with a gap and a mark at every sample
+//! that did not solve, round ticks, a zero line, stance and swing, the
+//! compensation window and targets, and the cursor. Overlaid, in strips on
+//! shared axes, or as each condition's difference from the healthy knee.
+//! The series (`series`), the legend (`legend`) and the surface (`graph`)
+//! are modules of their own; the axes' labels are `view::axes`'.
+//!
+//! The graph keeps at least [`MIN_GRAPH_ROWS`] rows: where the rows are
+//! short, the legend shortens and the rugs share one row before it loses any.
+
+mod graph;
+mod legend;
+mod series;
+
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::text::Line;
+use ratatui::widgets::Paragraph;
+
+pub use series::{Series, SeriesKind, series};
+
+use super::axes::{self, Scale};
+use super::frame::pane;
+use super::raster::Raster;
+use crate::tui::app::{App, Focus, PlotKind, PlotMode};
+use crate::tui::theme::Theme;
+
+/// The fewest rows the graph itself (the surface, without legend and axis)
+/// is given at any size the interface draws.
+pub const MIN_GRAPH_ROWS: u16 = 8;
+
+/// The plot's title forms, longest first (see `labels`): the output's
+/// label, then its short label, with what the mode does in words, then in
+/// a word.
+fn titles(app: &App) -> Vec<String> {
+    let what: Vec<String> = match app.plot.output() {
+        Some(o) => vec![app.plot.title(), o.short_with_unit()],
+        None => vec![app.plot.title(), "ligament AP (N)".to_string()],
+    };
+    let phrase = |short: bool| match (app.mode, app.plot) {
+        (_, PlotKind::Ligaments) => format!(" — {}", app.condition_label(app.condition)),
+        (PlotMode::Difference, _) => {
+            let base = app
+                .baseline()
+                .map_or("healthy".to_string(), |b| app.condition_label(b));
+            if short {
+                format!(" minus {base}")
+            } else {
+                format!(": difference from {base}")
+            }
+        }
+        (PlotMode::Strips, _) if short => ", strips".to_string(),
+        (PlotMode::Strips, _) => ", one strip per condition".to_string(),
+        (PlotMode::Overlay, _) => String::new(),
+    };
+    let mut out = Vec::new();
+    for short in [false, true] {
+        for w in &what {
+            let title = format!("{w}{}", phrase(short));
+            if !out.contains(&title) {
+                out.push(title);
+            }
+        }
+    }
+    out
+}
+
+/// Where the plot's parts go inside its border.
+struct Parts {
+    legend: Vec<Line<'static>>,
+    /// The surface with its gutter.
+    graph: Rect,
+    /// Each series' rug a row of its own, or all in one.
+    rugs: Rugs,
+    phase_row: bool,
+}
+
+enum Rugs {
+    None,
+    Own(Vec<usize>),
+    Merged(Vec<usize>),
+}
+
+impl Rugs {
+    fn rows(&self) -> u16 {
+        match self {
+            Rugs::None => 0,
+            Rugs::Own(s) => s.len() as u16,
+            Rugs::Merged(_) => 1,
+        }
+    }
+}
+
+/// The layout inside `inner`: the legend in its longest forms, a rug per
+/// series and the phases' row where the graph keeps its rows; else the
+/// rugs merged into one, then the phases' row left out.
+fn parts(app: &App, series: &[Series], theme: &Theme, inner: Rect) -> Parts {
+    let strips = app.mode == PlotMode::Strips && series.len() > 1;
+    let mut with_rugs: Vec<usize> = if strips {
+        Vec::new()
+    } else {
+        (0..series.len())
+            .filter(|&k| series[k].unsolved.iter().any(Option::is_some))
+            .collect()
+    };
+    with_rugs.sort_by_key(|&k| match series[k].kind {
+        SeriesKind::Condition(i) => i,
+        _ => usize::MAX,
+    });
+    // A second legend line only where the graph keeps room enough.
+    let max_lines = if inner.height >= 16 { 2 } else { 1 };
+    let legend = legend::legend(series, theme, inner.width, max_lines);
+    let room = |rugs: &Rugs, phase: bool| {
+        inner
+            .height
+            .saturating_sub(legend.len() as u16 + rugs.rows() + 1 + u16::from(phase))
+    };
+    let mut choices = Vec::new();
+    if with_rugs.is_empty() {
+        choices.push(Rugs::None);
+    } else {
+        choices.push(Rugs::Own(with_rugs.clone()));
+        choices.push(Rugs::Merged(with_rugs));
+    }
+    let mut chosen = None;
+    for phase in [true, false] {
+        for (k, rugs) in choices.iter().enumerate() {
+            if room(rugs, phase) >= MIN_GRAPH_ROWS {
+                chosen = Some((k, phase));
+                break;
+            }
+        }
+        if chosen.is_some() {
+            break;
+        }
+    }
+    let (k, phase_row) = chosen.unwrap_or((choices.len() - 1, false));
+    let rugs = choices.swap_remove(k);
+    let graph = Rect {
+        y: inner.y + legend.len() as u16,
+        height: room(&rugs, phase_row),
+        ..inner
+    };
+    Parts {
+        legend,
+        graph,
+        rugs,
+        phase_row,
+    }
+}
+
+/// The rows the plot in `area` gives its graph (the surface, over every
+/// strip).
+pub fn graph_rows(app: &App, area: Rect, theme: &Theme) -> u16 {
+    let inner = pane(&[""], area.width, false, theme).inner(area);
+    parts(app, &series(app, theme), theme, inner).graph.height
+}
+
+/// The most rugs a plot keeps a row each for at the smallest size: more
+/// share one row.
+pub const OWN_RUGS: usize = 2;
+
+/// The fewest rows a plot `width` wide needs to keep [`MIN_GRAPH_ROWS`]
+/// rows of graph (and up to [`OWN_RUGS`] rugs a row each), its border
+/// included.
+pub fn min_height(app: &App, width: u16, theme: &Theme) -> u16 {
+    let series = series(app, theme);
+    let strips = app.mode == PlotMode::Strips && series.len() > 1;
+    let rugs = if strips {
+        0
+    } else {
+        match series
+            .iter()
+            .filter(|s| s.unsolved.iter().any(Option::is_some))
+            .count()
+        {
+            n if n <= OWN_RUGS => n,
+            _ => 1,
+        }
+    };
+    let legend = legend::legend(&series, theme, width.saturating_sub(2), 1).len() as u16;
+    2 + legend + MIN_GRAPH_ROWS + rugs as u16 + 2
+}
+
+/// Draws the plot into `area`.
+pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
+    let block = pane(&titles(app), area.width, app.focus == Focus::Plot, theme);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let series = series(app, theme);
+    let strips = app.mode == PlotMode::Strips && series.len() > 1;
+    let parts = parts(app, &series, theme, inner);
+    if parts.graph.height < 3 || inner.width < 20 {
+        frame.render_widget(
+            Paragraph::new("(enlarge the terminal to see the plot)").style(theme.dim()),
+            inner,
+        );
+        return;
+    }
+    frame.render_widget(
+        Paragraph::new(parts.legend.clone()),
+        Rect {
+            height: parts.legend.len() as u16,
+            ..inner
+        },
+    );
+    let graph = parts.graph;
+    let mut values: Vec<f64> = series
+        .iter()
+        .flat_map(|s| s.values.iter().chain(&s.targets).flatten().copied())
+        .collect();
+    if matches!(app.plot, PlotKind::Hamstring | PlotKind::Quadriceps)
+        && app.mode != PlotMode::Difference
+    {
+        values.push(1.0);
+    }
+    // The strips share the graph's rows: the first ones a row more where
+    // they do not divide evenly.
+    let heights: Vec<u16> = if strips {
+        let n = series.len() as u16;
+        (0..n)
+            .map(|k| graph.height / n + u16::from(k < graph.height % n))
+            .collect()
+    } else {
+        vec![graph.height]
+    };
+    let strip_height = heights.iter().copied().min().unwrap_or(1);
+    // A tick every row or two: round steps, but no coarser than the rows allow.
+    let scale = Scale::nice(values, (strip_height as usize).clamp(3, 7));
+    let gutter = scale
+        .ticks
+        .iter()
+        .map(|t| scale.label(*t).chars().count())
+        .max()
+        .unwrap_or(1) as u16
+        + 1;
+    let plot_rect = Rect {
+        x: graph.x + gutter,
+        width: graph.width.saturating_sub(gutter),
+        ..graph
+    };
+    let buf = frame.buffer_mut();
+    if strips && strip_height >= 1 {
+        let mut y = plot_rect.y;
+        for (s, &h) in series.iter().zip(&heights) {
+            let rect = Rect {
+                y,
+                height: h,
+                ..plot_rect
+            };
+            y += h;
+            let raster =
+                graph::graph_raster(buf, rect, std::slice::from_ref(s), &scale, app, theme);
+            // The scale where a strip has room for it; the strip's glyph in
+            // the gutter of its middle row (the legend names it).
+            if h >= 3 {
+                axes::y_labels(buf, rect, gutter, &scale, &raster, theme, false);
+            }
+            let label = format!("{:>w$}", s.glyph, w = gutter as usize - 1);
+            buf.set_string(rect.x - gutter, rect.y + h / 2, label, s.style);
+        }
+    } else {
+        let raster = graph::graph_raster(buf, plot_rect, &series, &scale, app, theme);
+        axes::y_labels(buf, plot_rect, gutter, &scale, &raster, theme, true);
+    }
+    let mut below = plot_rect.y + plot_rect.height;
+    let raster = Raster::new(plot_rect.width, 1, !theme.ascii);
+    let row_at = |y: u16| Rect {
+        y,
+        height: 1,
+        ..plot_rect
+    };
+    match &parts.rugs {
+        Rugs::None => {}
+        Rugs::Own(own) => {
+            for &k in own {
+                graph::rug(buf, row_at(below), gutter, &series[k], &raster, app, theme);
+                below += 1;
+            }
+        }
+        Rugs::Merged(all) => {
+            let all: Vec<&Series> = all.iter().map(|&k| &series[k]).collect();
+            graph::merged_rug(buf, row_at(below), &all, &raster, app, theme);
+            below += 1;
+        }
+    }
+    let cursor_pct = app.scenario.gait.samples[app.cursor].pct;
+    axes::x_labels(buf, row_at(below), &raster, Some(cursor_pct), theme);
+    if parts.phase_row {
+        axes::phases(
+            buf,
+            row_at(below + 1),
+            &raster,
+            app.scenario.gait.toe_off_pct,
+            series::window(app),
+            theme,
+        );
+    }
+}
