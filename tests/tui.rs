@@ -129,6 +129,13 @@ macro_rules! snapshot {
 #[path = "tui/edits.rs"]
 mod edits;
 
+/// Every built-in scenario at every size and in every view: nothing cut,
+/// nothing touching, nothing hidden.
+#[path = "tui/fit.rs"]
+mod fit;
+#[path = "tui/hidden.rs"]
+mod hidden;
+
 /// Every plot with the four conditions on it, at 80×24 and 160×48, without
 /// colour and with it; each condition's glyph stands in its legend entry.
 #[test]
