@@ -11,6 +11,7 @@ use ratatui::widgets::{Clear, Paragraph};
 
 use super::frame::{pane, with_mark};
 use super::layout::HELP_WIDTH;
+use super::status::warnings;
 use crate::outputs;
 use crate::tui::app::App;
 use crate::tui::keymap::help_lines;
@@ -18,17 +19,6 @@ use crate::tui::theme::Theme;
 
 /// The last line, so that the end reads as the end.
 pub const END: &str = "(end of the help)";
-
-/// The scenario's warnings: those found when it was read and those of its
-/// study.
-pub fn warnings(app: &App) -> Vec<String> {
-    app.scenario
-        .warnings
-        .iter()
-        .chain(&app.study.warnings)
-        .cloned()
-        .collect()
-}
 
 /// What the marks mean, and what each short label stands for: every output
 /// of the study, from the catalogue (`ATT (mm)  anterior tibial

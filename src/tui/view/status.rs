@@ -71,12 +71,23 @@ fn state_parts(app: &App) -> Vec<Vec<String>> {
             ]);
         }
     }
-    match super::help::warnings(app).len() {
+    match warnings(app).len() {
         0 => {}
         1 => parts.push(vec!["1 warning (? to read)".to_string()]),
         n => parts.push(vec![format!("{n} warnings (? to read)")]),
     }
     parts
+}
+
+/// The scenario's warnings: those found when it was read and those of its
+/// study.
+pub fn warnings(app: &App) -> Vec<String> {
+    app.scenario
+        .warnings
+        .iter()
+        .chain(&app.study.warnings)
+        .cloned()
+        .collect()
 }
 
 /// The rows a message needs above the status line (0 when it fits on it).
