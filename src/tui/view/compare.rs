@@ -95,7 +95,12 @@ pub fn draw(frame: &mut Frame, controls: Option<Rect>, below: Rect, app: &App, t
     frame.render_widget(
         Paragraph::new(lines.into_iter().map(Line::from).collect::<Vec<_>>())
             .style(theme.base())
-            .block(pane(title, false, theme)),
+            .block(pane(
+                &[title.as_str(), "comparing"],
+                rect.width,
+                false,
+                theme,
+            )),
         rect,
     );
 }

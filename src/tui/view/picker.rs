@@ -72,12 +72,12 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         "↑↓ choose · Enter opens it here · C compares it with this one",
         theme.dim(),
     )));
-    let title = "open a scenario (Esc closes)".to_string();
+    let titles = ["open a scenario (Esc closes)", "open a scenario", "open"];
     frame.render_widget(Clear, popup);
     frame.render_widget(
         Paragraph::new(lines)
             .style(theme.base())
-            .block(pane(title, true, theme)),
+            .block(pane(&titles, popup.width, true, theme)),
         popup,
     );
 }
