@@ -1,10 +1,13 @@
 //! The README's result blocks are what the commands print: a block after a
 //! `<!-- output of: kneesim ARGS -->` line must be, line for line, lines the
 //! command prints (in order), so that no quoted result can drift from the
-//! code. A calibration is given a temporary `--out`.
+//! code. A line of the block that starts with `$ ` shows the command and is
+//! not compared; a calibration is given a temporary `--out`; a command
+//! marked twice is run once.
 
 mod common;
 
+use std::collections::HashMap;
 use std::path::Path;
 
 use common::{kneesim, stderr, stdout};
@@ -43,22 +46,27 @@ fn the_readmes_result_blocks_are_what_the_commands_print() {
     assert!(blocks.len() >= 4, "{} marked blocks", blocks.len());
     let dir = std::env::temp_dir().join(format!("kneesim-readme-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    for (i, (mut args, block)) in blocks.into_iter().enumerate() {
-        if args[0] == "calibrate" {
-            let out = dir.join(format!("fit-{i}.toml"));
-            args.extend(["--out".into(), out.display().to_string()]);
-        }
+    let mut printed_by: HashMap<Vec<String>, String> = HashMap::new();
+    for (i, (args, block)) in blocks.into_iter().enumerate() {
+        let printed = printed_by.entry(args.clone()).or_insert_with(|| {
+            let mut args = args.clone();
+            if args[0] == "calibrate" {
+                let out = dir.join(format!("fit-{i}.toml"));
+                args.extend(["--out".into(), out.display().to_string()]);
+            }
+            let args: Vec<&str> = args.iter().map(String::as_str).collect();
+            let o = kneesim(&args);
+            assert!(
+                o.status.success(),
+                "kneesim {}: {}",
+                args.join(" "),
+                stderr(&o)
+            );
+            stdout(&o)
+        });
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
-        let o = kneesim(&args);
-        assert!(
-            o.status.success(),
-            "kneesim {}: {}",
-            args.join(" "),
-            stderr(&o)
-        );
-        let printed = stdout(&o);
         let mut printed_lines = printed.lines().map(str::trim_end);
-        for line in block {
+        for line in block.into_iter().filter(|l| !l.starts_with("$ ")) {
             assert!(
                 printed_lines.any(|p| p == line.trim_end()),
                 "kneesim {}: the README's line\n{line}\nis not printed (in order); it printed\n{printed}",
