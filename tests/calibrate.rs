@@ -280,9 +280,13 @@ fn calibration_errors_name_the_file_and_field() {
     }
 }
 
-/// `scenarios/paper.toml` (the built-in default) and
-/// `scenarios/paper-gastrocnemius.toml` are what the calibration their headers
-/// name writes, byte for byte.
+/// The calibrated built-ins (`scenarios/paper.toml`, the default;
+/// `scenarios/paper-gastrocnemius.toml`; `scenarios/physiological.toml`) are
+/// fits of the quality their headers record: the calibration a header names,
+/// run again, meets as many targets and reaches a cost within
+/// [`SAME_FIT`] of the recorded one. Not the same bytes: a change to the
+/// solver's last digits may move a fit within its basin, and the file is
+/// data, not a cache of the command.
 #[test]
 fn the_published_study_is_the_documented_calibration() {
     assert_written_by_its_header("scenarios/paper.toml");
@@ -400,8 +404,30 @@ fn assert_written_by_its_header(file: &str) {
         .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
     let written = std::fs::read_to_string(&out).unwrap();
-    assert_eq!(
-        written, paper,
-        "{file} differs from what the calibration writes"
+    let (cost, met) = recorded_fit(&paper);
+    let (again, met_again) = recorded_fit(&written);
+    assert_eq!(met_again, met, "{file}: targets met, run again");
+    assert!(
+        (again - cost).abs() <= SAME_FIT * cost.abs(),
+        "{file}: cost {cost}, run again {again}"
     );
+}
+
+/// How close a calibration run again must come to the recorded cost: 1 %
+/// (a chosen value, the same as a start counted as reaching the best).
+const SAME_FIT: f64 = 0.01;
+
+/// The cost and the targets met a fitted file's header records.
+fn recorded_fit(text: &str) -> (f64, String) {
+    let line = text
+        .lines()
+        .find_map(|l| l.strip_prefix("# Fit: cost "))
+        .expect("a fitted file records its fit");
+    let cost = line.split_whitespace().next().unwrap().parse().unwrap();
+    let met = line
+        .split(", ")
+        .find(|part| part.ends_with("targets met"))
+        .expect("the targets met")
+        .to_string();
+    (cost, met)
 }

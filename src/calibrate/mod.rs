@@ -2,9 +2,10 @@
 //! (docs/model.md §10). The free parameters and their bounds come from the
 //! scenario's `[calibration]` table, the figures from a target file
 //! (`targets`); `calibration` scores a candidate, `search` runs the multi-start
-//! Nelder–Mead, `table` shows a fit, and `provenance` writes the fitted file's
+//! Nelder–Mead, `basins` groups its starts into the distinct fits they found, `table` shows a fit, and `provenance` writes the fitted file's
 //! account of how it was made.
 
+mod basins;
 mod calibration;
 mod provenance;
 mod search;
@@ -12,9 +13,10 @@ mod table;
 mod target_file;
 pub mod targets;
 
+pub use basins::{Basin, NEAR_BEST, SAME_BASIN, basin_table, basins, distance, near_best};
 pub use crate::scenario::FreeParameter;
 pub use calibration::{Calibration, CalibrationError, CommentFn, Evaluation, REJECTED_COST};
-pub use provenance::{Provenance, default_output};
+pub use provenance::{Basins, Provenance, default_output};
 pub use search::{Progress, SearchOptions, SearchResult, StartResult, minimise};
 pub use table::{fit_table, parameter_table};
 pub use targets::{Penalties, Target, TargetKind, TargetResult, TargetSet};

@@ -79,6 +79,7 @@ impl Provenance {
         evaluation: &Evaluation,
         start_cost: f64,
         evaluations: usize,
+        basins: &Basins,
     ) -> Result<ScenarioDocument, String> {
         let base = calibration.scenario();
         let targets = &calibration.targets;
@@ -98,13 +99,37 @@ impl Provenance {
                 targets.name, base.source
             ),
             format!(
-                "Fit: cost {:.5} (started at {start_cost:.5}), {evaluations} evaluations.",
-                evaluation.cost
+                "Fit: cost {:.5} (started at {start_cost:.5}), {} of {} targets met, {evaluations} evaluations.",
+                evaluation.cost,
+                evaluation
+                    .results
+                    .iter()
+                    .filter(|r| r.error.abs() <= targets.tolerance + 1e-12)
+                    .count(),
+                targets.targets.len()
+            ),
+            format!(
+                "Starts: {} of {} within {:.0}% of the best cost; {} distinct fit{} (`kneesim calibrate` lists them).",
+                basins.near_best,
+                basins.starts,
+                super::NEAR_BEST * 100.0,
+                basins.distinct,
+                if basins.distinct == 1 { "" } else { "s" }
             ),
             String::new(),
         ]);
         Ok(doc)
     }
+}
+
+/// What a fitted file records of the search's basins.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Basins {
+    /// Starts within [`super::NEAR_BEST`] of the best cost.
+    pub near_best: usize,
+    pub starts: usize,
+    /// Distinct fits (see [`super::basins`]).
+    pub distinct: usize,
 }
 
 /// Where a fitted scenario goes by default: beside the scenario file (or in

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use kneesim::calibrate::{
-    self, Calibration, Progress, Provenance, SearchOptions, TargetSet, default_output,
+    self, Basins, Calibration, Progress, Provenance, SearchOptions, TargetSet, default_output,
 };
 
 use super::progress::while_working;
@@ -122,8 +122,20 @@ pub fn run(args: &Args) -> Outcome {
             "the fitted values are rejected by the scenario (a bound outside its valid range?)",
         )
     })?;
+    let basins = calibrate::basins(&calibration, &result);
+    let recorded = Basins {
+        near_best: calibrate::near_best(&result),
+        starts: result.starts.len(),
+        distinct: basins.len(),
+    };
     let doc = provenance
-        .fitted_scenario(&calibration, &evaluation, start.cost, result.evaluations)
+        .fitted_scenario(
+            &calibration,
+            &evaluation,
+            start.cost,
+            result.evaluations,
+            &recorded,
+        )
         .map_err(Failure::work)?;
     // The fitted file first: a reader that stops early loses no work.
     emit(Some(&destination), |w| write!(w, "{doc}"))?;
@@ -136,7 +148,12 @@ pub fn run(args: &Args) -> Outcome {
             result.evaluations
         )?;
         writeln!(w, "{}", calibrate::fit_table(&calibration, &evaluation))?;
-        write!(w, "{}", calibrate::parameter_table(&calibration, &fitted))
+        writeln!(w, "{}", calibrate::parameter_table(&calibration, &fitted))?;
+        write!(
+            w,
+            "{}",
+            calibrate::basin_table(&basins, &result, calibration.targets.targets.len())
+        )
     })?;
     for c in &evaluation.study.conditions {
         say(&summary_line(&evaluation.scenario, c));
