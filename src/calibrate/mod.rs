@@ -13,8 +13,8 @@ mod table;
 mod target_file;
 pub mod targets;
 
-pub use basins::{Basin, NEAR_BEST, SAME_BASIN, basin_table, basins, distance, near_best};
 pub use crate::scenario::FreeParameter;
+pub use basins::{Basin, NEAR_BEST, SAME_BASIN, basin_table, basins, distance, near_best};
 pub use calibration::{Calibration, CalibrationError, CommentFn, Evaluation, REJECTED_COST};
 pub use provenance::{Basins, Provenance, default_output};
 pub use search::{Progress, SearchOptions, SearchResult, StartResult, minimise};

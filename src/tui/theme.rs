@@ -140,6 +140,12 @@ impl Theme {
         if self.ascii { '.' } else { '·' }
     }
 
+    /// After a control's value where there is no room to say what it was:
+    /// edited (never `*`, which marks an activation above 1 × MIF).
+    pub fn edited_mark(&self) -> char {
+        if self.ascii { '\'' } else { '•' }
+    }
+
     /// The cursor's mark under an axis.
     pub fn cursor_mark(&self) -> &'static str {
         if self.ascii { "^" } else { "↑" }

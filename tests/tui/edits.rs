@@ -113,7 +113,11 @@ fn edited_controls_show_what_they_were() {
     keys(&mut a, "<Right>");
     let text = frame(&mut a, 80, 24, PLAIN);
     assert!(text.contains("fraction 95 % (was 100)"), "{text}");
-    assert!(text.contains("plateau slope    10.0°*"), "{text}");
+    assert!(text.contains("plateau slope    10.0°•"), "{text}");
+    assert!(
+        !text.contains("10.0°*"),
+        "* marks an activation above 1 × MIF only"
+    );
     assert!(text.contains("MCL        cut (was on)"), "{text}");
     assert!(text.contains("pACL"), "{text}");
     snapshot!("edited-controls-80x24", text);
@@ -190,7 +194,7 @@ fn repeated_export_and_save_write_once_per_change() {
 }
 
 /// Esc leaves presentation, the trade-off and the help before it quits;
-/// only from the plain view does it quit.
+/// only from the plain view does it quit, with a second Esc in a row.
 #[test]
 fn escape_leaves_a_view_before_it_quits() {
     for (open, left) in [
@@ -209,8 +213,8 @@ fn escape_leaves_a_view_before_it_quits() {
         }
         assert_eq!(
             presses,
-            open.len() + 1,
-            "{left}: Esc once per view, then quits"
+            open.len() + 2,
+            "{left}: Esc once per view, then twice to quit"
         );
         assert!(
             !a.presentation() && !a.tradeoff_open() && !a.help(),

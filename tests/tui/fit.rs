@@ -62,7 +62,7 @@ fn vocabulary(app: &App) -> BTreeSet<String> {
         marks isometric force maximal the muscle's unit activations
         labels short stance before after cursor axis plot and trade-off
         scenario warnings help end deg
-        enlarge terminal see not top plots above against than cap reaches",
+        enlarge terminal see not top plots above against than cap reaches unused here value edited room where its before",
     );
     text.split(|c: char| !c.is_alphanumeric() && c != '-')
         .flat_map(|w| w.split('-').chain([w]))

@@ -86,6 +86,8 @@ pub struct App {
     message: Option<String>,
     /// Whether the user was told of unsaved edits on a quit.
     quit_warned: bool,
+    /// Whether the last key was an Esc that said the next one quits.
+    escape_armed: bool,
     /// The edits, to undo and redo.
     history: changes::History,
     /// The values as last saved (as loaded, before a save), and the values
@@ -154,6 +156,7 @@ impl App {
             large: false,
             message: None,
             quit_warned: false,
+            escape_armed: false,
             history: changes::History::default(),
             saved: changes::Values { doc: saved_doc },
             saved_file: None,

@@ -57,7 +57,8 @@ impl App {
                 };
                 picker.asked = false;
             }
-            Action::Escape => self.picker = None,
+            // q closes the picker as Esc does: it never quits from here.
+            Action::Escape | Action::Quit => self.picker = None,
             Action::Choose => {
                 let choice = self.choices[picker.selected].clone();
                 if unsaved && !picker.asked {
@@ -76,7 +77,7 @@ impl App {
                 self.picker = None;
                 self.request_open(Knee::Compared, choice);
             }
-            Action::Quit | Action::ForceQuit | Action::ToggleHelp => return false,
+            Action::ForceQuit | Action::ToggleHelp => return false,
             _ => self.message = Some(PICKER_KEYS.into()),
         }
         true

@@ -216,7 +216,35 @@ fn escape_closes_what_is_open_before_it_quits() {
         !act(&mut a, Action::Escape) && a.message.is_none(),
         "Esc closes the message"
     );
-    assert!(act(&mut a, Action::Escape), "with nothing open, Esc quits");
+    // With nothing open, Esc says the next one quits, and the next does;
+    // any other key between them disarms it.
+    assert!(!act(&mut a, Action::Escape));
+    assert!(
+        a.message
+            .as_deref()
+            .is_some_and(|m| m.contains("Esc again quits"))
+    );
+    act(&mut a, Action::NextPlot);
+    assert!(!act(&mut a, Action::Escape), "a key between disarms it");
+    assert!(act(&mut a, Action::Escape), "a second Esc in a row quits");
+}
+
+#[test]
+fn escape_takes_the_focus_back_and_q_closes_the_help_and_the_picker() {
+    let mut a = app();
+    act(&mut a, Action::FocusNext);
+    assert_ne!(a.focus, Focus::Plot);
+    assert!(!act(&mut a, Action::Escape));
+    assert_eq!(a.focus, Focus::Plot, "Esc gives the keys back to the plot");
+    act(&mut a, Action::ToggleHelp);
+    assert!(!act(&mut a, Action::Quit) && !a.help, "q closes the help");
+    act(&mut a, Action::OpenPicker);
+    assert!(a.picker().is_some());
+    assert!(
+        !act(&mut a, Action::Quit) && a.picker().is_none(),
+        "q closes the picker"
+    );
+    assert!(act(&mut a, Action::Quit), "then q quits");
 }
 
 #[test]
@@ -575,9 +603,10 @@ fn escape_leaves_compare_mode_before_it_quits() {
     assert!(!a.tradeoff_open && !a.presentation && a.comparison().is_none());
     assert!(a.message().is_some_and(|m| m.contains("stopped comparing")));
     assert!(!act(&mut a, Action::Escape), "Esc closes that message");
+    assert!(!act(&mut a, Action::Escape), "Esc says the next one quits");
     assert!(
         act(&mut a, Action::Escape),
-        "with nothing open and nothing to lose, Esc quits"
+        "with nothing open and nothing to lose, a second Esc quits"
     );
 }
 

@@ -20,6 +20,7 @@ impl App {
         if !matches!(action, Action::Quit | Action::Escape) {
             self.quit_warned = false;
         }
+        let escape_armed = std::mem::take(&mut self.escape_armed);
         if std::mem::take(&mut self.reset_pending) {
             match action {
                 Action::Reset | Action::Confirm => self.reset(),
@@ -36,11 +37,11 @@ impl App {
             };
             return;
         }
-        if self.help && !matches!(action, Action::Quit | Action::ForceQuit) {
-            // Any other key closes the help; only the keys that close it stop
-            // there.
+        if self.help && action != Action::ForceQuit {
+            // Any other key closes the help; only the keys that close it
+            // (? Esc q, as in a pager) stop there.
             self.help = false;
-            if matches!(action, Action::ToggleHelp | Action::Escape) {
+            if matches!(action, Action::ToggleHelp | Action::Escape | Action::Quit) {
                 return;
             }
         }
@@ -48,6 +49,8 @@ impl App {
             return;
         }
         match action {
+            // A second Esc in a row, after the first said so, quits.
+            Action::Escape if escape_armed => self.effects.push(Effect::Quit),
             // Esc closes a message, the warning about unsaved edits too: the
             // next Esc warns again, so Esc alone never loses edits.
             Action::Escape if had_message => self.quit_warned = false,
@@ -55,6 +58,14 @@ impl App {
             Action::Escape if self.tradeoff_open => self.tradeoff_open = false,
             Action::Escape if self.presentation => self.presentation = false,
             Action::Escape if self.compare.is_some() => self.stop_comparing(),
+            // Esc takes the focus back from the controls or the peaks.
+            Action::Escape if self.focus != Focus::Plot => self.focus = Focus::Plot,
+            // In the plain view Esc asks once: a stray Esc (or the first byte
+            // of a key split on a slow link) never ends a lecture.
+            Action::Escape if !self.unsaved() => {
+                self.escape_armed = true;
+                self.message = Some("Esc again quits (q quits at once)".into());
+            }
             Action::Quit | Action::Escape if self.unsaved() && !self.quit_warned => {
                 self.quit_warned = true;
                 self.message =

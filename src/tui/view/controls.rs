@@ -24,6 +24,16 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                     Some(k) => format!("compensation: {}", app.scenario().conditions[k].name),
                     None => "compensation (none)".to_string(),
                 },
+                // The normal curve's controls, where no condition uses it,
+                // say so: they change nothing there.
+                Group::NormalActivation if !uses_normal_activation(app) => super::labels::fit(
+                    &[
+                        "normal activation (unused here)",
+                        "normal activation (unused)",
+                        "normal (unused here)",
+                    ],
+                    width,
+                ),
                 g => g.title().to_string(),
             };
             lines.push(Line::styled(truncate(&title, width), theme.heading()));
@@ -33,13 +43,13 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         let pointer = if selected && focused { "▶" } else { " " };
         let mut value = app.control_value(c).replace('°', theme.degrees());
         // An edited value says what it was where the label still fits whole,
-        // and is marked `*` where not.
+        // and carries the theme's edited mark where not.
         if let Some(was) = app.control_was(c) {
             let long = format!("{value} (was {was})");
             value = if c.label().chars().count() + long.chars().count() + 2 <= width {
                 long
             } else {
-                format!("{value}*")
+                format!("{value}{}", theme.edited_mark())
             };
         }
         let label_width = width.saturating_sub(value.chars().count() + 2);
@@ -65,6 +75,16 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         Paragraph::new(lines).block(pane(forms, area.width, focused, theme)),
         area,
     );
+}
+
+/// Whether a condition takes the normal activation curve (a compensation
+/// starts from its deficient condition's activation, so it counts only
+/// through that condition).
+fn uses_normal_activation(app: &App) -> bool {
+    app.scenario()
+        .conditions
+        .iter()
+        .any(|c| c.rule == crate::study::ActivationRule::Normal)
 }
 
 fn truncate(text: &str, width: usize) -> String {

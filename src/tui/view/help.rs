@@ -32,6 +32,10 @@ pub fn glossary(app: &App, theme: &Theme) -> Vec<String> {
         ),
         "     isometric force (MIF), the unit of the activations".to_string(),
         format!(
+            "{}    after a control's value: edited (its value before, where room)",
+            theme.edited_mark()
+        ),
+        format!(
             "{}    infeasible: no equilibrium at the sample",
             theme.infeasible_glyph()
         ),

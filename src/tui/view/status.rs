@@ -95,10 +95,43 @@ pub fn message_height(app: &App, width: u16) -> u16 {
     match &app.message() {
         Some(m) if m.chars().count() + HELP.len() > width as usize => {
             let inner = width.saturating_sub(2).max(1) as usize;
-            (m.chars().count().div_ceil(inner) as u16 + 2).min(6)
+            (message_lines(m, inner).len() as u16 + 2).min(6)
         }
         _ => 0,
     }
+}
+
+/// A message in lines of at most `width` characters, broken between words;
+/// a word longer than a line (a path) is broken where the line ends, so that
+/// it still shows whole.
+fn message_lines(message: &str, width: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for word in message.split(' ') {
+        let (used, w) = (line.chars().count(), word.chars().count());
+        if used > 0 && used + 1 + w <= width {
+            line.push(' ');
+            line.push_str(word);
+            continue;
+        }
+        if used > 0 {
+            lines.push(std::mem::take(&mut line));
+        }
+        let chars: Vec<char> = word.chars().collect();
+        let mut pieces = chars.chunks(width.max(1)).peekable();
+        while let Some(piece) = pieces.next() {
+            let piece: String = piece.iter().collect();
+            if pieces.peek().is_some() {
+                lines.push(piece);
+            } else {
+                line = piece;
+            }
+        }
+    }
+    if !line.is_empty() || lines.is_empty() {
+        lines.push(line);
+    }
+    lines
 }
 
 pub fn draw(frame: &mut Frame, area: Rect, message_area: Option<Rect>, app: &App, theme: &Theme) {
@@ -115,12 +148,10 @@ pub fn draw(frame: &mut Frame, area: Rect, message_area: Option<Rect>, app: &App
     });
     match (&message, message_area) {
         (Some(m), Some(rect)) => {
-            // Cut at the width, words or not: a path must show whole.
             let inner = rect.width.saturating_sub(2).max(1) as usize;
-            let chars: Vec<char> = m.chars().collect();
-            let lines: Vec<Line> = chars
-                .chunks(inner)
-                .map(|c| Line::from(c.iter().collect::<String>()))
+            let lines: Vec<Line> = message_lines(m, inner)
+                .into_iter()
+                .map(Line::from)
                 .collect();
             frame.render_widget(Clear, rect);
             frame.render_widget(
@@ -152,4 +183,24 @@ pub fn draw(frame: &mut Frame, area: Rect, message_area: Option<Rect>, app: &App
         Span::styled(HELP, theme.dim()),
     ]);
     frame.render_widget(Paragraph::new(line).style(theme.base()), area);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::message_lines;
+
+    #[test]
+    fn a_message_breaks_between_words_and_a_path_shows_whole() {
+        assert_eq!(
+            message_lines("nothing changed since", 10),
+            ["nothing", "changed", "since"]
+        );
+        let lines = message_lines("written to /tmp/a/very/long/path.toml now", 12);
+        assert_eq!(
+            lines.concat().replace(' ', ""),
+            "writtento/tmp/a/very/long/path.tomlnow"
+        );
+        assert!(lines.iter().all(|l| l.chars().count() <= 12), "{lines:?}");
+        assert_eq!(message_lines("", 5), [""]);
+    }
 }
