@@ -3,7 +3,8 @@
 //! basin's best, so that a user sees whether the answer is one fit or one of
 //! several near-equal ones.
 
-use super::{Calibration, SearchResult};
+use super::calibration::Calibration;
+use super::search::SearchResult;
 
 /// Two fits are one basin when their points are this close: the root mean
 /// square, over the free parameters, of their difference as a fraction of

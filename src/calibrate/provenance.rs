@@ -112,7 +112,7 @@ impl Provenance {
                 "Starts: {} of {} within {:.0}% of the best cost; {} distinct fit{} (`kneesim calibrate` lists them).",
                 basins.near_best,
                 basins.starts,
-                super::NEAR_BEST * 100.0,
+                super::basins::NEAR_BEST * 100.0,
                 basins.distinct,
                 if basins.distinct == 1 { "" } else { "s" }
             ),
@@ -125,10 +125,10 @@ impl Provenance {
 /// What a fitted file records of the search's basins.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Basins {
-    /// Starts within [`super::NEAR_BEST`] of the best cost.
+    /// Starts within [`super::basins::NEAR_BEST`] of the best cost.
     pub near_best: usize,
     pub starts: usize,
-    /// Distinct fits (see [`super::basins`]).
+    /// Distinct fits (see [`super::basins::basins`]).
     pub distinct: usize,
 }
 

@@ -222,7 +222,8 @@ impl Theme {
             '↓' => 'v',
             '°' => 'd',
             '×' | '✕' => 'x',
-            '…' => '~',
+            // Not `~`, an ASCII condition glyph.
+            '…' => '_',
             c if c.is_ascii() => c,
             _ => '?',
         }
