@@ -215,6 +215,7 @@ fn plots_draw_only_solved_samples_and_agree_with_the_peaks() {
                             &a.study().conditions[c].samples[i]
                         }
                         SeriesKind::Ligament(_) => &condition.samples[i],
+                        SeriesKind::Compared { .. } => unreachable!("one knee here"),
                     };
                     if sample.status != Status::Solved && !matches!(s.kind, SeriesKind::Minimum(_))
                     {

@@ -256,6 +256,11 @@ pub const BINDINGS: &[Binding] = &[
         action: Action::Compare,
         help: "in the picker: compare with it; else stop comparing",
     },
+    Binding {
+        keys: &[Char('b')],
+        action: Action::CompareScope,
+        help: "comparing: the 2nd knee's curves for one or all conditions",
+    },
 ];
 
 /// The action of a key press, if it has one.

@@ -60,11 +60,16 @@ const LIGHT_SERIES: [Color; 8] = [
     Color::DarkGray,
 ];
 
-const UNICODE_GLYPHS: [char; 8] = ['●', '◆', '■', '▲', '○', '◇', '□', '△'];
+/// A condition's glyph is filled; the same condition of the compared knee
+/// has it hollow (`●` and `○`), so that no glyph means two things.
+const UNICODE_GLYPHS: [char; 8] = ['●', '◆', '■', '▲', '▼', '★', '♠', '♣'];
+const UNICODE_COMPARED: [char; 8] = ['○', '◇', '□', '△', '▽', '☆', '♤', '♧'];
 /// No ASCII glyph means anything else in an ASCII frame: not `+` (a
 /// corner, a sign), `#` and `=` (the focused border), `*` (above 1 × MIF),
-/// `%`, `!`, `X`, `-`, `:`, `.`, `^`, `<`, `>`, `v`.
+/// `%`, `!`, `X`, `x`, `-`, `:`, `.`, `^`, `<`, `>`, `v`, nor a ligament's or
+/// the knee drawing's letter. The compared knee's are capitals.
 const ASCII_GLYPHS: [char; 8] = ['o', '@', '&', '$', '~', 'z', 'n', 'w'];
+const ASCII_COMPARED: [char; 8] = ['O', 'G', 'S', 'Y', 'E', 'Z', 'N', 'W'];
 
 /// Each ligament's glyph on the ligament plot: letters, so that none is
 /// mistaken for a condition's (aACL, pACL, aPCL, pPCL, MCL, LCL, capsule).
@@ -117,6 +122,25 @@ impl Theme {
             ASCII_GLYPHS[n % ASCII_GLYPHS.len()]
         } else {
             UNICODE_GLYPHS[n % UNICODE_GLYPHS.len()]
+        }
+    }
+
+    /// The compared knee's n-th condition's glyph: its condition's, hollow
+    /// (a capital in ASCII).
+    pub fn compared_glyph(&self, n: usize) -> char {
+        if self.ascii {
+            ASCII_COMPARED[n % ASCII_COMPARED.len()]
+        } else {
+            UNICODE_COMPARED[n % UNICODE_COMPARED.len()]
+        }
+    }
+
+    /// The compared knee's n-th condition's style: its condition's colour,
+    /// dimmer (its line is dashed too: see the plot).
+    pub fn compared_series(&self, n: usize) -> Style {
+        match self.series_color(n) {
+            Some(c) => Style::default().fg(c).add_modifier(Modifier::DIM),
+            None => Style::default(),
         }
     }
 

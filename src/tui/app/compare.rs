@@ -11,6 +11,33 @@ impl App {
         self.compare.as_ref()
     }
 
+    /// Whether the plot shows the compared knee's curves for every shown
+    /// condition, or for the selected condition only (`b`).
+    pub fn compare_all(&self) -> bool {
+        self.compare_all
+    }
+
+    /// The compared knee's condition drawn with the edited knee's condition
+    /// `i` (by name), if comparing and the plot shows it.
+    pub fn compared_shown(&self, i: usize) -> Option<usize> {
+        if !self.compare_all && i != self.condition {
+            return None;
+        }
+        let name = &self.scenario.conditions.get(i)?.name;
+        self.compare.as_ref()?.condition_named(name)
+    }
+
+    /// `b`: the compared knee's curves for every shown condition, or for
+    /// the selected one only.
+    pub(super) fn toggle_compare_scope(&mut self) {
+        if self.compare.is_none() {
+            self.message = Some("b is for comparing: O then C picks a knee to compare".into());
+            return;
+        }
+        // The legend says which.
+        self.compare_all = !self.compare_all;
+    }
+
     /// The compared knee's condition of the selected condition's name, if
     /// comparing and it has one.
     pub fn compared_condition(&self) -> Option<usize> {

@@ -107,6 +107,9 @@ pub struct App {
     opening: Option<String>,
     /// The knee compared with the edited one (read-only).
     compare: Option<Comparison>,
+    /// Whether the plot shows the compared knee's curves for every shown
+    /// condition (else for the selected one only).
+    compare_all: bool,
     /// What the scenario picker offers, and where it stands when open.
     choices: Vec<Choice>,
     picker: Option<Picker>,
@@ -165,6 +168,7 @@ impl App {
             latest_tradeoff: [0; 2],
             opening: None,
             compare: None,
+            compare_all: false,
             choices: BUILTINS.iter().map(Choice::Builtin).collect(),
             picker: None,
         }

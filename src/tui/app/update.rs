@@ -138,6 +138,7 @@ impl App {
             // something new.
             Action::Export => self.ask_write(FileKind::Results),
             Action::Save => self.ask_write(FileKind::Scenario),
+            Action::CompareScope => self.toggle_compare_scope(),
             Action::OpenPicker => self.open_picker(),
             Action::Choose => {
                 self.message = Some("Enter picks a scenario in the picker (O opens it)".into());

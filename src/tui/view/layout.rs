@@ -5,6 +5,7 @@
 
 use ratatui::layout::{Constraint, Layout, Rect};
 
+use super::compare;
 use super::plot;
 use super::readout;
 use super::status;
@@ -49,6 +50,8 @@ pub struct Areas {
     /// The cycle plot or, when open, the trade-off.
     pub plot: Option<Rect>,
     pub compare: Option<Rect>,
+    /// While comparing two knees: both knees' values and peaks.
+    pub knees: Option<Rect>,
     pub detail: Option<Rect>,
     pub knee: Option<Rect>,
     pub peaks: Option<Rect>,
@@ -105,7 +108,16 @@ pub fn areas(app: &App, area: Rect, theme: &Theme) -> Areas {
                 .areas(lower);
         out.plot = Some(plot);
         out.knee = Some(knee);
-        out.peaks = Some(peaks);
+        if app.comparison().is_some() {
+            // The two knees above the peaks, which scroll.
+            let rows = compare::height(app, area.height).min(peaks.height.saturating_sub(5));
+            let [knees, peaks] =
+                Layout::vertical([Constraint::Length(rows), Constraint::Fill(1)]).areas(peaks);
+            out.knees = Some(knees);
+            out.peaks = Some(peaks);
+        } else {
+            out.peaks = Some(peaks);
+        }
         match app.panel() {
             Panel::Detail => out.detail = Some(left),
             _ => out.compare = Some(left),
@@ -128,8 +140,10 @@ pub fn areas(app: &App, area: Rect, theme: &Theme) -> Areas {
                 .height
                 .saturating_sub(plot::min_height(app, right.width, theme))
                 .max(MIN_LOWER_ROWS);
+            let comparing = app.comparison().is_some();
             let lower_rows = match app.panel() {
                 Panel::Peaks => right.height * PEAKS_PERCENT / 100,
+                _ if comparing => compare::height(app, area.height),
                 _ => readout::compare_height(app),
             }
             .min(spare)
@@ -140,6 +154,8 @@ pub fn areas(app: &App, area: Rect, theme: &Theme) -> Areas {
             out.plot = Some(top);
             match app.panel() {
                 Panel::Peaks => out.peaks = Some(lower),
+                // While comparing knees, the lower panel compares them.
+                _ if comparing => out.knees = Some(lower),
                 _ => out.compare = Some(lower),
             }
         }

@@ -99,6 +99,9 @@ fn draw_views(frame: &mut Frame, app: &App, theme: Theme) {
     if let Some(r) = a.compare {
         readout::draw_compare(frame, r, app, &theme);
     }
+    if let Some(r) = a.knees {
+        compare::draw(frame, r, app, &theme);
+    }
     if let Some(r) = a.detail {
         readout::draw_detail(frame, r, app, &theme);
     }
@@ -109,8 +112,6 @@ fn draw_views(frame: &mut Frame, app: &App, theme: Theme) {
         peaks::draw(frame, r, app, &theme);
     }
     status::draw(frame, a.status, a.message, app, &theme);
-    let below = a.message.unwrap_or(a.status);
-    compare::draw(frame, a.controls, below, app, &theme);
     picker::draw(frame, area, app, &theme);
     if app.help() {
         help::draw(frame, area, app, &theme);

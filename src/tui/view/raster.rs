@@ -83,13 +83,52 @@ impl Raster {
 
     /// A straight line between two positions (Bresenham's, in dots).
     pub fn line(&mut self, from: (f64, f64), to: (f64, f64), glyph: char, style: Style) {
+        self.line_with(from, to, glyph, style, None);
+    }
+
+    /// A dashed line: two dots drawn, two left out, counted along the whole
+    /// curve by `step` (in plain characters, every cell: the glyph tells it).
+    pub fn dashed_line(
+        &mut self,
+        from: (f64, f64),
+        to: (f64, f64),
+        glyph: char,
+        style: Style,
+        step: &mut u32,
+    ) {
+        self.line_with(from, to, glyph, style, Some(step));
+    }
+
+    fn line_with(
+        &mut self,
+        from: (f64, f64),
+        to: (f64, f64),
+        glyph: char,
+        style: Style,
+        mut step: Option<&mut u32>,
+    ) {
+        let braille = self.braille;
         let (mut x0, mut y0) = self.dot(from.0, from.1);
         let (x1, y1) = self.dot(to.0, to.1);
         let (dx, dy) = ((x1 - x0).abs(), -(y1 - y0).abs());
         let (sx, sy) = (if x0 < x1 { 1 } else { -1 }, if y0 < y1 { 1 } else { -1 });
         let mut err = dx + dy;
+        let mut first = true;
         loop {
-            self.plot_dot(x0, y0, glyph, style);
+            let draw = match step.as_deref_mut() {
+                Some(n) if braille => {
+                    // A segment's first dot is the last one's end: counted once.
+                    if !first {
+                        *n += 1;
+                    }
+                    *n % 4 < 2
+                }
+                _ => true,
+            };
+            first = false;
+            if draw {
+                self.plot_dot(x0, y0, glyph, style);
+            }
             if x0 == x1 && y0 == y1 {
                 break;
             }

@@ -2,10 +2,14 @@
 //! from 0 to 100 % against what it costs (the peak hamstring and quadriceps
 //! activations, the peak TF and PF contact forces) and what it buys (the
 //! share of the extra ATT taken back), in strips on a shared axis, with the
-//! current fraction marked.
+//! current fraction marked. While comparing, the compared knee's sweep of
+//! the same condition (by name) is drawn with it, hollow and dashed, and
+//! read beside it.
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 use super::axes::Scale;
@@ -53,42 +57,26 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             return;
         }
     };
+    // The compared knee's sweep, when it has one; else what it is doing.
+    let (theirs, theirs_note): (Option<&Vec<TradeOffPoint>>, Option<String>) =
+        match app.comparison().map(|c| (c.name(), c.tradeoff())) {
+            None => (None, None),
+            Some((_, TradeOffState::Ready { points, .. })) => (Some(points), None),
+            Some((name, TradeOffState::Computing { .. })) => {
+                (None, Some(format!("{name}: computing…")))
+            }
+            Some((_, TradeOffState::Failed(m))) => (None, Some(m.clone())),
+            Some((name, TradeOffState::Idle)) => (None, Some(format!("{name}: not swept"))),
+        };
     let current = condition.and_then(|c| match &app.scenario().conditions[c].rule {
         ActivationRule::Compensate(comp) => Some(comp.fraction),
         _ => None,
     });
-    // Each strip's label, its values, and whether it is an activation (its
-    // axis then reaches 1 × MIF, drawn as a reference line).
-    let strips: Vec<(String, Vec<Option<f64>>, bool)> = COSTS
-        .iter()
-        .enumerate()
-        .map(|(k, key)| {
-            let o = outputs::find(key).expect("a catalogue output");
-            (
-                format!("peak {}", o.label_with_unit()),
-                points.iter().map(|p| p.peaks[k].map(|p| p.value)).collect(),
-                o.unit == "MIF",
-            )
-        })
-        .chain([
-            (
-                "extra ATT taken back (%)".to_string(),
-                points.iter().map(|p| p.att_reduction_pct).collect(),
-                false,
-            ),
-            // Why the peaks above jump: they leave out the samples that do
-            // not reach their target, and these change with the fraction.
-            (
-                format!(
-                    "targets missed (of {})",
-                    points.first().map_or(0, |p| p.targets)
-                ),
-                points.iter().map(|p| Some(p.unreachable as f64)).collect(),
-                false,
-            ),
-        ])
-        .collect();
-    let rows = inner.height.saturating_sub(1);
+    let strips = strips_of(points);
+    let their_strips = theirs.map(|p| strips_of(p));
+    // While comparing, a row that names the knees.
+    let legend_rows = u16::from(app.comparison().is_some());
+    let rows = inner.height.saturating_sub(1 + legend_rows);
     let n = strips.len() as u16;
     let strip = rows / n;
     // The strips share the rows: the first ones a row more where they do
@@ -105,14 +93,32 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let plot = Rect {
         x: inner.x + gutter,
         width: inner.width - gutter,
+        y: inner.y + legend_rows,
         ..inner
     };
     let buf = frame.buffer_mut();
     let glyph = condition.map_or('*', |c| theme.glyph(c));
     let style = condition.map_or(theme.text(), |c| theme.series(c));
+    if let Some(other) = app.comparison() {
+        let c = condition.unwrap_or(0);
+        let mut spans = vec![
+            Span::styled(format!("{glyph} {}", app.scenario().name), style),
+            Span::raw("  "),
+            Span::styled(
+                format!("{} {}", theme.compared_glyph(c), other.name()),
+                theme.compared_series(c),
+            ),
+        ];
+        if let Some(note) = &theirs_note {
+            spans.push(Span::styled(format!("  ({note})"), theme.dim()));
+        }
+        frame_line(buf, inner, spans);
+    }
+    let their_glyph = condition.map_or('*', |c| theme.compared_glyph(c));
+    let their_style = condition.map_or(theme.dim(), |c| theme.compared_series(c));
     let mut raster = Raster::new(plot.width, strip, !theme.ascii);
-    let mut y = inner.y;
-    for ((label, values, activation), &h) in strips.iter().zip(&heights) {
+    let mut y = plot.y;
+    for (k, ((label, values, activation), &h)) in strips.iter().zip(&heights).enumerate() {
         let rect = Rect {
             y,
             height: h,
@@ -120,19 +126,21 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         };
         y += h;
         let reference = activation.then_some(1.0);
-        let scale = Scale::nice(values.iter().flatten().copied().chain(reference), 5);
+        let their_values = their_strips.as_ref().map(|s| &s[k].1);
+        let scale = Scale::nice(
+            values
+                .iter()
+                .chain(their_values.into_iter().flatten())
+                .flatten()
+                .copied()
+                .chain(reference),
+            5,
+        );
         raster = Raster::new(rect.width, rect.height, !theme.ascii);
-        let at = |p: &TradeOffPoint, v: f64| (p.fraction, scale.fraction(v));
-        for (i, p) in points.iter().enumerate() {
-            let Some(v) = values[i] else { continue };
-            let prev = i.checked_sub(1).and_then(|k| values[k]);
-            match values.get(i + 1).copied().flatten() {
-                Some(next) => raster.line(at(p, v), at(&points[i + 1], next), glyph, style),
-                // A lone point between gaps is a dot of its own.
-                None if prev.is_none() => raster.mark(at(p, v), glyph, style),
-                None => {}
-            }
+        if let (Some(points), Some(values)) = (theirs, their_values) {
+            draw_sweep(&mut raster, points, values, &scale, their_glyph, their_style, true);
         }
+        draw_sweep(&mut raster, points, values, &scale, glyph, style, false);
         // 1 × MIF, where the data leave its cells free, named at its right end.
         if let Some(v) = reference.filter(|v| scale.min < *v && *v < scale.max) {
             let row = raster.cell(0.0, scale.fraction(v)).1;
@@ -165,32 +173,36 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             let text = format!("{:>w$}", scale.label(v), w = gutter as usize - 1);
             buf.set_string(inner.x, rect.y + row, text, theme.axis());
         }
-        let here = current
-            .and_then(|f| points.iter().position(|p| (p.fraction - f).abs() < 1e-9))
-            .and_then(|i| values[i]);
-        let reading = here.map_or(String::new(), |v| {
-            format!(
-                ": {}",
-                // Counts and large values whole, small ones to two decimals.
-                crate::outputs::fixed(
-                    v,
-                    if v.fract() == 0.0 || v.abs() >= 10.0 {
-                        0
-                    } else {
-                        2
-                    }
-                )
-            )
-        });
-        buf.set_string(
+        let at_current = |points: &[TradeOffPoint], values: &[Option<f64>]| {
+            current
+                .and_then(|f| points.iter().position(|p| (p.fraction - f).abs() < 1e-9))
+                .and_then(|i| values.get(i).copied().flatten())
+        };
+        // Counts and large values whole, small ones to two decimals.
+        let show = |v: f64| {
+            crate::outputs::fixed(v, if v.fract() == 0.0 || v.abs() >= 10.0 { 0 } else { 2 })
+        };
+        let here = at_current(points, values);
+        let there = theirs.zip(their_values).and_then(|(p, v)| at_current(p, v));
+        let reading = match (here, there) {
+            (Some(v), Some(w)) => format!(": {} vs {}", show(v), show(w)),
+            (Some(v), None) => format!(": {}", show(v)),
+            (None, Some(w)) => format!(": — vs {}", show(w)),
+            (None, None) => String::new(),
+        };
+        // The longest label that fits with its reading (see `labels`).
+        let forms: Vec<String> = label.iter().map(|l| format!("{l}{reading}")).collect();
+        let text = super::labels::fit(&forms, rect.width.saturating_sub(1) as usize);
+        buf.set_stringn(
             rect.x + 1,
             rect.y,
-            format!("{label}{reading}"),
+            text,
+            rect.width.saturating_sub(1) as usize,
             theme.bold(),
         );
     }
     let axis = Rect {
-        y: inner.y + heights.iter().sum::<u16>(),
+        y: plot.y + heights.iter().sum::<u16>(),
         height: 1,
         ..plot
     };
@@ -222,4 +234,85 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         let (c, _) = raster.cell(f, 0.0);
         buf.set_string(axis.x + c, axis.y, theme.cursor_mark(), theme.cursor());
     }
+}
+
+/// A sweep's strips: each one's label, its values, and whether it is an
+/// activation (its axis then reaches 1 × MIF, drawn as a reference line).
+fn strips_of(points: &[TradeOffPoint]) -> Vec<(Vec<String>, Vec<Option<f64>>, bool)> {
+    COSTS
+        .iter()
+        .enumerate()
+        .map(|(k, key)| {
+            let o = outputs::find(key).expect("a catalogue output");
+            (
+                vec![
+                    format!("peak {}", o.label_with_unit()),
+                    format!("peak {}", o.short_with_unit()),
+                ],
+                points.iter().map(|p| p.peaks[k].map(|p| p.value)).collect(),
+                o.unit == "MIF",
+            )
+        })
+        .chain([
+            (
+                vec!["extra ATT taken back (%)".to_string()],
+                points.iter().map(|p| p.att_reduction_pct).collect(),
+                false,
+            ),
+            // Why the peaks above jump: they leave out the samples that do
+            // not reach their target, and these change with the fraction.
+            (
+                vec![
+                    format!(
+                        "targets missed (of {})",
+                        points.first().map_or(0, |p| p.targets)
+                    ),
+                    "targets missed".to_string(),
+                ],
+                points.iter().map(|p| Some(p.unreachable as f64)).collect(),
+                false,
+            ),
+        ])
+        .collect()
+}
+
+/// One sweep's line in a strip (dashed for the compared knee's).
+fn draw_sweep(
+    raster: &mut Raster,
+    points: &[TradeOffPoint],
+    values: &[Option<f64>],
+    scale: &Scale,
+    glyph: char,
+    style: Style,
+    dashed: bool,
+) {
+    let at = |p: &TradeOffPoint, v: f64| (p.fraction, scale.fraction(v));
+    let mut step = 0;
+    for (i, p) in points.iter().enumerate() {
+        let Some(v) = values.get(i).copied().flatten() else {
+            continue;
+        };
+        let prev = i.checked_sub(1).and_then(|k| values[k]);
+        match (values.get(i + 1).copied().flatten(), points.get(i + 1)) {
+            (Some(next), Some(q)) if dashed => {
+                raster.dashed_line(at(p, v), at(q, next), glyph, style, &mut step)
+            }
+            (Some(next), Some(q)) => raster.line(at(p, v), at(q, next), glyph, style),
+            // A lone point between gaps is a dot of its own.
+            _ if prev.is_none() => raster.mark(at(p, v), glyph, style),
+            _ => {}
+        }
+    }
+}
+
+/// A line of spans at the top of `area`.
+fn frame_line(buf: &mut ratatui::buffer::Buffer, area: Rect, spans: Vec<Span<'static>>) {
+    use ratatui::widgets::Widget;
+    Paragraph::new(Line::from(spans)).render(
+        Rect {
+            height: 1,
+            ..area
+        },
+        buf,
+    );
 }

@@ -24,7 +24,7 @@ pub fn column(raster: &Raster, pct: f64) -> u16 {
 pub fn graph_raster(
     buf: &mut Buffer,
     rect: Rect,
-    series: &[Series],
+    series: &[&Series],
     scale: &Scale,
     app: &App,
     theme: &Theme,
@@ -35,11 +35,20 @@ pub fn graph_raster(
     // own series' colour whatever line crosses its cell.
     for s in series {
         let n = s.values.len();
+        // The compared knee's line is dashed.
+        let mut step = 0;
         for k in 0..n {
             let Some(v) = s.values[k] else { continue };
             let next = (k + 1 < n).then(|| s.values[k + 1]).flatten();
             let prev = (k > 0).then(|| s.values[k - 1]).flatten();
             match next {
+                Some(w) if s.kind.is_compared() => r.dashed_line(
+                    at(s.pct[k], v),
+                    at(s.pct[k + 1], w),
+                    s.glyph,
+                    s.style,
+                    &mut step,
+                ),
                 Some(w) => r.line(at(s.pct[k], v), at(s.pct[k + 1], w), s.glyph, s.style),
                 // A lone solved sample between gaps is a dot of its own.
                 None if prev.is_none() => r.mark(at(s.pct[k], v), s.glyph, s.style),
@@ -73,8 +82,10 @@ pub fn graph_raster(
             }
         }
     }
-    // A strip marks its series' unsolved samples on its bottom row.
-    if let [s] = series
+    // A strip marks its (edited knee's) series' unsolved samples on its
+    // bottom row.
+    let own: Vec<&&Series> = series.iter().filter(|s| !s.kind.is_compared()).collect();
+    if let [s] = own.as_slice()
         && app.mode() == PlotMode::Strips
     {
         let bottom = rect.height.saturating_sub(1);

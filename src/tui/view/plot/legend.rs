@@ -1,6 +1,8 @@
 //! The plot's legend: every series' glyph and name, with the samples it does
 //! not draw, then the keys that are not conditions (the minimum activation,
-//! the target). No entry is ever left out: each shortens by the labels' rule
+//! the target); while comparing, each knee's name before its curves, and
+//! whether the compared knee shows the selected condition or every one
+//! (`b`). No entry is ever left out: each shortens by the labels' rule
 //! (`4 unreachable !` → `4!`, `minimum (healthy)` → `minimum` → `min ham`),
 //! the whole legend at once, and takes a second line where it must.
 
@@ -9,6 +11,7 @@ use ratatui::text::{Line, Span};
 use super::series::{Series, SeriesKind};
 use crate::outputs;
 use crate::solver::Status;
+use crate::tui::app::{App, PlotKind};
 use crate::tui::theme::Theme;
 use crate::tui::view::labels;
 
@@ -16,16 +19,31 @@ use crate::tui::view::labels;
 struct Entry {
     forms: Vec<String>,
     style: ratatui::style::Style,
+    /// Kept on the line of the next entry, a space before it (a knee's name
+    /// and its first curve).
+    glued: bool,
 }
 
-fn entries(series: &[Series], theme: &Theme) -> Vec<Entry> {
+/// A knee's name before its curves: whole until the conditions' entries
+/// are short, then `1st:` or `2nd:` (the comparison's box says which).
+fn knee(name: &str, short: &str, theme: &Theme) -> Entry {
+    Entry {
+        forms: vec![format!("{name}:"), format!("{name}:"), format!("{short}:")],
+        style: theme.heading(),
+        glued: true,
+    }
+}
+
+fn entries(app: &App, series: &[Series], theme: &Theme) -> Vec<Entry> {
     let mut conditions = Vec::new();
     let mut extras = Vec::new();
+    let mut compared = Vec::new();
     let mut ordered: Vec<&Series> = series.iter().collect();
     ordered.sort_by_key(|s| match s.kind {
         SeriesKind::Condition(i) => (0, i),
         SeriesKind::Ligament(l) => (0, l.index()),
-        SeriesKind::Minimum(_) => (1, 0),
+        SeriesKind::Compared { condition, .. } => (1, condition),
+        SeriesKind::Minimum(_) => (2, 0),
     });
     for s in ordered {
         let marks = |long: bool| -> String {
@@ -64,44 +82,91 @@ fn entries(series: &[Series], theme: &Theme) -> Vec<Entry> {
                         format!("{} {short}", s.glyph),
                     ],
                     style: s.style,
+                    glued: false,
                 });
             }
-            _ => conditions.push(Entry {
-                forms: vec![
-                    format!("{} {}{}", s.glyph, s.label, marks(true)),
-                    format!("{} {}{}", s.glyph, s.label, marks(false)),
-                ],
-                style: s.style,
-            }),
+            kind => {
+                let entry = Entry {
+                    forms: vec![
+                        format!("{} {}{}", s.glyph, s.label, marks(true)),
+                        format!("{} {}{}", s.glyph, s.label, marks(false)),
+                    ],
+                    style: s.style,
+                    glued: false,
+                };
+                if kind.is_compared() {
+                    compared.push(entry);
+                } else {
+                    conditions.push(entry);
+                }
+            }
+        }
+    }
+    if let Some(other) = app.comparison() {
+        conditions.insert(0, knee(&app.scenario().name, "1st", theme));
+        conditions.push(knee(other.name(), "2nd", theme));
+        if app.plot() == PlotKind::Ligaments {
+            compared.push(Entry {
+                forms: vec!["not on the ligament plot".to_string(), "not here".to_string()],
+                style: theme.dim(),
+                glued: false,
+            });
+        } else if compared.is_empty() {
+            let name = app.condition_label(app.condition());
+            compared.push(Entry {
+                forms: vec![format!("no {name} shown"), format!("no {name}")],
+                style: theme.dim(),
+                glued: false,
+            });
+        }
+        conditions.extend(compared);
+        if app.plot() != PlotKind::Ligaments {
+            conditions.push(Entry {
+                forms: if app.compare_all() {
+                    vec!["(b: selected only)".to_string(), "(b: one)".to_string()]
+                } else {
+                    vec!["(b: every condition)".to_string(), "(b: all)".to_string()]
+                },
+                style: theme.dim(),
+                glued: false,
+            });
         }
     }
     if series.iter().any(|s| s.targets.iter().any(Option::is_some)) {
         extras.push(Entry {
             forms: vec![format!("{} target", theme.target_glyph())],
             style: theme.dim(),
+            glued: false,
         });
     }
     conditions.extend(extras);
     conditions
 }
 
-/// Entries on lines of `width`, two spaces apart.
-fn wrap(entries: &[(String, ratatui::style::Style)], width: usize) -> Vec<Line<'static>> {
+/// Entries on lines of `width`, two spaces apart (one after a glued
+/// entry, which shares its line with the next).
+fn wrap(entries: &[(String, ratatui::style::Style, bool)], width: usize) -> Vec<Line<'static>> {
     let mut lines: Vec<Vec<Span<'static>>> = vec![Vec::new()];
     let mut used = 0;
-    for (text, style) in entries {
-        let w = labels::width(text);
-        if used > 0 && used + 2 + w > width {
+    let mut after_glued = false;
+    for (k, (text, style, glued)) in entries.iter().enumerate() {
+        let mut w = labels::width(text);
+        let gap = if after_glued { 1 } else { 2 };
+        if *glued && let Some(next) = entries.get(k + 1) {
+            w += 1 + labels::width(&next.0);
+        }
+        if used > 0 && !after_glued && used + gap + w > width {
             lines.push(Vec::new());
             used = 0;
         }
         let line = lines.last_mut().expect("one line at least");
         if used > 0 {
-            line.push(Span::raw("  "));
-            used += 2;
+            line.push(Span::raw(" ".repeat(gap)));
+            used += gap;
         }
         line.push(Span::styled(text.clone(), *style));
-        used += w;
+        used += labels::width(text);
+        after_glued = *glued;
     }
     lines.into_iter().map(Line::from).collect()
 }
@@ -109,16 +174,23 @@ fn wrap(entries: &[(String, ratatui::style::Style)], width: usize) -> Vec<Line<'
 /// The legend as lines of `width`: every entry, in the longest forms that
 /// fit in `max_lines`, else in the longest that take the fewest lines.
 pub fn legend(
+    app: &App,
     series: &[Series],
     theme: &Theme,
     width: u16,
     max_lines: usize,
 ) -> Vec<Line<'static>> {
-    let all = entries(series, theme);
+    let all = entries(app, series, theme);
     let levels = all.iter().map(|e| e.forms.len()).max().unwrap_or(1);
-    let at = |level: usize| -> Vec<(String, ratatui::style::Style)> {
+    let at = |level: usize| -> Vec<(String, ratatui::style::Style, bool)> {
         all.iter()
-            .map(|e| (e.forms[level.min(e.forms.len() - 1)].clone(), e.style))
+            .map(|e| {
+                (
+                    e.forms[level.min(e.forms.len() - 1)].clone(),
+                    e.style,
+                    e.glued,
+                )
+            })
             .collect()
     };
     let all_levels: Vec<Vec<Line<'static>>> =

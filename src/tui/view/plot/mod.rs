@@ -18,7 +18,7 @@ use ratatui::layout::Rect;
 use ratatui::text::Line;
 use ratatui::widgets::Paragraph;
 
-pub use series::{Series, SeriesKind, series};
+pub use series::{Series, SeriesKind, series, strips};
 
 use super::axes::{self, Scale};
 use super::frame::pane;
@@ -96,13 +96,10 @@ impl Rugs {
 /// series and the phases' row where the graph keeps its rows; else the
 /// rugs merged into one, then the phases' row left out.
 fn parts(app: &App, series: &[Series], theme: &Theme, inner: Rect) -> Parts {
-    let strips = app.mode() == PlotMode::Strips && series.len() > 1;
-    let mut with_rugs: Vec<usize> = if strips {
+    let mut with_rugs: Vec<usize> = if in_strips(app, series) {
         Vec::new()
     } else {
-        (0..series.len())
-            .filter(|&k| series[k].unsolved.iter().any(Option::is_some))
-            .collect()
+        with_rugs(series)
     };
     with_rugs.sort_by_key(|&k| match series[k].kind {
         SeriesKind::Condition(i) => i,
@@ -110,7 +107,7 @@ fn parts(app: &App, series: &[Series], theme: &Theme, inner: Rect) -> Parts {
     });
     // A second legend line only where the graph keeps room enough.
     let max_lines = if inner.height >= 16 { 2 } else { 1 };
-    let legend = legend::legend(series, theme, inner.width, max_lines);
+    let legend = legend::legend(app, series, theme, inner.width, max_lines);
     let room = |rugs: &Rugs, phase: bool| {
         inner
             .height
@@ -150,6 +147,20 @@ fn parts(app: &App, series: &[Series], theme: &Theme, inner: Rect) -> Parts {
     }
 }
 
+/// Whether the plot draws in strips: in strips mode, with more than one.
+fn in_strips(app: &App, series: &[Series]) -> bool {
+    app.mode() == PlotMode::Strips && strips(series).len() > 1
+}
+
+/// The series with a rug: the edited knee's, where a sample is not drawn
+/// (the compared knee's are counted in the legend, their gaps unmarked).
+fn with_rugs(series: &[Series]) -> Vec<usize> {
+    (0..series.len())
+        .filter(|&k| !series[k].kind.is_compared())
+        .filter(|&k| series[k].unsolved.iter().any(Option::is_some))
+        .collect()
+}
+
 /// The rows the plot in `area` gives its graph (the surface, over every
 /// strip).
 pub fn graph_rows(app: &App, area: Rect, theme: &Theme) -> u16 {
@@ -162,24 +173,22 @@ pub fn graph_rows(app: &App, area: Rect, theme: &Theme) -> u16 {
 pub const OWN_RUGS: usize = 2;
 
 /// The fewest rows a plot `width` wide needs to keep [`MIN_GRAPH_ROWS`]
-/// rows of graph (and up to [`OWN_RUGS`] rugs a row each), its border
-/// included.
+/// rows of graph (and up to [`OWN_RUGS`] rugs a row each, one row while
+/// comparing), its border included.
 pub fn min_height(app: &App, width: u16, theme: &Theme) -> u16 {
     let series = series(app, theme);
-    let strips = app.mode() == PlotMode::Strips && series.len() > 1;
-    let rugs = if strips {
+    let rugs = if in_strips(app, &series) {
         0
     } else {
-        match series
-            .iter()
-            .filter(|s| s.unsolved.iter().any(Option::is_some))
-            .count()
-        {
+        match with_rugs(&series).len() {
+            // While comparing, the knees' readout needs the rows: the rugs
+            // share one.
+            n if app.comparison().is_some() => n.min(1),
             n if n <= OWN_RUGS => n,
             _ => 1,
         }
     };
-    let legend = legend::legend(&series, theme, width.saturating_sub(2), 1).len() as u16;
+    let legend = legend::legend(app, &series, theme, width.saturating_sub(2), 1).len() as u16;
     2 + legend + MIN_GRAPH_ROWS + rugs as u16 + 2
 }
 
@@ -189,7 +198,8 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let series = series(app, theme);
-    let strips = app.mode() == PlotMode::Strips && series.len() > 1;
+    let strips = in_strips(app, &series);
+    let groups = series::strips(&series);
     let parts = parts(app, &series, theme, inner);
     if parts.graph.height < 3 || inner.width < 20 {
         frame.render_widget(
@@ -218,7 +228,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     // The strips share the graph's rows: the first ones a row more where
     // they do not divide evenly.
     let heights: Vec<u16> = if strips {
-        let n = series.len() as u16;
+        let n = groups.len() as u16;
         (0..n)
             .map(|k| graph.height / n + u16::from(k < graph.height % n))
             .collect()
@@ -243,15 +253,16 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let buf = frame.buffer_mut();
     if strips && strip_height >= 1 {
         let mut y = plot_rect.y;
-        for (s, &h) in series.iter().zip(&heights) {
+        for (group, &h) in groups.iter().zip(&heights) {
             let rect = Rect {
                 y,
                 height: h,
                 ..plot_rect
             };
             y += h;
-            let raster =
-                graph::graph_raster(buf, rect, std::slice::from_ref(s), &scale, app, theme);
+            let raster = graph::graph_raster(buf, rect, group, &scale, app, theme);
+            // The strip's own (the edited knee's) curve names it.
+            let s = group.last().expect("a strip has a series");
             // The scale where a strip has room for it; the strip's glyph in
             // the gutter of its middle row (the legend names it).
             if h >= 3 {
@@ -261,7 +272,8 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             buf.set_string(rect.x - gutter, rect.y + h / 2, label, s.style);
         }
     } else {
-        let raster = graph::graph_raster(buf, plot_rect, &series, &scale, app, theme);
+        let all: Vec<&Series> = series.iter().collect();
+        let raster = graph::graph_raster(buf, plot_rect, &all, &scale, app, theme);
         axes::y_labels(buf, plot_rect, gutter, &scale, &raster, theme, true);
     }
     let mut below = plot_rect.y + plot_rect.height;

@@ -1,7 +1,10 @@
 //! The plot's series: one curve over the cycle per shown condition (or per
 //! ligament, or the minimum activation), with its glyph and colour, the
 //! values drawn (solved samples only), why the others are not drawn, and the
-//! compensation targets; and the compensation window they share.
+//! compensation targets; and the compensation window they share. While
+//! comparing, the compared knee's curve of a condition (by name) is drawn
+//! with it, in the condition's colour dimmed, its glyph hollow, its line
+//! dashed; its own samples' % of cycle place it, whatever their number.
 
 use ratatui::style::Style;
 
@@ -17,6 +20,25 @@ pub enum SeriesKind {
     Ligament(Ligament),
     /// A condition's minimum hamstring activation.
     Minimum(usize),
+    /// The compared knee's curve drawn with the edited knee's condition
+    /// `condition`: its own condition `theirs`.
+    Compared { condition: usize, theirs: usize },
+}
+
+impl SeriesKind {
+    /// The edited knee's condition a series belongs with, if any.
+    pub fn condition(self) -> Option<usize> {
+        match self {
+            SeriesKind::Condition(i)
+            | SeriesKind::Minimum(i)
+            | SeriesKind::Compared { condition: i, .. } => Some(i),
+            SeriesKind::Ligament(_) => None,
+        }
+    }
+
+    pub fn is_compared(self) -> bool {
+        matches!(self, SeriesKind::Compared { .. })
+    }
 }
 
 /// One curve over the cycle.
@@ -89,6 +111,50 @@ pub fn series(app: &App, theme: &Theme) -> Vec<Series> {
         shown.push(selected);
     }
     let mut out = Vec::new();
+    // The compared knee's curves first, under the edited knee's.
+    if let Some(other) = app.comparison() {
+        let theirs_baseline = baseline
+            .and_then(|b| other.condition_named(&app.scenario().conditions[b].name));
+        for &i in &shown {
+            if baseline == Some(i) {
+                continue;
+            }
+            let Some(j) = app.compared_shown(i) else {
+                continue;
+            };
+            let study = other.study();
+            let c = &study.conditions[j];
+            let value_of = |j: usize, k: usize| -> Option<f64> {
+                let s = study.conditions[j].samples.get(k)?;
+                (s.status == Status::Solved)
+                    .then(|| output.value(s))
+                    .flatten()
+            };
+            // A difference needs the compared knee's own baseline.
+            if baseline.is_some() && theirs_baseline.is_none() {
+                continue;
+            }
+            let values = (0..c.samples.len())
+                .map(|k| match theirs_baseline {
+                    Some(b) => Some(value_of(j, k)? - value_of(b, k)?),
+                    None => value_of(j, k),
+                })
+                .collect();
+            out.push(Series {
+                kind: SeriesKind::Compared {
+                    condition: i,
+                    theirs: j,
+                },
+                label: other.scenario().conditions[j].name.clone(),
+                glyph: theme.compared_glyph(i),
+                style: theme.compared_series(i),
+                pct: c.samples.iter().map(|s| s.pct).collect(),
+                values,
+                unsolved: unsolved(&c.samples),
+                targets: vec![None; c.samples.len()],
+            });
+        }
+    }
     for i in shown {
         if baseline == Some(i) {
             continue;
@@ -131,6 +197,28 @@ pub fn series(app: &App, theme: &Theme) -> Vec<Series> {
                 targets: vec![None; c.samples.len()],
             },
         );
+    }
+    out
+}
+
+/// The series in strips: one strip per series, the compared knee's curve
+/// in the strip of its condition.
+pub fn strips(series: &[Series]) -> Vec<Vec<&Series>> {
+    let mut out: Vec<Vec<&Series>> = Vec::new();
+    let mut keys: Vec<SeriesKind> = Vec::new();
+    for s in series.iter().filter(|s| !s.kind.is_compared()) {
+        out.push(vec![s]);
+        keys.push(s.kind);
+    }
+    for s in series.iter().filter(|s| s.kind.is_compared()) {
+        let home = keys
+            .iter()
+            .position(|k| matches!(k, SeriesKind::Condition(_)) && k.condition() == s.kind.condition());
+        match home {
+            // Under the edited knee's curve, which is drawn last.
+            Some(k) => out[k].insert(0, s),
+            None => out.push(vec![s]),
+        }
     }
     out
 }
