@@ -83,6 +83,7 @@ fn style_runs(buffer: &Buffer) -> String {
         }
         for (m, word) in [
             (Modifier::BOLD, "bold"),
+            (Modifier::DIM, "dim"),
             (Modifier::REVERSED, "reversed"),
             (Modifier::UNDERLINED, "underlined"),
         ] {

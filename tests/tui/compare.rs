@@ -46,10 +46,13 @@ fn render_compares_two_knees() {
     let first = text(&render(&args));
     for shows in [
         "comparing paper with paper-gastrocnemius",
-        "healthy peaks",
-        "difference",
-        "read-only",
-        "ATT (mm)",
+        "at 7.2%",
+        "peaks",
+        "2nd-1st",
+        "1st paper · 2nd paper-gastrocnemius (read-only)",
+        "anterior tibial translation (mm)",
+        "paper: ● healthy",
+        "paper-gastrocnemius: ○ healthy",
     ] {
         assert!(first.contains(shows), "no {shows:?}\n{first}");
     }
@@ -65,14 +68,19 @@ fn render_compares_two_knees() {
         "160x48",
     ];
     assert_eq!(text(&render(&twice)), first);
-    // The selected condition's peaks, for both knees.
+    // The selected condition's values and peaks, for both knees.
     let comp50 = text(&render(&[
         "--compare",
         "paper-gastrocnemius",
         "--condition",
         "comp50",
     ]));
-    assert!(comp50.contains("comp50 peaks"), "{comp50}");
+    assert!(
+        comp50
+            .lines()
+            .any(|l| l.contains("comp50") && l.contains("at 7.2%") && l.contains("peaks")),
+        "{comp50}"
+    );
 }
 
 #[test]
@@ -145,5 +153,126 @@ fn comparing_in_ascii_and_in_the_trade_off() {
     ));
     let frame = render_text(&a, 80, 24, ASCII);
     assert!(frame.is_ascii(), "{frame}");
+    // Both sweeps, named; each strip reads both at the current fraction.
+    assert!(frame.contains("& paper  S paper-gastrocnemius"), "{frame}");
+    assert!(frame.contains("peak ham (MIF): 1.44 vs 0.68"), "{frame}");
+    keys(&mut a, "t");
+    let frame = render_text(&a, 80, 24, ASCII);
     assert!(frame.contains("comparing paper with paper-gastrocnemius"));
+}
+
+fn compared(name: &str) -> App {
+    app().with_comparison(Scenario::open(name).unwrap())
+}
+
+/// Compare mode's frames: the cycle plot with both knees overlaid (the
+/// selected condition's, then every shown one's with `b`), in strips, and
+/// the trade-off, at 80×24 and 160×48, without colour, in ASCII, and in
+/// colour (the compared knee's curves dimmed).
+#[test]
+fn compare_mode_frames() {
+    let views = [
+        ("overlay", ""),
+        ("overlay-all", "b"),
+        ("strips", "bm"),
+        ("tradeoff", "3t"),
+    ];
+    for (view, k) in views {
+        for (w, h) in [(80, 24), (160, 48)] {
+            let mut a = compared("paper-gastrocnemius");
+            keys(&mut a, k);
+            snapshot!(
+                format!("compare-{view}-{w}x{h}"),
+                render_text(&a, w, h, PLAIN)
+            );
+            snapshot!(
+                format!("compare-{view}-{w}x{h}-ascii"),
+                render_text(&a, w, h, ASCII)
+            );
+        }
+    }
+    let mut a = compared("paper-gastrocnemius");
+    keys(&mut a, "4");
+    snapshot!("compare-comp100-80x24-colour", coloured(&mut a, 80, 24, COLOUR));
+}
+
+/// The compared knee's curve is its own samples at their own % of cycle,
+/// whatever their number: a knee of half the samples overlays the same
+/// cycle, and the readout reads its sample nearest the cursor.
+#[test]
+fn a_knee_with_other_samples_overlays_by_percent_of_cycle() {
+    let mut half = Scenario::open("paper-gastrocnemius").unwrap();
+    half.name = "half".into();
+    half.gait.samples = half.gait.samples.into_iter().step_by(2).collect();
+    let n = half.gait.samples.len();
+    let pct: Vec<f64> = half.gait.samples.iter().map(|s| s.pct).collect();
+    let mut a = app().with_comparison(half);
+    assert!(n < a.samples());
+    keys(&mut a, "b");
+    let all = series(&a, &PLAIN);
+    let theirs: Vec<_> = all.iter().filter(|s| s.kind.is_compared()).collect();
+    assert_eq!(theirs.len(), a.scenario().conditions.len());
+    for s in theirs {
+        assert_eq!(s.values.len(), n);
+        assert_eq!(s.pct, pct);
+    }
+    // Past the compared knee's last sample, the readout reads its last,
+    // and says where it is.
+    keys(&mut a, &">".repeat(10));
+    let last = pct.last().unwrap();
+    let text = render_text(&a, 160, 48, PLAIN);
+    let said = format!("1st paper · 2nd half (read-only) at {last:.1}%");
+    assert!(text.contains(&said), "{said}\n{text}");
+}
+
+/// Where the compared knee has no condition of the selected one's name,
+/// the plot and the readout say so; a difference plot draws the compared
+/// knee's difference from its own healthy knee.
+#[test]
+fn a_missing_condition_and_differences() {
+    let mut other = Scenario::open("paper-gastrocnemius").unwrap();
+    other.conditions.truncate(2);
+    let mut a = app().with_comparison(other);
+    keys(&mut a, "4");
+    let text = render_text(&a, 80, 24, PLAIN);
+    assert!(text.contains("no comp100"), "{text}");
+    assert!(text.contains("has no condition comp100"), "{text}");
+    let mut a = compared("paper-gastrocnemius");
+    keys(&mut a, "2mm");
+    let s = series(&a, &PLAIN);
+    let theirs = s.iter().find(|s| s.kind.is_compared()).expect("acld's");
+    let c = a.comparison().unwrap().study();
+    let o = outputs::find("att_mm").unwrap();
+    let att = |i: usize, k: usize| o.value(&c.conditions[i].samples[k]).unwrap();
+    let k = 10;
+    let want = att(1, k) - att(0, k);
+    assert!((theirs.values[k].unwrap() - want).abs() < 1e-9);
+}
+
+/// `b` says what it is for when there is nothing compared; while
+/// comparing, the legend says which conditions the compared knee shows.
+#[test]
+fn b_chooses_the_selected_condition_or_every_one() {
+    let mut a = app();
+    keys(&mut a, "b");
+    assert!(a.message().unwrap().contains("comparing"));
+    let mut a = compared("paper-gastrocnemius");
+    let count = |a: &App| {
+        series(a, &PLAIN)
+            .iter()
+            .filter(|s| s.kind.is_compared())
+            .count()
+    };
+    assert_eq!(count(&a), 1);
+    assert!(render_text(&a, 160, 48, PLAIN).contains("(b: every condition)"));
+    keys(&mut a, "b");
+    assert_eq!(count(&a), 4);
+    let text = render_text(&a, 160, 48, PLAIN);
+    assert!(
+        text.contains("(b: selected only)") || text.contains("(b: one)"),
+        "{text}"
+    );
+    // Hiding a condition hides both knees' curves of it.
+    keys(&mut a, "2c");
+    assert_eq!(count(&a), 3);
 }

@@ -300,16 +300,31 @@ fn ascii_glyphs_mean_one_thing() {
     // Borders (`+ - |`, focused `= #`), the `*` above 1 × MIF, signs and
     // units, the cursor's `^` and the knee's dots.
     let others = "+-|=#*%^<>v.:";
-    for i in 0..8 {
-        let g = ASCII.glyph(i);
+    // The compared knee's glyphs are neither, nor a ligament's, nor the
+    // knee drawing's letters, nor `x` (a `×` in ASCII).
+    let glyphs: Vec<char> = (0..8)
+        .map(|i| ASCII.glyph(i))
+        .chain((0..8).map(|i| ASCII.compared_glyph(i)))
+        .collect();
+    let letters: Vec<char> = Ligament::ALL
+        .into_iter()
+        .map(|l| ASCII.ligament_glyph(l))
+        .chain("QHTPx".chars())
+        .collect();
+    for (i, &g) in glyphs.iter().enumerate() {
         assert!(g.is_ascii(), "{g}");
         assert!(
-            !others.contains(g) && !marks.contains(&g),
+            !others.contains(g) && !marks.contains(&g) && !letters.contains(&g),
             "{g} means two things"
         );
-        assert!(
-            (0..i).all(|k| ASCII.glyph(k) != g),
-            "{g} is two conditions'"
-        );
+        assert!(!glyphs[..i].contains(&g), "{g} is two conditions'");
+    }
+    // In Unicode too, the compared knee's are its conditions' hollow.
+    let unicode: Vec<char> = (0..8)
+        .map(|i| PLAIN.glyph(i))
+        .chain((0..8).map(|i| PLAIN.compared_glyph(i)))
+        .collect();
+    for (i, g) in unicode.iter().enumerate() {
+        assert!(!unicode[..i].contains(g), "{g} is two conditions'");
     }
 }

@@ -46,6 +46,14 @@ fn vocabulary(app: &App) -> BTreeSet<String> {
     for c in &app.scenario().conditions {
         text.push_str(&format!(" {}", c.name));
     }
+    // Comparing: both knees' names, their conditions, the readout's words.
+    if let Some(other) = app.comparison() {
+        text.push_str(&format!(" {} {}", app.scenario().name, other.name()));
+        for c in &other.scenario().conditions {
+            text.push_str(&format!(" {}", c.name));
+        }
+        text.push_str(" comparing with 1st 2nd 2nd-1st read-only edited all selected shown");
+    }
     for w in app.scenario().warnings.iter().chain(&app.study().warnings) {
         text.push_str(&format!(" {w}"));
     }
@@ -215,55 +223,34 @@ fn check_frame(
 
 #[test]
 fn every_builtin_fits_every_size_and_view() {
-    let themes = [PLAIN, ASCII];
     let mut failures = Vec::new();
     for builtin in BUILTINS {
         let mut a = App::new(Scenario::from_builtin(builtin), None);
-        let vocabulary = vocabulary(&a);
-        for (view, open, close) in VIEWS {
-            keys(&mut a, open);
-            for (w, h) in SIZES {
-                for theme in themes {
-                    let what = format!(
-                        "{} {view} {w}x{h}{}",
-                        builtin.name,
-                        if theme.ascii { " ascii" } else { "" }
-                    );
-                    if view == "help" {
-                        kneesim::tui::fit(&mut a, w, h, theme);
-                    }
-                    let text = render_text(&a, w, h, theme);
-                    let only = (view == "help").then(|| help_columns(w));
-                    if let Err(e) = check_frame(&text, &vocabulary, theme.ascii, only, &what) {
-                        failures.push(e);
-                    }
-                    if let Some(rows) = plot_graph_rows(&a, w, h, &theme)
-                        && rows < 8
-                    {
-                        failures.push(format!("{what}: the plot has {rows} rows\n{text}"));
-                    }
-                    if view == "help" && !theme.ascii {
-                        // The end is reachable, whole and marked.
-                        keys(&mut a, &"<Down>".repeat(200));
-                        let end = render_text(&a, w, h, theme);
-                        if !end.contains(kneesim::tui::view::HELP_END) {
-                            failures.push(format!("{what}: the help's end not reached\n{end}"));
-                        }
-                        let only = Some(help_columns(w));
-                        if let Err(e) = check_frame(&end, &vocabulary, false, only, &what) {
-                            failures.push(e);
-                        }
-                        keys(&mut a, &"<Up>".repeat(200));
-                    }
-                }
-            }
-            keys(&mut a, close);
-            assert!(
-                !a.help() && !a.tradeoff_open() && !a.presentation(),
-                "{view}"
-            );
-        }
+        check_views(&mut a, builtin.name, &VIEWS, &mut failures);
     }
+    report(failures);
+}
+
+/// Compare mode fits too: the published knee against the knee with a
+/// gastrocnemius and against the physiological knee, in every view, the
+/// compared knee's curves for the selected condition and for every one.
+#[test]
+fn compare_mode_fits_every_size_and_view() {
+    let mut failures = Vec::new();
+    let mut views = VIEWS.to_vec();
+    views.push(("every condition", "b", "b"));
+    views.push(("strips, every condition", "bm", "mmb"));
+    views.push(("comp100, every condition", "4b", "b1"));
+    for other in ["paper-gastrocnemius", "physiological"] {
+        let mut a = App::new(Scenario::embedded(), None)
+            .with_comparison(Scenario::open(other).unwrap());
+        check_views(&mut a, &format!("paper vs {other}"), &views, &mut failures);
+        assert!(a.comparison().is_some(), "the views keep comparing");
+    }
+    report(failures);
+}
+
+fn report(failures: Vec<String>) {
     let headlines: Vec<&str> = failures.iter().filter_map(|f| f.lines().next()).collect();
     assert!(
         failures.is_empty(),
@@ -272,6 +259,59 @@ fn every_builtin_fits_every_size_and_view() {
         headlines.join("\n"),
         failures.first().map_or("", String::as_str)
     );
+}
+
+/// Every view of `a` at every size, with and without `--ascii`.
+fn check_views(a: &mut App, name: &str, views: &[(&str, &str, &str)], failures: &mut Vec<String>) {
+    let themes = [PLAIN, ASCII];
+    let a = &mut *a;
+    {
+        let vocabulary = vocabulary(a);
+        let builtin_name = name;
+        for &(view, open, close) in views {
+            keys(a, open);
+            for (w, h) in SIZES {
+                for theme in themes {
+                    let what = format!(
+                        "{} {view} {w}x{h}{}",
+                        builtin_name,
+                        if theme.ascii { " ascii" } else { "" }
+                    );
+                    if view == "help" {
+                        kneesim::tui::fit(a, w, h, theme);
+                    }
+                    let text = render_text(a, w, h, theme);
+                    let only = (view == "help").then(|| help_columns(w));
+                    if let Err(e) = check_frame(&text, &vocabulary, theme.ascii, only, &what) {
+                        failures.push(e);
+                    }
+                    if let Some(rows) = plot_graph_rows(a, w, h, &theme)
+                        && rows < 8
+                    {
+                        failures.push(format!("{what}: the plot has {rows} rows\n{text}"));
+                    }
+                    if view == "help" && !theme.ascii {
+                        // The end is reachable, whole and marked.
+                        keys(a, &"<Down>".repeat(200));
+                        let end = render_text(a, w, h, theme);
+                        if !end.contains(kneesim::tui::view::HELP_END) {
+                            failures.push(format!("{what}: the help's end not reached\n{end}"));
+                        }
+                        let only = Some(help_columns(w));
+                        if let Err(e) = check_frame(&end, &vocabulary, false, only, &what) {
+                            failures.push(e);
+                        }
+                        keys(a, &"<Up>".repeat(200));
+                    }
+                }
+            }
+            keys(a, close);
+            assert!(
+                !a.help() && !a.tradeoff_open() && !a.presentation(),
+                "{view}"
+            );
+        }
+    }
 }
 
 /// The checks themselves fail where they should.

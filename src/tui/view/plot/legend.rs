@@ -122,11 +122,16 @@ fn entries(app: &App, series: &[Series], theme: &Theme) -> Vec<Entry> {
         conditions.extend(compared);
         if app.plot() != PlotKind::Ligaments {
             conditions.push(Entry {
+                // Long while the conditions' marks shorten, as the knees'
+                // names are.
                 forms: if app.compare_all() {
-                    vec!["(b: selected only)".to_string(), "(b: one)".to_string()]
+                    vec!["(b: selected only)", "(b: selected only)", "(b: one)"]
                 } else {
-                    vec!["(b: every condition)".to_string(), "(b: all)".to_string()]
-                },
+                    vec!["(b: every condition)", "(b: every condition)", "(b: all)"]
+                }
+                .into_iter()
+                .map(String::from)
+                .collect(),
                 style: theme.dim(),
                 glued: false,
             });
