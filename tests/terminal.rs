@@ -331,3 +331,122 @@ fn a_hung_up_terminal_ends_the_interface() {
     let _ = std::fs::remove_file(&status_file);
     assert_eq!(status.trim(), "129");
 }
+
+/// Two knees in a real terminal, 160×48: the published knee compared with
+/// the knee with a gastrocnemius (picked with `O`, compared with `C`); an
+/// edit of comp100's window end saved with `s` (comp50's window stays as it
+/// was), undone with `u`; the presentation layout left with Esc, the
+/// interface still running; then comparing left with Esc, and a clean quit
+/// that restores the terminal.
+#[test]
+fn comparing_two_knees_in_a_terminal() {
+    let id = format!("{}-compare", std::process::id());
+    let tmux = Tmux {
+        socket: format!("kneesim-test-{id}"),
+    };
+    let bin = env!("CARGO_BIN_EXE_kneesim");
+    // The saved file is written in the folder kneesim runs in.
+    let dir = std::env::temp_dir().join(format!("kneesim-compare-{id}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let modes = dir.join("stty");
+    let script = format!(
+        "cd {dir}; {bin}; echo exit=$?; stty -a > {modes}; sleep 60",
+        dir = dir.display(),
+        modes = modes.display()
+    );
+    tmux.run(&[
+        "new-session",
+        "-d",
+        "-s",
+        "kneesim",
+        "-x",
+        "160",
+        "-y",
+        "48",
+        &script,
+    ]);
+    let send = |keys: &[&str]| {
+        let mut args = vec!["send-keys", "-t", "kneesim"];
+        args.extend_from_slice(keys);
+        tmux.run(&args);
+    };
+    tmux.wait_for("controls");
+    send(&["O"]);
+    tmux.wait_for("open a scenario (Esc closes)");
+    send(&["Down", "Down", "C"]);
+    let both = tmux.wait_for("comparing paper with paper-gastrocnemius");
+    assert!(
+        both.contains("paper-gastrocnemius: ○ healthy"),
+        "both knees in the legend:\n{both}"
+    );
+    // comp100, both knees' curves of it; then its window end, 60 → 61 %.
+    send(&["4"]);
+    tmux.wait_for("△ comp100");
+    send(&["Tab", "Down", "Down", "Down", "Right"]);
+    tmux.wait_for("61 % (was 60)");
+    send(&["s"]);
+    let saved = tmux.wait_for("kneesim-edited");
+    let file = dir.join("kneesim-edited.toml");
+    let text = read_when_written(&file);
+    let doc: toml::Value = toml::from_str(&text).expect("the saved file is TOML");
+    let window = |i: usize| {
+        let c = &doc["conditions"][i];
+        let w = &c["activation"]["compensate"]["window-pct"];
+        (
+            c["name"].as_str().unwrap().to_string(),
+            w[0].as_float().unwrap(),
+            w[1].as_float().unwrap(),
+        )
+    };
+    assert_eq!(
+        window(2),
+        ("comp50".to_string(), 7.0, 60.0),
+        "{saved}\n{text}"
+    );
+    let (name, start, end) = window(3);
+    assert!(name.starts_with("comp100"), "{text}");
+    assert_eq!((start, end), (7.0, 61.0), "{text}");
+    // Undone: the window end as it was.
+    send(&["u"]);
+    tmux.wait_for("undid: comp100 window end 61 → 60 %");
+    // The presentation layout hides the controls; Esc brings them back and
+    // the interface keeps running, still comparing.
+    send(&["f"]);
+    tmux.wait_for_absence("controls (Tab)");
+    send(&["Escape"]);
+    let back = tmux.wait_for("controls (Tab)");
+    assert!(
+        back.contains("comparing paper with paper-gastrocnemius"),
+        "Esc left the presentation only:\n{back}"
+    );
+    // Esc again leaves compare mode, not the interface.
+    send(&["Escape"]);
+    let alone = tmux.wait_for("stopped comparing with paper-gastrocnemius");
+    assert!(alone.contains("controls"), "{alone}");
+    // The undo left values other than those saved: q asks once first.
+    send(&["q"]);
+    let asked = tmux.wait_for("unsaved edits");
+    assert!(asked.contains("controls"), "{asked}");
+    send(&["q"]);
+    let after = tmux.wait_for("exit=");
+    assert!(after.contains("exit=0"), "{after}");
+    assert!(
+        !after.contains("controls"),
+        "the interface is still on screen:\n{after}"
+    );
+    assert_eq!(
+        tmux.format("#{alternate_on}"),
+        "0",
+        "still in the alternate screen"
+    );
+    let stty = read_when_written(&modes);
+    let flags: Vec<&str> = stty
+        .split(|c: char| c.is_whitespace() || c == ';')
+        .collect();
+    assert!(
+        flags.contains(&"icanon") && flags.contains(&"echo"),
+        "the terminal is still raw:\n{stty}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

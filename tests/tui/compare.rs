@@ -193,7 +193,10 @@ fn compare_mode_frames() {
     }
     let mut a = compared("paper-gastrocnemius");
     keys(&mut a, "4");
-    snapshot!("compare-comp100-80x24-colour", coloured(&mut a, 80, 24, COLOUR));
+    snapshot!(
+        "compare-comp100-80x24-colour",
+        coloured(&mut a, 80, 24, COLOUR)
+    );
 }
 
 /// The compared knee's curve is its own samples at their own % of cycle,

@@ -242,8 +242,8 @@ fn compare_mode_fits_every_size_and_view() {
     views.push(("strips, every condition", "bm", "mmb"));
     views.push(("comp100, every condition", "4b", "b1"));
     for other in ["paper-gastrocnemius", "physiological"] {
-        let mut a = App::new(Scenario::embedded(), None)
-            .with_comparison(Scenario::open(other).unwrap());
+        let mut a =
+            App::new(Scenario::embedded(), None).with_comparison(Scenario::open(other).unwrap());
         check_views(&mut a, &format!("paper vs {other}"), &views, &mut failures);
         assert!(a.comparison().is_some(), "the views keep comparing");
     }

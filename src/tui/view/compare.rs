@@ -132,7 +132,10 @@ pub fn lines(app: &App, rows: usize, width: usize, theme: &Theme) -> Vec<Line<'s
         .collect();
     let at = format!("at {pct:.1}%");
     let group = |range: std::ops::Range<usize>, title: &str| {
-        columns[range].iter().sum::<usize>().max(labels::width(title) + 1)
+        columns[range]
+            .iter()
+            .sum::<usize>()
+            .max(labels::width(title) + 1)
     };
     // The widest labels that fit with both groups, else with the peaks only.
     let forms: Vec<[String; 3]> = outputs.iter().map(|o| labels::output(o)).collect();
@@ -198,7 +201,9 @@ pub fn lines(app: &App, rows: usize, width: usize, theme: &Theme) -> Vec<Line<'s
     }
     // The knees by name; where the compared knee's nearest sample is not at
     // the cursor's %, where it is.
-    let theirs_pct = theirs_sample.map(|s| s.pct).filter(|p| (p - pct).abs() >= 0.05);
+    let theirs_pct = theirs_sample
+        .map(|s| s.pct)
+        .filter(|p| (p - pct).abs() >= 0.05);
     let mut names = format!(
         "1st {} · 2nd {} (read-only)",
         app.scenario().name,

@@ -138,7 +138,15 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         );
         raster = Raster::new(rect.width, rect.height, !theme.ascii);
         if let (Some(points), Some(values)) = (theirs, their_values) {
-            draw_sweep(&mut raster, points, values, &scale, their_glyph, their_style, true);
+            draw_sweep(
+                &mut raster,
+                points,
+                values,
+                &scale,
+                their_glyph,
+                their_style,
+                true,
+            );
         }
         draw_sweep(&mut raster, points, values, &scale, glyph, style, false);
         // 1 × MIF, where the data leave its cells free, named at its right end.
@@ -180,7 +188,14 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         };
         // Counts and large values whole, small ones to two decimals.
         let show = |v: f64| {
-            crate::outputs::fixed(v, if v.fract() == 0.0 || v.abs() >= 10.0 { 0 } else { 2 })
+            crate::outputs::fixed(
+                v,
+                if v.fract() == 0.0 || v.abs() >= 10.0 {
+                    0
+                } else {
+                    2
+                },
+            )
         };
         let here = at_current(points, values);
         let there = theirs.zip(their_values).and_then(|(p, v)| at_current(p, v));
@@ -308,11 +323,5 @@ fn draw_sweep(
 /// A line of spans at the top of `area`.
 fn frame_line(buf: &mut ratatui::buffer::Buffer, area: Rect, spans: Vec<Span<'static>>) {
     use ratatui::widgets::Widget;
-    Paragraph::new(Line::from(spans)).render(
-        Rect {
-            height: 1,
-            ..area
-        },
-        buf,
-    );
+    Paragraph::new(Line::from(spans)).render(Rect { height: 1, ..area }, buf);
 }

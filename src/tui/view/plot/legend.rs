@@ -107,7 +107,10 @@ fn entries(app: &App, series: &[Series], theme: &Theme) -> Vec<Entry> {
         conditions.push(knee(other.name(), "2nd", theme));
         if app.plot() == PlotKind::Ligaments {
             compared.push(Entry {
-                forms: vec!["not on the ligament plot".to_string(), "not here".to_string()],
+                forms: vec![
+                    "not on the ligament plot".to_string(),
+                    "not here".to_string(),
+                ],
                 style: theme.dim(),
                 glued: false,
             });

@@ -22,7 +22,10 @@ pub enum SeriesKind {
     Minimum(usize),
     /// The compared knee's curve drawn with the edited knee's condition
     /// `condition`: its own condition `theirs`.
-    Compared { condition: usize, theirs: usize },
+    Compared {
+        condition: usize,
+        theirs: usize,
+    },
 }
 
 impl SeriesKind {
@@ -113,8 +116,8 @@ pub fn series(app: &App, theme: &Theme) -> Vec<Series> {
     let mut out = Vec::new();
     // The compared knee's curves first, under the edited knee's.
     if let Some(other) = app.comparison() {
-        let theirs_baseline = baseline
-            .and_then(|b| other.condition_named(&app.scenario().conditions[b].name));
+        let theirs_baseline =
+            baseline.and_then(|b| other.condition_named(&app.scenario().conditions[b].name));
         for &i in &shown {
             if baseline == Some(i) {
                 continue;
@@ -211,9 +214,9 @@ pub fn strips(series: &[Series]) -> Vec<Vec<&Series>> {
         keys.push(s.kind);
     }
     for s in series.iter().filter(|s| s.kind.is_compared()) {
-        let home = keys
-            .iter()
-            .position(|k| matches!(k, SeriesKind::Condition(_)) && k.condition() == s.kind.condition());
+        let home = keys.iter().position(|k| {
+            matches!(k, SeriesKind::Condition(_)) && k.condition() == s.kind.condition()
+        });
         match home {
             // Under the edited knee's curve, which is drawn last.
             Some(k) => out[k].insert(0, s),
