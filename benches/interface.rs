@@ -1,6 +1,7 @@
 //! Interface benchmarks (README: "Speed"): the compensation trade-off's 21
 //! studies, and a key handled and a frame drawn while that sweep runs on the
-//! other threads, as it does in the interface.
+//! other threads, as it does in the interface; and compare mode: a key and
+//! a frame with two knees shown, and both knees' trade-offs.
 
 use std::hint::black_box;
 use std::sync::Arc;
@@ -61,5 +62,63 @@ fn key_during_sweep(c: &mut Criterion) {
     background.join().unwrap();
 }
 
-criterion_group!(benches, trade_off_sweep, key_during_sweep);
+/// A key that moves the cursor, and the 160×48 frame after it, with two
+/// scenarios shown: the published knee and the knee with a gastrocnemius,
+/// every condition's curves of both.
+fn key_comparing(c: &mut Criterion) {
+    let mut app = App::new(Scenario::embedded(), None)
+        .with_comparison(Scenario::open("paper-gastrocnemius").unwrap());
+    press(&mut app, Action::CompareScope, None);
+    let theme = Theme {
+        color: true,
+        ..Theme::PLAIN
+    };
+    let mut forward = true;
+    c.bench_function("interface/key-and-frame-160x48-two-scenarios", |b| {
+        b.iter(|| {
+            press(
+                &mut app,
+                if forward {
+                    Action::CursorOn
+                } else {
+                    Action::CursorBack
+                },
+                None,
+            );
+            forward = !forward;
+            black_box(render_text(&app, 160, 48, theme))
+        })
+    });
+}
+
+/// Compare mode's trade-off: both knees' comp50 swept, 2 × 21 studies.
+fn compare_trade_off(c: &mut Criterion) {
+    let mine = Scenario::embedded();
+    let theirs = Scenario::open("paper-gastrocnemius").unwrap();
+    let (a, b) = (
+        mine.condition_index("comp50").unwrap(),
+        theirs.condition_index("comp50").unwrap(),
+    );
+    let mut group = c.benchmark_group("interface");
+    group.sample_size(10);
+    group.bench_function("compare-trade-off-two-knees-21-studies", |bench| {
+        // The interface's sweeps thread does one after the other (each
+        // sweep's studies solve in parallel).
+        bench.iter(|| {
+            (
+                trade_off(black_box(&mine), a).unwrap(),
+                trade_off(black_box(&theirs), b).unwrap(),
+            )
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    trade_off_sweep,
+    key_during_sweep,
+    key_comparing,
+    compare_trade_off
+);
 criterion_main!(benches);
