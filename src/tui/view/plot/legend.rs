@@ -24,11 +24,16 @@ struct Entry {
     glued: bool,
 }
 
-/// A knee's name before its curves: whole until the conditions' entries
-/// are short, then `1st:` or `2nd:` (the comparison's box says which).
+/// A knee's name before its curves: whole until every other entry is
+/// short, then `1st:` or `2nd:` (the comparison's readout says which).
 fn knee(name: &str, short: &str, theme: &Theme) -> Entry {
     Entry {
-        forms: vec![format!("{name}:"), format!("{name}:"), format!("{short}:")],
+        forms: vec![
+            format!("{name}:"),
+            format!("{name}:"),
+            format!("{name}:"),
+            format!("{short}:"),
+        ],
         style: theme.heading(),
         glued: true,
     }
@@ -125,8 +130,8 @@ fn entries(app: &App, series: &[Series], theme: &Theme) -> Vec<Entry> {
         conditions.extend(compared);
         if app.plot() != PlotKind::Ligaments {
             conditions.push(Entry {
-                // Long while the conditions' marks shorten, as the knees'
-                // names are.
+                // Long while the conditions' marks shorten; short before
+                // the knees' names are.
                 forms: if app.compare_all() {
                     vec!["(b: selected only)", "(b: selected only)", "(b: one)"]
                 } else {
