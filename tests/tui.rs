@@ -83,6 +83,7 @@ fn style_runs(buffer: &Buffer) -> String {
         }
         for (m, word) in [
             (Modifier::BOLD, "bold"),
+            (Modifier::DIM, "dim"),
             (Modifier::REVERSED, "reversed"),
             (Modifier::UNDERLINED, "underlined"),
         ] {
@@ -215,6 +216,7 @@ fn plots_draw_only_solved_samples_and_agree_with_the_peaks() {
                             &a.study().conditions[c].samples[i]
                         }
                         SeriesKind::Ligament(_) => &condition.samples[i],
+                        SeriesKind::Compared { .. } => unreachable!("one knee here"),
                     };
                     if sample.status != Status::Solved && !matches!(s.kind, SeriesKind::Minimum(_))
                     {
