@@ -99,7 +99,8 @@ fn tag(force: ForceKind) -> char {
         ForceKind::Quadriceps => 'Q',
         ForceKind::Hamstrings => 'H',
         ForceKind::TfContact => 'T',
-        ForceKind::PfContact => 'P',
+        // Not P: pPCL's letter on the ligament plot.
+        ForceKind::PfContact => 'F',
     }
 }
 
