@@ -45,18 +45,32 @@ impl Tmux {
 impl Tmux {
     /// Runs `script` in a new 100×30 session and waits for the interface.
     fn start(&self, script: &str) {
+        self.start_sized(script, 100, 30);
+    }
+
+    /// Runs `script` in a new `width × height` session and waits for the
+    /// interface.
+    fn start_sized(&self, script: &str, width: u16, height: u16) -> String {
+        let (w, h) = (width.to_string(), height.to_string());
         self.run(&[
             "new-session",
             "-d",
             "-s",
             "kneesim",
             "-x",
-            "100",
+            &w,
             "-y",
-            "30",
+            &h,
             script,
         ]);
-        self.wait_for("controls");
+        self.wait_for("controls")
+    }
+
+    /// Sends keys to the session.
+    fn send(&self, keys: &[&str]) {
+        let mut args = vec!["send-keys", "-t", "kneesim"];
+        args.extend_from_slice(keys);
+        self.run(&args);
     }
 
     /// Waits until the screen no longer shows `text`.
@@ -94,26 +108,11 @@ fn interface_runs_in_a_terminal_and_restores_it() {
         "{bin}; echo exit=$?; stty -a > {}; sleep 60",
         modes.display()
     );
-    tmux.run(&[
-        "new-session",
-        "-d",
-        "-s",
-        "kneesim",
-        "-x",
-        "100",
-        "-y",
-        "30",
-        &script,
-    ]);
+    let first = tmux.start_sized(&script, 100, 30);
 
     // The study's story, key by key: the healthy knee alone, then the torn
     // ACL beside it, then compensation raised, its trade-off, and quit.
-    let send = |keys: &[&str]| {
-        let mut args = vec!["send-keys", "-t", "kneesim"];
-        args.extend_from_slice(keys);
-        tmux.run(&args);
-    };
-    let first = tmux.wait_for("controls");
+    let send = |keys: &[&str]| tmux.send(keys);
     assert!(
         first.contains("anterior tibial translation (mm)"),
         "{first}"
@@ -355,23 +354,8 @@ fn comparing_two_knees_in_a_terminal() {
         dir = dir.display(),
         modes = modes.display()
     );
-    tmux.run(&[
-        "new-session",
-        "-d",
-        "-s",
-        "kneesim",
-        "-x",
-        "160",
-        "-y",
-        "48",
-        &script,
-    ]);
-    let send = |keys: &[&str]| {
-        let mut args = vec!["send-keys", "-t", "kneesim"];
-        args.extend_from_slice(keys);
-        tmux.run(&args);
-    };
-    tmux.wait_for("controls");
+    tmux.start_sized(&script, 160, 48);
+    let send = |keys: &[&str]| tmux.send(keys);
     send(&["O"]);
     tmux.wait_for("open a scenario (Esc closes)");
     send(&["Down", "Down", "C"]);
