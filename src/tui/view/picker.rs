@@ -54,11 +54,10 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             } else {
                 ""
             };
-            let text: String =
-                format!("{mark} {:<name_width$} {tag:<10} {}", c.name(), c.summary())
-                    .chars()
-                    .take(inner)
-                    .collect();
+            let text = within(
+                &format!("{mark} {:<name_width$} {tag:<10} {}", c.name(), c.summary()),
+                inner,
+            );
             let style = if i == selected {
                 theme.cursor()
             } else {
@@ -80,4 +79,35 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .block(pane(&titles, popup.width, true, theme)),
         popup,
     );
+}
+
+/// `text` in at most `width` characters, cut after a whole word with `…`
+/// where it is longer: a description never ends mid-word.
+fn within(text: &str, width: usize) -> String {
+    if text.chars().count() <= width {
+        return text.to_string();
+    }
+    let head: String = text.chars().take(width.saturating_sub(1)).collect();
+    let cut = head.trim_end().rfind(' ').unwrap_or(head.len());
+    format!("{}…", head[..cut].trim_end())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::within;
+
+    #[test]
+    fn a_long_description_ends_after_a_whole_word() {
+        assert_eq!(within("short", 10), "short");
+        assert_eq!(
+            within("the uncalibrated substitute knee", 20),
+            "the uncalibrated…"
+        );
+        assert!(
+            within("the uncalibrated substitute knee", 20)
+                .chars()
+                .count()
+                <= 20
+        );
+    }
 }
