@@ -38,15 +38,23 @@ fn key_during_sweep(c: &mut Criterion) {
         })
     };
     let mut app = App::new(s, None);
+    key_and_frame(c, "interface/key-and-frame-160x48-during-sweep", &mut app);
+    stop.store(true, Ordering::Relaxed);
+    background.join().unwrap();
+}
+
+/// Keys that move the cursor back and forth, each with the 160×48 frame after
+/// it, in colour.
+fn key_and_frame(c: &mut Criterion, name: &str, app: &mut App) {
     let theme = Theme {
         color: true,
         ..Theme::PLAIN
     };
     let mut forward = true;
-    c.bench_function("interface/key-and-frame-160x48-during-sweep", |b| {
+    c.bench_function(name, |b| {
         b.iter(|| {
             press(
-                &mut app,
+                app,
                 if forward {
                     Action::CursorOn
                 } else {
@@ -55,11 +63,9 @@ fn key_during_sweep(c: &mut Criterion) {
                 None,
             );
             forward = !forward;
-            black_box(render_text(&app, 160, 48, theme))
+            black_box(render_text(app, 160, 48, theme))
         })
     });
-    stop.store(true, Ordering::Relaxed);
-    background.join().unwrap();
 }
 
 /// A key that moves the cursor, and the 160×48 frame after it, with two
@@ -69,26 +75,7 @@ fn key_comparing(c: &mut Criterion) {
     let mut app = App::new(Scenario::embedded(), None)
         .with_comparison(Scenario::open("paper-gastrocnemius").unwrap());
     press(&mut app, Action::CompareScope, None);
-    let theme = Theme {
-        color: true,
-        ..Theme::PLAIN
-    };
-    let mut forward = true;
-    c.bench_function("interface/key-and-frame-160x48-two-scenarios", |b| {
-        b.iter(|| {
-            press(
-                &mut app,
-                if forward {
-                    Action::CursorOn
-                } else {
-                    Action::CursorBack
-                },
-                None,
-            );
-            forward = !forward;
-            black_box(render_text(&app, 160, 48, theme))
-        })
-    });
+    key_and_frame(c, "interface/key-and-frame-160x48-two-scenarios", &mut app);
 }
 
 /// Compare mode's trade-off: both knees' comp50 swept, 2 × 21 studies.

@@ -171,12 +171,22 @@ pub fn rug(
 ) {
     let label = format!("{:>w$}", s.glyph, w = gutter as usize - 1);
     buf.set_string(row.x - gutter, row.y, label, s.style);
+    unsolved_marks(buf, row, s, raster, theme);
+    cursor_column(buf, row, raster, app, theme);
+}
+
+/// A mark under every sample of `s` not drawn, in `row`.
+fn unsolved_marks(buf: &mut Buffer, row: Rect, s: &Series, raster: &Raster, theme: &Theme) {
     for (k, u) in s.unsolved.iter().enumerate() {
         if let Some(glyph) = unsolved_glyph(*u, theme) {
             let c = column(raster, s.pct[k]);
             buf.set_string(row.x + c, row.y, glyph.to_string(), s.style);
         }
     }
+}
+
+/// The cursor's column of `row`, in the cursor's style.
+fn cursor_column(buf: &mut Buffer, row: Rect, raster: &Raster, app: &App, theme: &Theme) {
     let cursor_pct = app.scenario().gait.samples[app.cursor()].pct;
     let c = column(raster, cursor_pct);
     buf.set_style(
@@ -201,21 +211,7 @@ pub fn merged_rug(
     theme: &Theme,
 ) {
     for s in series.iter().rev() {
-        for (k, u) in s.unsolved.iter().enumerate() {
-            if let Some(glyph) = unsolved_glyph(*u, theme) {
-                let c = column(raster, s.pct[k]);
-                buf.set_string(row.x + c, row.y, glyph.to_string(), s.style);
-            }
-        }
+        unsolved_marks(buf, row, s, raster, theme);
     }
-    let cursor_pct = app.scenario().gait.samples[app.cursor()].pct;
-    let c = column(raster, cursor_pct);
-    buf.set_style(
-        Rect {
-            x: row.x + c,
-            width: 1,
-            ..row
-        },
-        theme.cursor(),
-    );
+    cursor_column(buf, row, raster, app, theme);
 }
