@@ -65,6 +65,9 @@ struct Frame {
     e: Vec2,
     d: f64,
     k: f64,
+    /// `1/(2d)` and `1/L`: each placement multiplies by them.
+    inv_two_d: f64,
+    inv_length: f64,
 }
 
 /// The range of `s ≥ 0` over which the tendon stays within
@@ -116,6 +119,8 @@ impl PatellaProblem {
             e: to_groove / d,
             d,
             k: self.k(),
+            inv_two_d: 0.5 / d,
+            inv_length: 1.0 / self.tendon_length,
         }
     }
 
@@ -129,27 +134,46 @@ impl PatellaProblem {
     // a call would pass the whole state through memory on that chain.
     #[inline(always)]
     fn state_in(&self, frame: &Frame, s: f64) -> Option<PatellaState> {
-        let Frame { e, d, k } = *frame;
+        let Frame {
+            e,
+            d,
+            k,
+            inv_two_d,
+            inv_length,
+        } = *frame;
         let rho2 = k * k + s * s;
         let l = self.tendon_length;
-        let a = (l * l - rho2 + d * d) / (2.0 * d);
+        let a = (l * l - rho2 + d * d) * inv_two_d;
         let off2 = l * l - a * a;
         if off2.is_nan() || off2 < 0.0 {
             return None;
         }
-        let apex = self.tuberosity + a * e - off2.sqrt() * perp(e);
-        let tendon_dir = (apex - self.tuberosity) / l;
+        let to_apex = a * e - off2.sqrt() * perp(e);
+        let apex = self.tuberosity + to_apex;
+        let tendon_dir = to_apex * inv_length;
         let w = self.groove_centre - apex;
-        let face_normal = (k * w + s * perp(w)) / rho2;
+        let face_normal = (k * w + s * perp(w)) * (1.0 / rho2);
         let contact = self.groove_centre - self.groove_radius * face_normal;
         let face_dir = -perp(face_normal);
         let base = apex + self.height * face_dir + 0.5 * self.thickness * face_normal;
         let mut quadriceps_dir = Vec2::zeros();
         for (origin, weight) in self.quadriceps_origins.iter().zip(self.quadriceps_weights) {
-            quadriceps_dir += weight * (origin - base).normalize();
+            let to_origin = origin - base;
+            quadriceps_dir += (weight / to_origin.norm()) * to_origin;
         }
-        let residual = cross(face_normal, quadriceps_dir) * cross(apex - contact, -tendon_dir)
-            + cross(face_normal, tendon_dir) * cross(base - contact, quadriceps_dir);
+        // The moment balance about the contact point C, with the apex and the
+        // base written from C along the face (A − C = −t e_p − s e_l, B − C =
+        // (h − s) e_l − t/2 e_p, and a × b for e_l is e_p · b): the same `G` as
+        // `(e_p × q)((A − C) × −u) + (e_p × u)((B − C) × q)`, from products of
+        // unit vectors rather than differences of positions.
+        let (t, h) = (self.thickness, self.height);
+        let (np_q, np_u) = (
+            cross(face_normal, quadriceps_dir),
+            cross(face_normal, tendon_dir),
+        );
+        let residual = 0.5 * t * np_q * np_u
+            + s * np_q * face_normal.dot(&tendon_dir)
+            + (h - s) * np_u * face_normal.dot(&quadriceps_dir);
         Some(PatellaState {
             s,
             apex,
@@ -223,10 +247,10 @@ impl PatellaProblem {
         // The admissible range is exactly where the patella can be placed with
         // the tendon within the angle limit (`u_y ≥ cos 60°`), so the warm search
         // needs no range, only that check on its root.
-        let reach = self.tendon_length + (self.groove_centre - self.tuberosity).norm();
+        let frame = self.frame();
+        let reach = self.tendon_length + frame.d;
         let admissible =
             |st: &PatellaState| st.s >= 0.0 && st.tendon_dir.y >= MAX_TENDON_ANGLE_RAD.cos();
-        let frame = self.frame();
         let first = self.state_in(&frame, hint.s)?;
         if let Some(found) = self.secant(&frame, first, hint.slope, reach) {
             return Some(found).filter(|(st, _)| admissible(st));

@@ -53,6 +53,26 @@ pub struct SampleProblem<'a> {
     /// Solutions already found, by activation: the activation searches of
     /// several conditions on one knee try many of the same activations.
     solved: Mutex<Vec<(f64, SampleSolution)>>,
+    /// The trial poses the searches started at, and the feasible roots they
+    /// found: a search at another activation that starts at one of them
+    /// starts with `H` known there.
+    known: Mutex<Vec<KnownPoint>>,
+}
+
+/// A memo's contents: a panic elsewhere while it was held leaves it whole,
+/// as every change to it is a single push.
+fn lock<T>(memo: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    memo.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// A trial X0 already placed for this knee: `(H0, H1)` there, which serve
+/// every activation, and the patella's root, which the next trial pose
+/// starts from.
+#[derive(Debug, Clone, Copy)]
+struct KnownPoint {
+    x0: f64,
+    parts: (f64, f64),
+    patella_s: f64,
 }
 
 /// A point of the X0 scan: X0 and `(H0, H1)` there, `None` where the patella
@@ -145,6 +165,7 @@ impl<'a> SampleProblem<'a> {
             ligaments,
             scan_grid: OnceLock::new(),
             solved: Mutex::new(Vec::new()),
+            known: Mutex::new(Vec::new()),
         }
     }
 
@@ -337,27 +358,63 @@ impl<'a> SampleProblem<'a> {
     /// A sample solved before at the same activation gives the same solution
     /// again, whatever the warm start.
     pub fn solve(&self, activation: f64, warm: WarmStart) -> SampleSolution {
-        let known = |memo: &Vec<(f64, SampleSolution)>| {
-            memo.iter().find(|(a, _)| *a == activation).map(|(_, s)| *s)
-        };
-        if let Some(s) = known(&self.solved.lock().unwrap_or_else(|e| e.into_inner())) {
-            return s;
-        }
-        let solution = self.solve_uncached(activation, warm);
-        self.solved
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .push((activation, solution));
-        solution
-    }
-
-    fn solve_uncached(&self, activation: f64, warm: WarmStart) -> SampleSolution {
         let (lo, hi) = self.geometry.model.x0_range();
         let x_start = warm
             .x0
             .unwrap_or(self.geometry.model.params.x_ref)
             .clamp(lo, hi);
-        let hint = Cell::new(InnerHint::start(warm.patella));
+        let memo = lock(&self.solved)
+            .iter()
+            .find(|(a, _)| *a == activation)
+            .map(|(_, s)| *s);
+        if let Some(s) = memo {
+            return s;
+        }
+        let solution = self.solve_uncached(activation, warm, x_start);
+        lock(&self.solved).push((activation, solution));
+        solution
+    }
+
+    /// The trial pose at exactly `x0`, if a search has placed it.
+    fn known_at(&self, x0: f64) -> Option<KnownPoint> {
+        lock(&self.known).iter().find(|k| k.x0 == x0).copied()
+    }
+
+    /// Keeps the trial pose at `x0` for the searches at other activations.
+    fn remember(&self, x0: f64, pose: &Pose) {
+        let mut known = lock(&self.known);
+        if !known.iter().any(|k| k.x0 == x0) {
+            known.push(KnownPoint {
+                x0,
+                parts: pose.residual_parts,
+                patella_s: pose.base.patella.s,
+            });
+        }
+    }
+
+    /// `(H0, H1)` at the start of a search, from a known trial pose or by
+    /// placing one (then kept); `None` where the patella cannot be placed.
+    fn start_parts(&self, x_start: f64, inner: Inner<'_>) -> Option<(f64, f64)> {
+        if let Some(k) = self.known_at(x_start) {
+            return Some(k.parts);
+        }
+        let pose = self.pose(x_start, inner)?;
+        self.remember(x_start, &pose);
+        Some(pose.residual_parts)
+    }
+
+    fn solve_uncached(&self, activation: f64, warm: WarmStart, x_start: f64) -> SampleSolution {
+        let (lo, hi) = self.geometry.model.x0_range();
+        // Where the start is a known trial pose, the next pose extrapolates
+        // from the patella's root there.
+        let hint = Cell::new(match self.known_at(x_start) {
+            Some(k) => Some(InnerHint::after(
+                None,
+                x_start,
+                PatellaHint::at(k.patella_s),
+            )),
+            None => InnerHint::start(warm.patella),
+        });
         let inner = Inner::Warm(&hint);
         // The root nearest the start: by Newton and secant steps where the
         // slopes are known, else by the first sign change stepping outward.
@@ -368,7 +425,10 @@ impl<'a> SampleProblem<'a> {
             Some((pose, x0, slopes)) => Some((pose, x0, Some(slopes))),
             None => {
                 let h = |x| self.residual(x, activation, inner);
-                bracket_outward(x_start, h(x_start), lo, hi, OUTWARD_STEPS, h)
+                let h_start = self
+                    .start_parts(x_start, inner)
+                    .map_or(f64::NAN, |(h0, h1)| h0 + activation * h1);
+                bracket_outward(x_start, h_start, lo, hi, OUTWARD_STEPS, h)
                     .and_then(|bracket| self.root_in(bracket, activation, inner))
                     .map(|(pose, x0)| (pose, x0, None))
             }
@@ -378,6 +438,7 @@ impl<'a> SampleProblem<'a> {
             let check = self.feasibility(&pose, activation);
             if check.feasible() {
                 let eq = self.equilibrium_of(&pose, x0, activation);
+                self.remember(x0, &pose);
                 return SampleSolution {
                     slopes: slopes.or_else(|| self.slopes_at(x0, inner)),
                     ..self.solved(eq, activation)
@@ -474,10 +535,10 @@ impl<'a> SampleProblem<'a> {
         Some(((b0 - a0) / (2.0 * h), (b1 - a1) / (2.0 * h)))
     }
 
-    /// The root of `H` near `x_start` by a Newton step with the known slopes and
-    /// secant steps after it, with the pose there and the slopes measured on
-    /// the way; `None` if it leaves the X0 range or does not settle quickly (the
-    /// bracketing search then takes over).
+    /// The root of `H` near `x_start` by a Newton step with the known slopes
+    /// and secant steps after it, with the pose there and the slopes measured
+    /// on the way; `None` if it leaves the X0 range or does not settle quickly
+    /// (the bracketing search then takes over).
     fn newton_secant(
         &self,
         x_start: f64,
@@ -488,7 +549,7 @@ impl<'a> SampleProblem<'a> {
         let (lo, hi) = self.geometry.model.x0_range();
         // Of the last pose only its `(H0, H1)` is carried to the next step.
         let mut x_a = x_start;
-        let mut parts_a = self.pose(x_a, inner)?.residual_parts;
+        let mut parts_a = self.start_parts(x_start, inner)?;
         let mut slope = slopes.0 + activation * slopes.1;
         for _ in 0..SECANT_ITERATIONS {
             if !(slope.is_finite() && slope != 0.0) {
@@ -611,10 +672,11 @@ impl<'a> SampleProblem<'a> {
         }
     }
 
-    /// The sample where no activation is feasible: nothing to solve at.
+    /// The sample where no activation is feasible, with what fails at 0.
     pub fn without_activation(&self) -> SampleSolution {
+        let unaided = self.solve(0.0, WarmStart::default()).infeasibility;
         SampleSolution {
-            infeasibility: Some(Infeasibility::NoFeasibleActivation),
+            infeasibility: Some(Infeasibility::no_feasible_activation(unaided)),
             ..self.blank(f64::NAN)
         }
     }

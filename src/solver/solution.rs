@@ -39,8 +39,10 @@ pub enum Infeasibility {
     /// `H(X0)` has no root in the X0 range.
     NoEquilibrium,
     /// No hamstring activation up to the limit gives a feasible equilibrium (a
-    /// condition that asks for the minimum activation where there is none).
-    NoFeasibleActivation,
+    /// condition that asks for the minimum activation where there is none),
+    /// with the conditions the equilibrium nearest X_ref fails without the
+    /// hamstrings (none where there is no equilibrium then).
+    NoFeasibleActivation(Option<FeasibilityCheck>),
     /// Equilibria exist, but the nearest to X_ref fails a condition of §5.
     Violates(FeasibilityCheck),
 }
@@ -91,12 +93,27 @@ impl FeasibilityCheck {
     }
 }
 
+impl Infeasibility {
+    /// No activation is feasible; `unaided` is why the sample fails without
+    /// the hamstrings.
+    pub fn no_feasible_activation(unaided: Option<Infeasibility>) -> Self {
+        Self::NoFeasibleActivation(match unaided {
+            Some(Self::Violates(check)) => Some(check),
+            _ => None,
+        })
+    }
+}
+
 impl std::fmt::Display for Infeasibility {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Infeasibility::NoEquilibrium => write!(f, "no equilibrium in the X0 range"),
-            Infeasibility::NoFeasibleActivation => {
-                write!(f, "no feasible hamstring activation up to the limit")
+            Infeasibility::NoFeasibleActivation(unaided) => {
+                write!(f, "no feasible hamstring activation up to the limit")?;
+                match unaided {
+                    Some(check) => write!(f, " (at 0: {})", check.failures().join("; ")),
+                    None => write!(f, " (at 0: no equilibrium in the X0 range)"),
+                }
             }
             Infeasibility::Violates(check) => write!(f, "{}", check.failures().join("; ")),
         }

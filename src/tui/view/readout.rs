@@ -299,7 +299,11 @@ pub fn readout_lines(app: &App, width: usize, height: usize) -> Vec<String> {
         .filter(|o| o.key != "pct")
         .collect();
     let value = |o: &Output| o.value(s).map_or("—".to_string(), |v| o.format(v));
-    let mut lines: Vec<String> = status.into_iter().collect();
+    // A long reason (every condition an infeasible sample fails) is wrapped
+    // between words, not cut at the panel's edge.
+    let mut lines: Vec<String> = status
+        .map(|s| super::status::message_lines(&s, width))
+        .unwrap_or_default();
     let room = height.saturating_sub(lines.len());
     let value_width = shown
         .iter()

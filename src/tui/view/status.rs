@@ -104,7 +104,7 @@ pub fn message_height(app: &App, width: u16) -> u16 {
 /// A message in lines of at most `width` characters, broken between words;
 /// a word longer than a line (a path) is broken where the line ends, so that
 /// it still shows whole.
-fn message_lines(message: &str, width: usize) -> Vec<String> {
+pub(super) fn message_lines(message: &str, width: usize) -> Vec<String> {
     let mut lines: Vec<String> = Vec::new();
     let mut line = String::new();
     for word in message.split(' ') {
