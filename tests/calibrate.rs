@@ -133,7 +133,11 @@ fn temp_dir(name: &str) -> PathBuf {
 }
 
 fn calibrate_small(scenario: &Path, out: &Path, seed: &str) -> Output {
-    kneesim(&[
+    calibrate_small_with(scenario, out, seed, &[])
+}
+
+fn calibrate_small_with(scenario: &Path, out: &Path, seed: &str, more: &[&str]) -> Output {
+    let mut args = vec![
         "calibrate",
         "--scenario",
         scenario.to_str().unwrap(),
@@ -147,7 +151,50 @@ fn calibrate_small(scenario: &Path, out: &Path, seed: &str) -> Output {
         "3",
         "--iterations",
         "25",
-    ])
+    ];
+    args.extend(more);
+    kneesim(&args)
+}
+
+/// The starts' design is the fitted file's to record: the header's command
+/// names it, and each design writes the same file again from its seed.
+#[test]
+fn the_start_design_is_recorded_and_each_writes_the_same_fit_again() {
+    let dir = temp_dir("design");
+    let scenario = small_scenario(&dir);
+    let read = |p: &Path| std::fs::read_to_string(p).unwrap();
+    let run = |name: &str, more: &[&str]| {
+        let out = dir.join(name);
+        let o = calibrate_small_with(&scenario, &out, "5", more);
+        assert!(o.status.success(), "{}", stderr(&o));
+        read(&out)
+    };
+    let latin = run("latin.toml", &[]);
+    assert!(
+        latin.contains("--starts 3 --start-design latin-hypercube"),
+        "{latin}"
+    );
+    assert_eq!(
+        run("latin-again.toml", &["--start-design", "latin-hypercube"]),
+        latin
+    );
+    let uniform = run("uniform.toml", &["--start-design", "uniform"]);
+    assert!(
+        uniform.contains("--starts 3 --start-design uniform"),
+        "{uniform}"
+    );
+    assert_eq!(
+        run("uniform-again.toml", &["--start-design", "uniform"]),
+        uniform
+    );
+    let o = calibrate_small_with(
+        &scenario,
+        &dir.join("x.toml"),
+        "5",
+        &["--start-design", "sobol"],
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("latin-hypercube"), "{}", stderr(&o));
 }
 
 #[test]

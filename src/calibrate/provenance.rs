@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use super::calibration::{Calibration, Evaluation};
+use super::search::StartDesign;
 use crate::scenario::{Scenario, ScenarioDocument};
 
 /// What a calibration was run with, as the command line gave it.
@@ -20,6 +21,7 @@ pub struct Provenance {
     pub description: Option<String>,
     pub seed: u64,
     pub starts: usize,
+    pub design: StartDesign,
     pub iterations: u64,
 }
 
@@ -54,7 +56,7 @@ impl Provenance {
     /// the file holds itself).
     pub fn command(&self, scenario_source: &str) -> String {
         format!(
-            "kneesim calibrate --scenario {scenario_source}{} --targets {}{} --seed {} --starts {} --iterations {}",
+            "kneesim calibrate --scenario {scenario_source}{} --targets {}{} --seed {} --starts {} --start-design {} --iterations {}",
             self.sets
                 .iter()
                 .map(|s| format!(" --set {s}"))
@@ -66,6 +68,7 @@ impl Provenance {
                 .unwrap_or_default(),
             self.seed,
             self.starts,
+            self.design.name(),
             self.iterations
         )
     }

@@ -3,9 +3,12 @@
 //!
 //! Bounds are kept by a sine transform, `x = lo + (hi − lo)(1 + sin y)/2`:
 //! the simplex moves freely in `y` and every point it tries is inside the box.
-//! The first start is the scenario's own values, the others are drawn
-//! uniformly in the box from a seeded generator; each start is followed by a
-//! restart from its best point (a fresh simplex undoes a collapsed one). The
+//! The first start is the scenario's own values, the others a seeded Latin
+//! hypercube of the box, the robustness study's sampler (docs/model.md §11.1:
+//! each parameter's range cut into as many equal strata as there are such
+//! starts, every stratum used once, so that a few starts still spread over
+//! every parameter's whole range); each start is followed by a restart from
+//! its best point (a fresh simplex undoes a collapsed one). The
 //! result does not depend on how the starts are scheduled: it is the best
 //! start, ties going to the earlier.
 
@@ -18,11 +21,38 @@ use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use rayon::prelude::*;
 
+use crate::robustness::sampling::latin_hypercube;
+
+/// How the starts after the first (the initial point) are placed in the box.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StartDesign {
+    /// A Latin hypercube: every parameter's range cut into one stratum per
+    /// start, each stratum used once.
+    #[default]
+    LatinHypercube,
+    /// Each start drawn uniformly and independently in the box (how starts
+    /// were placed before the Latin hypercube; kept so that the files fitted
+    /// then are written again by their recorded command).
+    Uniform,
+}
+
+impl StartDesign {
+    /// The name the command line and a fitted file's header use.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::LatinHypercube => "latin-hypercube",
+            Self::Uniform => "uniform",
+        }
+    }
+}
+
 /// How hard to search.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SearchOptions {
     /// Independent starts (the first is the initial point).
     pub starts: usize,
+    /// Where the starts after the first are placed.
+    pub design: StartDesign,
     /// Nelder–Mead iterations per start, for each of its two runs.
     pub iterations: u64,
     /// Seeds the starting points.
@@ -38,6 +68,7 @@ impl Default for SearchOptions {
     fn default() -> Self {
         Self {
             starts: 4,
+            design: StartDesign::default(),
             iterations: 300,
             seed: 1,
             simplex_size: 0.6,
@@ -148,16 +179,12 @@ pub fn minimise(
     progress: &Progress,
 ) -> SearchResult {
     let transform = Transform { bounds };
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(options.seed);
     let mut starts_at = vec![initial.to_vec()];
-    for _ in 1..options.starts.max(1) {
-        starts_at.push(
-            bounds
-                .iter()
-                .map(|&(lo, hi)| lo + (hi - lo) * rng.random::<f64>())
-                .collect(),
-        );
-    }
+    let more = options.starts.max(1) - 1;
+    starts_at.extend(match options.design {
+        StartDesign::LatinHypercube => latin_hypercube(bounds, more, options.seed),
+        StartDesign::Uniform => uniform_points(bounds, more, options.seed),
+    });
     let starts: Vec<StartResult> = starts_at
         .par_iter()
         .map(|x0| {
@@ -198,6 +225,19 @@ pub fn minimise(
         evaluations: starts.iter().map(|s| s.evaluations).sum(),
         starts,
     }
+}
+
+/// `n` points drawn uniformly and independently in the box, seeded.
+fn uniform_points(bounds: &[(f64, f64)], n: usize, seed: u64) -> Vec<Vec<f64>> {
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+    (0..n)
+        .map(|_| {
+            bounds
+                .iter()
+                .map(|&(lo, hi)| lo + (hi - lo) * rng.random::<f64>())
+                .collect()
+        })
+        .collect()
 }
 
 /// One Nelder–Mead run from `y0`, its simplex `y0` plus a step along each
@@ -294,5 +334,35 @@ mod tests {
         };
         assert_eq!(run(7), run(7));
         assert_ne!(run(7).starts[1].initial, run(8).starts[1].initial);
+    }
+
+    #[test]
+    fn the_starts_after_the_first_are_the_designs_points() {
+        let bounds = [(-2.0, 2.0), (-1.0, 3.0)];
+        let run = |design| {
+            minimise(
+                &rosenbrock,
+                &bounds,
+                &[0.0, 0.0],
+                &SearchOptions {
+                    starts: 5,
+                    design,
+                    iterations: 5,
+                    ..SearchOptions::default()
+                },
+                &Progress::default(),
+            )
+        };
+        let initial = |r: SearchResult| -> Vec<Vec<f64>> {
+            r.starts.into_iter().skip(1).map(|s| s.initial).collect()
+        };
+        assert_eq!(
+            initial(run(StartDesign::LatinHypercube)),
+            latin_hypercube(&bounds, 4, 1)
+        );
+        assert_eq!(
+            initial(run(StartDesign::Uniform)),
+            uniform_points(&bounds, 4, 1)
+        );
     }
 }

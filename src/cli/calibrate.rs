@@ -5,7 +5,8 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use kneesim::calibrate::{
-    self, Basins, Calibration, Progress, Provenance, SearchOptions, TargetSet, default_output,
+    self, Basins, Calibration, Progress, Provenance, SearchOptions, StartDesign, TargetSet,
+    default_output,
 };
 
 use super::progress::while_working;
@@ -39,6 +40,11 @@ pub struct Args {
     /// Independent starts of the search (the first is the scenario's values).
     #[arg(long, value_name = "N", default_value_t = SearchOptions::default().starts as u64, value_parser = clap::value_parser!(u64).range(1..=1000))]
     pub starts: u64,
+    /// How the starts after the first are placed in the box: a Latin
+    /// hypercube (every parameter's range cut into one stratum per start, each
+    /// used once) or uniformly at random.
+    #[arg(long, value_name = "DESIGN", value_enum, default_value_t = Design::LatinHypercube)]
+    pub start_design: Design,
     /// Nelder–Mead iterations per start (each start runs twice).
     #[arg(long, value_name = "N", default_value_t = SearchOptions::default().iterations, value_parser = clap::value_parser!(u64).range(1..=100_000))]
     pub iterations: u64,
@@ -51,6 +57,22 @@ pub struct Args {
     pub description: Option<String>,
 }
 
+/// The command line's names of [`StartDesign`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Design {
+    LatinHypercube,
+    Uniform,
+}
+
+impl From<Design> for StartDesign {
+    fn from(design: Design) -> Self {
+        match design {
+            Design::LatinHypercube => Self::LatinHypercube,
+            Design::Uniform => Self::Uniform,
+        }
+    }
+}
+
 pub fn run(args: &Args) -> Outcome {
     let provenance = Provenance {
         sets: args.set.clone(),
@@ -59,6 +81,7 @@ pub fn run(args: &Args) -> Outcome {
         description: args.description.clone(),
         seed: args.seed,
         starts: args.starts as usize,
+        design: args.start_design.into(),
         iterations: args.iterations,
     };
     let (scenario, _) = open_scenario(&args.scenario)?;
@@ -79,6 +102,7 @@ pub fn run(args: &Args) -> Outcome {
     let calibration = Calibration::new(scenario, targets)?;
     let options = SearchOptions {
         starts: provenance.starts,
+        design: provenance.design,
         iterations: args.iterations,
         seed: args.seed,
         ..SearchOptions::default()
