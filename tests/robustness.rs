@@ -479,3 +479,63 @@ fn every_bad_claims_file_is_reported_with_file_line_and_field() {
         assert_fixture_refused(&path, &["robustness", "--samples", "1", "--claims"]);
     }
 }
+
+/// A shard writes its knees as they are studied; interrupted, it stops, ends
+/// with 128 + SIGINT, and leaves the previous file as it was and no
+/// temporary file beside it.
+#[test]
+fn an_interrupted_shard_leaves_the_previous_file() {
+    let dir = scratch("interrupted-shard");
+    let out = dir.join("shard.jsonl");
+    std::fs::write(&out, "the previous shard\n").unwrap();
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_kneesim"))
+        .args([
+            "robustness",
+            "--samples",
+            "100000",
+            "--shard",
+            "1/1",
+            "--force",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let temporary = || {
+        std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.to_string_lossy().ends_with(".tmp"))
+            .map(|p| std::fs::metadata(p).map_or(0, |m| m.len()))
+            .collect::<Vec<u64>>()
+    };
+    // The first knees' records reach the temporary file while the rest are
+    // studied (100 000 knees take minutes).
+    let began = std::time::Instant::now();
+    while !temporary().iter().any(|&len| len > 0) {
+        assert!(
+            began.elapsed().as_secs() < 60,
+            "no record written in a minute"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let status = child.wait().unwrap();
+    // 128 + SIGINT, as an exit status or (the signal raised again once the
+    // write is undone) as the signal itself, which a shell reports as 130.
+    use std::os::unix::process::ExitStatusExt;
+    assert!(
+        status.code() == Some(130) || status.signal() == Some(2),
+        "{status:?}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap(),
+        "the previous shard\n"
+    );
+    assert!(temporary().is_empty(), "no temporary file is left");
+}

@@ -44,7 +44,8 @@ pub struct Args {
     #[command(flatten)]
     pub out: OutArgs,
     /// The most knees this run studies (with --shard, this shard's share of
-    /// --samples): each is a study, and its record is kept for the report.
+    /// --samples): each is a study, and without --shard its record is kept
+    /// for the report.
     #[arg(long, value_name = "N", default_value_t = MAX_KNEES, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_knees: u64,
     /// Run only the K-th of N disjoint slices of the sampled knees (K from 1)
@@ -107,9 +108,14 @@ pub fn run(args: &Args) -> Outcome {
     let knees = shard.knees(args.samples as usize);
     if knees.len() as u64 > args.max_knees {
         return Err(Failure::input(format!(
-            "{} knees to study in this run, more than the {} allowed (a study each, every record kept in memory); give --max-knees {}, or split the run with --shard K/N",
+            "{} knees to study in this run, more than the {} allowed (a study each{}); give --max-knees {}, or split the run with --shard K/N",
             knees.len(),
             args.max_knees,
+            if args.shard.is_some() {
+                ""
+            } else {
+                ", every record kept in memory for the report"
+            },
             knees.len()
         )));
     }
@@ -123,12 +129,33 @@ pub fn run(args: &Args) -> Outcome {
     )?;
     study.record_origin(&provenance.scenario.sha256, &provenance.edits);
     let done = AtomicUsize::new(0);
-    let records = counting("knees", knees.len(), &done, || study.run(knees, &done));
+    let total = knees.len();
     match args.shard {
-        Some(shard) => super::emit(args.out.destination().as_ref(), |w| {
-            shard::write(w, shard, study.plan(), &records)
-        }),
-        None => report(study.plan(), &records, args.format, &args.out, &provenance),
+        // A shard's records are written as its knees are studied, so its
+        // memory does not grow with its knees.
+        Some(shard) => {
+            let destination = args.out.destination();
+            counting("knees", total, &done, || {
+                super::emit(destination.as_ref(), |w| {
+                    shard::write_header(w, shard, study.plan())?;
+                    study.each(knees, &done, |record| {
+                        if super::signals::interrupt_pending() {
+                            return Err(std::io::Error::new(
+                                std::io::ErrorKind::Interrupted,
+                                "interrupted",
+                            ));
+                        }
+                        shard::write_record(w, &record)
+                    })?;
+                    w.flush()
+                })
+            })
+        }
+        // The report's spreads and sensitivities need every knee's peaks.
+        None => {
+            let records = counting("knees", total, &done, || study.run(knees, &done));
+            report(study.plan(), &records, args.format, &args.out, &provenance)
+        }
     }
 }
 

@@ -50,6 +50,14 @@ pub fn held_off<T>(work: impl FnOnce() -> T) -> T {
     out
 }
 
+/// Whether an interrupt arrived while interrupts are held off: a write that
+/// takes long (a shard written as its knees are studied) checks it and
+/// stops, so its file is not put in place and the interrupt takes effect
+/// as the hold ends.
+pub fn interrupt_pending() -> bool {
+    held().is_some_and(|held| held.pending.load(Ordering::SeqCst) != 0)
+}
+
 /// A write past the file-size limit returns an error (EFBIG), which the
 /// writer reports, instead of SIGXFSZ ending the process with a partial
 /// temporary file left behind.

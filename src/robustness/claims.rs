@@ -404,7 +404,7 @@ mod tests {
         let scenario = Scenario::embedded();
         let outcomes =
             ClaimSet::paper().evaluate(&scenario.run_study(), &scenario, &mut scenario.document());
-        // README: the default's own study (7 unreachable samples at 100%; comp50's PF peak is
+        // docs/study.md and docs/sweeps.md: the default's own study (7 unreachable samples at 100%; comp50's PF peak is
         // the healthy one's, in swing, but for round-off: a tie; comp50 peaks at 1.44 MIF).
         assert_eq!(outcomes, [Holds, Holds, Holds, Tie, Fails, Fails, Fails]);
     }

@@ -17,6 +17,11 @@ use crate::scenario::{Scenario, ScenarioDocument};
 /// The default number of knees.
 pub const DEFAULT_SAMPLES: usize = 1000;
 
+/// The knees [`Robustness::each`] studies at once: enough that both cores stay
+/// busy (a block waits only for its slowest knee, a few milliseconds), few
+/// enough that their records are a small, fixed amount of memory.
+pub const BLOCK: usize = 64;
+
 /// Why a robustness study cannot start.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
@@ -108,6 +113,29 @@ impl Robustness {
         }
     }
 
+    /// The knees of `knees` (a range of the samples), each record handed to
+    /// `take` in order as soon as it and those before it are studied: the
+    /// knees are studied in parallel a block of [`BLOCK`] at a time, so the
+    /// records in memory do not grow with the run. Stops at the first error
+    /// `take` returns. `done` counts the knees finished.
+    pub fn each<E>(
+        &self,
+        knees: Range<usize>,
+        done: &AtomicUsize,
+        mut take: impl FnMut(KneeRecord) -> Result<(), E>,
+    ) -> Result<(), E> {
+        assert!(knees.end <= self.plan.samples, "knees among the samples");
+        let mut start = knees.start;
+        while start < knees.end {
+            let end = knees.end.min(start.saturating_add(BLOCK));
+            for record in self.run(start..end, done) {
+                take(record)?;
+            }
+            start = end;
+        }
+        Ok(())
+    }
+
     /// The knees of `knees` (a range of the samples), in parallel and in
     /// order; `done` counts those finished.
     pub fn run(&self, knees: Range<usize>, done: &AtomicUsize) -> Vec<KneeRecord> {
@@ -150,6 +178,33 @@ mod tests {
         );
         // A knee alone is the same knee.
         assert_eq!(study.knee(4), one[4]);
+    }
+
+    #[test]
+    fn knees_handed_over_a_block_at_a_time_are_the_knees_of_a_run_in_order() {
+        let samples = BLOCK + 3;
+        let study = Robustness::new(Scenario::embedded(), ClaimSet::paper(), samples, 2).unwrap();
+        let knees = 1..samples;
+        let done = AtomicUsize::new(0);
+        let mut streamed = Vec::new();
+        study
+            .each(knees.clone(), &done, |r| {
+                streamed.push(r);
+                Ok::<(), ()>(())
+            })
+            .unwrap();
+        assert_eq!(done.load(Ordering::Relaxed), knees.len());
+        assert_eq!(streamed, study.run(knees, &AtomicUsize::new(0)));
+        // The first error ends the run: the knees after it are not studied.
+        let done = AtomicUsize::new(0);
+        let mut taken = 0;
+        let stopped = study.each(0..samples, &done, |_| {
+            taken += 1;
+            if taken == 2 { Err("stop") } else { Ok(()) }
+        });
+        assert_eq!(stopped, Err("stop"));
+        assert_eq!(taken, 2);
+        assert_eq!(done.load(Ordering::Relaxed), BLOCK, "one block studied");
     }
 
     #[test]

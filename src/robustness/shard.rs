@@ -72,16 +72,27 @@ pub fn write(
     plan: &Plan,
     records: &[KneeRecord],
 ) -> std::io::Result<()> {
+    write_header(&mut out, shard, plan)?;
+    for r in records {
+        write_record(&mut out, r)?;
+    }
+    out.flush()
+}
+
+/// Writes a shard's first line, which its records follow one a line
+/// ([`write_record`]): a shard written as its knees are studied.
+pub fn write_header(out: &mut dyn Write, shard: Shard, plan: &Plan) -> std::io::Result<()> {
     let header = Header {
         format: FORMAT.to_string(),
         shard,
         plan: plan.clone(),
     };
-    writeln!(out, "{}", json_line(&header))?;
-    for r in records {
-        writeln!(out, "{}", json_line(r))?;
-    }
-    out.flush()
+    writeln!(out, "{}", json_line(&header))
+}
+
+/// Writes one knee's record of a shard.
+pub fn write_record(out: &mut dyn Write, record: &KneeRecord) -> std::io::Result<()> {
+    writeln!(out, "{}", json_line(record))
 }
 
 fn json_line(value: &impl Serialize) -> String {
