@@ -1,43 +1,50 @@
-//! The gait cycle: per-sample kinematics and the loads the foot puts on the
-//! shank, read from a CSV file in SI units (docs/model.md §4).
+//! The gait cycle: per-sample kinematics and the loads on the shank, read
+//! from a CSV file in SI units (docs/model.md §4). Two formats, told apart by
+//! the header: the Winter format (the shank's motion and the foot's load on
+//! it, `winter`) and the knee-loads format (the resultant on the tibia at the
+//! knee, as inverse dynamics gives it, `knee_loads`).
 //!
 //! Lines starting with `#` are comments. Columns are found by name, in any order;
 //! extra columns are ignored.
 
+mod knee_loads;
 mod ranges;
+mod sample;
+mod table;
+mod winter;
 
+pub use knee_loads::{KNEE_LOADS_COLUMNS, MARKER_COLUMNS};
 pub use ranges::{COLUMN_RANGES, ColumnRange};
+pub use sample::{GaitSample, GivenKneeLoad, ShankDynamics, ShankLoad};
+pub use winter::{CHECK_COLUMNS, REQUIRED_COLUMNS};
 
 use crate::error::{InputError, Location};
 use crate::geometry::Vec2;
 
-/// One sample of the gait cycle, in the gait data's global frame G (X forward,
-/// Y up, seen from the right side) and SI units.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GaitSample {
-    /// % of the gait cycle.
-    pub pct: f64,
-    /// Knee flexion (deg), positive in flexion.
-    pub knee_angle_deg: f64,
-    /// Shank angle (deg), CCW from +X along the ankle→knee line.
-    pub leg_angle_deg: f64,
-    /// Shank angular acceleration (rad/s²).
-    pub leg_alpha_rad_s2: f64,
-    /// Shank centre of mass (m) and its acceleration (m/s²).
-    pub com: Vec2,
-    pub com_acceleration: Vec2,
-    /// Knee and ankle joint centres (m).
-    pub knee_marker: Vec2,
-    pub ankle_marker: Vec2,
-    /// Force (N) and moment (N·m) the foot exerts on the shank at the ankle.
-    pub ankle_force: Vec2,
-    pub ankle_moment: f64,
-    /// The data set's own knee reaction on the shank (N, N·m about the knee
-    /// marker), where the file carries it: a check of the loads, not an input.
-    pub knee_reaction: Option<(Vec2, f64)>,
-    /// The heel marker (m), where the file carries it: the gastrocnemius'
-    /// calcaneal insertion is placed from it (docs/model.md §4.1).
-    pub heel_marker: Option<Vec2>,
+/// Which of the two formats a gait file is in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GaitFormat {
+    Winter,
+    KneeLoads,
+}
+
+impl GaitFormat {
+    /// The format a header is in: the knee-loads format where it has the
+    /// column `knee_force_anterior_n`.
+    pub fn of_header(names: &csv::StringRecord) -> Self {
+        if names.iter().any(|n| n == knee_loads::FORMAT_COLUMN) {
+            Self::KneeLoads
+        } else {
+            Self::Winter
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Winter => "Winter format",
+            Self::KneeLoads => "knee-loads format",
+        }
+    }
 }
 
 /// A whole gait cycle, with % of cycle strictly increasing. Two cycles are
@@ -47,6 +54,7 @@ pub struct GaitCycle {
     pub samples: Vec<GaitSample>,
     /// % of cycle at toe-off, where an optional `event` column marks it `TOR`.
     pub toe_off_pct: Option<f64>,
+    pub format: GaitFormat,
     /// The file the cycle was read from, as errors name it.
     pub file: String,
     /// The 1-based line of the file's header.
@@ -54,37 +62,6 @@ pub struct GaitCycle {
     /// The SHA-256 of the file's text (for the provenance of results).
     pub sha256: String,
 }
-
-/// The columns a gait file must have, with what each is.
-pub const REQUIRED_COLUMNS: [(&str, &str); 15] = [
-    ("pct_stride", "% of the gait cycle"),
-    ("knee_theta_deg", "knee flexion angle (deg)"),
-    ("leg_theta_deg", "shank angle (deg)"),
-    ("leg_alpha_rad_s2", "shank angular acceleration (rad/s²)"),
-    ("leg_com_x_m", "shank centre of mass X (m)"),
-    ("leg_com_y_m", "shank centre of mass Y (m)"),
-    (
-        "leg_com_ax_m_s2",
-        "shank centre of mass acceleration X (m/s²)",
-    ),
-    (
-        "leg_com_ay_m_s2",
-        "shank centre of mass acceleration Y (m/s²)",
-    ),
-    ("knee_marker_x_m", "knee joint centre X (m)"),
-    ("knee_marker_y_m", "knee joint centre Y (m)"),
-    ("ankle_marker_x_m", "ankle joint centre X (m)"),
-    ("ankle_marker_y_m", "ankle joint centre Y (m)"),
-    ("leg_ankle_rx_N", "force on the shank at the ankle, X (N)"),
-    ("leg_ankle_ry_N", "force on the shank at the ankle, Y (N)"),
-    (
-        "leg_ankle_moment_Nm",
-        "moment on the shank at the ankle (N·m)",
-    ),
-];
-
-/// Optional columns: the data set's own knee reaction on the shank.
-pub const CHECK_COLUMNS: [&str; 3] = ["leg_knee_rx_N", "leg_knee_ry_N", "leg_knee_moment_Nm"];
 
 /// Optional columns, both or neither: the heel marker, which a model with a
 /// gastrocnemius needs (docs/model.md §4.1).
@@ -102,123 +79,64 @@ impl PartialEq for GaitCycle {
     }
 }
 
-impl GaitCycle {
-    /// Parses a gait file's text; `file` names it in errors.
-    pub fn parse(file: &str, text: &str) -> Result<Self, InputError> {
-        let mut reader = csv::ReaderBuilder::new()
-            .comment(Some(b'#'))
-            .trim(csv::Trim::All)
-            .from_reader(text.as_bytes());
-        let headers = reader.headers().map_err(|e| csv_error(file, &e))?.clone();
-        // The header is the first line that is not a comment.
-        let header_line = text
-            .lines()
-            .position(|l| !l.trim_start().starts_with('#'))
-            .map_or(1, |i| i + 1);
-        let find = |name: &str| headers.iter().position(|h| h == name);
-        let header_location = Location {
-            file: file.to_string(),
-            line: Some(header_line),
-            column: None,
-        };
-        let mut required = [0usize; 15];
-        for (slot, (name, what)) in required.iter_mut().zip(REQUIRED_COLUMNS) {
-            *slot = find(name).ok_or_else(|| {
-                InputError::new(
-                    header_location.clone(),
-                    Some(name),
-                    format!("missing column: expected a column `{name}` ({what}) in the header"),
-                )
-            })?;
-        }
-        let check: Vec<Option<usize>> = CHECK_COLUMNS.iter().map(|n| find(n)).collect();
-        let heel = match HEEL_COLUMNS.map(|(name, _)| find(name)) {
-            [Some(x), Some(y)] => Some((x, y)),
-            [None, None] => None,
-            [x, _] => {
-                let (given, (missing, what)) = if x.is_some() {
-                    (HEEL_COLUMNS[0].0, HEEL_COLUMNS[1])
-                } else {
-                    (HEEL_COLUMNS[1].0, HEEL_COLUMNS[0])
-                };
-                return Err(InputError::new(
-                    header_location,
-                    Some(missing),
-                    format!(
-                        "missing column: the header has `{given}` but no `{missing}` ({what}); \
-                         the heel marker needs both columns, or neither"
-                    ),
-                ));
-            }
-        };
-        let event_column = find("event");
-        let mut toe_off_pct = None;
-        let has_check = check.iter().all(Option::is_some);
+/// Where a header has the columns of its format.
+enum Columns {
+    Winter(winter::Columns),
+    KneeLoads(knee_loads::Columns),
+}
 
+/// What every row of either format has: % of cycle, the two angles and the
+/// heel marker where given.
+struct Common {
+    pct: f64,
+    knee_angle_deg: f64,
+    leg_angle_deg: f64,
+    heel_marker: Option<Vec2>,
+}
+
+impl GaitCycle {
+    /// Parses a gait file's text in either format (picked by its header);
+    /// `file` names it in errors.
+    pub fn parse(file: &str, text: &str) -> Result<Self, InputError> {
+        let (mut reader, header) = table::open(file, text)?;
+        let format = GaitFormat::of_header(&header.names);
+        let columns = match format {
+            GaitFormat::Winter => Columns::Winter(winter::Columns::find(&header)?),
+            GaitFormat::KneeLoads => Columns::KneeLoads(knee_loads::Columns::find(&header)?),
+        };
+        let pct_column = header.require("pct_stride", "% of the gait cycle")?;
+        let knee_column = header.require("knee_theta_deg", "knee flexion angle (deg)")?;
+        let leg_column = header.require("leg_theta_deg", "shank angle (deg)")?;
+        let heel = header.all_or_none(&HEEL_COLUMNS, "the heel marker")?;
+        let event_column = header.find("event");
+        let mut toe_off_pct = None;
         let mut samples: Vec<GaitSample> = Vec::new();
         for record in reader.records() {
-            let record = record.map_err(|e| csv_error(file, &e))?;
-            let line = record.position().map_or(0, |p| p.line() as usize);
-            let cell = |index: usize| -> Result<f64, InputError> {
-                let raw = record.get(index).unwrap_or("");
-                let name = &headers[index];
-                let location = Location {
-                    file: file.to_string(),
-                    line: Some(line),
-                    column: Some(index + 1),
-                };
-                let value: f64 = raw.parse().map_err(|_| {
-                    InputError::new(
-                        location.clone(),
-                        Some(name),
-                        format!("expected a number, found {raw:?}"),
-                    )
-                })?;
-                if !value.is_finite() {
-                    return Err(InputError::new(
-                        location,
-                        Some(name),
-                        format!("expected a finite number, found {raw:?}"),
-                    ));
-                }
-                if let Some(range) = ColumnRange::of(name) {
-                    range
-                        .check(value, raw)
-                        .map_err(|m| InputError::new(location, Some(name), m))?;
-                }
-                Ok(value)
+            let record = record.map_err(|e| table::csv_error(file, &e))?;
+            let line = table::line_of(&record);
+            let common = Common {
+                pct: header.cell(&record, line, pct_column)?,
+                knee_angle_deg: header.cell(&record, line, knee_column)?,
+                leg_angle_deg: header.cell(&record, line, leg_column)?,
+                heel_marker: match heel.as_deref() {
+                    Some(&[x, y]) => Some(Vec2::new(
+                        header.cell(&record, line, x)?,
+                        header.cell(&record, line, y)?,
+                    )),
+                    _ => None,
+                },
             };
-            let v: Vec<f64> = required
-                .iter()
-                .map(|&i| cell(i))
-                .collect::<Result<_, _>>()?;
-            let knee_reaction = if has_check {
-                let c: Vec<f64> = check
-                    .iter()
-                    .flatten()
-                    .map(|&i| cell(i))
-                    .collect::<Result<_, _>>()?;
-                Some((Vec2::new(c[0], c[1]), c[2]))
-            } else {
-                None
-            };
-            let heel_marker = match heel {
-                Some((x, y)) => Some(Vec2::new(cell(x)?, cell(y)?)),
-                None => None,
+            let (load, knee_reaction) = match &columns {
+                Columns::Winter(c) => c.row(&header, &record, line)?,
+                Columns::KneeLoads(c) => (c.row(&header, &record, line)?, None),
             };
             let sample = GaitSample {
-                pct: v[0],
-                knee_angle_deg: v[1],
-                leg_angle_deg: v[2],
-                leg_alpha_rad_s2: v[3],
-                com: Vec2::new(v[4], v[5]),
-                com_acceleration: Vec2::new(v[6], v[7]),
-                knee_marker: Vec2::new(v[8], v[9]),
-                ankle_marker: Vec2::new(v[10], v[11]),
-                ankle_force: Vec2::new(v[12], v[13]),
-                ankle_moment: v[14],
+                pct: common.pct,
+                knee_angle_deg: common.knee_angle_deg,
+                leg_angle_deg: common.leg_angle_deg,
+                load,
                 knee_reaction,
-                heel_marker,
+                heel_marker: common.heel_marker,
             };
             if let Some(previous) = samples.last()
                 && sample.pct <= previous.pct
@@ -227,7 +145,7 @@ impl GaitCycle {
                     Location {
                         file: file.to_string(),
                         line: Some(line),
-                        column: Some(required[0] + 1),
+                        column: Some(pct_column + 1),
                     },
                     Some("pct_stride"),
                     format!(
@@ -236,7 +154,9 @@ impl GaitCycle {
                     ),
                 ));
             }
-            if (sample.knee_marker - sample.ankle_marker).norm() == 0.0 {
+            if let (Some(k), Some(a)) = (sample.knee_marker(), sample.ankle_marker())
+                && (k - a).norm() == 0.0
+            {
                 return Err(InputError::new(
                     Location {
                         file: file.to_string(),
@@ -265,32 +185,61 @@ impl GaitCycle {
         Ok(Self {
             samples,
             toe_off_pct,
+            format,
             file: file.to_string(),
-            header_line,
+            header_line: header.line,
             sha256: crate::fingerprint::sha256_hex(text.as_bytes()),
         })
     }
 
-    /// Checks that every sample has the heel marker, which a model with a
-    /// gastrocnemius needs (docs/model.md §4.1); the error names the gait file,
-    /// its header line and the missing column.
+    /// Checks that every sample has what a model with a gastrocnemius needs
+    /// (docs/model.md §4.1): the heel marker, and in the knee-loads format
+    /// also the knee and ankle markers and the ankle moment; the error names
+    /// the gait file, its header line and the first missing column.
     pub fn require_heel_marker(&self) -> Result<(), InputError> {
-        if self.samples.iter().all(|s| s.heel_marker.is_some()) {
-            return Ok(());
+        let missing = if !self.samples.iter().all(|s| s.heel_marker.is_some()) {
+            let [(x, what_x), (y, what_y)] = HEEL_COLUMNS;
+            Some((
+                x,
+                format!("the heel marker, columns `{x}` ({what_x}) and `{y}` ({what_y})"),
+            ))
+        } else if !self.samples.iter().all(|s| s.knee_marker().is_some()) {
+            let (x, _) = MARKER_COLUMNS[0];
+            Some((
+                x,
+                format!(
+                    "the knee and ankle markers, columns {}",
+                    MARKER_COLUMNS
+                        .iter()
+                        .map(|(n, _)| format!("`{n}`"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ))
+        } else if !self.samples.iter().all(|s| s.ankle_moment().is_some()) {
+            Some((
+                knee_loads::ANKLE_MOMENT_COLUMN.0,
+                format!(
+                    "the ankle moment, column `{}` ({})",
+                    knee_loads::ANKLE_MOMENT_COLUMN.0,
+                    knee_loads::ANKLE_MOMENT_COLUMN.1
+                ),
+            ))
+        } else {
+            None
+        };
+        match missing {
+            None => Ok(()),
+            Some((column, what)) => Err(InputError::new(
+                Location {
+                    file: self.file.clone(),
+                    line: Some(self.header_line),
+                    column: None,
+                },
+                Some(column),
+                format!("missing column: the gastrocnemius needs {what}, in the gait file"),
+            )),
         }
-        let [(x, what_x), (y, what_y)] = HEEL_COLUMNS;
-        Err(InputError::new(
-            Location {
-                file: self.file.clone(),
-                line: Some(self.header_line),
-                column: None,
-            },
-            Some(x),
-            format!(
-                "missing column: the gastrocnemius needs the heel marker, columns `{x}` \
-                 ({what_x}) and `{y}` ({what_y}), in the gait file"
-            ),
-        ))
     }
 
     pub fn len(&self) -> usize {
@@ -300,28 +249,6 @@ impl GaitCycle {
     pub fn is_empty(&self) -> bool {
         self.samples.is_empty()
     }
-}
-
-fn csv_error(file: &str, e: &csv::Error) -> InputError {
-    let line = e.position().map(|p| p.line() as usize);
-    let message = match e.kind() {
-        csv::ErrorKind::UnequalLengths {
-            expected_len, len, ..
-        } => {
-            format!("expected {expected_len} fields like the header, found {len}")
-        }
-        csv::ErrorKind::Utf8 { .. } => "the file is not valid UTF-8".to_string(),
-        _ => e.to_string(),
-    };
-    InputError::new(
-        Location {
-            file: file.to_string(),
-            line,
-            column: None,
-        },
-        None,
-        message,
-    )
 }
 
 #[cfg(test)]

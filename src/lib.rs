@@ -5,7 +5,8 @@
 //! terminal and no output files: it reads scenario, gait and target files and
 //! writes results only into the writers it is given. In the order data flows:
 //! geometry and laws (`geometry`, `ligament`, `params`, `activation`), the
-//! loads from gait data (`gait`, `loads`), scenario files (`scenario`), the
+//! loads from gait data (`gait`, `loads`), gait data made from an
+//! inverse-dynamics pipeline's tables (`import`), scenario files (`scenario`), the
 //! per-sample solver and the cycle (`solver`), studies (`study`), the output
 //! catalogue and what reads it (`outputs`, `report`, `summary`), the knee
 //! drawn at a solved pose (`schematic`), studies over a grid of parameters
@@ -22,6 +23,7 @@ pub mod error;
 pub mod fingerprint;
 pub mod gait;
 pub mod geometry;
+pub mod import;
 pub mod ligament;
 pub mod loads;
 #[cfg(feature = "tui")]

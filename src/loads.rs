@@ -1,10 +1,12 @@
 //! Loads on the tibia from the gait data (docs/model.md §4): the shank's
-//! Newton–Euler equilibrium gives the resultant force and moment about P of
-//! everything that crosses the knee, in the tibial frame. With a gastrocnemius
+//! Newton–Euler equilibrium (the Winter format), or the resultant the file
+//! gives at the knee joint centre shifted to P (the knee-loads format), is
+//! the resultant force and moment about P of everything that crosses the
+//! knee, in the tibial frame. With a gastrocnemius
 //! (docs/model.md §4.1) the shank also gets that muscle's pull at the
 //! calcaneus back from the foot's net load.
 
-use crate::gait::GaitSample;
+use crate::gait::{GaitSample, GivenKneeLoad, ShankDynamics, ShankLoad};
 use crate::geometry::{CondyleTangency, Rotation, Vec2, cross};
 use crate::params::{GastrocnemiusParams, KneeModel, ShankParams};
 
@@ -47,9 +49,44 @@ fn shank_direction(sample: &GaitSample) -> Vec2 {
     Vec2::new(theta.cos(), theta.sin())
 }
 
-/// The point of the shank line `knee_to_p_m` distal to the knee marker, in G (m).
+/// The point of the shank line `knee_to_p_m` distal to the knee marker, in G
+/// (m). A knee-loads file without markers places the knee joint centre at
+/// G's origin: only the gastrocnemius, which needs the markers, reads where
+/// the shank is.
 fn point_on_shank(sample: &GaitSample, knee_to_p_m: f64) -> Vec2 {
-    sample.knee_marker - knee_to_p_m * shank_direction(sample)
+    sample.knee_marker().unwrap_or_default() - knee_to_p_m * shank_direction(sample)
+}
+
+/// The resultant across the knee on the tibia, in G, about P placed
+/// `knee_to_p_m` distal to the knee marker on the shank line: the shank's
+/// Newton–Euler equilibrium in the Winter format, the file's own resultant
+/// shifted from the knee joint centre K to P in the knee-loads format
+/// (`M_P = M_K + (K − P) × F`, docs/model.md §4).
+pub fn knee_resultant(
+    sample: &GaitSample,
+    shank: &ShankParams,
+    knee_to_p_m: f64,
+) -> GlobalKneeResultant {
+    match &sample.load {
+        ShankLoad::Shank(dynamics) => shank_equilibrium(sample, dynamics, shank, knee_to_p_m),
+        ShankLoad::Knee(given) => shifted_to_p(sample, given, knee_to_p_m),
+    }
+}
+
+/// The knee-loads format's resultant, from T to G (`v_G = R(θ_leg − 90°) v_T`)
+/// and from the knee joint centre to P: `K − P = d_KP` along the shank line.
+fn shifted_to_p(
+    sample: &GaitSample,
+    given: &GivenKneeLoad,
+    knee_to_p_m: f64,
+) -> GlobalKneeResultant {
+    let force = Rotation::new((sample.leg_angle_deg - 90.0).to_radians()).apply(given.force);
+    let moment = given.moment_nm + cross(knee_to_p_m * shank_direction(sample), force);
+    GlobalKneeResultant {
+        force,
+        moment,
+        point: point_on_shank(sample, knee_to_p_m),
+    }
 }
 
 /// Exact Newton–Euler for the shank (docs/model.md §4), about P placed
@@ -57,20 +94,21 @@ fn point_on_shank(sample: &GaitSample, knee_to_p_m: f64) -> Vec2 {
 ///
 /// `F_knee = m a_C − F_ankle − m g`,
 /// `M_knee,P = I_C α + (C − P) × m a_C − M_ankle − (A − P) × F_ankle − (C − P) × m g`.
-pub fn knee_resultant(
+fn shank_equilibrium(
     sample: &GaitSample,
+    d: &ShankDynamics,
     shank: &ShankParams,
     knee_to_p_m: f64,
 ) -> GlobalKneeResultant {
     let m = shank.mass_kg;
     let gravity = Vec2::new(0.0, -GRAVITY);
     let p = point_on_shank(sample, knee_to_p_m);
-    let inertial = m * sample.com_acceleration;
-    let force = inertial - sample.ankle_force - m * gravity;
-    let c = sample.com - p;
-    let moment = shank.inertia_kg_m2 * sample.leg_alpha_rad_s2 + cross(c, inertial)
-        - sample.ankle_moment
-        - cross(sample.ankle_marker - p, sample.ankle_force)
+    let inertial = m * d.com_acceleration;
+    let force = inertial - d.ankle_force - m * gravity;
+    let c = d.com - p;
+    let moment = shank.inertia_kg_m2 * d.leg_alpha_rad_s2 + cross(c, inertial)
+        - d.ankle_moment
+        - cross(d.ankle_marker - p, d.ankle_force)
         - cross(c, m * gravity);
     GlobalKneeResultant {
         force,
@@ -111,17 +149,22 @@ pub struct GastrocnemiusPull {
 ///
 /// # Panics
 ///
-/// If the sample has no heel marker: a gait cycle used with a gastrocnemius is
-/// checked by [`crate::gait::GaitCycle::require_heel_marker`] first.
+/// If the sample has no heel marker, ankle marker or ankle moment: a gait
+/// cycle used with a gastrocnemius is checked by
+/// [`crate::gait::GaitCycle::require_heel_marker`] first.
 pub fn gastrocnemius_pull(
     sample: &GaitSample,
     model: &KneeModel,
     gastrocnemius: &GastrocnemiusParams,
 ) -> GastrocnemiusPull {
-    let heel = sample
-        .heel_marker
-        .expect("a gait cycle used with a gastrocnemius has the heel marker");
-    let ankle = sample.ankle_marker;
+    let needed = "a gait cycle used with a gastrocnemius has the heel marker, the ankle marker and the ankle moment";
+    let (Some(heel), Some(ankle), Some(ankle_moment)) = (
+        sample.heel_marker,
+        sample.ankle_marker(),
+        sample.ankle_moment(),
+    ) else {
+        panic!("{needed}");
+    };
     let insertion = heel + gastrocnemius.calcaneus_mm / 1000.0 * (ankle - heel).normalize();
 
     let params = &model.params;
@@ -136,7 +179,7 @@ pub fn gastrocnemius_pull(
 
     let direction = (via_point - insertion).normalize();
     let moment_arm_m = cross(insertion - ankle, direction).abs();
-    let force_n = gastrocnemius.share * sample.ankle_moment.max(0.0) / moment_arm_m;
+    let force_n = gastrocnemius.share * ankle_moment.max(0.0) / moment_arm_m;
     GastrocnemiusPull {
         insertion,
         via_point,
@@ -214,5 +257,27 @@ mod tests {
             ..scenario.gait.samples[31]
         };
         knee_loads(&sample, &scenario.model);
+    }
+
+    #[test]
+    fn a_knee_loads_sample_is_shifted_from_the_knee_joint_centre_to_p() {
+        use crate::gait::{GivenKneeLoad, ShankLoad};
+        let scenario = Scenario::embedded();
+        let d_mm = scenario.model.params.shank.knee_to_p_mm;
+        let sample = GaitSample {
+            load: ShankLoad::Knee(GivenKneeLoad {
+                force: Vec2::new(-80.0, -600.0),
+                moment_nm: 20.0,
+                ankle_moment: None,
+                markers: None,
+            }),
+            ..scenario.gait.samples[31]
+        };
+        let loads = knee_loads(&sample, &scenario.model);
+        // M_P = M_K + (K − P) × F with K − P = (0, d_KP) in T: M_K − d_KP F_x.
+        approx::assert_relative_eq!(loads.moment_p, 20_000.0 + d_mm * 80.0, max_relative = 1e-12);
+        approx::assert_relative_eq!(loads.force.x, -80.0, max_relative = 1e-12);
+        approx::assert_relative_eq!(loads.force.y, -600.0, max_relative = 1e-12);
+        assert_eq!(loads.flexion_deg, sample.knee_angle_deg);
     }
 }

@@ -36,6 +36,9 @@ enum Command {
     /// Fit the scenario's free parameters (its [calibration] table) to target
     /// figures, and write the fitted scenario.
     Calibrate(cli::calibrate::Args),
+    /// Make a gait file from an inverse-dynamics pipeline's tables (OpenSim
+    /// .mot/.sto, or CSV) and a mapping of their columns.
+    Import(cli::import::Args),
     /// List the scenarios built into the binary.
     Scenarios(cli::scenarios::Args),
     /// Run the study at every point of a grid of scenario numbers.
@@ -55,6 +58,7 @@ fn main() -> ExitCode {
         Some(Command::Solve(args)) => cli::solve::run(&args),
         Some(Command::Study(args)) => cli::study::run(&args),
         Some(Command::Calibrate(args)) => cli::calibrate::run(&args),
+        Some(Command::Import(args)) => cli::import::run(&args),
         Some(Command::Scenarios(args)) => cli::scenarios::run(&args),
         Some(Command::Sweep(args)) => cli::sweep::run(&args),
         Some(Command::Robustness(args)) => cli::robustness::run(&args),

@@ -1,4 +1,4 @@
-//! What a result came from (README, *Files and safety*): the kneesim version, the
+//! What a result came from (docs/scenarios.md, *Provenance*): the kneesim version, the
 //! command line, the scenario (its name, where it was read from and the
 //! SHA-256 of its text), the gait data (likewise), every value edited away
 //! from the scenario's text, and the other files read. A JSON result carries
@@ -157,8 +157,9 @@ impl Provenance {
     }
 }
 
-/// `text` with its control characters escaped, on one line.
-fn one_line(text: &str) -> String {
+/// `text` with its control characters escaped, on one line (a path with a
+/// newline must not end a comment line).
+pub fn one_line(text: &str) -> String {
     text.chars()
         .map(|c| {
             if c.is_control() {

@@ -235,7 +235,7 @@ fn force_is_zero_where_the_ankle_moment_is_dorsiflexor() {
         // share s of a plantarflexor moment off the shank, and runs within 4°
         // of the tibial axis (docs/model.md §4.1).
         let pull = gastrocnemius_pull(g, &scenario.model, &DEFAULTS);
-        let arm = cross(pull.insertion - g.ankle_marker, pull.direction);
+        let arm = cross(pull.insertion - g.ankle_marker().unwrap(), pull.direction);
         assert!(
             arm < 0.0 && (arm + pull.moment_arm_m).abs() < 1e-15,
             "{}%",
@@ -251,7 +251,7 @@ fn force_is_zero_where_the_ankle_moment_is_dorsiflexor() {
             g.pct
         );
         assert!(f >= 0.0 && f.is_finite(), "{}%: F_G = {f}", g.pct);
-        if g.ankle_moment <= 0.0 {
+        if g.ankle_moment().unwrap() <= 0.0 {
             assert_eq!(f, 0.0, "{}%: dorsiflexor moment, F_G = {f}", g.pct);
             dorsi += 1;
         } else {
@@ -284,12 +284,12 @@ fn a_sample_by_hand() {
     let index = 31;
     let g = &scenario.gait.samples[index];
     assert_eq!(
-        (g.pct, g.heel_marker, g.ankle_marker, g.knee_marker),
-        (pct, Some(heel), ankle, knee)
+        (g.pct, g.heel_marker, g.ankle_marker(), g.knee_marker()),
+        (pct, Some(heel), Some(ankle), Some(knee))
     );
     assert_eq!(
-        (g.leg_angle_deg, g.knee_angle_deg, g.ankle_moment),
-        (leg_deg, flexion_deg, ankle_moment)
+        (g.leg_angle_deg, g.knee_angle_deg, g.ankle_moment()),
+        (leg_deg, flexion_deg, Some(ankle_moment))
     );
     let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol;
 

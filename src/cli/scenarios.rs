@@ -1,13 +1,48 @@
-//! `kneesim scenarios`: the scenarios built into the binary, a line each.
+//! `kneesim scenarios`: the scenarios built into the binary, a line each, and
+//! how to start from your own walking data; with `--copy`, a built-in
+//! scenario written to a file of your own, pointed at your gait file.
 
-use kneesim::scenario::BUILTINS;
+use std::path::{Path, PathBuf};
 
-use super::{Outcome, emit};
+use kneesim::output::Destination;
+use kneesim::provenance;
+use kneesim::scenario::{BUILTINS, Scenario, builtin};
+
+use super::{Failure, Outcome, command_line, emit, say};
 
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Write this built-in scenario to --out, to edit or to point at your own
+    /// gait data (with --gait).
+    #[arg(long, value_name = "NAME", requires = "out")]
+    pub copy: Option<String>,
+    /// With --copy: the copy's gait file (a path; written relative to the
+    /// copy's folder).
+    #[arg(long, value_name = "FILE", requires = "copy")]
+    pub gait: Option<PathBuf>,
+    /// With --copy: the walking subject's mass (`[subject] mass-kg`), for
+    /// forces in body weights.
+    #[arg(long, value_name = "KG", requires = "copy")]
+    pub mass_kg: Option<f64>,
+    /// With --copy: where to write the scenario.
+    #[arg(long, value_name = "FILE", requires = "copy")]
+    pub out: Option<PathBuf>,
+    /// Replace the --out file if it exists.
+    #[arg(long, requires = "out")]
+    pub force: bool,
+}
 
-pub fn run(_: &Args) -> Outcome {
+/// How to start from your own walking data, as `kneesim scenarios` ends.
+pub const OWN_DATA: &str = "\
+Your own walking data, in three commands (docs/own-data.md):
+  kneesim import --mapping rajagopal2015 --table ik=IK.mot --table id=ID.sto --table jr=JR.sto --table grf=GRF.mot --out my-gait.csv
+  kneesim scenarios --copy paper --gait my-gait.csv --mass-kg 72 --out my-knee.toml
+  kneesim study --scenario my-knee.toml";
+
+pub fn run(args: &Args) -> Outcome {
+    if let (Some(name), Some(out)) = (&args.copy, &args.out) {
+        return copy(name, args, out);
+    }
     let width = BUILTINS.iter().map(|b| b.name.len()).max().unwrap_or(0);
     emit(None, |w| {
         writeln!(
@@ -17,6 +52,77 @@ pub fn run(_: &Args) -> Outcome {
         for b in BUILTINS {
             writeln!(w, "  {:width$}  {} ({})", b.name, b.summary, b.file)?;
         }
-        Ok(())
+        writeln!(w)?;
+        writeln!(w, "{OWN_DATA}")
     })
+}
+
+fn copy(name: &str, args: &Args, out: &Path) -> Outcome {
+    let b = builtin::builtin(name).ok_or_else(|| {
+        Failure::input(format!(
+            "--copy {name:?}: no built-in scenario of that name (the built-in ones: {})",
+            BUILTINS
+                .iter()
+                .map(|b| b.name)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ))
+    })?;
+    let destination = Destination::new(out, args.force);
+    let mut inputs = Vec::new();
+    let folder = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let mut doc = Scenario::from_builtin(b).document();
+    if let Some(gait) = &args.gait {
+        inputs.push(gait.clone());
+        doc.set_string("scenario.gait", &relative_to(gait, &folder))?;
+        doc.set_comment("scenario.gait", "your gait data (kneesim import)")?;
+    }
+    if let Some(kg) = args.mass_kg {
+        doc.set_number(
+            "subject.mass-kg",
+            kg,
+            Some("the walking subject's mass (kg)"),
+        )?;
+    }
+    destination.check(&inputs)?;
+    doc.prepend_comment(&[
+        format!("Copied from {} by {}:", b.source(), provenance::version()),
+        command_line(),
+    ]);
+    let text = doc.to_string();
+    // The copy must load where it is written: its gait file read, every check made.
+    let shown = out.display().to_string();
+    let scenario = Scenario::parse(&shown, &text, Some(&folder))?;
+    emit(Some(&destination), |w| write!(w, "{text}"))?;
+    for w in &scenario.warnings {
+        say(&format!("warning: {w}"));
+    }
+    if args.mass_kg.is_none() && args.gait.is_some() {
+        say(&format!(
+            "the copy keeps the built-in subject's mass, {} kg: give --mass-kg for your subject's",
+            scenario.subject_mass_kg.unwrap_or_default()
+        ));
+    }
+    say(&format!(
+        "wrote {shown}: {} with the gait data {} ({} samples, {})",
+        b.name,
+        scenario.gait_path,
+        scenario.gait.len(),
+        scenario.gait.format.name()
+    ));
+    Ok(())
+}
+
+/// `path` as the scenario in `folder` names it: relative to that folder
+/// where it lies under it, else absolute.
+fn relative_to(path: &Path, folder: &Path) -> String {
+    let absolute = |p: &Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf());
+    let (file, dir) = (absolute(path), absolute(folder));
+    match file.strip_prefix(&dir) {
+        Ok(inside) => inside.display().to_string(),
+        Err(_) => file.display().to_string(),
+    }
 }

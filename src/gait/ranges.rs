@@ -49,7 +49,7 @@ const FORCE: &str = "no walking or running trial loads the shank so: is it in an
 /// laboratory frame, within 100 m forward and 10 m up or down; forces within
 /// 20 kN (25 body weights) and moments within 2000 N·m. A value outside is a
 /// unit or convention slip, not a gait, and is refused before any solve.
-pub const COLUMN_RANGES: [ColumnRange; 20] = [
+pub const COLUMN_RANGES: [ColumnRange; 24] = [
     range(
         "pct_stride",
         -5.0,
@@ -203,6 +203,38 @@ pub const COLUMN_RANGES: [ColumnRange; 20] = [
         POSITION,
     ),
     range("heel_y_m", -10.0, 10.0, "a heel marker Y (m)", MM, POSITION),
+    range(
+        "knee_force_anterior_n",
+        -20000.0,
+        20000.0,
+        "a force on the tibia across the knee, anterior (N)",
+        None,
+        FORCE,
+    ),
+    range(
+        "knee_force_proximal_n",
+        -20000.0,
+        20000.0,
+        "a force on the tibia across the knee, proximal (N)",
+        None,
+        FORCE,
+    ),
+    range(
+        "knee_moment_nm",
+        -2000.0,
+        2000.0,
+        "a moment on the tibia about the knee (N·m)",
+        Some((1e-3, "N·mm")),
+        FORCE,
+    ),
+    range(
+        "ankle_moment_nm",
+        -2000.0,
+        2000.0,
+        "a plantarflexor moment at the ankle (N·m)",
+        Some((1e-3, "N·mm")),
+        FORCE,
+    ),
 ];
 
 impl ColumnRange {

@@ -1,14 +1,48 @@
 //! Which gait data a scenario names: a file beside it, or the built-in copy
-//! of the default data when no such file exists.
+//! of the default data when no such file exists; and the offset from the
+//! file's knee angle to the model's flexion.
 
 use std::path::Path;
 
 use toml::Spanned;
 
 use super::builtin;
-use super::checks::Checker;
+use super::checks::{Checker, Num, Plausible, Rule};
 use crate::error::InputError;
-use crate::gait::GaitCycle;
+use crate::gait::{GaitCycle, GaitSample};
+
+/// A knee angle's zero may differ from the model's full extension by a few
+/// degrees (an implant's coordinates, a lab's marker set), not by more than
+/// a third of a right angle.
+const OFFSET: Plausible = Plausible::new(-30.0, 30.0, "deg", "a knee angle's offset");
+
+/// `[scenario] knee-angle-offset-deg`: added to the gait file's knee angle to
+/// give the model's flexion α (docs/model.md §4.2); 0 where not given.
+pub fn knee_angle_offset(ck: &Checker<'_>, raw: Option<&Num>) -> Result<f64, InputError> {
+    raw.map(|v| ck.plausible(v, "scenario.knee-angle-offset-deg", Rule::Finite, OFFSET))
+        .transpose()
+        .map(Option::unwrap_or_default)
+}
+
+/// A gait sample as the model sees it: its knee angle moved by the offset.
+pub fn as_model_sees(sample: &GaitSample, offset_deg: f64) -> GaitSample {
+    GaitSample {
+        knee_angle_deg: sample.knee_angle_deg + offset_deg,
+        ..*sample
+    }
+}
+
+/// A gait cycle as the model sees it (see [`as_model_sees`]).
+pub fn cycle_as_model_sees(gait: &GaitCycle, offset_deg: f64) -> GaitCycle {
+    GaitCycle {
+        samples: gait
+            .samples
+            .iter()
+            .map(|s| as_model_sees(s, offset_deg))
+            .collect(),
+        ..gait.clone()
+    }
+}
 
 /// Reads the gait file a scenario names (relative to `dir`, the scenario's
 /// folder); the built-in copy stands in for [`builtin::GAIT_PATH`] when no

@@ -47,6 +47,10 @@ pub struct Scenario {
     pub gait_path: String,
     pub model: KneeModel,
     pub gait: GaitCycle,
+    /// Added to the gait file's knee angle to give the model's flexion
+    /// (`[scenario] knee-angle-offset-deg`, docs/model.md §4.2; 0 where not
+    /// given).
+    pub knee_angle_offset_deg: f64,
     pub normal_activation: NormalActivation,
     /// The walking subject's mass (`[subject] mass-kg`), for forces in body
     /// weights; `None` where the file does not give it.
@@ -166,7 +170,14 @@ impl Scenario {
             }
             None => gait_data::load(&ck, &raw.scenario.gait, dir)?,
         };
-        knee::check_gastrocnemius(&ck, &raw, &model, &gait)?;
+        let knee_angle_offset_deg =
+            gait_data::knee_angle_offset(&ck, raw.scenario.knee_angle_offset_deg.as_ref())?;
+        knee::check_gastrocnemius(
+            &ck,
+            &raw,
+            &model,
+            &gait_data::cycle_as_model_sees(&gait, knee_angle_offset_deg),
+        )?;
         Ok(Self {
             name: raw.scenario.name,
             description: raw.scenario.description,
@@ -175,6 +186,7 @@ impl Scenario {
             gait_path,
             model,
             gait,
+            knee_angle_offset_deg,
             normal_activation,
             subject_mass_kg,
             conditions,

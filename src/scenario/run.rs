@@ -2,16 +2,18 @@
 //! normal activation, handed to the study driver (docs/model.md §4, §6).
 
 use super::Scenario;
+use super::gait_data::as_model_sees;
 use crate::loads::{KneeLoads, knee_loads};
 use crate::study::{self, Condition, StudyResult};
 
 impl Scenario {
-    /// The knee loads of every gait sample (docs/model.md §4).
+    /// The knee loads of every gait sample (docs/model.md §4), at the
+    /// model's flexion: the file's knee angle plus the scenario's offset.
     pub fn loads(&self) -> Vec<KneeLoads> {
         self.gait
             .samples
             .iter()
-            .map(|g| knee_loads(g, &self.model))
+            .map(|g| knee_loads(&as_model_sees(g, self.knee_angle_offset_deg), &self.model))
             .collect()
     }
 

@@ -89,6 +89,9 @@ pub struct RawMeta {
     #[serde(default)]
     pub description: String,
     pub gait: Spanned<String>,
+    /// Added to the gait file's knee angle to give the model's flexion α.
+    #[serde(default)]
+    pub knee_angle_offset_deg: Option<Num>,
 }
 
 #[derive(Deserialize)]

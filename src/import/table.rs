@@ -1,0 +1,260 @@
+//! The tables an inverse-dynamics pipeline writes: OpenSim's `.mot` and
+//! `.sto` (a header of `key=value` lines ended by `endheader`, then a
+//! tab-separated table with a `time` column), and plain CSV (`#` comment
+//! lines, then a header row). Every cell must be a finite number; errors
+//! name the file, line and column.
+
+use crate::error::{InputError, Location};
+
+/// A table of numbers by column, one row per time. A column may hold text
+/// (an event label) as long as nothing reads it: the columns a mapping
+/// reads are checked by [`Table::require_numbers`].
+#[derive(Debug, Clone)]
+pub struct Table {
+    /// The file, as errors name it.
+    pub file: String,
+    pub columns: Vec<String>,
+    /// `rows[i][j]`: row i, column j; 0 where the cell is not a finite
+    /// number (listed in `not_numbers`).
+    pub rows: Vec<Vec<f64>>,
+    /// The cells that are not finite numbers: row, column and text, in order.
+    pub not_numbers: Vec<(usize, usize, String)>,
+    /// The 1-based line of each row.
+    pub lines: Vec<usize>,
+    /// The 1-based line of the column labels.
+    pub header_line: usize,
+    /// OpenSim's `inDegrees` header entry, where the file has one.
+    pub in_degrees: Option<bool>,
+    /// The SHA-256 of the file's text.
+    pub sha256: String,
+}
+
+impl Table {
+    /// Reads a table's text: an OpenSim table where a line `endheader` ends
+    /// its header, else CSV.
+    pub fn parse(file: &str, text: &str) -> Result<Self, InputError> {
+        let lines: Vec<&str> = text.lines().collect();
+        let end = lines.iter().position(|l| l.trim() == "endheader");
+        let (in_degrees, first, separator) = match end {
+            Some(end) => (
+                opensim_in_degrees(file, &lines[..end])?,
+                end + 1,
+                Separator::Tab,
+            ),
+            None => (None, 0, Separator::Comma),
+        };
+        let mut numbered = lines
+            .iter()
+            .enumerate()
+            .skip(first)
+            .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+        let Some((header_index, header)) = numbered.next() else {
+            return Err(InputError::new(
+                Location::file(file),
+                None,
+                "no column labels: the table is empty",
+            ));
+        };
+        let columns: Vec<String> = separator
+            .split(header)
+            .map(|c| c.trim().to_string())
+            .collect();
+        let mut rows = Vec::new();
+        let mut row_lines = Vec::new();
+        let mut not_numbers = Vec::new();
+        for (index, line) in numbered {
+            let cells: Vec<&str> = separator.split(line).collect();
+            let location = |column: Option<usize>| Location {
+                file: file.to_string(),
+                line: Some(index + 1),
+                column,
+            };
+            if cells.len() != columns.len() {
+                return Err(InputError::new(
+                    location(None),
+                    None,
+                    format!(
+                        "expected {} fields like the column labels, found {}",
+                        columns.len(),
+                        cells.len()
+                    ),
+                ));
+            }
+            let row = cells
+                .iter()
+                .enumerate()
+                .map(|(j, raw)| {
+                    let raw = raw.trim();
+                    match raw.parse::<f64>() {
+                        Ok(v) if v.is_finite() => v,
+                        _ => {
+                            not_numbers.push((rows.len(), j, raw.to_string()));
+                            0.0
+                        }
+                    }
+                })
+                .collect::<Vec<f64>>();
+            rows.push(row);
+            row_lines.push(index + 1);
+        }
+        if rows.len() < 2 {
+            return Err(InputError::new(
+                Location::file(file),
+                None,
+                format!("a table needs at least 2 rows, found {}", rows.len()),
+            ));
+        }
+        Ok(Self {
+            file: file.to_string(),
+            columns,
+            rows,
+            lines: row_lines,
+            not_numbers,
+            header_line: header_index + 1,
+            in_degrees,
+            sha256: crate::fingerprint::sha256_hex(text.as_bytes()),
+        })
+    }
+
+    /// Checks that every cell of a column is a finite number; the error
+    /// names the first that is not.
+    pub fn require_numbers(&self, column: usize) -> Result<(), InputError> {
+        match self.not_numbers.iter().find(|(_, j, _)| *j == column) {
+            None => Ok(()),
+            Some((row, j, raw)) => Err(InputError::new(
+                self.location(Some(*row), Some(*j)),
+                Some(&self.columns[*j]),
+                format!("expected a finite number, found {raw:?}"),
+            )),
+        }
+    }
+
+    /// The position of a column, by label.
+    pub fn column(&self, name: &str) -> Option<usize> {
+        self.columns.iter().position(|c| c == name)
+    }
+
+    /// A location in the table: a row's line and a column, 1-based.
+    pub fn location(&self, row: Option<usize>, column: Option<usize>) -> Location {
+        Location {
+            file: self.file.clone(),
+            line: Some(row.map_or(self.header_line, |r| self.lines[r])),
+            column: column.map(|c| c + 1),
+        }
+    }
+
+    /// The times of the rows, from the column `time`, checked to increase.
+    pub fn times(&self, time_column: &str) -> Result<Vec<f64>, InputError> {
+        let j = self.column(time_column).ok_or_else(|| {
+            InputError::new(
+                self.location(None, None),
+                Some(time_column),
+                format!(
+                    "missing column: expected a time column `{time_column}` (s) among the column labels"
+                ),
+            )
+        })?;
+        self.require_numbers(j)?;
+        let times: Vec<f64> = self.rows.iter().map(|r| r[j]).collect();
+        for i in 1..times.len() {
+            if times[i] <= times[i - 1] {
+                return Err(InputError::new(
+                    self.location(Some(i), Some(j)),
+                    Some(time_column),
+                    format!(
+                        "time must increase from row to row: {} follows {}",
+                        times[i],
+                        times[i - 1]
+                    ),
+                ));
+            }
+        }
+        Ok(times)
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Separator {
+    Tab,
+    Comma,
+}
+
+impl Separator {
+    fn split(self, line: &str) -> std::str::Split<'_, char> {
+        line.split(match self {
+            Self::Tab => '\t',
+            Self::Comma => ',',
+        })
+    }
+}
+
+/// `inDegrees=yes|no` of an OpenSim header, where it has one.
+fn opensim_in_degrees(file: &str, header: &[&str]) -> Result<Option<bool>, InputError> {
+    for (i, line) in header.iter().enumerate() {
+        if let Some((key, value)) = line.split_once('=')
+            && key.trim() == "inDegrees"
+        {
+            return match value.trim() {
+                "yes" => Ok(Some(true)),
+                "no" => Ok(Some(false)),
+                other => Err(InputError::new(
+                    Location {
+                        file: file.to_string(),
+                        line: Some(i + 1),
+                        column: None,
+                    },
+                    Some("inDegrees"),
+                    format!("expected yes or no, found {other:?}"),
+                )),
+            };
+        }
+    }
+    Ok(None)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MOT: &str = "ik\nversion=1\nnRows=3\nnColumns=3\ninDegrees=yes\nendheader\n\
+                       time\tknee_angle_r\tankle_angle_r\n\
+                       0.0\t1.5\t-2\n0.01\t2.5\t-3\n0.02\t3.5\t-4\n";
+
+    #[test]
+    fn reads_an_opensim_table() {
+        let t = Table::parse("a.mot", MOT).unwrap();
+        assert_eq!(t.columns, ["time", "knee_angle_r", "ankle_angle_r"]);
+        assert_eq!(t.in_degrees, Some(true));
+        assert_eq!(t.rows[1], [0.01, 2.5, -3.0]);
+        assert_eq!((t.header_line, t.lines[0]), (7, 8));
+        assert_eq!(t.times("time").unwrap(), [0.0, 0.01, 0.02]);
+    }
+
+    #[test]
+    fn reads_csv_with_comments() {
+        let t = Table::parse("a.csv", "# x\ntime,fy\n0,1\n0.5,2\n").unwrap();
+        assert_eq!(t.in_degrees, None);
+        assert_eq!(t.column("fy"), Some(1));
+        assert_eq!(t.lines, [3, 4]);
+    }
+
+    #[test]
+    fn bad_cells_are_located() {
+        let t = Table::parse("a.mot", &MOT.replace("2.5", "x")).unwrap();
+        t.require_numbers(2).unwrap();
+        let e = t.require_numbers(1).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "a.mot:9:2: `knee_angle_r`: expected a finite number, found \"x\""
+        );
+        let e = Table::parse("a.mot", &MOT.replace("0.01\t2.5\t-3", "0.01\t2.5")).unwrap_err();
+        assert_eq!(e.location.line, Some(9));
+        let e =
+            Table::parse("a.mot", &MOT.replace("inDegrees=yes", "inDegrees=maybe")).unwrap_err();
+        assert_eq!(e.location.line, Some(5));
+        let t = Table::parse("a.mot", &MOT.replace("0.02\t", "0.01\t")).unwrap();
+        let e = t.times("time").unwrap_err();
+        assert_eq!(e.location.line, Some(10));
+        assert!(e.message.contains("must increase"), "{e}");
+    }
+}
