@@ -52,7 +52,7 @@ pub struct Output {
     /// What a newcomer reads (`anterior tibial translation`).
     pub label: String,
     /// The short form where room is scarce (`ATT`), explained in the help and
-    /// the README.
+    /// docs/interface.md (*Reading the screen*).
     pub short: String,
     /// `mm`, `N`, `MIF`, `°`, `%`, or empty for a pure number.
     pub unit: &'static str,

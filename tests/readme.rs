@@ -1,77 +1,96 @@
-//! The README's result blocks are what the commands print: a block after a
-//! `<!-- output of: kneesim ARGS -->` line must be, line for line, lines the
-//! command prints (in order), so that no quoted result can drift from the
-//! code. A line of the block that starts with `$ ` shows the command and is
-//! not compared; a calibration is given a temporary `--out`; a command
-//! marked twice is run once.
+//! The README is the front door: short enough to read at once, pointing at
+//! the guide for the rest, and its map of the code names only what exists.
+//! (Its examples are run with the guide's, by tests/docs.rs.)
 
-mod common;
-
-use std::collections::HashMap;
 use std::path::Path;
 
-use common::{kneesim, stderr, stdout};
+/// The README's budget, in bytes.
+const README_BUDGET: usize = 25_000;
 
-const MARK: &str = "<!-- output of: kneesim ";
-
-/// Each marked command with the lines of the block after it.
-fn marked_blocks(text: &str) -> Vec<(Vec<String>, Vec<&str>)> {
-    let mut blocks = Vec::new();
-    let mut lines = text.lines();
-    while let Some(line) = lines.next() {
-        let Some(rest) = line.strip_prefix(MARK) else {
-            continue;
-        };
-        let command = rest.trim_end_matches("-->").trim();
-        let args = command
-            .split_whitespace()
-            .map(|a| a.replace('\'', ""))
-            .collect();
-        assert_eq!(
-            lines.next().map(str::trim),
-            Some("```"),
-            "{command}: a block follows"
-        );
-        let block: Vec<&str> = lines.by_ref().take_while(|l| l.trim() != "```").collect();
-        blocks.push((args, block));
-    }
-    blocks
+fn readme() -> String {
+    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap()
 }
 
 #[test]
-fn the_readmes_result_blocks_are_what_the_commands_print() {
+fn the_readme_stays_within_its_budget() {
+    let size = readme().len();
+    assert!(
+        size <= README_BUDGET,
+        "README.md is {size} bytes, over its {README_BUDGET}: move detail to a page of docs/"
+    );
+}
+
+/// The text of the README's section under `## {title}`, to the next `## `.
+fn section<'a>(text: &'a str, title: &str) -> &'a str {
+    let heading = format!("\n## {title}\n");
+    let start = text
+        .find(&heading)
+        .unwrap_or_else(|| panic!("README has no section {title:?}"))
+        + heading.len();
+    let end = text[start..]
+        .find("\n## ")
+        .map_or(text.len(), |end| start + end);
+    &text[start..end]
+}
+
+/// The paths in the first column of a markdown table: every `code span` in
+/// the cell before the second `|`.
+fn first_column_paths(table: &str) -> Vec<String> {
+    table
+        .lines()
+        .filter(|l| l.starts_with("| `"))
+        .flat_map(|row| {
+            let cell = row.split('|').nth(1).unwrap_or("");
+            cell.split('`')
+                .skip(1)
+                .step_by(2)
+                .map(str::to_string)
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
+#[test]
+fn the_project_layout_names_only_what_exists() {
+    let text = readme();
+    let paths = first_column_paths(section(&text, "Project layout"));
+    assert!(
+        paths.len() >= 20,
+        "{} paths in the map: {paths:?}",
+        paths.len()
+    );
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(root.join("README.md")).unwrap();
-    let blocks = marked_blocks(&text);
-    assert!(blocks.len() >= 4, "{} marked blocks", blocks.len());
-    let dir = std::env::temp_dir().join(format!("kneesim-readme-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let mut printed_by: HashMap<Vec<String>, String> = HashMap::new();
-    for (i, (args, block)) in blocks.into_iter().enumerate() {
-        let printed = printed_by.entry(args.clone()).or_insert_with(|| {
-            let mut args = args.clone();
-            if args[0] == "calibrate" {
-                let out = dir.join(format!("fit-{i}.toml"));
-                args.extend(["--out".into(), out.display().to_string()]);
-            }
-            let args: Vec<&str> = args.iter().map(String::as_str).collect();
-            let o = kneesim(&args);
+    for path in &paths {
+        let on_disk = root.join(path);
+        assert!(
+            on_disk.exists(),
+            "README's Project layout names {path}, which does not exist"
+        );
+        assert_eq!(
+            path.ends_with('/'),
+            on_disk.is_dir(),
+            "README's Project layout: {path} is a folder exactly when it ends with /"
+        );
+    }
+}
+
+#[test]
+fn the_readme_points_at_every_page_of_the_guide() {
+    let text = readme();
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs");
+    for entry in std::fs::read_dir(docs).unwrap() {
+        let name = entry.unwrap().file_name().into_string().unwrap();
+        if name.ends_with(".md") {
             assert!(
-                o.status.success(),
-                "kneesim {}: {}",
-                args.join(" "),
-                stderr(&o)
-            );
-            stdout(&o)
-        });
-        let args: Vec<&str> = args.iter().map(String::as_str).collect();
-        let mut printed_lines = printed.lines().map(str::trim_end);
-        for line in block.into_iter().filter(|l| !l.starts_with("$ ")) {
-            assert!(
-                printed_lines.any(|p| p == line.trim_end()),
-                "kneesim {}: the README's line\n{line}\nis not printed (in order); it printed\n{printed}",
-                args.join(" ")
+                text.contains(&format!("(docs/{name})")),
+                "README links no docs/{name}"
             );
         }
     }
+}
+
+#[test]
+fn a_table_cell_with_several_paths_names_each() {
+    let table = "| path | what |\n|---|---|\n| `src/a.rs`, `src/b/` | x `not/this` |\n";
+    assert_eq!(first_column_paths(table), ["src/a.rs", "src/b/"]);
 }

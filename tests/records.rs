@@ -623,17 +623,18 @@ fn exit_statuses_say_what_went_wrong() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// The README's table of exit statuses is the one the program uses.
+/// The guide's table of exit statuses (docs/scenarios.md) is the one the
+/// program uses.
 #[test]
-fn the_readme_lists_the_exit_statuses() {
+fn the_guide_lists_the_exit_statuses() {
     let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/scenarios.md")).unwrap();
     for row in [
         format!("| {WORK_FAILED} | the work failed"),
         format!("| {BAD_INPUT} | the command line or an input file is wrong"),
         "| 3 | the interface was asked for without a terminal |".to_string(),
         "| 128 + N | ended by signal N: 129 SIGHUP, 130 SIGINT, 143 SIGTERM |".to_string(),
     ] {
-        assert!(readme.contains(&row), "README lacks {row:?}");
+        assert!(readme.contains(&row), "docs/scenarios.md lacks {row:?}");
     }
 }

@@ -602,14 +602,15 @@ fn long_messages_wrap() {
     assert!(text.contains("kneesim-edited.toml"), "{text}");
 }
 
-/// The README's keys table is the key map's help, line for line.
+/// The guide's keys table (docs/interface.md) is the key map's help, line
+/// for line.
 #[test]
-fn readme_lists_every_key() {
-    let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+fn the_guide_lists_every_key() {
+    let page =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/interface.md")).unwrap();
     for (keys, what) in kneesim::tui::keymap::help_lines() {
         let row = format!("| {keys} | {what} |");
-        assert!(readme.contains(&row), "README lacks the row {row}");
+        assert!(page.contains(&row), "docs/interface.md lacks the row {row}");
     }
 }
 
