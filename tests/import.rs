@@ -367,6 +367,81 @@ fn winter_as_opensim_tables_imported_with_the_shipped_mapping_gives_the_built_in
     assert!(!err.contains("warning"), "{err}");
 }
 
+/// The guide's three commands (docs/own-data.md): import the tables, copy a
+/// built-in scenario pointed at the gait file, study it. Winter's stride
+/// written as OpenSim tables gives the built-in study's table again, under
+/// the copy's own name.
+#[test]
+fn import_copy_and_study_give_the_built_in_study() {
+    let dir = tempfile::tempdir().unwrap();
+    write_opensim_tables(&Scenario::open("paper").unwrap(), dir.path());
+    let p = |name: &str| dir.path().join(name).display().to_string();
+    let table = |name: &str| format!("{name}={}", p(&format!("{name}.mot")));
+    let (ik, grf) = (table("ik"), table("grf"));
+    let (id, jr) = (format!("id={}", p("id.sto")), format!("jr={}", p("jr.sto")));
+    let (gait, knee) = (p("my-gait.csv"), p("my-knee.toml"));
+    let import = kneesim(&[
+        "import",
+        "--mapping",
+        "rajagopal2015",
+        "--table",
+        &ik,
+        "--table",
+        &id,
+        "--table",
+        &jr,
+        "--table",
+        &grf,
+        "--out",
+        &gait,
+    ]);
+    assert!(import.status.success(), "{}", stderr(&import));
+    let copy = kneesim(&[
+        "scenarios",
+        "--copy",
+        "paper",
+        "--gait",
+        &gait,
+        "--mass-kg",
+        "56.7",
+        "--out",
+        &knee,
+    ]);
+    assert!(copy.status.success(), "{}", stderr(&copy));
+    assert!(
+        stderr(&copy).contains("my-knee, a copy of paper, with the gait data my-gait.csv (70 samples, knee-loads format)"),
+        "{}",
+        stderr(&copy)
+    );
+    let text = std::fs::read_to_string(&knee).unwrap();
+    assert!(text.contains("gait = \"my-gait.csv\""), "{text}");
+    assert!(text.contains("name = \"my-knee\""), "{text}");
+    let ours = stdout(&kneesim(&["study", "--scenario", &knee]));
+    let built_in = stdout(&kneesim(&["study"]));
+    let (head, body) = ours.split_once('\n').unwrap();
+    assert!(head.starts_with("kneesim study: my-knee ("), "{head}");
+    assert_eq!(body, built_in.split_once('\n').unwrap().1);
+    // Another name, by --name; an existing file is kept without --force.
+    let named = kneesim(&[
+        "scenarios",
+        "--copy",
+        "paper",
+        "--name",
+        "subject-7",
+        "--out",
+        &p("seven.toml"),
+    ]);
+    assert!(named.status.success(), "{}", stderr(&named));
+    assert!(
+        std::fs::read_to_string(p("seven.toml"))
+            .unwrap()
+            .contains("name = \"subject-7\"")
+    );
+    let again = kneesim(&["scenarios", "--copy", "paper", "--out", &knee]);
+    assert_eq!(again.status.code(), Some(2), "{}", stderr(&again));
+    assert_eq!(std::fs::read_to_string(&knee).unwrap(), text);
+}
+
 /// The tables of a bad-import fixture: the good ones, with any of the
 /// fixture's own tables (`NAME.TABLE.csv`) in their place.
 fn fixture_args(fixture: &Path, dir: &Path) -> Vec<String> {

@@ -24,6 +24,10 @@ pub struct Args {
     /// forces in body weights.
     #[arg(long, value_name = "KG", requires = "copy")]
     pub mass_kg: Option<f64>,
+    /// With --copy: the copy's name (`[scenario] name`, which results and
+    /// the interface show); by default the --out file's name without `.toml`.
+    #[arg(long, value_name = "NAME", requires = "copy")]
+    pub name: Option<String>,
     /// With --copy: where to write the scenario.
     #[arg(long, value_name = "FILE", requires = "copy")]
     pub out: Option<PathBuf>,
@@ -75,6 +79,12 @@ fn copy(name: &str, args: &Args, out: &Path) -> Outcome {
         _ => PathBuf::from("."),
     };
     let mut doc = Scenario::from_builtin(b).document();
+    let copy_name = args.name.clone().unwrap_or_else(|| {
+        out.file_stem()
+            .map_or_else(|| b.name.to_string(), |s| s.to_string_lossy().into_owned())
+    });
+    doc.set_string("scenario.name", &copy_name)?;
+    doc.set_comment("scenario.name", &format!("a copy of {}", b.name))?;
     if let Some(gait) = &args.gait {
         inputs.push(gait.clone());
         doc.set_string("scenario.gait", &relative_to(gait, &folder))?;
@@ -107,7 +117,7 @@ fn copy(name: &str, args: &Args, out: &Path) -> Outcome {
         ));
     }
     say(&format!(
-        "wrote {shown}: {} with the gait data {} ({} samples, {})",
+        "wrote {shown}: {copy_name}, a copy of {}, with the gait data {} ({} samples, {})",
         b.name,
         scenario.gait_path,
         scenario.gait.len(),
