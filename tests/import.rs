@@ -396,6 +396,11 @@ fn import_copy_and_study_give_the_built_in_study() {
         &gait,
     ]);
     assert!(import.status.success(), "{}", stderr(&import));
+    assert!(
+        stderr(&import).contains("kneesim: imported 70 samples in the knee-loads format to"),
+        "{}",
+        stderr(&import)
+    );
     let copy = kneesim(&[
         "scenarios",
         "--copy",
