@@ -98,6 +98,7 @@ impl GaitCycle {
     /// Parses a gait file's text in either format (picked by its header);
     /// `file` names it in errors.
     pub fn parse(file: &str, text: &str) -> Result<Self, InputError> {
+        let text = crate::scenario::checks::without_byte_order_mark(text);
         let (mut reader, header) = table::open(file, text)?;
         let format = GaitFormat::of_header(&header.names);
         let columns = match format {

@@ -299,3 +299,23 @@ fn the_physiological_knee_starts_from_the_knee_with_a_gastrocnemius() {
     // What a fit may change, and what a robustness study samples, are bounded.
     assert!(!start.calibration.is_empty() && !start.robustness.is_empty());
 }
+
+/// A scenario and a gait file saved with a UTF-8 byte-order mark (as some
+/// editors and spreadsheets write them) load as the same knee and cycle.
+#[test]
+fn a_byte_order_mark_does_not_change_a_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"));
+    let gait = std::fs::read_to_string(root.join("gait/winter-normal.csv")).unwrap();
+    std::fs::write(dir.path().join("gait.csv"), format!("\u{feff}{gait}")).unwrap();
+    let text = builtin::default_builtin()
+        .text
+        .replace("gait/winter-normal.csv", "gait.csv");
+    let path = dir.path().join("bom.toml");
+    std::fs::write(&path, format!("\u{feff}{text}")).unwrap();
+    let marked = Scenario::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let plain = Scenario::embedded();
+    assert_eq!(marked.name, plain.name);
+    assert_eq!(marked.gait, plain.gait);
+    assert_eq!(marked.run_study(), plain.run_study());
+}

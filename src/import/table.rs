@@ -5,6 +5,7 @@
 //! name the file, line and column.
 
 use crate::error::{InputError, Location};
+use crate::scenario::checks::without_byte_order_mark;
 
 /// A table of numbers by column, one row per time. A column may hold text
 /// (an event label) as long as nothing reads it: the columns a mapping
@@ -33,7 +34,7 @@ impl Table {
     /// Reads a table's text: an OpenSim table where a line `endheader` ends
     /// its header, else CSV.
     pub fn parse(file: &str, text: &str) -> Result<Self, InputError> {
-        let lines: Vec<&str> = text.lines().collect();
+        let lines: Vec<&str> = without_byte_order_mark(text).lines().collect();
         let end = lines.iter().position(|l| l.trim() == "endheader");
         let (in_degrees, first, separator) = match end {
             Some(end) => (
@@ -228,6 +229,12 @@ mod tests {
         assert_eq!(t.rows[1], [0.01, 2.5, -3.0]);
         assert_eq!((t.header_line, t.lines[0]), (7, 8));
         assert_eq!(t.times("time").unwrap(), [0.0, 0.01, 0.02]);
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_not_part_of_the_first_column() {
+        let t = Table::parse("a.csv", "\u{feff}time,fy\n0,1\n0.5,2\n").unwrap();
+        assert_eq!(t.column("time"), Some(0));
     }
 
     #[test]

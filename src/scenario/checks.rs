@@ -219,10 +219,18 @@ pub fn read_input(path: &std::path::Path, what: &str) -> Result<(String, String)
     }
 }
 
+/// `text` without the byte-order mark some editors and spreadsheets put at
+/// a UTF-8 file's start (it would otherwise be read as part of the first
+/// column's name or key).
+pub fn without_byte_order_mark(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
 /// Reads TOML into `T`, locating a syntax or type error at its line and
 /// column and naming its dotted field; type errors speak of numbers, tables
 /// and arrays, not of Rust types.
 pub fn parse_toml<T: DeserializeOwned>(file: &str, text: &str) -> Result<T, InputError> {
+    let text = without_byte_order_mark(text);
     toml::from_str(text).map_err(|e| {
         let mut message = humanise(e.message().trim_end());
         match e.span() {
