@@ -242,7 +242,7 @@ impl Mapping {
                     shown.push("…");
                 }
                 ck.error(
-                    span,
+                    span.clone(),
                     field,
                     format!(
                         "`{name}` is not a column of {} (line {}: {})",
@@ -252,6 +252,20 @@ impl Mapping {
                     ),
                 )
             })?;
+            // Two columns of one label: which one is meant cannot be told.
+            if let Some(again) = table.columns[found + 1..].iter().position(|c| c == name) {
+                return Err(ck.error(
+                    span,
+                    field,
+                    format!(
+                        "`{name}` labels two columns of {} (line {}: columns {} and {}); rename one",
+                        table.file,
+                        table.header_line,
+                        found + 1,
+                        found + again + 2
+                    ),
+                ));
+            }
             table.require_numbers(found)?;
             Ok::<usize, InputError>(found)
         };

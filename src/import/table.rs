@@ -56,15 +56,22 @@ impl Table {
                 "no column labels: the table is empty",
             ));
         };
+        // An OpenSim table of older tools separates its columns by spaces;
+        // its labels hold none.
+        let separator = match separator {
+            Separator::Tab if !header.contains('\t') => Separator::Spaces,
+            other => other,
+        };
         let columns: Vec<String> = separator
             .split(header)
+            .into_iter()
             .map(|c| c.trim().to_string())
             .collect();
         let mut rows = Vec::new();
         let mut row_lines = Vec::new();
         let mut not_numbers = Vec::new();
         for (index, line) in numbered {
-            let cells: Vec<&str> = separator.split(line).collect();
+            let cells: Vec<&str> = separator.split(line);
             let location = |column: Option<usize>| Location {
                 file: file.to_string(),
                 line: Some(index + 1),
@@ -178,14 +185,17 @@ impl Table {
 enum Separator {
     Tab,
     Comma,
+    /// Runs of spaces or tabs.
+    Spaces,
 }
 
 impl Separator {
-    fn split(self, line: &str) -> std::str::Split<'_, char> {
-        line.split(match self {
-            Self::Tab => '\t',
-            Self::Comma => ',',
-        })
+    fn split(self, line: &str) -> Vec<&str> {
+        match self {
+            Self::Tab => line.split('\t').collect(),
+            Self::Comma => line.split(',').collect(),
+            Self::Spaces => line.split_whitespace().collect(),
+        }
     }
 }
 
@@ -229,6 +239,13 @@ mod tests {
         assert_eq!(t.rows[1], [0.01, 2.5, -3.0]);
         assert_eq!((t.header_line, t.lines[0]), (7, 8));
         assert_eq!(t.times("time").unwrap(), [0.0, 0.01, 0.02]);
+    }
+
+    #[test]
+    fn reads_an_opensim_table_separated_by_spaces() {
+        let t = Table::parse("a.mot", &MOT.replace('\t', "   ")).unwrap();
+        assert_eq!(t.columns, ["time", "knee_angle_r", "ankle_angle_r"]);
+        assert_eq!(t.rows[1], [0.01, 2.5, -3.0]);
     }
 
     #[test]
