@@ -223,8 +223,14 @@ fn the_command_prints_the_fit_table_and_keeps_existing_files() {
     let dir = temp_dir("table");
     let scenario = small_scenario(&dir);
     let out = dir.join("fit.toml");
-    let o = calibrate_small(&scenario, &out, "1");
+    let o = calibrate_small_with(&scenario, &out, "1", &["--name", "my-fit"]);
     assert!(o.status.success(), "{}", stderr(&o));
+    // The fitted knee's statuses, under the name it is written with.
+    assert!(
+        stderr(&o).contains("\nkneesim: my-fit / healthy: "),
+        "{}",
+        stderr(&o)
+    );
     let text = String::from_utf8(o.stdout.clone()).unwrap();
     for target in published_targets().targets {
         assert!(

@@ -179,8 +179,13 @@ pub fn run(args: &Args) -> Outcome {
             calibrate::basin_table(&basins, &result, calibration.targets.targets.len())
         )
     })?;
+    // The statuses of the fitted knee, under the name it is written with.
+    let mut fitted_knee = evaluation.scenario.clone();
+    if let Some(name) = &args.name {
+        fitted_knee.name.clone_from(name);
+    }
     for c in &evaluation.study.conditions {
-        say(&summary_line(&evaluation.scenario, c));
+        say(&summary_line(&fitted_knee, c));
     }
     Ok(())
 }
