@@ -398,8 +398,13 @@ pub struct Checker<'a> {
 }
 
 impl<'a> Checker<'a> {
+    /// `text` as [`parse_toml`] read it (without a byte-order mark), so that
+    /// its spans locate lines and columns.
     pub fn new(file: &'a str, text: &'a str) -> Self {
-        Self { file, text }
+        Self {
+            file,
+            text: without_byte_order_mark(text),
+        }
     }
 
     /// An error at `span`, naming `field`.
@@ -465,6 +470,22 @@ impl<'a> Checker<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A file saved with a byte-order mark: its errors name the same line
+    /// and column as without it.
+    #[test]
+    fn a_byte_order_mark_does_not_move_locations() {
+        #[derive(serde::Deserialize)]
+        struct Two {
+            #[allow(dead_code)]
+            a: f64,
+            b: toml::Spanned<f64>,
+        }
+        let text = "\u{feff}a = 1\nb = 2\n";
+        let two: Two = parse_toml("f.toml", text).unwrap();
+        let at = Checker::new("f.toml", text).location(two.b.span());
+        assert_eq!((at.line, at.column), (Some(2), Some(5)));
+    }
 
     #[test]
     fn type_errors_speak_of_numbers() {
