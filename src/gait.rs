@@ -98,6 +98,8 @@ impl GaitCycle {
     /// Parses a gait file's text in either format (picked by its header);
     /// `file` names it in errors.
     pub fn parse(file: &str, text: &str) -> Result<Self, InputError> {
+        // The provenance's SHA-256 is the file's own, byte-order mark and all.
+        let sha256 = crate::fingerprint::sha256_hex(text.as_bytes());
         let text = crate::scenario::checks::without_byte_order_mark(text);
         let (mut reader, header) = table::open(file, text)?;
         let format = GaitFormat::of_header(&header.names);
@@ -189,7 +191,7 @@ impl GaitCycle {
             format,
             file: file.to_string(),
             header_line: header.line,
-            sha256: crate::fingerprint::sha256_hex(text.as_bytes()),
+            sha256,
         })
     }
 

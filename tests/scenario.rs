@@ -314,6 +314,10 @@ fn a_byte_order_mark_does_not_change_a_file() {
     let path = dir.path().join("bom.toml");
     std::fs::write(&path, format!("\u{feff}{text}")).unwrap();
     let marked = Scenario::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    // The provenance's fingerprints are the files' own bytes, mark and all.
+    let sha = |p: &std::path::Path| kneesim::fingerprint::sha256_hex(&std::fs::read(p).unwrap());
+    assert_eq!(marked.sha256(), sha(&path));
+    assert_eq!(marked.gait.sha256, sha(&dir.path().join("gait.csv")));
     let plain = Scenario::embedded();
     assert_eq!(marked.name, plain.name);
     assert_eq!(marked.gait, plain.gait);

@@ -391,6 +391,23 @@ mod tests {
     use super::*;
     use crate::study::ActivationRule as ScenarioRule;
 
+    /// A claims file saved with a byte-order mark: an error in an expression
+    /// (here after a character of two bytes) is located as without it.
+    #[test]
+    fn a_byte_order_mark_does_not_move_an_expression_error() {
+        let text = PAPER_TEXT.replacen(
+            "holds = \"acld.att_mm > healthy.att_mm\"",
+            "holds = \"acld.att_mm > healthy.att_mm µx\"",
+            1,
+        );
+        let plain = ClaimSet::parse("c.toml", &text).unwrap_err().to_string();
+        let marked = ClaimSet::parse("c.toml", &format!("\u{feff}{text}"))
+            .unwrap_err()
+            .to_string();
+        assert!(plain.starts_with("c.toml:55:"), "{plain}");
+        assert_eq!(marked, plain);
+    }
+
     #[test]
     fn the_published_claims_load_and_fit_the_published_study() {
         let claims = ClaimSet::paper();

@@ -221,7 +221,8 @@ pub fn read_input(path: &std::path::Path, what: &str) -> Result<(String, String)
 
 /// `text` without the byte-order mark some editors and spreadsheets put at
 /// a UTF-8 file's start (it would otherwise be read as part of the first
-/// column's name or key).
+/// column's name). TOML files need none of this: the TOML parser skips the
+/// mark and counts its spans from the file's first byte.
 pub fn without_byte_order_mark(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
 }
@@ -230,7 +231,6 @@ pub fn without_byte_order_mark(text: &str) -> &str {
 /// column and naming its dotted field; type errors speak of numbers, tables
 /// and arrays, not of Rust types.
 pub fn parse_toml<T: DeserializeOwned>(file: &str, text: &str) -> Result<T, InputError> {
-    let text = without_byte_order_mark(text);
     toml::from_str(text).map_err(|e| {
         let mut message = humanise(e.message().trim_end());
         match e.span() {
@@ -398,13 +398,8 @@ pub struct Checker<'a> {
 }
 
 impl<'a> Checker<'a> {
-    /// `text` as [`parse_toml`] read it (without a byte-order mark), so that
-    /// its spans locate lines and columns.
     pub fn new(file: &'a str, text: &'a str) -> Self {
-        Self {
-            file,
-            text: without_byte_order_mark(text),
-        }
+        Self { file, text }
     }
 
     /// An error at `span`, naming `field`.
@@ -471,8 +466,8 @@ impl<'a> Checker<'a> {
 mod tests {
     use super::*;
 
-    /// A file saved with a byte-order mark: its errors name the same line
-    /// and column as without it.
+    /// A TOML file saved with a byte-order mark: its errors name the same
+    /// line and column as without it.
     #[test]
     fn a_byte_order_mark_does_not_move_locations() {
         #[derive(serde::Deserialize)]

@@ -31,7 +31,7 @@ use crate::gait::GaitCycle;
 use crate::params::KneeModel;
 use crate::study::{Condition, UnknownCondition, condition_index};
 
-use checks::{Checker, parse_toml, without_byte_order_mark};
+use checks::{Checker, parse_toml};
 use schema::RawScenario;
 
 /// A loaded, validated scenario.
@@ -148,7 +148,6 @@ impl Scenario {
         dir: Option<&Path>,
         same_gait_as: Option<&Scenario>,
     ) -> Result<Self, InputError> {
-        let text = without_byte_order_mark(text);
         let raw: RawScenario = parse_toml(file, text)?;
         let ck = Checker::new(file, text);
         let mut warnings = Vec::new();
