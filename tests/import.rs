@@ -442,6 +442,22 @@ fn import_copy_and_study_give_the_built_in_study() {
             .unwrap()
             .contains("name = \"subject-7\"")
     );
+    let unnamed = kneesim(&[
+        "scenarios",
+        "--copy",
+        "paper",
+        "--name",
+        " ",
+        "--out",
+        &p("blank.toml"),
+    ]);
+    assert_eq!(unnamed.status.code(), Some(2), "{}", stderr(&unnamed));
+    assert!(
+        stderr(&unnamed).contains("must not be empty"),
+        "{}",
+        stderr(&unnamed)
+    );
+    assert!(!dir.path().join("blank.toml").exists());
     let again = kneesim(&["scenarios", "--copy", "paper", "--out", &knee]);
     assert_eq!(again.status.code(), Some(2), "{}", stderr(&again));
     assert_eq!(std::fs::read_to_string(&knee).unwrap(), text);

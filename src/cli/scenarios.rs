@@ -25,7 +25,8 @@ pub struct Args {
     #[arg(long, value_name = "KG", requires = "copy")]
     pub mass_kg: Option<f64>,
     /// With --copy: the copy's name (`[scenario] name`, which results and
-    /// the interface show); by default the --out file's name without `.toml`.
+    /// the interface show); by default the --out file's name without `.toml`
+    /// (the built-in's name where that leaves nothing).
     #[arg(long, value_name = "NAME", requires = "copy")]
     pub name: Option<String>,
     /// With --copy: where to write the scenario.
@@ -79,10 +80,13 @@ fn copy(name: &str, args: &Args, out: &Path) -> Outcome {
         _ => PathBuf::from("."),
     };
     let mut doc = Scenario::from_builtin(b).document();
-    let copy_name = args.name.clone().unwrap_or_else(|| {
-        out.file_stem()
-            .map_or_else(|| b.name.to_string(), |s| s.to_string_lossy().into_owned())
-    });
+    let copy_name = match &args.name {
+        Some(given) if given.trim().is_empty() => {
+            return Err(Failure::input("--name: the copy's name must not be empty"));
+        }
+        Some(given) => given.trim().to_string(),
+        None => copy_name_of(out).unwrap_or_else(|| b.name.to_string()),
+    };
     doc.set_string("scenario.name", &copy_name)?;
     doc.set_comment("scenario.name", &format!("a copy of {}", b.name))?;
     if let Some(gait) = &args.gait {
@@ -126,6 +130,14 @@ fn copy(name: &str, args: &Args, out: &Path) -> Outcome {
     Ok(())
 }
 
+/// A copy's name from the file it is written to: the file's name without
+/// `.toml`; `None` where that leaves nothing.
+fn copy_name_of(out: &Path) -> Option<String> {
+    let file = out.file_name()?.to_string_lossy();
+    let name = file.strip_suffix(".toml").unwrap_or(&file).trim();
+    (!name.is_empty()).then(|| name.to_string())
+}
+
 /// `path` as the scenario in `folder` names it: relative to that folder
 /// where it lies under it, else absolute.
 fn relative_to(path: &Path, folder: &Path) -> String {
@@ -134,5 +146,21 @@ fn relative_to(path: &Path, folder: &Path) -> String {
     match file.strip_prefix(&dir) {
         Ok(inside) => inside.display().to_string(),
         Err(_) => file.display().to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::copy_name_of;
+    use std::path::Path;
+
+    #[test]
+    fn a_copy_is_named_after_its_file_without_toml() {
+        let name = |p: &str| copy_name_of(Path::new(p));
+        assert_eq!(name("my-knee.toml").as_deref(), Some("my-knee"));
+        assert_eq!(name("/data/s7/knee.v2.toml").as_deref(), Some("knee.v2"));
+        assert_eq!(name("subject.knee").as_deref(), Some("subject.knee"));
+        assert_eq!(name(".toml"), None);
+        assert_eq!(name("/"), None);
     }
 }
