@@ -162,6 +162,17 @@ impl Table {
                 ),
             )
         })?;
+        if let Some(again) = self.columns[j + 1..].iter().position(|c| c == time_column) {
+            return Err(InputError::new(
+                self.location(None, None),
+                Some(time_column),
+                format!(
+                    "two columns are labelled `{time_column}` (columns {} and {}): which is the time cannot be told; rename one",
+                    j + 1,
+                    j + again + 2
+                ),
+            ));
+        }
         self.require_numbers(j)?;
         let times: Vec<f64> = self.rows.iter().map(|r| r[j]).collect();
         for i in 1..times.len() {
@@ -246,6 +257,13 @@ mod tests {
         let t = Table::parse("a.mot", &MOT.replace('\t', "   ")).unwrap();
         assert_eq!(t.columns, ["time", "knee_angle_r", "ankle_angle_r"]);
         assert_eq!(t.rows[1], [0.01, 2.5, -3.0]);
+    }
+
+    #[test]
+    fn two_time_columns_are_refused() {
+        let t = Table::parse("a.csv", "time,fy,time\n0,1,0\n0.5,2,0.5\n").unwrap();
+        let e = t.times("time").unwrap_err().to_string();
+        assert!(e.contains("(columns 1 and 3)"), "{e}");
     }
 
     #[test]
