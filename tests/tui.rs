@@ -198,6 +198,22 @@ fn unreachable_samples_are_marked_not_drawn() {
     snapshot!("tf-comp50-unreachable-80x24", text);
 }
 
+/// A sample that has equilibria, none of them feasible, is called
+/// infeasible in the readout (not "no equilibrium", which is one reason of
+/// several); the knee panel says there is nothing to draw.
+#[test]
+fn infeasible_samples_are_called_so() {
+    let mut a = App::new(Scenario::open("substitute").unwrap(), None).with_cursor(0);
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("● healthy ✕ infeasible"), "{text}");
+    assert!(!text.contains("no equilibrium"), "{text}");
+    let wide = frame(&mut a, 160, 48, PLAIN);
+    assert!(
+        wide.contains("no feasible equilibrium at this sample"),
+        "{wide}"
+    );
+}
+
 /// For every plot and condition: a sample that did not solve has no value
 /// drawn, and is marked; the plot's largest magnitude is the peak the peaks
 /// table reports.

@@ -66,7 +66,7 @@ fn vocabulary(app: &App) -> BTreeSet<String> {
         trade-off share extra taken back aims take it missed targets closes
         keys closes more message
         femur tibia patella anterior quadriceps hamstrings contact most loaded
-        ligament ligaments solid dotted slack no equilibrium reached this nothing draw
+        ligament ligaments solid dotted slack no equilibrium feasible meets conditions model's reached this nothing draw
         marks isometric force maximal the muscle's unit activations
         labels short stance before after cursor axis plot and trade-off
         scenario warnings help end deg

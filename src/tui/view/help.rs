@@ -36,7 +36,7 @@ pub fn glossary(app: &App, theme: &Theme) -> Vec<String> {
             theme.edited_mark()
         ),
         format!(
-            "{}    infeasible: no equilibrium at the sample",
+            "{}    infeasible: no equilibrium here meets the model's conditions",
             theme.infeasible_glyph()
         ),
         format!(

@@ -35,7 +35,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     ];
     let block = pane(&forms, area.width, false, theme);
     let Some(eq) = s.equilibrium else {
-        let text = "no equilibrium at this sample: nothing to draw";
+        let text = "no feasible equilibrium at this sample: nothing to draw";
         frame.render_widget(Paragraph::new(text).block(block), area);
         return;
     };

@@ -84,7 +84,7 @@ fn compare_table(app: &App, theme: &Theme, width: usize) -> (Vec<Line<'static>>,
             )),
             Status::Infeasible => rows.push(Row::Message(
                 i,
-                format!("{} no equilibrium", theme.infeasible_glyph()),
+                format!("{} infeasible", theme.infeasible_glyph()),
             )),
         }
         if let Some(b) = baseline.filter(|b| *b != i && s.status == Status::Solved) {
