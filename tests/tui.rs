@@ -212,6 +212,21 @@ fn infeasible_samples_are_called_so() {
         wide.contains("no feasible equilibrium at this sample"),
         "{wide}"
     );
+    // The peaks' count of solved samples, and under it those not solved,
+    // as in the legend, in columns that do not touch.
+    keys(&mut a, "vvv");
+    let peaks = frame(&mut a, 80, 24, PLAIN);
+    let solved = peaks.lines().position(|l| l.contains("││solved "));
+    let solved = solved.unwrap_or_else(|| panic!("no peaks:\n{peaks}"));
+    let under: Vec<&str> = peaks.lines().skip(solved).take(2).collect();
+    assert!(
+        under[0].ends_with("69        68        34        34 │"),
+        "{peaks}"
+    );
+    assert!(
+        under[1].ends_with("(1✕)      (2✕) (34!, 2✕) (34!, 2✕) │"),
+        "{peaks}"
+    );
 }
 
 /// For every plot and condition: a sample that did not solve has no value

@@ -37,8 +37,9 @@ struct Row {
     cells: Vec<(String, Option<String>, Option<f64>)>,
 }
 
-/// The samples each condition solved, then those it did not, marked as on
-/// the plot: `66 4!`, `68 1✕ 1!`.
+/// The samples each condition solved, then those it did not, marked as in
+/// the plot's legend: `66 (4!)`, `68 (1!, 1✕)`; the count of those it did not
+/// solve stands where a peak's change does (under it where room is short).
 fn rows(app: &App, long_labels: bool, theme: &Theme) -> Vec<Row> {
     let s = &app.summaries();
     let mut out = vec![Row {
@@ -46,16 +47,16 @@ fn rows(app: &App, long_labels: bool, theme: &Theme) -> Vec<Row> {
         cells: s
             .iter()
             .map(|c| {
-                let mut text = c.solved.to_string();
-                for (n, glyph) in [
-                    (c.infeasible, theme.infeasible_glyph()),
+                let unsolved: Vec<String> = [
                     (c.unreachable, theme.unreachable_glyph()),
-                ] {
-                    if n > 0 {
-                        text.push_str(&format!(" {n}{glyph}"));
-                    }
-                }
-                (text, None, None)
+                    (c.infeasible, theme.infeasible_glyph()),
+                ]
+                .into_iter()
+                .filter(|(n, _)| *n > 0)
+                .map(|(n, glyph)| format!("{n}{glyph}"))
+                .collect();
+                let unsolved = (!unsolved.is_empty()).then(|| format!("({})", unsolved.join(", ")));
+                (c.solved.to_string(), unsolved, None)
             })
             .collect(),
     }];
@@ -102,7 +103,7 @@ fn cell_text(form: Form, value: &str, change: &Option<String>, pct: &Option<f64>
     match (form, change, pct) {
         (Form::Full, Some(c), Some(p)) => format!("{value} ({p:.0}%) {c}"),
         (Form::Full, None, Some(p)) => format!("{value} ({p:.0}%)"),
-        (Form::Change, Some(c), _) => format!("{value} {c}"),
+        (Form::Full | Form::Change, Some(c), _) => format!("{value} {c}"),
         _ => value.to_string(),
     }
 }
