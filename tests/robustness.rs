@@ -488,7 +488,7 @@ fn an_interrupted_shard_leaves_the_previous_file() {
     let dir = scratch("interrupted-shard");
     let out = dir.join("shard.jsonl");
     std::fs::write(&out, "the previous shard\n").unwrap();
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_kneesim"))
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_kneesim"))
         .args([
             "robustness",
             "--samples",
@@ -499,7 +499,7 @@ fn an_interrupted_shard_leaves_the_previous_file() {
         ])
         .arg("--out")
         .arg(&out)
-        .stderr(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     let temporary = || {
@@ -525,7 +525,16 @@ fn an_interrupted_shard_leaves_the_previous_file() {
         .status()
         .unwrap();
     assert!(killed.success());
-    let status = child.wait().unwrap();
+    let ended = child.wait_with_output().unwrap();
+    let status = ended.status;
+    // It says how far it got, not that every knee was done.
+    let said = String::from_utf8_lossy(&ended.stderr);
+    assert!(said.contains("kneesim: interrupted after "), "{said}");
+    assert!(
+        said.contains(" of 100000 knees' records; the output file is left as it was"),
+        "{said}"
+    );
+    assert!(!said.contains("100000 done"), "{said}");
     // 128 + SIGINT, as an exit status or (the signal raised again once the
     // write is undone) as the signal itself, which a shell reports as 130.
     use std::os::unix::process::ExitStatusExt;

@@ -50,6 +50,20 @@ fn report(terminal: bool, line: &str, last: bool) {
     }
 }
 
+/// The line said when the work has ended: how long it took, or, where it
+/// stopped early (a failed write), how far it got.
+fn last_line(what: &str, done: usize, total: usize, took: Duration) -> String {
+    let seconds = took.as_secs_f64();
+    if done < total {
+        format!("{what}: stopped after {done} of {total} in {seconds:.2} s")
+    } else {
+        format!(
+            "{what}: {total} done in {seconds:.2} s ({:.2} ms each)",
+            1e3 * seconds / total.max(1) as f64
+        )
+    }
+}
+
 /// Runs `work`, which counts what it has finished in `done` (of `total`):
 /// on a terminal with a progress bar on standard error, otherwise with a
 /// line every five seconds; then a last line with the time the work took.
@@ -68,11 +82,7 @@ pub fn counting<T: Send>(
         result
     };
     let line = || match took.get() {
-        Some(t) => format!(
-            "{what}: {total} done in {:.2} s ({:.2} ms each)",
-            t.as_secs_f64(),
-            1e3 * t.as_secs_f64() / total.max(1) as f64
-        ),
+        Some(t) => last_line(what, done.load(Ordering::Relaxed), total, *t),
         None => format!(
             "{what}: {} of {total} done, {:.1} s",
             done.load(Ordering::Relaxed),
@@ -105,4 +115,23 @@ pub fn counting<T: Send>(
     bar.finish_and_clear();
     say(&line());
     result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::last_line;
+    use std::time::Duration;
+
+    #[test]
+    fn the_last_line_says_how_far_work_that_stopped_got() {
+        let took = Duration::from_millis(1500);
+        assert_eq!(
+            last_line("knees", 4, 4, took),
+            "knees: 4 done in 1.50 s (375.00 ms each)"
+        );
+        assert_eq!(
+            last_line("knees", 3, 4, took),
+            "knees: stopped after 3 of 4 in 1.50 s"
+        );
+    }
 }

@@ -2,7 +2,7 @@
 //! conclusions hold for them; `kneesim robustness merge` combines shards.
 
 use std::path::PathBuf;
-use std::sync::atomic::AtomicUsize;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::{Subcommand, ValueEnum};
 use kneesim::provenance::{self, Provenance, Source};
@@ -135,17 +135,28 @@ pub fn run(args: &Args) -> Outcome {
         // memory does not grow with its knees.
         Some(shard) => {
             let destination = args.out.destination();
+            // What is counted is the records written, so that a write that
+            // fails or is interrupted says how far it got.
+            let studied = AtomicUsize::new(0);
             counting("knees", total, &done, || {
                 super::emit(destination.as_ref(), |w| {
                     shard::write_header(w, shard, study.plan())?;
-                    study.each(knees, &done, |record| {
+                    study.each(knees, &studied, |record| {
                         if super::signals::interrupt_pending() {
+                            // The interrupt ends the process as the write
+                            // is undone: say now how far it got.
+                            super::say(&format!(
+                                "interrupted after {} of {total} knees' records; the output file is left as it was",
+                                done.load(Ordering::Relaxed)
+                            ));
                             return Err(std::io::Error::new(
                                 std::io::ErrorKind::Interrupted,
                                 "interrupted",
                             ));
                         }
-                        shard::write_record(w, &record)
+                        shard::write_record(w, &record)?;
+                        done.fetch_add(1, Ordering::Relaxed);
+                        Ok(())
                     })?;
                     w.flush()
                 })
