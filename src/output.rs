@@ -74,7 +74,7 @@ impl Destination {
     /// exists (a terminal, a pipe, `/dev/null`), or a file reached through
     /// `/dev` or `/proc` (`/dev/stdout` redirected to a file): written in
     /// place, as there is no file of its own to replace.
-    fn is_special(&self) -> bool {
+    pub fn is_special(&self) -> bool {
         let through_the_system = |p: &Path| p.starts_with("/dev") || p.starts_with("/proc");
         through_the_system(&self.path)
             || through_the_system(&self.file())

@@ -530,10 +530,11 @@ fn an_interrupted_shard_leaves_the_previous_file() {
     // It says how far it got, not that every knee was done.
     let said = String::from_utf8_lossy(&ended.stderr);
     assert!(said.contains("kneesim: interrupted after "), "{said}");
-    assert!(
-        said.contains(" of 100000 knees' records; the output file is left as it was"),
-        "{said}"
+    let kept = format!(
+        " of 100000 knees' records; {} is left as it was",
+        out.display()
     );
+    assert!(said.contains(&kept), "{said}");
     assert!(!said.contains("100000 done"), "{said}");
     // 128 + SIGINT, as an exit status or (the signal raised again once the
     // write is undone) as the signal itself, which a shell reports as 130.

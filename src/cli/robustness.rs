@@ -135,6 +135,12 @@ pub fn run(args: &Args) -> Outcome {
         // memory does not grow with its knees.
         Some(shard) => {
             let destination = args.out.destination();
+            // What becomes of the records an interrupt stops: a file is put
+            // back as it was; standard output (or a pipe) already has them.
+            let kept = match &destination {
+                Some(d) if !d.is_special() => format!("{} is left as it was", d.path.display()),
+                _ => "the records before it were written".to_string(),
+            };
             // What is counted is the records written, so that a write that
             // fails or is interrupted says how far it got.
             let studied = AtomicUsize::new(0);
@@ -146,7 +152,7 @@ pub fn run(args: &Args) -> Outcome {
                             // The interrupt ends the process as the write
                             // is undone: say now how far it got.
                             super::say(&format!(
-                                "interrupted after {} of {total} knees' records; the output file is left as it was",
+                                "interrupted after {} of {total} knees' records; {kept}",
                                 done.load(Ordering::Relaxed)
                             ));
                             return Err(std::io::Error::new(
