@@ -253,7 +253,7 @@ impl Mapping {
                 )
             })?;
             // Two columns of one label: which one is meant cannot be told.
-            if let Some(again) = table.columns[found + 1..].iter().position(|c| c == name) {
+            if let Some(again) = table.same_label_after(found) {
                 return Err(ck.error(
                     span,
                     field,
@@ -262,7 +262,7 @@ impl Mapping {
                         table.file,
                         table.header_line,
                         found + 1,
-                        found + again + 2
+                        again + 1
                     ),
                 ));
             }

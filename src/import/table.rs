@@ -142,6 +142,13 @@ impl Table {
         self.columns.iter().position(|c| c == name)
     }
 
+    /// The position of another column after `first` with `first`'s label:
+    /// where there is one, which of the two a label means cannot be told.
+    pub fn same_label_after(&self, first: usize) -> Option<usize> {
+        let label = &self.columns[first];
+        (first + 1..self.columns.len()).find(|&j| &self.columns[j] == label)
+    }
+
     /// A location in the table: a row's line and a column, 1-based.
     pub fn location(&self, row: Option<usize>, column: Option<usize>) -> Location {
         Location {
@@ -162,14 +169,14 @@ impl Table {
                 ),
             )
         })?;
-        if let Some(again) = self.columns[j + 1..].iter().position(|c| c == time_column) {
+        if let Some(again) = self.same_label_after(j) {
             return Err(InputError::new(
                 self.location(None, None),
                 Some(time_column),
                 format!(
                     "two columns are labelled `{time_column}` (columns {} and {}): which is the time cannot be told; rename one",
                     j + 1,
-                    j + again + 2
+                    again + 1
                 ),
             ));
         }
