@@ -66,11 +66,7 @@ fn copy(name: &str, args: &Args, out: &Path) -> Outcome {
     let b = builtin::builtin(name).ok_or_else(|| {
         Failure::input(format!(
             "--copy {name:?}: no built-in scenario of that name (the built-in ones: {})",
-            BUILTINS
-                .iter()
-                .map(|b| b.name)
-                .collect::<Vec<_>>()
-                .join(", ")
+            builtin::names()
         ))
     })?;
     let destination = Destination::new(out, args.force);

@@ -62,6 +62,15 @@ pub fn builtin(name: &str) -> Option<&'static Builtin> {
     BUILTINS.iter().find(|b| b.name == name)
 }
 
+/// The built-in scenarios' names, for a message (`paper, substitute, …`).
+pub fn names() -> String {
+    BUILTINS
+        .iter()
+        .map(|b| b.name)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// The default scenario: the published study.
 pub fn default_builtin() -> &'static Builtin {
     &BUILTINS[0]

@@ -79,7 +79,7 @@ pub enum ScenarioError {
     },
     #[error(
         "no scenario file or built-in scenario named {name:?} (the built-in ones: {}; `kneesim scenarios` lists them)",
-        BUILTINS.iter().map(|b| b.name).collect::<Vec<_>>().join(", ")
+        builtin::names()
     )]
     Unknown { name: String },
     #[error("{0}")]
