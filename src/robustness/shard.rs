@@ -65,20 +65,6 @@ struct Header {
     plan: Plan,
 }
 
-/// Writes a shard's raw results.
-pub fn write(
-    mut out: impl Write,
-    shard: Shard,
-    plan: &Plan,
-    records: &[KneeRecord],
-) -> std::io::Result<()> {
-    write_header(&mut out, shard, plan)?;
-    for r in records {
-        write_record(&mut out, r)?;
-    }
-    out.flush()
-}
-
 /// Writes a shard's first line, which its records follow one a line
 /// ([`write_record`]): a shard written as its knees are studied.
 pub fn write_header(out: &mut dyn Write, shard: Shard, plan: &Plan) -> std::io::Result<()> {
