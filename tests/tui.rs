@@ -209,7 +209,8 @@ fn infeasible_samples_are_called_so() {
     assert!(!text.contains("no equilibrium"), "{text}");
     let wide = frame(&mut a, 160, 48, PLAIN);
     assert!(
-        wide.contains("no feasible equilibrium at this sample"),
+        wide.contains("no feasible equilibrium at this sample:")
+            && wide.contains("nothing to draw"),
         "{wide}"
     );
     // The peaks' count of solved samples, and under it those not solved,

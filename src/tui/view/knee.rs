@@ -9,8 +9,8 @@ use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::Span;
-use ratatui::widgets::Paragraph;
 use ratatui::widgets::canvas::{Canvas, Context, Line as CanvasLine};
+use ratatui::widgets::{Paragraph, Wrap};
 
 use super::frame::pane;
 use crate::geometry::{Rotation, Vec2};
@@ -36,7 +36,11 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let block = pane(&forms, area.width, false, theme);
     let Some(eq) = s.equilibrium else {
         let text = "no feasible equilibrium at this sample: nothing to draw";
-        frame.render_widget(Paragraph::new(text).block(block), area);
+        // Wrapped: a narrow panel shows the whole message, not its start.
+        frame.render_widget(
+            Paragraph::new(text).wrap(Wrap { trim: true }).block(block),
+            area,
+        );
         return;
     };
     let inner = block.inner(area);
