@@ -16,6 +16,7 @@ mod winter;
 pub use knee_loads::{KNEE_LOADS_COLUMNS, MARKER_COLUMNS};
 pub use ranges::{COLUMN_RANGES, ColumnRange};
 pub use sample::{GaitSample, GivenKneeLoad, ShankDynamics, ShankLoad};
+pub use table::csv_error;
 pub use winter::{CHECK_COLUMNS, REQUIRED_COLUMNS};
 
 use crate::error::{InputError, Location};
@@ -240,7 +241,11 @@ impl GaitCycle {
                     column: None,
                 },
                 Some(column),
-                format!("missing column: the gastrocnemius needs {what}, in the gait file"),
+                format!(
+                    "missing column: the gastrocnemius needs {what}, in the gait file \
+                     (kneesim import writes them from the knee, ankle and heel tables; \
+                     a knee without a gastrocnemius, paper or substitute, needs none)"
+                ),
             )),
         }
     }

@@ -1,7 +1,8 @@
 //! The tables an inverse-dynamics pipeline writes: OpenSim's `.mot` and
 //! `.sto` (a header of `key=value` lines ended by `endheader`, then a
-//! tab-separated table with a `time` column), and plain CSV (`#` comment
-//! lines, then a header row). Every cell must be a finite number; errors
+//! tab-separated table with a `time` column; an older tool's SIMM motion
+//! header, in degrees), and plain CSV (`#` comment lines, then a header
+//! row; quoted fields). Every cell must be a finite number; errors
 //! name the file, line and column.
 
 use crate::error::{InputError, Location};
@@ -24,7 +25,10 @@ pub struct Table {
     pub lines: Vec<usize>,
     /// The 1-based line of the column labels.
     pub header_line: usize,
-    /// OpenSim's `inDegrees` header entry, where the file has one.
+    /// The 1-based line of an OpenSim table's `endheader`.
+    pub header_end_line: Option<usize>,
+    /// Whether its angles are in degrees: OpenSim's `inDegrees` header
+    /// entry, or a SIMM motion header (always degrees), where it has one.
     pub in_degrees: Option<bool>,
     /// The SHA-256 of the file's text.
     pub sha256: String,
@@ -32,54 +36,38 @@ pub struct Table {
 
 impl Table {
     /// Reads a table's text: an OpenSim table where a line `endheader` ends
-    /// its header, else CSV.
+    /// its header, else CSV (by the `csv` crate: quoted fields, `#` comment
+    /// lines).
     pub fn parse(file: &str, text: &str) -> Result<Self, InputError> {
-        let lines: Vec<&str> = without_byte_order_mark(text).lines().collect();
+        let body = without_byte_order_mark(text);
+        let lines: Vec<&str> = body.lines().collect();
         let end = lines.iter().position(|l| l.trim() == "endheader");
-        let (in_degrees, first, separator) = match end {
+        let (records, in_degrees) = match end {
             Some(end) => (
+                opensim_records(&lines, end + 1),
                 opensim_in_degrees(file, &lines[..end])?,
-                end + 1,
-                Separator::Tab,
             ),
-            None => (None, 0, Separator::Comma),
+            None => (csv_records(file, body)?, None),
         };
-        let mut numbered = lines
-            .iter()
-            .enumerate()
-            .skip(first)
-            .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-        let Some((header_index, header)) = numbered.next() else {
+        let mut records = records.into_iter();
+        let Some((header_line, columns)) = records.next() else {
             return Err(InputError::new(
                 Location::file(file),
                 None,
                 "no column labels: the table is empty",
             ));
         };
-        // An OpenSim table of older tools separates its columns by spaces;
-        // its labels hold none.
-        let separator = match separator {
-            Separator::Tab if !header.contains('\t') => Separator::Spaces,
-            other => other,
-        };
-        let columns: Vec<String> = separator
-            .split(header)
-            .into_iter()
-            .map(|c| c.trim().to_string())
-            .collect();
         let mut rows = Vec::new();
         let mut row_lines = Vec::new();
         let mut not_numbers = Vec::new();
-        for (index, line) in numbered {
-            let cells: Vec<&str> = separator.split(line);
-            let location = |column: Option<usize>| Location {
-                file: file.to_string(),
-                line: Some(index + 1),
-                column,
-            };
+        for (line, cells) in records {
             if cells.len() != columns.len() {
                 return Err(InputError::new(
-                    location(None),
+                    Location {
+                        file: file.to_string(),
+                        line: Some(line),
+                        column: None,
+                    },
                     None,
                     format!(
                         "expected {} fields like the column labels, found {}",
@@ -91,19 +79,16 @@ impl Table {
             let row = cells
                 .iter()
                 .enumerate()
-                .map(|(j, raw)| {
-                    let raw = raw.trim();
-                    match raw.parse::<f64>() {
-                        Ok(v) if v.is_finite() => v,
-                        _ => {
-                            not_numbers.push((rows.len(), j, raw.to_string()));
-                            0.0
-                        }
+                .map(|(j, raw)| match raw.parse::<f64>() {
+                    Ok(v) if v.is_finite() => v,
+                    _ => {
+                        not_numbers.push((rows.len(), j, raw.clone()));
+                        0.0
                     }
                 })
                 .collect::<Vec<f64>>();
             rows.push(row);
-            row_lines.push(index + 1);
+            row_lines.push(line);
         }
         if rows.len() < 2 {
             return Err(InputError::new(
@@ -118,10 +103,20 @@ impl Table {
             rows,
             lines: row_lines,
             not_numbers,
-            header_line: header_index + 1,
+            header_line,
+            header_end_line: end.map(|e| e + 1),
             in_degrees,
             sha256: crate::fingerprint::sha256_hex(text.as_bytes()),
         })
+    }
+
+    /// The column labels as a message lists them: the first twelve.
+    pub fn shown_labels(&self) -> String {
+        let mut shown: Vec<&str> = self.columns.iter().map(String::as_str).take(12).collect();
+        if self.columns.len() > 12 {
+            shown.push("…");
+        }
+        shown.join(", ")
     }
 
     /// Checks that every cell of a column is a finite number; the error
@@ -199,26 +194,74 @@ impl Table {
     }
 }
 
-#[derive(Clone, Copy)]
-enum Separator {
-    Tab,
-    Comma,
-    /// Runs of spaces or tabs.
-    Spaces,
+/// The labels and rows of an OpenSim table after its header: tab-separated,
+/// or separated by runs of spaces where the labels hold no tab (older
+/// tools); blank lines skipped. Each with its 1-based line.
+fn opensim_records(lines: &[&str], first: usize) -> Vec<(usize, Vec<String>)> {
+    let mut numbered = lines
+        .iter()
+        .enumerate()
+        .skip(first)
+        .filter(|(_, l)| !l.trim().is_empty());
+    let Some((i, header)) = numbered.next() else {
+        return Vec::new();
+    };
+    let by_tabs = header.contains('\t');
+    let split = |line: &str| -> Vec<String> {
+        if by_tabs {
+            line.split('\t').map(|c| c.trim().to_string()).collect()
+        } else {
+            line.split_whitespace().map(str::to_string).collect()
+        }
+    };
+    std::iter::once((i + 1, split(header)))
+        .chain(numbered.map(|(i, l)| (i + 1, split(l))))
+        .collect()
 }
 
-impl Separator {
-    fn split(self, line: &str) -> Vec<&str> {
-        match self {
-            Self::Tab => line.split('\t').collect(),
-            Self::Comma => line.split(',').collect(),
-            Self::Spaces => line.split_whitespace().collect(),
-        }
-    }
+/// The labels and rows of a CSV table, `#` lines and blank lines skipped,
+/// each with its 1-based line.
+fn csv_records(file: &str, text: &str) -> Result<Vec<(usize, Vec<String>)>, InputError> {
+    let mut reader = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .has_headers(false)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let lines: Vec<&str> = text.lines().collect();
+    reader
+        .records()
+        .map(|r| {
+            let r = r.map_err(|e| crate::gait::csv_error(file, &e))?;
+            let read_from = r.position().map_or(1, |p| p.line() as usize);
+            Ok((
+                first_record_line(&lines, read_from),
+                r.iter().map(str::to_string).collect(),
+            ))
+        })
+        .collect()
+}
+
+/// The `csv` crate reports the line it began reading a record at, before
+/// the comment and blank lines it skipped: the record's own line is the
+/// first after those.
+fn first_record_line(lines: &[&str], read_from: usize) -> usize {
+    (read_from..=lines.len())
+        .find(|&l| {
+            let line = lines[l - 1];
+            !line.starts_with('#') && !line.trim().is_empty()
+        })
+        .unwrap_or(read_from)
 }
 
 /// `inDegrees=yes|no` of an OpenSim header, where it has one.
+/// A SIMM motion file (the header of OpenSim's older tools) has no
+/// `inDegrees`: its angles are in degrees.
 fn opensim_in_degrees(file: &str, header: &[&str]) -> Result<Option<bool>, InputError> {
+    let simm = header.iter().any(|l| {
+        l.trim_start_matches(['#', ' '])
+            .starts_with("SIMM Motion File Header")
+    });
     for (i, line) in header.iter().enumerate() {
         if let Some((key, value)) = line.split_once('=')
             && key.trim() == "inDegrees"
@@ -238,7 +281,7 @@ fn opensim_in_degrees(file: &str, header: &[&str]) -> Result<Option<bool>, Input
             };
         }
     }
-    Ok(None)
+    Ok(simm.then_some(true))
 }
 
 #[cfg(test)]
@@ -285,6 +328,28 @@ mod tests {
         assert_eq!(t.in_degrees, None);
         assert_eq!(t.column("fy"), Some(1));
         assert_eq!(t.lines, [3, 4]);
+    }
+
+    #[test]
+    fn csv_lines_count_the_comments_between_rows() {
+        let t = Table::parse("a.csv", "# x\ntime,fy\n0,1\n# y\n\n0.5,2\n").unwrap();
+        assert_eq!(t.header_line, 2);
+        assert_eq!(t.lines, [3, 6]);
+    }
+
+    #[test]
+    fn csv_fields_may_be_quoted() {
+        let t = Table::parse("a.csv", "\"time\",\"force, vertical\"\n0,\"1\"\n0.5,2\n").unwrap();
+        assert_eq!(t.column("force, vertical"), Some(1));
+        assert_eq!(t.rows, [[0.0, 1.0], [0.5, 2.0]]);
+    }
+
+    #[test]
+    fn a_simm_motion_header_means_degrees() {
+        let simm = "Coordinates\nnRows=1\nnColumns=2\n\nSIMM Motion File Header:\nendheader\ntime\tknee_angle_r\n0\t30\n0.01\t31\n";
+        let t = Table::parse("old.mot", simm).unwrap();
+        assert_eq!(t.in_degrees, Some(true));
+        assert_eq!(t.header_end_line, Some(6));
     }
 
     #[test]
