@@ -23,6 +23,12 @@ const TOE_OFF_INDEX: usize = 42;
 /// shipped mappings have it.
 const THRESHOLD_N: f64 = 20.0;
 
+/// The point the JointReaction table reports its moment about, in the
+/// tibia's frame (m): walker_knee_r's child frame in the scaled Rajagopal
+/// subject of opensim-models' walking pipeline, 9.3 mm behind and 4.1 mm
+/// below K.
+const JR_POINT_M: (f64, f64) = (-0.0093, -0.0041);
+
 fn manifest() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
@@ -149,7 +155,23 @@ fn write_opensim_tables(scenario: &Scenario, dir: &Path) {
         let hip = r.leg_deg - 90.0 + r.knee_deg - tilt;
         ik.push(vec![time(f), tilt, hip, r.knee_deg, -5.0]);
         id.push(vec![time(f), 12.0, -r.moment_nm, -r.ankle_moment_nm]);
-        jr.push(vec![time(f), r.force_t.x, r.force_t.y, 0.0, 0.0, 0.0, 0.0]);
+        // JointReaction gives the moment about the child frame's origin Q
+        // (its _px, _py columns), here a point behind and below K as in the
+        // scaled Rajagopal model: M_Q = M_K − (Q − K) × F.
+        let (qx, qy) = JR_POINT_M;
+        let moment_q = r.moment_nm - (qx * r.force_t.y - qy * r.force_t.x);
+        jr.push(vec![
+            time(f),
+            r.force_t.x,
+            r.force_t.y,
+            0.0,
+            0.0,
+            0.0,
+            moment_q,
+            qx,
+            qy,
+            0.0,
+        ]);
         // On the ground from frame 28 (index 1) to toe-off; the force is at
         // the threshold exactly at heel strikes and toe-off, so that the
         // crossings fall on those frames.
@@ -192,7 +214,7 @@ fn write_opensim_tables(scenario: &Scenario, dir: &Path) {
             &id,
         ),
     );
-    let jr_columns: Vec<String> = ["fx", "fy", "fz", "mx", "my", "mz"]
+    let jr_columns: Vec<String> = ["fx", "fy", "fz", "mx", "my", "mz", "px", "py", "pz"]
         .iter()
         .map(|c| format!("walker_knee_r_on_tibia_r_in_tibia_r_{c}"))
         .collect();
@@ -642,7 +664,7 @@ fn the_self_checks_warn_of_a_knee_pulled_apart_in_stance() {
     let err = stderr(&run);
     assert!(run.status.success(), "{err}");
     assert!(
-        err.contains("warning: the knee is pulled apart in stance at 40 of 42 samples (knee_force_proximal_n up to 574 N at 13.043%)"),
+        err.contains("warning: the knee is pulled apart in stance at 38 of 39 samples before pre-swing (knee_force_proximal_n up to 574 N at 13.043%)"),
         "{err}"
     );
 }

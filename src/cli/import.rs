@@ -13,20 +13,27 @@ use kneesim::scenario::checks::read_input;
 use super::{Failure, Outcome, command_line, emit, say};
 
 const EXAMPLE: &str = "\
-Example: one stride of OpenSim results, with the shipped Rajagopal 2015 mapping, into a
-knee-loads gait file; then a scenario that uses it (docs/own-data.md walks through it):
+Example: OpenSim's gait2392 example trial (subject01 walk1, on a treadmill), its tables
+written by `kneesim opensim`, into a knee-loads gait file; then a scenario that uses it and
+the study (docs/own-data.md walks through it):
 
-  kneesim import --mapping rajagopal2015 \\
-      --table ik=subject01_ik.mot --table id=subject01_id.sto \\
-      --table jr=subject01_JointReaction_ReactionLoads.sto --table grf=subject01_grf.mot \\
-      --out my-gait.csv
-  kneesim scenarios --copy paper --gait my-gait.csv --mass-kg 72 --out my-knee.toml
+  kneesim opensim --model subject01_simbody.osim --ik subject01_walk1_ik.mot \\
+      --external-loads subject01_walk1_grf.xml --out tables/
+  kneesim import --mapping gait2392 \\
+      --table ik=subject01_walk1_ik.mot --table grf=subject01_walk1_grf.mot \\
+      --table id=tables/id.sto --table jr=tables/jr.sto \\
+      --table knee=tables/knee.sto --table ankle=tables/ankle.sto --table heel=tables/heel.sto \\
+      --treadmill --out my-gait.csv
+  kneesim scenarios --copy physiological --gait my-gait.csv --mass-kg 72.6 --out my-knee.toml
   kneesim study --scenario my-knee.toml
 
-The shipped mappings (scenarios/mappings/): rajagopal2015, gait2392. Your own is a TOML file
-of [tables], [columns.GAIT_COLUMN] (table, sum = { COLUMN = WEIGHT, … }, offset, unit,
-about-mm) and [cycle] (heel-strikes-s = [START, END], or contact = { table, column,
-threshold }). Warnings report what the self-checks found, with their numbers.";
+The shipped mappings (scenarios/mappings/): rajagopal2015, gait2392; each takes the knee's
+load from the JointReaction table, its moment moved to the knee joint centre, and compares
+it with the Inverse Dynamics moment. Your own is a TOML file of [tables] (what, optional),
+[columns.GAIT_COLUMN] (table, sum = { COLUMN = WEIGHT, … }, offset, unit, about-mm or
+about-columns and knee-centre-mm), [compare.GAIT_COLUMN] (the same, and a note) and [cycle]
+(heel-strikes-s = [START, END], or contact = { table, column, threshold }). Warnings report
+what the self-checks found, with their numbers; notes what the comparisons found.";
 
 #[derive(clap::Args)]
 #[command(after_long_help = EXAMPLE)]
@@ -45,9 +52,22 @@ pub struct Args {
     /// The heel strikes' times (s), instead of the mapping's [cycle].
     #[arg(long, value_name = "START,END")]
     pub heel_strikes: Option<String>,
-    /// With a contact column: the cycle that starts first at or after this time (s).
+    /// Toe-off's time (s), instead of where the contact column falls back.
     #[arg(long, value_name = "SECONDS")]
+    pub toe_off: Option<f64>,
+    /// With a contact column: the cycle that starts first at or after this time (s).
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     pub after: Option<f64>,
+    /// The contact column's label (the right foot's vertical ground force),
+    /// instead of the mapping's.
+    #[arg(long, value_name = "LABEL")]
+    pub contact_column: Option<String>,
+    /// The trial is on a treadmill: the self-checks expect the flat foot to
+    /// move steadily with the belt (at SPEED m/s, or at the speed the ankle
+    /// shows), not to stand still in the lab.
+    #[arg(long, value_name = "SPEED")]
+    #[allow(clippy::option_option)]
+    pub treadmill: Option<Option<f64>>,
     /// Write the gait file here (atomically), instead of standard output.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
@@ -58,9 +78,21 @@ pub struct Args {
 
 pub fn run(args: &Args) -> Outcome {
     let mut inputs = Vec::new();
-    let (mapping_file, mapping_text) = match import::mapping::builtin_mapping(&args.mapping) {
+    let builtin = import::mapping::builtin_mapping(&args.mapping);
+    let (mapping_file, mapping_text) = match builtin {
         Some((file, text)) if !std::path::Path::new(&args.mapping).exists() => {
             (file, text.to_string())
+        }
+        _ if !std::path::Path::new(&args.mapping).exists() => {
+            return Err(Failure::input(format!(
+                "--mapping {}: no such file, nor the name of a shipped mapping ({})",
+                args.mapping,
+                import::mapping::BUILTIN_MAPPINGS
+                    .iter()
+                    .map(|(n, _, _)| *n)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
         }
         _ => {
             let path = PathBuf::from(&args.mapping);
@@ -84,7 +116,32 @@ pub fn run(args: &Args) -> Outcome {
         }
         inputs.push(path);
     }
-    let mapping = Mapping::parse(&mapping_file, &mapping_text, &tables)?;
+    let heel_strikes = args
+        .heel_strikes
+        .as_deref()
+        .map(parse_heel_strikes)
+        .transpose()?;
+    for (flag, value) in [("--after", args.after), ("--toe-off", args.toe_off)] {
+        if let Some(v) = value
+            && !v.is_finite()
+        {
+            return Err(Failure::input(format!(
+                "{flag} {v}: expected a time in seconds"
+            )));
+        }
+    }
+    if let Some(Some(speed)) = args.treadmill
+        && !(speed.is_finite() && (0.1..=10.0).contains(&speed))
+    {
+        return Err(Failure::input(format!(
+            "--treadmill {speed}: expected the belt's speed in m/s, from 0.1 to 10"
+        )));
+    }
+    let given = import::mapping::CycleGiven {
+        contact_column: args.contact_column.as_deref(),
+        heel_strikes: heel_strikes.is_some(),
+    };
+    let mapping = Mapping::parse(&mapping_file, &mapping_text, &tables, given)?;
     for name in tables.keys() {
         if !mapping.tables.iter().any(|t| &t.name == name) {
             return Err(Failure::input(format!(
@@ -113,22 +170,15 @@ pub fn run(args: &Args) -> Outcome {
     for (name, file, sha) in &shown {
         comments.push(format!("# table {name}: {file} (sha256 {sha})"));
     }
-    let heel_strikes = args
-        .heel_strikes
-        .as_deref()
-        .map(parse_heel_strikes)
-        .transpose()?;
-    if let Some(after) = args.after
-        && !after.is_finite()
-    {
-        return Err(Failure::input(format!(
-            "--after {after}: expected a time in seconds"
-        )));
-    }
     let options = Options {
         samples: Some(args.samples as usize),
         heel_strikes,
+        toe_off: args.toe_off,
         after: args.after,
+        ground: match args.treadmill {
+            None => import::checks::Ground::Still,
+            Some(belt_m_s) => import::checks::Ground::Treadmill { belt_m_s },
+        },
         comments: Vec::new(),
     };
     let output = args.out.as_ref().map_or_else(
@@ -138,9 +188,10 @@ pub fn run(args: &Args) -> Outcome {
     let imported = import::import(&mapping, &tables, &options, &output)?;
     let events = imported.events;
     comments.push(format!(
-        "# one cycle: heel strikes at {} s and {} s, toe-off {}; {} samples, linearly interpolated",
+        "# one cycle: heel strikes at {} s and {} s ({}), toe-off {}; {} samples, linearly interpolated",
         seconds(events.heel_strikes[0]),
         seconds(events.heel_strikes[1]),
+        imported.cut_by,
         match (events.toe_off, imported.cycle.toe_off_pct) {
             (Some(t), Some(pct)) => format!("at {} s (marked TOR at {pct}%)", seconds(t)),
             _ => "not found".to_string(),
@@ -157,13 +208,20 @@ pub fn run(args: &Args) -> Outcome {
         }
         write!(w, "{}", imported.text)
     })?;
+    for n in &imported.notes {
+        say(&format!("note: {n}"));
+    }
     for w in &imported.warnings {
         say(&format!("warning: {w}"));
     }
     say(&format!(
-        "imported {} samples in the {} to {output}",
+        "imported {} samples in the {} to {}",
         imported.cycle.len(),
-        imported.cycle.format.name()
+        imported.cycle.format.name(),
+        args.out.as_ref().map_or_else(
+            || "standard output".to_string(),
+            |p| p.display().to_string()
+        )
     ));
     Ok(())
 }

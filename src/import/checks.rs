@@ -1,7 +1,8 @@
 //! Self-checks of an imported cycle, each a warning with its numbers: the
-//! knee compressed in stance, the shank's moment balance where the ankle
-//! moment and the markers are given, and the stance foot nearly still where
-//! the markers allow.
+//! knee compressed in stance (before pre-swing), the shank's moment balance
+//! where the ankle moment and the markers are given, and the stance foot
+//! nearly still (on the floor) or moving steadily with a treadmill's belt,
+//! where the markers allow.
 
 use super::cycle::Events;
 use crate::gait::{GaitCycle, GaitSample, ShankLoad};
@@ -25,6 +26,22 @@ const STILL_ANKLE_M_S: f64 = 0.3;
 /// weight and inertia, which the balance leaves out, make some 5% of it.
 const BALANCE_SHARE: f64 = 0.25;
 
+/// The end of stance the compression check leaves out (% of the cycle
+/// before toe-off): in pre-swing the foot carries a few tens of N and the
+/// knee may truly be pulled apart by the shank's own weight and motion.
+const PRE_SWING_PCT: f64 = 5.0;
+
+/// What the stance foot stands on.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub enum Ground {
+    /// The lab's floor: the flat foot is nearly still in the lab's frame.
+    #[default]
+    Still,
+    /// A treadmill's belt, at the given speed (m/s) or at a speed read off
+    /// the ankle: the flat foot moves with the belt, steadily.
+    Treadmill { belt_m_s: Option<f64> },
+}
+
 /// A walking stride's duration (s) and its stance's share of it (% of the
 /// cycle) outside these are worth a warning: walking strides take about
 /// 0.8–1.6 s with stance about 55–68% of the cycle (Winter's: 0.99 s and 61%);
@@ -33,22 +50,28 @@ const STRIDE_S: [f64; 2] = [0.6, 2.5];
 const STANCE_PCT: [f64; 2] = [45.0, 80.0];
 
 /// Every check's warnings.
-pub fn run(cycle: &GaitCycle, times: &[f64], events: &Events) -> Vec<String> {
+pub fn run(cycle: &GaitCycle, times: &[f64], events: &Events, ground: Ground) -> Vec<String> {
     let stance: Vec<&GaitSample> = match cycle.toe_off_pct {
         Some(t) => cycle.samples.iter().filter(|s| s.pct < t).collect(),
         None => Vec::new(),
     };
+    let loaded: Vec<&GaitSample> = stance
+        .iter()
+        .copied()
+        .filter(|s| cycle.toe_off_pct.is_some_and(|t| s.pct < t - PRE_SWING_PCT))
+        .collect();
     let mut warnings = Vec::new();
     if stance.is_empty() {
         warnings.push(
-            "no toe-off: the mapping gives no contact column or toe-off time, so the stance \
-             checks were not run and the plots mark no toe-off"
+            "no toe-off: no contact column was read and no toe-off time given (--toe-off \
+             SECONDS, or the mapping's toe-off-s), so the stance checks were not run and the \
+             plots mark no toe-off"
                 .to_string(),
         );
     }
-    warnings.extend(compressed_in_stance(&stance));
+    warnings.extend(compressed_in_stance(&loaded));
     warnings.extend(moment_balance(&stance));
-    warnings.extend(foot_still(cycle, times));
+    warnings.extend(foot_still(cycle, times, ground));
     let [start, end] = events.heel_strikes;
     warnings.extend(walking_stride(end - start, cycle.toe_off_pct));
     if let Some(t) = events.toe_off
@@ -103,9 +126,9 @@ fn compressed_in_stance(stance: &[&GaitSample]) -> Option<String> {
         .collect();
     let (pct, worst) = pulled.iter().copied().max_by(|a, b| a.1.total_cmp(&b.1))?;
     Some(format!(
-        "the knee is pulled apart in stance at {} of {} samples (knee_force_proximal_n up to \
-         {worst:.0} N at {pct}%), where walking compresses it: is the force the one on the \
-         femur rather than the tibia, or its sign reversed?",
+        "the knee is pulled apart in stance at {} of {} samples before pre-swing \
+         (knee_force_proximal_n up to {worst:.0} N at {pct}%), where walking compresses it: is \
+         the force the one on the femur rather than the tibia, or its sign reversed?",
         pulled.len(),
         stance.len()
     ))
@@ -140,31 +163,62 @@ fn moment_balance(stance: &[&GaitSample]) -> Option<String> {
     })
 }
 
-fn foot_still(cycle: &GaitCycle, times: &[f64]) -> Option<String> {
+/// The ankle's velocity (m/s) between samples while the foot is flat, with
+/// the % of cycle it ends at.
+fn flat_foot_velocities(cycle: &GaitCycle, times: &[f64]) -> Option<Vec<(f64, Vec2)>> {
     let ankle: Vec<Vec2> = cycle
         .samples
         .iter()
         .map(|s| s.ankle_marker())
         .collect::<Option<_>>()?;
-    let mut fastest: Option<(f64, f64)> = None;
-    for i in 1..ankle.len() {
-        let pct = cycle.samples[i].pct;
-        if !(FOOT_FLAT_PCT[0]..=FOOT_FLAT_PCT[1]).contains(&pct) {
-            continue;
+    let velocities: Vec<(f64, Vec2)> = (1..ankle.len())
+        .filter(|&i| (FOOT_FLAT_PCT[0]..=FOOT_FLAT_PCT[1]).contains(&cycle.samples[i].pct))
+        .map(|i| {
+            let v = (ankle[i] - ankle[i - 1]) / (times[i] - times[i - 1]);
+            (cycle.samples[i].pct, v)
+        })
+        .collect();
+    (!velocities.is_empty()).then_some(velocities)
+}
+
+/// The flat foot is still on the lab's floor, or moves steadily with a
+/// treadmill's belt (backward, along X, at the belt's speed).
+fn foot_still(cycle: &GaitCycle, times: &[f64], ground: Ground) -> Option<String> {
+    let velocities = flat_foot_velocities(cycle, times)?;
+    let belt = match ground {
+        Ground::Still => Vec2::new(0.0, 0.0),
+        Ground::Treadmill {
+            belt_m_s: Some(speed),
+        } => {
+            // The belt runs against the walking direction, whichever way
+            // the lab's X points: the side the flat foot moves to.
+            let mean = velocities.iter().map(|(_, v)| v.x).sum::<f64>();
+            Vec2::new(-speed.abs() * if mean < 0.0 { 1.0 } else { -1.0 }, 0.0)
         }
-        let speed = (ankle[i] - ankle[i - 1]).norm() / (times[i] - times[i - 1]);
-        if fastest.is_none_or(|(_, v)| speed > v) {
-            fastest = Some((pct, speed));
+        Ground::Treadmill { belt_m_s: None } => {
+            let n = velocities.len() as f64;
+            Vec2::new(velocities.iter().map(|(_, v)| v.x).sum::<f64>() / n, 0.0)
         }
-    }
-    let (pct, speed) = fastest?;
-    (speed > STILL_ANKLE_M_S).then(|| {
-        format!(
+    };
+    let (pct, speed) = velocities
+        .iter()
+        .map(|(pct, v)| (*pct, (*v - belt).norm()))
+        .max_by(|a, b| a.1.total_cmp(&b.1))?;
+    (speed > STILL_ANKLE_M_S).then(|| match ground {
+        Ground::Still => format!(
             "the ankle moves at {speed:.2} m/s at {pct}% of the cycle, while the foot should be \
-             flat ({}–{}%): are the markers in a frame that moves (a treadmill's), or is the \
-             cycle cut at the wrong heel strikes?",
+             flat ({}–{}%): are the markers in a frame that moves (a treadmill's: say so with \
+             --treadmill), or is the cycle cut at the wrong heel strikes?",
             FOOT_FLAT_PCT[0], FOOT_FLAT_PCT[1]
-        )
+        ),
+        Ground::Treadmill { .. } => format!(
+            "the ankle moves at {speed:.2} m/s against the belt ({:.2} m/s) at {pct}% of the \
+             cycle, while the foot should be flat on it ({}–{}%): is the belt's speed right, or \
+             is the cycle cut at the wrong heel strikes?",
+            belt.x.abs(),
+            FOOT_FLAT_PCT[0],
+            FOOT_FLAT_PCT[1]
+        ),
     })
 }
 

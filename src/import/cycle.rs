@@ -37,49 +37,44 @@ fn crossings(times: &[f64], values: &[f64], threshold: f64, rising: bool, after:
 
 /// The cycle's heel strikes and toe-off: from `heel_strikes` where given
 /// (the command line's), else from the mapping; the first cycle starting at
-/// or after `after` (s) where a contact column finds them.
+/// or after `after` (s) where a contact column finds them. Toe-off is
+/// `toe_off` where given, else the mapping's, else where the contact column
+/// falls back through its threshold within the cycle.
 pub fn events(
     mapping: &Mapping,
     tables: &[&Table],
     times: &[Vec<f64>],
-    heel_strikes: Option<[f64; 2]>,
-    after: Option<f64>,
+    given: Given,
 ) -> Result<Events, InputError> {
-    let contact = mapping.contact.map(|(t, j, threshold)| {
-        let values: Vec<f64> = tables[t].rows.iter().map(|r| r[j]).collect();
-        (t, j, threshold, values)
+    let contact = mapping.contact.as_ref().map(|c| {
+        let values: Vec<f64> = tables[c.table].rows.iter().map(|r| r[c.column]).collect();
+        (c, values)
     });
-    let heel_strikes = match (heel_strikes, &mapping.cut) {
-        (Some(h), _) => h,
-        (None, Some(Cut::Times(h))) => *h,
-        (
-            None,
-            Some(Cut::Contact {
-                table,
-                column,
-                threshold,
-            }),
-        ) => {
-            let values: Vec<f64> = tables[*table].rows.iter().map(|r| r[*column]).collect();
-            let t = &times[*table];
-            let start = after.unwrap_or(t[0]);
-            let rises = crossings(t, &values, *threshold, true, start);
+    let heel_strikes = match (given.heel_strikes, &mapping.cut, &contact) {
+        (Some(h), _, _) => h,
+        (None, Some(Cut::Times(h)), _) => *h,
+        (None, Some(Cut::Contact), Some((c, values))) => {
+            let table = tables[c.table];
+            let t = &times[c.table];
+            let start = given.after.unwrap_or(t[0]);
+            let rises = crossings(t, values, c.threshold, true, start);
             match rises.as_slice() {
                 [a, b, ..] => [*a, *b],
                 _ => {
                     let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
                     return Err(InputError::new(
                         Location {
-                            file: tables[*table].file.clone(),
-                            line: Some(tables[*table].header_line),
-                            column: Some(column + 1),
+                            file: table.file.clone(),
+                            line: Some(table.header_line),
+                            column: Some(c.column + 1),
                         },
-                        Some(&tables[*table].columns[*column]),
+                        Some(&table.columns[c.column]),
                         format!(
-                            "no heel strike in range: the column rises through {threshold} {} \
+                            "no heel strike in range: the column rises through {} {} \
                              between {} s and {} s, where two heel strikes are needed \
                              (its largest value is {}); give the heel strikes' times with \
                              --heel-strikes START,END, or another threshold",
+                            shown(c.threshold),
                             match rises.len() {
                                 0 => "nowhere".to_string(),
                                 n => format!("{n} time"),
@@ -92,7 +87,7 @@ pub fn events(
                 }
             }
         }
-        (None, None) => {
+        _ => {
             return Err(InputError::new(
                 Location::file(&mapping.file),
                 Some("cycle"),
@@ -101,11 +96,17 @@ pub fn events(
             ));
         }
     };
-    let toe_off = mapping.toe_off_s.or_else(|| {
-        contact.and_then(|(t, _, threshold, values)| {
-            crossings(&times[t], &values, threshold, false, heel_strikes[0])
-                .into_iter()
-                .find(|&x| x < heel_strikes[1])
+    let toe_off = given.toe_off.or(mapping.toe_off_s).or_else(|| {
+        contact.and_then(|(c, values)| {
+            crossings(
+                &times[c.table],
+                &values,
+                c.threshold,
+                false,
+                heel_strikes[0],
+            )
+            .into_iter()
+            .find(|&x| x < heel_strikes[1])
         })
     });
     Ok(Events {
@@ -114,9 +115,20 @@ pub fn events(
     })
 }
 
+/// What the command line gives of the cycle.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Given {
+    /// The heel strikes' times (s).
+    pub heel_strikes: Option<[f64; 2]>,
+    /// Toe-off's time (s).
+    pub toe_off: Option<f64>,
+    /// With a contact column: the first cycle starting at or after this time (s).
+    pub after: Option<f64>,
+}
+
 /// A number as a message shows it: to 6 significant digits.
 fn shown(v: f64) -> String {
-    crate::report::format_number(crate::report::round_significant(v, 6))
+    crate::report::round_significant(v, 6).to_string()
 }
 
 /// `samples` evenly spaced times from one heel strike to the next.
@@ -135,17 +147,43 @@ pub fn value_at_row(q: &Quantity, row: &[f64]) -> f64 {
 
 /// A quantity at `time`, interpolated linearly between the table's rows;
 /// an error where the time lies outside the table.
-pub fn value_at(q: &Quantity, table: &Table, times: &[f64], time: f64) -> Result<f64, InputError> {
+pub fn value_at(
+    q: &Quantity,
+    table: &Table,
+    times: &[f64],
+    time: f64,
+    events: &Events,
+) -> Result<f64, InputError> {
+    interpolated(table, times, time, events, &q.column, |row| {
+        value_at_row(q, row)
+    })
+}
+
+/// `value` of the table's rows at `time`, interpolated linearly between
+/// them; an error naming `what` the cycle needs there, the cycle and how to
+/// choose another, where the time lies outside the table.
+pub fn interpolated(
+    table: &Table,
+    times: &[f64],
+    time: f64,
+    events: &Events,
+    what: &str,
+    value: impl Fn(&[f64]) -> f64,
+) -> Result<f64, InputError> {
     let (first, last) = (times[0], times[times.len() - 1]);
     // A time a rounding error past an end is the end.
     let slack = 1e-9 * (last - first);
     if time < first - slack || time > last + slack {
+        let [start, end] = events.heel_strikes;
         return Err(InputError::new(
             table.location(None, None),
-            Some(&q.column),
+            Some(what),
             format!(
-                "the cycle needs {} at {} s, but {} runs from {} s to {} s only",
-                q.column,
+                "the cycle from {} s to {} s needs {what} at {} s, but {} runs from {} s to {} s \
+                 only: choose a cycle inside it with --after SECONDS (the first heel strike at or \
+                 after it) or --heel-strikes START,END",
+                shown(start),
+                shown(end),
                 shown(time),
                 table.file,
                 shown(first),
@@ -158,10 +196,7 @@ pub fn value_at(q: &Quantity, table: &Table, times: &[f64], time: f64) -> Result
         .partition_point(|&t| t <= time)
         .clamp(1, times.len() - 1);
     let (t0, t1) = (times[i - 1], times[i]);
-    let (v0, v1) = (
-        value_at_row(q, &table.rows[i - 1]),
-        value_at_row(q, &table.rows[i]),
-    );
+    let (v0, v1) = (value(&table.rows[i - 1]), value(&table.rows[i]));
     let f = (time - t0) / (t1 - t0);
     Ok(if f == 0.0 {
         v0

@@ -13,7 +13,7 @@ use crate::error::InputError;
 use crate::gait::{
     CHECK_COLUMNS, HEEL_COLUMNS, KNEE_LOADS_COLUMNS, MARKER_COLUMNS, REQUIRED_COLUMNS,
 };
-use crate::scenario::checks::{Checker, Point, parse_toml};
+use crate::scenario::checks::{Checker, Num, Plausible, Point, Rule, parse_toml};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
@@ -24,6 +24,10 @@ struct RawMapping {
     tables: BTreeMap<String, RawTable>,
     /// Gait column → how to make it.
     columns: BTreeMap<String, Spanned<RawQuantity>>,
+    /// Gait column → another way to make it, which the import compares with
+    /// the column it writes.
+    #[serde(default)]
+    compare: BTreeMap<String, Spanned<RawQuantity>>,
     cycle: RawCycle,
 }
 
@@ -33,19 +37,39 @@ struct RawTable {
     what: String,
     #[serde(default)]
     time_column: Option<String>,
+    /// Given or not: the columns it makes are written only where it is. The
+    /// optional tables of a mapping are given all together or none.
+    #[serde(default)]
+    optional: bool,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
 struct RawQuantity {
     table: Spanned<String>,
-    sum: Spanned<BTreeMap<String, f64>>,
+    sum: Spanned<BTreeMap<String, Num>>,
     #[serde(default)]
-    offset: f64,
+    offset: Option<Num>,
     #[serde(default)]
     unit: Option<Spanned<String>>,
     #[serde(default)]
     about_mm: Option<Point>,
+    #[serde(default)]
+    about_columns: Option<Spanned<RawAboutColumns>>,
+    #[serde(default)]
+    knee_centre_mm: Option<Point>,
+    /// For a comparison: why the two may differ, said with the difference.
+    #[serde(default)]
+    note: Option<String>,
+}
+
+/// The point a moment is about, read per row from two columns of its table.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+struct RawAboutColumns {
+    x: Spanned<String>,
+    y: Spanned<String>,
+    unit: Spanned<String>,
 }
 
 #[derive(Deserialize)]
@@ -56,15 +80,32 @@ struct RawCycle {
     #[serde(default)]
     contact: Option<RawContact>,
     #[serde(default)]
-    toe_off_s: Option<Spanned<f64>>,
+    toe_off_s: Option<Num>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "kebab-case")]
 struct RawContact {
     table: Spanned<String>,
-    column: Spanned<String>,
-    threshold: Spanned<f64>,
+    /// A label, or labels to try in order: the first the table has is used.
+    column: Spanned<Labels>,
+    threshold: Num,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum Labels {
+    One(String),
+    Many(Vec<String>),
+}
+
+impl Labels {
+    fn all(&self) -> Vec<&str> {
+        match self {
+            Self::One(l) => vec![l.as_str()],
+            Self::Many(ls) => ls.iter().map(String::as_str).collect(),
+        }
+    }
 }
 
 /// A table the mapping reads, by the name the command line gives it.
@@ -73,6 +114,22 @@ pub struct TableSpec {
     pub name: String,
     pub what: String,
     pub time_column: String,
+}
+
+/// The point a moment is taken about.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum About {
+    /// A point fixed in T: `Q − K` (m), from the knee joint centre K.
+    Fixed([f64; 2]),
+    /// A point read per row: its x and y columns of the quantity's table,
+    /// times `scale` to m, in a frame of T's axes where K is at
+    /// `knee_centre_m`.
+    Columns {
+        x: usize,
+        y: usize,
+        scale: f64,
+        knee_centre_m: [f64; 2],
+    },
 }
 
 /// One gait column, made from one table's columns: `scale · (Σ wᵢ cᵢ + offset)`
@@ -91,11 +148,30 @@ pub struct Quantity {
     pub offset: f64,
     /// The unit as the mapping gives it, for messages.
     pub unit: String,
-    /// For the knee moment: the point it is about, in T's axes from the
-    /// knee joint centre (m).
-    pub about_m: Option<[f64; 2]>,
+    /// For the knee moment: the point it is about, moved to K on import.
+    pub about: Option<About>,
+    /// For a comparison: why it may differ from the written column.
+    pub note: Option<String>,
     /// Where the mapping gives the sum, for messages.
     pub at: crate::error::Location,
+}
+
+impl Quantity {
+    /// How it reads: `table`'s columns, as a message names them.
+    pub fn source(&self, mapping: &Mapping, tables: &BTreeMap<String, Table>) -> String {
+        let spec = &mapping.tables[self.table];
+        let table = &tables[&spec.name];
+        let terms: Vec<String> = self
+            .terms
+            .iter()
+            .map(|&(j, w)| match w {
+                1.0 => table.columns[j].clone(),
+                -1.0 => format!("−{}", table.columns[j]),
+                w => format!("{} × {}", crate::report::format_number(w), table.columns[j]),
+            })
+            .collect();
+        format!("{}'s {}", spec.name, terms.join(" + "))
+    }
 }
 
 /// How the cycle is cut.
@@ -103,12 +179,28 @@ pub struct Quantity {
 pub enum Cut {
     /// Heel strikes at these times (s).
     Times([f64; 2]),
-    /// Heel strikes where the column rises through the threshold.
-    Contact {
-        table: usize,
-        column: usize,
-        threshold: f64,
-    },
+    /// Heel strikes where the contact column rises through its threshold.
+    Contact,
+}
+
+/// The column whose rise through a threshold is a heel strike (and whose
+/// fall is toe-off).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Contact {
+    /// The table's position in [`Mapping::tables`].
+    pub table: usize,
+    pub column: usize,
+    pub threshold: f64,
+}
+
+/// What the command line says of a mapping's cycle.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CycleGiven<'a> {
+    /// The contact column's label, instead of the mapping's.
+    pub contact_column: Option<&'a str>,
+    /// The heel strikes are given: the contact column is then read only for
+    /// toe-off, where its table is given and has it.
+    pub heel_strikes: bool,
 }
 
 /// A mapping, checked against the tables it reads.
@@ -116,11 +208,13 @@ pub enum Cut {
 pub struct Mapping {
     pub file: String,
     pub description: String,
+    /// The tables it reads, all given.
     pub tables: Vec<TableSpec>,
     pub quantities: Vec<Quantity>,
+    /// Other ways to make a written column, to compare with it.
+    pub compared: Vec<Quantity>,
     pub cut: Option<Cut>,
-    /// Where the contact column is given: to find toe-off too.
-    pub contact: Option<(usize, usize, f64)>,
+    pub contact: Option<Contact>,
     pub toe_off_s: Option<f64>,
     pub sha256: String,
 }
@@ -188,38 +282,53 @@ impl Mapping {
         file: &str,
         text: &str,
         tables: &BTreeMap<String, Table>,
+        given: CycleGiven<'_>,
     ) -> Result<Self, InputError> {
         let raw: RawMapping = parse_toml(file, text)?;
         let ck = Checker::new(file, text);
-        let specs: Vec<TableSpec> = raw
+        let listed: Vec<(TableSpec, bool)> = raw
             .tables
             .iter()
-            .map(|(name, t)| TableSpec {
-                name: name.clone(),
-                what: t.what.clone(),
-                time_column: t.time_column.clone().unwrap_or_else(|| "time".into()),
+            .map(|(name, t)| {
+                let spec = TableSpec {
+                    name: name.clone(),
+                    what: t.what.clone(),
+                    time_column: t.time_column.clone().unwrap_or_else(|| "time".into()),
+                };
+                (spec, t.optional)
             })
             .collect();
+        check_optional_tables(file, &listed, tables)?;
+        // The tables read: every listed one that is given, in the listed
+        // order (a listed, required table that is not given is refused
+        // where it is read, or below).
+        let specs: Vec<TableSpec> = listed
+            .iter()
+            .filter(|(s, _)| tables.contains_key(&s.name))
+            .map(|(s, _)| s.clone())
+            .collect();
+        let skipped = |name: &str| {
+            listed
+                .iter()
+                .any(|(s, optional)| *optional && s.name == name && !tables.contains_key(name))
+        };
         let table_of =
             |name: &Spanned<String>, field: &str| -> Result<(usize, &Table), InputError> {
-                let index = specs
-                    .iter()
-                    .position(|s| &s.name == name.get_ref())
-                    .ok_or_else(|| {
-                        ck.error(
-                            name.span(),
-                            field,
-                            format!(
-                                "no table {:?} in [tables] (it has: {})",
-                                name.get_ref(),
-                                specs
-                                    .iter()
-                                    .map(|s| s.name.as_str())
-                                    .collect::<Vec<_>>()
-                                    .join(", ")
-                            ),
-                        )
-                    })?;
+                let Some((spec, _)) = listed.iter().find(|(s, _)| &s.name == name.get_ref()) else {
+                    return Err(ck.error(
+                        name.span(),
+                        field,
+                        format!(
+                            "no table {:?} in [tables] (it has: {})",
+                            name.get_ref(),
+                            listed
+                                .iter()
+                                .map(|(s, _)| s.name.as_str())
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ),
+                    ));
+                };
                 let table = tables.get(name.get_ref()).ok_or_else(|| {
                     ck.error(
                         name.span(),
@@ -227,48 +336,17 @@ impl Mapping {
                         format!(
                             "the table {:?} ({}) was not given: add --table {}=FILE",
                             name.get_ref(),
-                            specs[index].what,
+                            spec.what,
                             name.get_ref()
                         ),
                     )
                 })?;
+                let index = specs
+                    .iter()
+                    .position(|s| &s.name == name.get_ref())
+                    .expect("a given table is read");
                 Ok((index, table))
             };
-        let column_of = |table: &Table, name: &str, span: std::ops::Range<usize>, field: &str| {
-            let found = table.column(name).ok_or_else(|| {
-                let mut shown: Vec<&str> =
-                    table.columns.iter().map(String::as_str).take(12).collect();
-                if table.columns.len() > 12 {
-                    shown.push("…");
-                }
-                ck.error(
-                    span.clone(),
-                    field,
-                    format!(
-                        "`{name}` is not a column of {} (line {}: {})",
-                        table.file,
-                        table.header_line,
-                        shown.join(", ")
-                    ),
-                )
-            })?;
-            // Two columns of one label: which one is meant cannot be told.
-            if let Some(again) = table.same_label_after(found) {
-                return Err(ck.error(
-                    span,
-                    field,
-                    format!(
-                        "`{name}` labels two columns of {} (line {}: columns {} and {}); rename one",
-                        table.file,
-                        table.header_line,
-                        found + 1,
-                        again + 1
-                    ),
-                ));
-            }
-            table.require_numbers(found)?;
-            Ok::<usize, InputError>(found)
-        };
         let mappable = mappable_columns();
         let mut quantities = Vec::new();
         for (column, q) in &raw.columns {
@@ -283,149 +361,160 @@ impl Mapping {
                     ),
                 ));
             }
-            let q_ref = q.get_ref();
-            let (table_index, table) = table_of(&q_ref.table, &format!("{field}.table"))?;
-            if q_ref.sum.get_ref().is_empty() {
-                return Err(ck.error(
-                    q_ref.sum.span(),
-                    &format!("{field}.sum"),
-                    "expected at least one column, as { column = weight }",
-                ));
+            if skipped(q.get_ref().table.get_ref()) {
+                continue;
             }
-            let mut terms = Vec::new();
-            for (name, weight) in q_ref.sum.get_ref() {
-                let j = column_of(
-                    table,
-                    name,
-                    q_ref.sum.span(),
-                    &format!("{field}.sum.{name}"),
-                )?;
-                terms.push((j, *weight));
-            }
-            let units = units_of(column);
-            let is_angle = column.ends_with("_deg");
-            let (unit, scale) = match &q_ref.unit {
-                Some(u) => {
-                    let found = units
-                        .iter()
-                        .find(|(n, _)| n == u.get_ref())
-                        .ok_or_else(|| {
-                            ck.error(
-                                u.span(),
-                                &format!("{field}.unit"),
-                                format!(
-                                    "unknown unit {:?} for {column}: expected one of {}",
-                                    u.get_ref(),
-                                    units.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
-                                ),
-                            )
-                        })?;
-                    if is_angle
-                        && let Some(in_degrees) = table.in_degrees
-                        && in_degrees != (found.0 == "deg")
-                    {
-                        return Err(ck.error(
-                            u.span(),
-                            &format!("{field}.unit"),
-                            format!(
-                                "the mapping says {}, but {} says inDegrees={} in its header",
-                                found.0,
-                                table.file,
-                                if in_degrees { "yes" } else { "no" }
-                            ),
-                        ));
-                    }
-                    (found.0.to_string(), found.1)
-                }
-                None if is_angle && table.in_degrees.is_some() => {
-                    let deg = table.in_degrees == Some(true);
-                    let (n, f) = units[usize::from(!deg)];
-                    (n.to_string(), f)
-                }
-                None => {
-                    return Err(ck.error(
-                        q.span(),
-                        &format!("{field}.unit"),
-                        format!(
-                            "missing unit: expected unit = one of {}{}",
-                            units.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
-                            if is_angle {
-                                " (or a table whose header says inDegrees)"
-                            } else {
-                                ""
-                            }
-                        ),
-                    ));
-                }
-            };
-            let about_m = match &q_ref.about_mm {
-                Some(p) if column != "knee_moment_nm" => {
-                    return Err(ck.error(
-                        p.span(),
-                        &format!("{field}.about-mm"),
-                        "only the knee moment (knee_moment_nm) is taken about a point",
-                    ));
-                }
-                Some(p) => {
-                    let [x, y] = p.get_ref().get();
-                    Some([x / 1000.0, y / 1000.0])
-                }
-                None => None,
-            };
-            quantities.push(Quantity {
-                column: column.clone(),
-                table: table_index,
-                terms,
-                scale,
-                offset: q_ref.offset,
-                unit,
-                about_m,
-                at: ck.location(q_ref.sum.span()),
-            });
+            quantities.push(quantity(&ck, column, q, &field, &table_of)?);
         }
         // Written in the gait file's order.
         quantities.sort_by_key(|q| mappable.iter().position(|c| *c == q.column));
+        let mut compared = Vec::new();
+        for (column, q) in &raw.compare {
+            let field = format!("compare.{column}");
+            if !raw.columns.contains_key(column) {
+                return Err(ck.error(
+                    q.span(),
+                    &field,
+                    format!(
+                        "compares {column}, which the mapping does not make ([columns.{column}])"
+                    ),
+                ));
+            }
+            if skipped(q.get_ref().table.get_ref())
+                || !quantities.iter().any(|w| &w.column == column)
+            {
+                continue;
+            }
+            compared.push(quantity(&ck, column, q, &field, &table_of)?);
+        }
         let contact = match &raw.cycle.contact {
+            None => None,
+            // With the heel strikes given, the contact column only marks
+            // toe-off, where its table is given and has it.
+            Some(c) if given.heel_strikes => match tables.get(c.table.get_ref()) {
+                Some(table) if !skipped(c.table.get_ref()) => {
+                    let labels = given
+                        .contact_column
+                        .map_or_else(|| c.column.get_ref().all(), |l| vec![l]);
+                    labels
+                        .iter()
+                        .find_map(|l| table.column(l))
+                        .filter(|&j| table.same_label_after(j).is_none())
+                        .filter(|&j| table.require_numbers(j).is_ok())
+                        .map(|j| {
+                            let (t, _) = table_of(&c.table, "cycle.contact.table")?;
+                            let threshold =
+                                ck.num(&c.threshold, "cycle.contact.threshold", Rule::Finite)?;
+                            Ok::<_, InputError>(Contact {
+                                table: t,
+                                column: j,
+                                threshold,
+                            })
+                        })
+                        .transpose()?
+                }
+                _ => None,
+            },
             Some(c) => {
                 let (t, table) = table_of(&c.table, "cycle.contact.table")?;
-                let j = column_of(
-                    table,
-                    c.column.get_ref(),
-                    c.column.span(),
-                    "cycle.contact.column",
-                )?;
-                Some((t, j, *c.threshold.get_ref()))
+                let threshold = ck.num(&c.threshold, "cycle.contact.threshold", Rule::Finite)?;
+                let j = match given.contact_column {
+                    Some(label) => table.column(label).ok_or_else(|| {
+                        InputError::new(
+                            table.location(None, None),
+                            Some(label),
+                            format!(
+                                "--contact-column {label}: not a column of {} ({})",
+                                table.file,
+                                table.shown_labels()
+                            ),
+                        )
+                    })?,
+                    None => {
+                        let labels = c.column.get_ref().all();
+                        let found = labels.iter().find_map(|l| table.column(l));
+                        found.ok_or_else(|| {
+                            ck.error(
+                                c.column.span(),
+                                "cycle.contact.column",
+                                format!(
+                                    "{} has no column {} (line {}: {}); name the right foot's \
+                                     vertical ground force with --contact-column LABEL, or give \
+                                     the heel strikes' times with --heel-strikes START,END",
+                                    table.file,
+                                    labels.join(" or "),
+                                    table.header_line,
+                                    table.shown_labels()
+                                ),
+                            )
+                        })?
+                    }
+                };
+                let label = table.columns[j].clone();
+                column_checked(table, j, &label, |m| {
+                    ck.error(c.column.span(), "cycle.contact.column", m)
+                })?;
+                Some(Contact {
+                    table: t,
+                    column: j,
+                    threshold,
+                })
             }
-            None => None,
         };
-        let cut = match (&raw.cycle.heel_strikes_s, contact) {
+        let cut = match (&raw.cycle.heel_strikes_s, &contact) {
             (Some(times), _) => match times.get_ref().as_slice() {
-                &[a, b] if a < b => Some(Cut::Times([a, b])),
+                &[a, b] if a.is_finite() && b.is_finite() && a < b => Some(Cut::Times([a, b])),
                 _ => {
                     return Err(ck.error(
                         times.span(),
                         "cycle.heel-strikes-s",
-                        "expected two times in s, the first before the second: [start, end]",
+                        "expected two finite times in s, the first before the second: [start, end]",
                     ));
                 }
             },
-            (None, Some((table, column, threshold))) => Some(Cut::Contact {
-                table,
-                column,
-                threshold,
-            }),
-            (None, None) => None,
+            (None, Some(_)) if !given.heel_strikes => Some(Cut::Contact),
+            _ => None,
         };
-        // A listed table no quantity reads (a table a quantity reads and no
-        // --table gives is refused above, at the quantity) is still read, its
-        // time column at least, so it too must be given.
-        if let Some(missing) = specs.iter().find(|s| !tables.contains_key(&s.name)) {
+        let toe_off_s = ck.optional(
+            raw.cycle.toe_off_s.as_ref(),
+            "cycle.toe-off-s",
+            Rule::Finite,
+        )?;
+        // A listed, required table nothing reads (a table a quantity reads
+        // and no --table gives is refused above, at the quantity) is still
+        // read, its time column at least, so it too must be given; but not
+        // one only the cycle reads when the heel strikes are given.
+        let only_for_the_cycle = |name: &str| {
+            raw.cycle
+                .contact
+                .as_ref()
+                .is_some_and(|c| c.table.get_ref() == name)
+                && !raw
+                    .columns
+                    .values()
+                    .any(|q| q.get_ref().table.get_ref() == name)
+        };
+        let needed = |name: &str, optional: bool| {
+            let cycle_only_and_cut_by_hand = given.heel_strikes && only_for_the_cycle(name);
+            !(optional || cycle_only_and_cut_by_hand)
+        };
+        if let Some((missing, _)) = listed
+            .iter()
+            .find(|(s, optional)| needed(&s.name, *optional) && !tables.contains_key(&s.name))
+        {
             return Err(InputError::new(
                 crate::error::Location::file(file),
                 Some(&format!("tables.{}", missing.name)),
                 format!(
-                    "the table {:?} ({}) was not given: add --table {}=FILE, or remove it from [tables]",
-                    missing.name, missing.what, missing.name
+                    "the table {:?} ({}) was not given: add --table {}=FILE{}",
+                    missing.name,
+                    missing.what,
+                    missing.name,
+                    if only_for_the_cycle(&missing.name) {
+                        ", or give the heel strikes' times with --heel-strikes START,END"
+                    } else {
+                        ", or remove it from [tables]"
+                    }
                 ),
             ));
         }
@@ -434,9 +523,10 @@ impl Mapping {
             description: raw.description,
             tables: specs,
             quantities,
+            compared,
             cut,
             contact,
-            toe_off_s: raw.cycle.toe_off_s.map(|t| *t.get_ref()),
+            toe_off_s,
             sha256: crate::fingerprint::sha256_hex(text.as_bytes()),
         })
     }
@@ -444,6 +534,303 @@ impl Mapping {
     /// The quantity that makes a gait column, where the mapping has one.
     pub fn quantity(&self, column: &str) -> Option<&Quantity> {
         self.quantities.iter().find(|q| q.column == column)
+    }
+}
+
+/// The optional tables are given all together or none.
+fn check_optional_tables(
+    file: &str,
+    listed: &[(TableSpec, bool)],
+    tables: &BTreeMap<String, Table>,
+) -> Result<(), InputError> {
+    let optional: Vec<&TableSpec> = listed.iter().filter(|(_, o)| *o).map(|(s, _)| s).collect();
+    let given: Vec<&str> = optional
+        .iter()
+        .filter(|s| tables.contains_key(&s.name))
+        .map(|s| s.name.as_str())
+        .collect();
+    match optional.iter().find(|s| !tables.contains_key(&s.name)) {
+        Some(missing) if !given.is_empty() => Err(InputError::new(
+            crate::error::Location::file(file),
+            Some(&format!("tables.{}", missing.name)),
+            format!(
+                "the tables {} go together, and {} {} given: add --table {}=FILE ({})",
+                optional
+                    .iter()
+                    .map(|s| s.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                given.join(", "),
+                if given.len() == 1 { "was" } else { "were" },
+                missing.name,
+                missing.what
+            ),
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// A column a mapping reads has a label of its own and numbers in every row.
+fn column_checked(
+    table: &Table,
+    found: usize,
+    name: &str,
+    error: impl Fn(String) -> InputError,
+) -> Result<usize, InputError> {
+    // Two columns of one label: which one is meant cannot be told.
+    if let Some(again) = table.same_label_after(found) {
+        return Err(error(format!(
+            "`{name}` labels two columns of {} (line {}: columns {} and {}); rename one",
+            table.file,
+            table.header_line,
+            found + 1,
+            again + 1
+        )));
+    }
+    table.require_numbers(found)?;
+    Ok(found)
+}
+
+/// A column of `table` by label, checked; an error at `span` where the table
+/// has none.
+fn column_of(
+    ck: &Checker<'_>,
+    table: &Table,
+    name: &str,
+    span: std::ops::Range<usize>,
+    field: &str,
+) -> Result<usize, InputError> {
+    let found = table.column(name).ok_or_else(|| {
+        ck.error(
+            span.clone(),
+            field,
+            format!(
+                "`{name}` is not a column of {} (line {}: {})",
+                table.file,
+                table.header_line,
+                table.shown_labels()
+            ),
+        )
+    })?;
+    column_checked(table, found, name, |m| ck.error(span.clone(), field, m))
+}
+
+/// Most a point of the knee lies from the knee joint centre (mm): a metre
+/// away is a unit slip.
+const KNEE_POINT_MM: f64 = 500.0;
+
+/// One `[columns.X]` or `[compare.X]` entry, checked against its table.
+fn quantity<'t>(
+    ck: &Checker<'_>,
+    column: &str,
+    q: &Spanned<RawQuantity>,
+    field: &str,
+    table_of: &impl Fn(&Spanned<String>, &str) -> Result<(usize, &'t Table), InputError>,
+) -> Result<Quantity, InputError> {
+    let q_ref = q.get_ref();
+    let (table_index, table) = table_of(&q_ref.table, &format!("{field}.table"))?;
+    if q_ref.sum.get_ref().is_empty() {
+        return Err(ck.error(
+            q_ref.sum.span(),
+            &format!("{field}.sum"),
+            "expected at least one column, as { column = weight }",
+        ));
+    }
+    let mut terms = Vec::new();
+    for (name, weight) in q_ref.sum.get_ref() {
+        let at = format!("{field}.sum.{name}");
+        let w = ck.num(weight, &at, Rule::Finite)?;
+        let j = column_of(ck, table, name, q_ref.sum.span(), &at)?;
+        terms.push((j, w));
+    }
+    let offset = ck
+        .optional(
+            q_ref.offset.as_ref(),
+            &format!("{field}.offset"),
+            Rule::Finite,
+        )?
+        .unwrap_or(0.0);
+    let units = units_of(column);
+    let is_angle = column.ends_with("_deg");
+    let listed = || units.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ");
+    let (unit, scale) = match &q_ref.unit {
+        Some(u) => {
+            let found = units
+                .iter()
+                .find(|(n, _)| n == u.get_ref())
+                .ok_or_else(|| {
+                    ck.error(
+                        u.span(),
+                        &format!("{field}.unit"),
+                        format!(
+                            "unknown unit {:?} for {column}: expected one of {}",
+                            u.get_ref(),
+                            listed()
+                        ),
+                    )
+                })?;
+            if is_angle
+                && let Some(in_degrees) = table.in_degrees
+                && in_degrees != (found.0 == "deg")
+            {
+                return Err(ck.error(
+                    u.span(),
+                    &format!("{field}.unit"),
+                    format!(
+                        "the mapping says {}, but {} says inDegrees={} in its header",
+                        found.0,
+                        table.file,
+                        if in_degrees { "yes" } else { "no" }
+                    ),
+                ));
+            }
+            (found.0.to_string(), found.1)
+        }
+        None if is_angle && table.in_degrees.is_some() => {
+            let deg = table.in_degrees == Some(true);
+            let (n, f) = units[usize::from(!deg)];
+            (n.to_string(), f)
+        }
+        // An OpenSim table whose header says nothing of degrees: the table,
+        // not the mapping, is what lacks it.
+        None if is_angle && let Some(end) = table.header_end_line => {
+            return Err(InputError::new(
+                crate::error::Location {
+                    file: table.file.clone(),
+                    line: Some(end),
+                    column: None,
+                },
+                Some("inDegrees"),
+                format!(
+                    "its header (lines 1–{end}) does not say whether its angles are in degrees \
+                     or radians (no inDegrees line), and {} reads {column} from it without a \
+                     unit: add a line inDegrees=yes (or no) before endheader",
+                    ck.file
+                ),
+            ));
+        }
+        None => {
+            return Err(ck.error(
+                q.span(),
+                &format!("{field}.unit"),
+                format!(
+                    "missing unit: expected unit = one of {}{}",
+                    listed(),
+                    if is_angle {
+                        " (or a table whose header says inDegrees)"
+                    } else {
+                        ""
+                    }
+                ),
+            ));
+        }
+    };
+    let about = about(ck, column, q_ref, field, table)?;
+    Ok(Quantity {
+        column: column.to_string(),
+        table: table_index,
+        terms,
+        scale,
+        offset,
+        unit,
+        about,
+        note: q_ref.note.clone(),
+        at: ck.location(q_ref.sum.span()),
+    })
+}
+
+/// The point a knee moment is about: `about-mm` (fixed, from K), or
+/// `about-columns` (per row) with `knee-centre-mm`.
+fn about(
+    ck: &Checker<'_>,
+    column: &str,
+    q: &RawQuantity,
+    field: &str,
+    table: &Table,
+) -> Result<Option<About>, InputError> {
+    let point = |p: &Point, key: &str| {
+        ck.point(
+            p,
+            &format!("{field}.{key}"),
+            Plausible::new(
+                -KNEE_POINT_MM,
+                KNEE_POINT_MM,
+                "mm",
+                "a position in the knee",
+            ),
+        )
+        .map(|v| [v.x / 1000.0, v.y / 1000.0])
+    };
+    let only_the_knee_moment = |span: std::ops::Range<usize>, key: &str| {
+        Err(ck.error(
+            span,
+            &format!("{field}.{key}"),
+            "only the knee moment (knee_moment_nm) is taken about a point",
+        ))
+    };
+    match (&q.about_mm, &q.about_columns, &q.knee_centre_mm) {
+        (None, None, None) => Ok(None),
+        (Some(p), _, _) if column != "knee_moment_nm" => only_the_knee_moment(p.span(), "about-mm"),
+        (_, Some(c), _) if column != "knee_moment_nm" => {
+            only_the_knee_moment(c.span(), "about-columns")
+        }
+        (Some(p), Some(_), _) => Err(ck.error(
+            p.span(),
+            &format!("{field}.about-mm"),
+            "give about-mm (a fixed point) or about-columns (a point per row), not both",
+        )),
+        (Some(p), None, None) => Ok(Some(About::Fixed(point(p, "about-mm")?))),
+        (_, None, Some(k)) => Err(ck.error(
+            k.span(),
+            &format!("{field}.knee-centre-mm"),
+            "knee-centre-mm places K in the frame of about-columns, which this entry does not have",
+        )),
+        (None, Some(c), centre) => {
+            let c = c.get_ref();
+            let key = format!("{field}.about-columns");
+            let (_, scale) = units_of("point_m")
+                .iter()
+                .find(|(n, _)| n == c.unit.get_ref())
+                .ok_or_else(|| {
+                    ck.error(
+                        c.unit.span(),
+                        &format!("{key}.unit"),
+                        format!("unknown unit {:?}: expected m or mm", c.unit.get_ref()),
+                    )
+                })?;
+            let x = column_of(ck, table, c.x.get_ref(), c.x.span(), &format!("{key}.x"))?;
+            let y = column_of(ck, table, c.y.get_ref(), c.y.span(), &format!("{key}.y"))?;
+            for (j, name) in [(x, &c.x), (y, &c.y)] {
+                if let Some((i, row)) = table
+                    .rows
+                    .iter()
+                    .enumerate()
+                    .find(|(_, r)| (r[j] * scale * 1000.0).abs() > KNEE_POINT_MM)
+                {
+                    return Err(InputError::new(
+                        table.location(Some(i), Some(j)),
+                        Some(name.get_ref()),
+                        format!(
+                            "a point {} m from the tibia's origin, where {} reads the point the \
+                             knee moment is about in {}: is the unit right?",
+                            crate::report::format_number(row[j] * scale),
+                            ck.file,
+                            c.unit.get_ref()
+                        ),
+                    ));
+                }
+            }
+            let knee_centre_m = match centre {
+                Some(k) => point(k, "knee-centre-mm")?,
+                None => [0.0, 0.0],
+            };
+            Ok(Some(About::Columns {
+                x,
+                y,
+                scale: *scale,
+                knee_centre_m,
+            }))
+        }
     }
 }
 

@@ -31,20 +31,28 @@ pub struct Options {
     pub samples: Option<usize>,
     /// The heel strikes' times (s), instead of the mapping's.
     pub heel_strikes: Option<[f64; 2]>,
+    /// Toe-off's time (s), instead of the mapping's or the contact column's.
+    pub toe_off: Option<f64>,
     /// With a contact column: the first cycle starting at or after this time (s).
     pub after: Option<f64>,
+    /// What the stance foot stands on, for the self-checks.
+    pub ground: checks::Ground,
     /// The `#` lines the gait file starts with (provenance).
     pub comments: Vec<String>,
 }
 
-/// An imported gait cycle: the file's text, the cycle it reads as, and the
-/// self-checks' warnings.
+/// An imported gait cycle: the file's text, the cycle it reads as, how it
+/// was cut, and what the self-checks and the comparisons found.
 #[derive(Debug, Clone)]
 pub struct Imported {
     pub text: String,
     pub cycle: GaitCycle,
     pub events: Events,
+    /// Where the heel strikes came from, as the provenance says it.
+    pub cut_by: String,
     pub warnings: Vec<String>,
+    /// The mapping's comparisons, with their numbers.
+    pub notes: Vec<String>,
 }
 
 /// Imports one gait cycle. `tables` are by the names the mapping gives them;
@@ -74,39 +82,124 @@ pub fn import(
         .zip(&ordered)
         .map(|(s, t)| t.times(&s.time_column))
         .collect::<Result<_, _>>()?;
+    let given = cycle::Given {
+        heel_strikes: options.heel_strikes,
+        toe_off: options.toe_off,
+        after: options.after,
+    };
+    let events = cycle::events(mapping, &ordered, &times, given)?;
     for q in &mapping.quantities {
-        check_rows(q, ordered[q.table], mapping)?;
+        check_rows(q, ordered[q.table], &times[q.table], &events, mapping)?;
     }
-    let events = cycle::events(
-        mapping,
-        &ordered,
-        &times,
-        options.heel_strikes,
-        options.after,
-    )?;
     let at = cycle::sample_times(&events, samples);
+    let resampled = |q: &mapping::Quantity| {
+        at.iter()
+            .map(|&t| cycle::value_at(q, ordered[q.table], &times[q.table], t, &events))
+            .collect::<Result<Vec<f64>, _>>()
+    };
     let mut columns: Vec<(String, Vec<f64>)> = Vec::new();
     for q in &mapping.quantities {
-        let values = at
-            .iter()
-            .map(|&t| cycle::value_at(q, ordered[q.table], &times[q.table], t))
-            .collect::<Result<Vec<f64>, _>>()?;
-        columns.push((q.column.clone(), values));
+        columns.push((q.column.clone(), resampled(q)?));
     }
     check_angle_spans(mapping, &columns)?;
-    shift_knee_moment(mapping, &mut columns);
+    if let Some(q) = mapping.quantity("knee_moment_nm") {
+        let about = about_knee_centre(q, &ordered, &times, &at, &events)?;
+        shift_knee_moment(&about, &mut columns);
+    }
     let pct: Vec<f64> = (0..samples).map(|k| pct_of(k, samples)).collect();
+    let mut notes = Vec::new();
+    for q in &mapping.compared {
+        let (_, written) = columns
+            .iter()
+            .find(|(c, _)| *c == q.column)
+            .expect("a compared column is written");
+        notes.push(comparison(
+            q,
+            &q.source(mapping, tables),
+            written,
+            &resampled(q)?,
+            &pct,
+        ));
+    }
     let toe_off = events.toe_off.map(|t| nearest(&at, t));
     let text = gait_text(&options.comments, &pct, toe_off, &columns);
     let cycle = GaitCycle::parse(output, &text)?;
     debug_assert_eq!(cycle.format, format);
-    let warnings = checks::run(&cycle, &at, &events);
+    let warnings = checks::run(&cycle, &at, &events, options.ground);
     Ok(Imported {
         text,
         cycle,
         events,
+        cut_by: cut_by(mapping, &ordered, options),
         warnings,
+        notes,
     })
+}
+
+/// Where the heel strikes come from, as the provenance says it.
+fn cut_by(mapping: &Mapping, tables: &[&Table], options: &Options) -> String {
+    match (options.heel_strikes, &mapping.cut, &mapping.contact) {
+        (Some(_), _, _) => "given on the command line (--heel-strikes)".to_string(),
+        (None, Some(mapping::Cut::Times(_)), _) => "the mapping's heel-strikes-s".to_string(),
+        (None, _, Some(c)) => format!(
+            "where {} of {} rises through {} N{}",
+            tables[c.table].columns[c.column],
+            tables[c.table].file,
+            c.threshold,
+            options
+                .after
+                .map(|a| format!(", the first at or after {a} s"))
+                .unwrap_or_default()
+        ),
+        _ => "nowhere".to_string(),
+    }
+}
+
+/// A comparison of a written column with another way to make it: by how
+/// much they differ over the cycle, and the mapping's note on why.
+fn comparison(
+    q: &mapping::Quantity,
+    source: &str,
+    written: &[f64],
+    other: &[f64],
+    pct: &[f64],
+) -> String {
+    let unit = mapping::units_of(&q.column)[0].0;
+    let differences: Vec<f64> = written.iter().zip(other).map(|(a, b)| b - a).collect();
+    let rms = (differences.iter().map(|d| d * d).sum::<f64>() / differences.len() as f64).sqrt();
+    let (worst_at, worst) = differences
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+        .map_or((0, 0.0), |(k, d)| (k, *d));
+    let peak = written.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let shown = |v: f64| crate::report::round_significant(v, 3).to_string();
+    // Within a hundredth of the column's peak, the two agree.
+    if rms <= 0.01 * peak {
+        // Below a thousandth of the unit, the difference is rounding.
+        let within = if rms < 1e-3 {
+            "0.001".to_string()
+        } else {
+            shown(rms)
+        };
+        return format!(
+            "{}: {source} agrees with it within {within} {unit} RMS over the cycle",
+            q.column
+        );
+    }
+    format!(
+        "{}: {source} differs from it by {} {unit} RMS over the cycle, {} {unit} at {}% (its peak \
+         is {} {unit}){}",
+        q.column,
+        shown(rms),
+        shown(worst.abs()),
+        crate::report::round_significant(pct[worst_at], 6),
+        shown(peak),
+        q.note
+            .as_deref()
+            .map(|n| format!(": {n}"))
+            .unwrap_or_default()
+    )
 }
 
 /// The knee-loads format where the mapping makes the knee's force, else the
@@ -147,14 +240,25 @@ fn output_format(mapping: &Mapping) -> Result<GaitFormat, InputError> {
     Ok(format)
 }
 
-/// Every row of a quantity's table gives a value within the gait column's
-/// plausible range: a unit slip (rad read as deg, N·mm as N·m) is caught at
-/// the row and column it is first seen in.
-fn check_rows(q: &mapping::Quantity, table: &Table, mapping: &Mapping) -> Result<(), InputError> {
+/// Every row of a quantity's table that the cycle reads (those from the row
+/// at or before the first heel strike to the row at or after the second)
+/// gives a value within the gait column's plausible range: a unit slip (rad
+/// read as deg, N·mm as N·m) is caught at the row and column it is first
+/// seen in. Rows outside the cycle are not read, and not checked.
+fn check_rows(
+    q: &mapping::Quantity,
+    table: &Table,
+    times: &[f64],
+    events: &Events,
+    mapping: &Mapping,
+) -> Result<(), InputError> {
     let Some(range) = ColumnRange::of(&q.column) else {
         return Ok(());
     };
-    for (i, row) in table.rows.iter().enumerate() {
+    let [start, end] = events.heel_strikes;
+    let first = times.partition_point(|&t| t <= start).saturating_sub(1);
+    let last = times.partition_point(|&t| t < end).min(times.len() - 1);
+    for (i, row) in table.rows.iter().enumerate().take(last + 1).skip(first) {
         let v = cycle::value_at_row(q, row);
         let shown = crate::report::format_number(crate::report::round_significant(v, 6));
         if let Err(m) = range.check(v, &shown) {
@@ -208,12 +312,42 @@ fn check_angle_spans(mapping: &Mapping, columns: &[(String, Vec<f64>)]) -> Resul
     Ok(())
 }
 
-/// The knee moment taken about the knee joint centre K, from the point Q
-/// the mapping gives (in T from K): `M_K = M_Q + (Q − K) × F`.
-fn shift_knee_moment(mapping: &Mapping, columns: &mut [(String, Vec<f64>)]) {
-    let Some(about) = mapping.quantity("knee_moment_nm").and_then(|q| q.about_m) else {
-        return;
-    };
+/// `Q − K` at each sample (m, in T's axes): the point the knee moment is
+/// about, from the knee joint centre K.
+fn about_knee_centre(
+    q: &mapping::Quantity,
+    tables: &[&Table],
+    times: &[Vec<f64>],
+    at: &[f64],
+    events: &Events,
+) -> Result<Vec<[f64; 2]>, InputError> {
+    match q.about {
+        None => Ok(vec![[0.0, 0.0]; at.len()]),
+        Some(mapping::About::Fixed(d)) => Ok(vec![d; at.len()]),
+        Some(mapping::About::Columns {
+            x,
+            y,
+            scale,
+            knee_centre_m: [kx, ky],
+        }) => {
+            let (table, t) = (tables[q.table], &times[q.table]);
+            at.iter()
+                .map(|&time| {
+                    let value = |j: usize| {
+                        cycle::interpolated(table, t, time, events, &table.columns[j], |r| {
+                            scale * r[j]
+                        })
+                    };
+                    Ok([value(x)? - kx, value(y)? - ky])
+                })
+                .collect()
+        }
+    }
+}
+
+/// The knee moment taken about the knee joint centre K, from the point Q it
+/// is about (`Q − K` per sample, in T): `M_K = M_Q + (Q − K) × F`.
+fn shift_knee_moment(about: &[[f64; 2]], columns: &mut [(String, Vec<f64>)]) {
     let get = |columns: &[(String, Vec<f64>)], name: &str| {
         columns
             .iter()
@@ -229,8 +363,8 @@ fn shift_knee_moment(mapping: &Mapping, columns: &mut [(String, Vec<f64>)]) {
         return;
     };
     if let Some((_, m)) = columns.iter_mut().find(|(c, _)| c == "knee_moment_nm") {
-        for ((m, x), y) in m.iter_mut().zip(fx).zip(fy) {
-            *m += about[0] * y - about[1] * x;
+        for (((m, x), y), d) in m.iter_mut().zip(fx).zip(fy).zip(about) {
+            *m += d[0] * y - d[1] * x;
         }
     }
 }
@@ -342,7 +476,7 @@ toe-off-s = 0.6
     #[test]
     fn units_offsets_and_the_moments_point_are_applied_and_the_cycle_resampled() {
         let tables = tables();
-        let mapping = Mapping::parse("m.toml", MAPPING, &tables).unwrap();
+        let mapping = Mapping::parse("m.toml", MAPPING, &tables, Default::default()).unwrap();
         let options = Options {
             samples: Some(5),
             ..Options::default()
@@ -379,17 +513,94 @@ toe-off-s = 0.6
     #[test]
     fn a_cycle_outside_a_table_and_too_few_samples_are_refused() {
         let tables = tables();
-        let mapping = Mapping::parse("m.toml", MAPPING, &tables).unwrap();
+        let mapping = Mapping::parse("m.toml", MAPPING, &tables, Default::default()).unwrap();
         let late = Options {
             heel_strikes: Some([0.5, 1.5]),
             ..Options::default()
         };
         let e = import(&mapping, &tables, &late, "out.csv").unwrap_err();
-        assert!(e.message.contains("runs from 0.0 s to 1.0 s only"), "{e}");
+        assert!(e.message.contains("runs from 0 s to 1 s only"), "{e}");
+        assert!(
+            e.message.contains("the cycle from 0.5 s to 1.5 s needs"),
+            "{e}"
+        );
+        assert!(e.message.contains("--after"), "{e}");
         let few = Options {
             samples: Some(2),
             ..Options::default()
         };
         assert!(import(&mapping, &tables, &few, "out.csv").is_err());
+    }
+
+    /// [`MAPPING`] cut by a contact column instead of given times.
+    fn by_contact(column: &str) -> String {
+        MAPPING.replace(
+            "heel-strikes-s = [0.0, 1.0]\ntoe-off-s = 0.6",
+            &format!("contact = {{ table = \"t\", column = {column}, threshold = 100 }}"),
+        )
+    }
+
+    #[test]
+    fn the_contact_column_is_the_first_label_present_or_the_one_given() {
+        let tables = tables();
+        let text = by_contact(r#"["ground_force_r_vy", "leg", "knee"]"#);
+        let m = Mapping::parse("m.toml", &text, &tables, Default::default()).unwrap();
+        assert_eq!(m.contact.map(|c| c.column), Some(2));
+        let given = mapping::CycleGiven {
+            contact_column: Some("knee"),
+            ..Default::default()
+        };
+        let m = Mapping::parse("m.toml", &text, &tables, given).unwrap();
+        assert_eq!(m.contact.map(|c| c.column), Some(1));
+        let e = Mapping::parse(
+            "m.toml",
+            &by_contact(r#"["a_vy", "b_vy"]"#),
+            &tables,
+            Default::default(),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("a_vy") && e.contains("b_vy"), "{e}");
+        assert!(e.contains("--contact-column"), "{e}");
+    }
+
+    #[test]
+    fn optional_tables_are_given_all_or_none() {
+        let mut tables = tables();
+        let text = MAPPING.replace(
+            "[tables]\n",
+            "[tables]\nk = { what = \"the knee\", optional = true }\na = { what = \"the ankle\", optional = true }\n",
+        ) + "[columns.knee_marker_x_m]\ntable = \"k\"\nsum = { x = 1 }\nunit = \"m\"\n\
+             [columns.ankle_marker_x_m]\ntable = \"a\"\nsum = { x = 1 }\nunit = \"m\"\n";
+        let m = Mapping::parse("m.toml", &text, &tables, Default::default()).unwrap();
+        assert!(m.quantity("knee_marker_x_m").is_none());
+        let marker = Table::parse("k.csv", "time,x\n0,0.1\n1,0.2\n").unwrap();
+        tables.insert("k".to_string(), marker);
+        let e = Mapping::parse("m.toml", &text, &tables, Default::default())
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("go together, and k was given: add --table a=FILE"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_number_that_is_not_finite_is_refused_where_it_stands() {
+        let tables = tables();
+        for (from, to, at) in [
+            ("sum = { knee = 1 }", "sum = { knee = nan }", "m.toml:6:"),
+            ("about-mm = [10, 0]", "about-mm = [inf, 0]", "m.toml:24:"),
+        ] {
+            let e = Mapping::parse(
+                "m.toml",
+                &MAPPING.replace(from, to),
+                &tables,
+                Default::default(),
+            )
+            .unwrap_err()
+            .to_string();
+            assert!(e.starts_with(at) && e.contains("finite"), "{e}");
+        }
     }
 }
