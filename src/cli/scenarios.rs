@@ -37,12 +37,21 @@ pub struct Args {
     pub force: bool,
 }
 
+/// The built-in knee to start your own subject's from: its healthy knee's
+/// hamstrings give the least walking needs (with a floor), so it suits any
+/// subject's gait, where the published study's follow Winter's subject.
+pub const RECOMMENDED: &str = "physiological";
+
 /// How to start from your own walking data, as `kneesim scenarios` ends.
 pub const OWN_DATA: &str = "\
-Your own walking data, in three commands (docs/own-data.md):
-  kneesim import --mapping rajagopal2015 --table ik=IK.mot --table id=ID.sto --table jr=JR.sto --table grf=GRF.mot --out my-gait.csv
-  kneesim scenarios --copy paper --gait my-gait.csv --mass-kg 72 --out my-knee.toml
-  kneesim study --scenario my-knee.toml";
+Your own walking data, from OpenSim's results in four commands (docs/own-data.md):
+  kneesim opensim --model subject.osim --ik ik.mot --external-loads grf.xml --out tables/
+  kneesim import --mapping rajagopal2015 --table ik=ik.mot --table grf=grf.mot --table id=tables/id.sto --table jr=tables/jr.sto --table knee=tables/knee.sto --table ankle=tables/ankle.sto --table heel=tables/heel.sto --out my-gait.csv
+  kneesim scenarios --copy physiological --gait my-gait.csv --mass-kg 72 --out my-knee.toml
+  kneesim study --scenario my-knee.toml
+(the first prints the second for your files; physiological's healthy knee asks the hamstrings
+for the least activation the subject's own loads need, where paper's follows the published
+activation of Winter's subject and may not solve another's stride)";
 
 pub fn run(args: &Args) -> Outcome {
     if let (Some(name), Some(out)) = (&args.copy, &args.out) {
@@ -123,7 +132,88 @@ fn copy(name: &str, args: &Args, out: &Path) -> Outcome {
         scenario.gait.len(),
         scenario.gait.format.name()
     ));
+    if args.gait.is_some() {
+        tell_fit(&scenario, b, &doc, &folder, args);
+    }
     Ok(())
+}
+
+/// Whether the copy's intact knee solves the new gait; where it does not,
+/// how many samples, why, and which built-in knees do.
+fn tell_fit(
+    scenario: &Scenario,
+    copied: &builtin::Builtin,
+    doc: &kneesim::scenario::ScenarioDocument,
+    folder: &Path,
+    args: &Args,
+) {
+    let Some(fit) = scenario.intact_fit() else {
+        return;
+    };
+    if fit.solves_every_sample() {
+        return;
+    }
+    let reasons: Vec<String> = fit
+        .reasons
+        .iter()
+        .map(|(r, n)| format!("{r} at {n}"))
+        .collect();
+    let (first, last) = (
+        fit.unsolved_pct.first().copied().unwrap_or_default(),
+        fit.unsolved_pct.last().copied().unwrap_or_default(),
+    );
+    // The other built-in knees, on the same gait data and subject.
+    let mut doc = doc.clone();
+    let values: Vec<(&str, String)> = ["scenario.gait", "subject.mass-kg"]
+        .into_iter()
+        .filter_map(|path| doc.value_text(path).ok().map(|v| (path, v)))
+        .collect();
+    let solving: Vec<&str> = BUILTINS
+        .iter()
+        .filter(|other| other.name != copied.name)
+        .filter(|other| {
+            let mut other_doc = Scenario::from_builtin(other).document();
+            for (path, value) in &values {
+                let _ = other_doc.set_value(path, value);
+            }
+            Scenario::parse(other.file, &other_doc.to_string(), Some(folder))
+                .ok()
+                .and_then(|s| s.intact_fit())
+                .is_some_and(|f| f.solves_every_sample())
+        })
+        .map(|other| other.name)
+        .collect();
+    // The knee whose activation follows the subject first.
+    let mut solving = solving;
+    solving.sort_by_key(|name| *name != RECOMMENDED);
+    let instead = match solving.first() {
+        Some(name) => format!(
+            "; {} solve{} every sample of it: kneesim scenarios --copy {name} --gait {}{} --out …",
+            solving.join(", "),
+            if solving.len() == 1 { "s" } else { "" },
+            args.gait
+                .as_ref()
+                .map(|g| g.display().to_string())
+                .unwrap_or_default(),
+            args.mass_kg
+                .map(|m| format!(" --mass-kg {m}"))
+                .unwrap_or_default()
+        ),
+        None => "; no built-in knee solves every sample of it".to_string(),
+    };
+    say(&format!(
+        "warning: the {} knee of {} solves {} of {} samples of {}: unsolved from {}% to {}% ({}); \
+         its hamstring activations {}, which need not suit this subject{instead}",
+        fit.condition,
+        scenario.name,
+        fit.samples - fit.unsolved_pct.len(),
+        fit.samples,
+        scenario.gait_path,
+        kneesim::report::format_number(first),
+        kneesim::report::format_number(last),
+        reasons.join(", "),
+        fit.rule
+    ));
 }
 
 /// A copy's name from the file it is written to: the file's name without
