@@ -39,6 +39,10 @@ enum Command {
     /// Make a gait file from an inverse-dynamics pipeline's tables (OpenSim
     /// .mot/.sto, or CSV) and a mapping of their columns.
     Import(cli::import::Args),
+    /// Write the tables `import` reads with OpenSim's own tools (Inverse
+    /// Dynamics, JointReaction, PointKinematics), from a model, an IK motion
+    /// and a trial's ExternalLoads, through OpenSim's Python package.
+    Opensim(cli::opensim::Args),
     /// List the scenarios built into the binary.
     Scenarios(cli::scenarios::Args),
     /// Run the study at every point of a grid of scenario numbers.
@@ -59,6 +63,7 @@ fn main() -> ExitCode {
         Some(Command::Study(args)) => cli::study::run(&args),
         Some(Command::Calibrate(args)) => cli::calibrate::run(&args),
         Some(Command::Import(args)) => cli::import::run(&args),
+        Some(Command::Opensim(args)) => cli::opensim::run(&args),
         Some(Command::Scenarios(args)) => cli::scenarios::run(&args),
         Some(Command::Sweep(args)) => cli::sweep::run(&args),
         Some(Command::Robustness(args)) => cli::robustness::run(&args),

@@ -6,6 +6,7 @@
 pub mod calibrate;
 pub mod import;
 pub mod interactive;
+pub mod opensim;
 pub mod progress;
 pub mod render;
 pub mod robustness;
