@@ -130,6 +130,19 @@ pub fn run(args: &Args) -> Outcome {
             )));
         }
     }
+    if heel_strikes.is_some() && args.after.is_some() {
+        return Err(Failure::input(
+            "--after picks the cycle where the contact column finds it; with --heel-strikes the \
+             cycle is given: leave one out",
+        ));
+    }
+    if let (Some([start, end]), Some(toe_off)) = (heel_strikes, args.toe_off)
+        && !(start < toe_off && toe_off < end)
+    {
+        return Err(Failure::input(format!(
+            "--toe-off {toe_off}: expected a time between the heel strikes, {start} s and {end} s"
+        )));
+    }
     if let Some(Some(speed)) = args.treadmill
         && !(speed.is_finite() && (0.1..=10.0).contains(&speed))
     {

@@ -109,6 +109,27 @@ pub fn events(
             .find(|&x| x < heel_strikes[1])
         })
     });
+    if let Some(t) = toe_off
+        && !(heel_strikes[0] < t && t < heel_strikes[1])
+    {
+        // Given on the command line, or by the mapping's [cycle].
+        let (location, field) = if given.toe_off.is_some() {
+            (Location::file("--toe-off"), None)
+        } else {
+            (Location::file(&mapping.file), Some("cycle.toe-off-s"))
+        };
+        return Err(InputError::new(
+            location,
+            field,
+            format!(
+                "toe-off at {} s lies outside the cycle, from {} s to {} s: give a time between \
+                 its heel strikes",
+                shown(t),
+                shown(heel_strikes[0]),
+                shown(heel_strikes[1])
+            ),
+        ));
+    }
     Ok(Events {
         heel_strikes,
         toe_off,

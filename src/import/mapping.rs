@@ -5,108 +5,23 @@
 
 use std::collections::BTreeMap;
 
-use serde::Deserialize;
 use toml::Spanned;
+
+mod about;
+mod columns;
+mod raw;
+
+pub use about::About;
+pub use columns::units_of;
+use columns::{column_checked, column_of};
+use raw::{RawMapping, RawQuantity};
 
 use super::table::Table;
 use crate::error::InputError;
 use crate::gait::{
     CHECK_COLUMNS, HEEL_COLUMNS, KNEE_LOADS_COLUMNS, MARKER_COLUMNS, REQUIRED_COLUMNS,
 };
-use crate::scenario::checks::{Checker, Num, Plausible, Point, Rule, parse_toml};
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "kebab-case")]
-struct RawMapping {
-    #[serde(default)]
-    description: String,
-    /// Table name → what it is.
-    tables: BTreeMap<String, RawTable>,
-    /// Gait column → how to make it.
-    columns: BTreeMap<String, Spanned<RawQuantity>>,
-    /// Gait column → another way to make it, which the import compares with
-    /// the column it writes.
-    #[serde(default)]
-    compare: BTreeMap<String, Spanned<RawQuantity>>,
-    cycle: RawCycle,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "kebab-case")]
-struct RawTable {
-    what: String,
-    #[serde(default)]
-    time_column: Option<String>,
-    /// Given or not: the columns it makes are written only where it is. The
-    /// optional tables of a mapping are given all together or none.
-    #[serde(default)]
-    optional: bool,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "kebab-case")]
-struct RawQuantity {
-    table: Spanned<String>,
-    sum: Spanned<BTreeMap<String, Num>>,
-    #[serde(default)]
-    offset: Option<Num>,
-    #[serde(default)]
-    unit: Option<Spanned<String>>,
-    #[serde(default)]
-    about_mm: Option<Point>,
-    #[serde(default)]
-    about_columns: Option<Spanned<RawAboutColumns>>,
-    #[serde(default)]
-    knee_centre_mm: Option<Point>,
-    /// For a comparison: why the two may differ, said with the difference.
-    #[serde(default)]
-    note: Option<String>,
-}
-
-/// The point a moment is about, read per row from two columns of its table.
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "kebab-case")]
-struct RawAboutColumns {
-    x: Spanned<String>,
-    y: Spanned<String>,
-    unit: Spanned<String>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "kebab-case")]
-struct RawCycle {
-    #[serde(default)]
-    heel_strikes_s: Option<Spanned<Vec<f64>>>,
-    #[serde(default)]
-    contact: Option<RawContact>,
-    #[serde(default)]
-    toe_off_s: Option<Num>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "kebab-case")]
-struct RawContact {
-    table: Spanned<String>,
-    /// A label, or labels to try in order: the first the table has is used.
-    column: Spanned<Labels>,
-    threshold: Num,
-}
-
-#[derive(Deserialize)]
-#[serde(untagged)]
-enum Labels {
-    One(String),
-    Many(Vec<String>),
-}
-
-impl Labels {
-    fn all(&self) -> Vec<&str> {
-        match self {
-            Self::One(l) => vec![l.as_str()],
-            Self::Many(ls) => ls.iter().map(String::as_str).collect(),
-        }
-    }
-}
+use crate::scenario::checks::{Checker, Rule, parse_toml};
 
 /// A table the mapping reads, by the name the command line gives it.
 #[derive(Debug, Clone, PartialEq)]
@@ -114,22 +29,6 @@ pub struct TableSpec {
     pub name: String,
     pub what: String,
     pub time_column: String,
-}
-
-/// The point a moment is taken about.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum About {
-    /// A point fixed in T: `Q − K` (m), from the knee joint centre K.
-    Fixed([f64; 2]),
-    /// A point read per row: its x and y columns of the quantity's table,
-    /// times `scale` to m, in a frame of T's axes where K is at
-    /// `knee_centre_m`.
-    Columns {
-        x: usize,
-        y: usize,
-        scale: f64,
-        knee_centre_m: [f64; 2],
-    },
 }
 
 /// One gait column, made from one table's columns: `scale · (Σ wᵢ cᵢ + offset)`
@@ -236,43 +135,6 @@ pub fn mappable_columns() -> Vec<&'static str> {
         }
     }
     columns
-}
-
-/// The units a gait column's values may be given in, each with its factor
-/// to the column's own unit (the first); by the unit its name ends with.
-pub fn units_of(column: &str) -> &'static [(&'static str, f64)] {
-    const DEG: f64 = 180.0 / std::f64::consts::PI;
-    let c = column.to_ascii_lowercase();
-    if c.ends_with("_deg") {
-        &[("deg", 1.0), ("rad", DEG)]
-    } else if c.ends_with("_rad_s2") {
-        &[
-            ("rad/s²", 1.0),
-            ("rad/s^2", 1.0),
-            ("deg/s²", 1.0 / DEG),
-            ("deg/s^2", 1.0 / DEG),
-        ]
-    } else if c.ends_with("_m_s2") {
-        &[
-            ("m/s²", 1.0),
-            ("m/s^2", 1.0),
-            ("mm/s²", 1e-3),
-            ("mm/s^2", 1e-3),
-        ]
-    } else if c.ends_with("_nm") {
-        &[
-            ("N·m", 1.0),
-            ("N*m", 1.0),
-            ("Nm", 1.0),
-            ("N·mm", 1e-3),
-            ("N*mm", 1e-3),
-            ("Nmm", 1e-3),
-        ]
-    } else if c.ends_with("_n") {
-        &[("N", 1.0), ("kN", 1e3)]
-    } else {
-        &[("m", 1.0), ("mm", 1e-3)]
-    }
 }
 
 impl Mapping {
@@ -393,6 +255,20 @@ impl Mapping {
             // toe-off, where its table is given and has it.
             Some(c) if given.heel_strikes => match tables.get(c.table.get_ref()) {
                 Some(table) if !skipped(c.table.get_ref()) => {
+                    if let Some(label) = given.contact_column
+                        && table.column(label).is_none()
+                    {
+                        return Err(InputError::new(
+                            table.location(None, None),
+                            None,
+                            format!(
+                                "--contact-column {label}: not a column of {} (line {}: {})",
+                                table.file,
+                                table.header_line,
+                                table.shown_labels()
+                            ),
+                        ));
+                    }
                     let labels = given
                         .contact_column
                         .map_or_else(|| c.column.get_ref().all(), |l| vec![l]);
@@ -570,55 +446,6 @@ fn check_optional_tables(
     }
 }
 
-/// A column a mapping reads has a label of its own and numbers in every row.
-fn column_checked(
-    table: &Table,
-    found: usize,
-    name: &str,
-    error: impl Fn(String) -> InputError,
-) -> Result<usize, InputError> {
-    // Two columns of one label: which one is meant cannot be told.
-    if let Some(again) = table.same_label_after(found) {
-        return Err(error(format!(
-            "`{name}` labels two columns of {} (line {}: columns {} and {}); rename one",
-            table.file,
-            table.header_line,
-            found + 1,
-            again + 1
-        )));
-    }
-    table.require_numbers(found)?;
-    Ok(found)
-}
-
-/// A column of `table` by label, checked; an error at `span` where the table
-/// has none.
-fn column_of(
-    ck: &Checker<'_>,
-    table: &Table,
-    name: &str,
-    span: std::ops::Range<usize>,
-    field: &str,
-) -> Result<usize, InputError> {
-    let found = table.column(name).ok_or_else(|| {
-        ck.error(
-            span.clone(),
-            field,
-            format!(
-                "`{name}` is not a column of {} (line {}: {})",
-                table.file,
-                table.header_line,
-                table.shown_labels()
-            ),
-        )
-    })?;
-    column_checked(table, found, name, |m| ck.error(span.clone(), field, m))
-}
-
-/// Most a point of the knee lies from the knee joint centre (mm): a metre
-/// away is a unit slip.
-const KNEE_POINT_MM: f64 = 500.0;
-
 /// One `[columns.X]` or `[compare.X]` entry, checked against its table.
 fn quantity<'t>(
     ck: &Checker<'_>,
@@ -725,7 +552,7 @@ fn quantity<'t>(
             ));
         }
     };
-    let about = about(ck, column, q_ref, field, table)?;
+    let about = about::about(ck, column, q_ref, field, table)?;
     Ok(Quantity {
         column: column.to_string(),
         table: table_index,
@@ -737,101 +564,6 @@ fn quantity<'t>(
         note: q_ref.note.clone(),
         at: ck.location(q_ref.sum.span()),
     })
-}
-
-/// The point a knee moment is about: `about-mm` (fixed, from K), or
-/// `about-columns` (per row) with `knee-centre-mm`.
-fn about(
-    ck: &Checker<'_>,
-    column: &str,
-    q: &RawQuantity,
-    field: &str,
-    table: &Table,
-) -> Result<Option<About>, InputError> {
-    let point = |p: &Point, key: &str| {
-        ck.point(
-            p,
-            &format!("{field}.{key}"),
-            Plausible::new(
-                -KNEE_POINT_MM,
-                KNEE_POINT_MM,
-                "mm",
-                "a position in the knee",
-            ),
-        )
-        .map(|v| [v.x / 1000.0, v.y / 1000.0])
-    };
-    let only_the_knee_moment = |span: std::ops::Range<usize>, key: &str| {
-        Err(ck.error(
-            span,
-            &format!("{field}.{key}"),
-            "only the knee moment (knee_moment_nm) is taken about a point",
-        ))
-    };
-    match (&q.about_mm, &q.about_columns, &q.knee_centre_mm) {
-        (None, None, None) => Ok(None),
-        (Some(p), _, _) if column != "knee_moment_nm" => only_the_knee_moment(p.span(), "about-mm"),
-        (_, Some(c), _) if column != "knee_moment_nm" => {
-            only_the_knee_moment(c.span(), "about-columns")
-        }
-        (Some(p), Some(_), _) => Err(ck.error(
-            p.span(),
-            &format!("{field}.about-mm"),
-            "give about-mm (a fixed point) or about-columns (a point per row), not both",
-        )),
-        (Some(p), None, None) => Ok(Some(About::Fixed(point(p, "about-mm")?))),
-        (_, None, Some(k)) => Err(ck.error(
-            k.span(),
-            &format!("{field}.knee-centre-mm"),
-            "knee-centre-mm places K in the frame of about-columns, which this entry does not have",
-        )),
-        (None, Some(c), centre) => {
-            let c = c.get_ref();
-            let key = format!("{field}.about-columns");
-            let (_, scale) = units_of("point_m")
-                .iter()
-                .find(|(n, _)| n == c.unit.get_ref())
-                .ok_or_else(|| {
-                    ck.error(
-                        c.unit.span(),
-                        &format!("{key}.unit"),
-                        format!("unknown unit {:?}: expected m or mm", c.unit.get_ref()),
-                    )
-                })?;
-            let x = column_of(ck, table, c.x.get_ref(), c.x.span(), &format!("{key}.x"))?;
-            let y = column_of(ck, table, c.y.get_ref(), c.y.span(), &format!("{key}.y"))?;
-            for (j, name) in [(x, &c.x), (y, &c.y)] {
-                if let Some((i, row)) = table
-                    .rows
-                    .iter()
-                    .enumerate()
-                    .find(|(_, r)| (r[j] * scale * 1000.0).abs() > KNEE_POINT_MM)
-                {
-                    return Err(InputError::new(
-                        table.location(Some(i), Some(j)),
-                        Some(name.get_ref()),
-                        format!(
-                            "a point {} m from the tibia's origin, where {} reads the point the \
-                             knee moment is about in {}: is the unit right?",
-                            crate::report::format_number(row[j] * scale),
-                            ck.file,
-                            c.unit.get_ref()
-                        ),
-                    ));
-                }
-            }
-            let knee_centre_m = match centre {
-                Some(k) => point(k, "knee-centre-mm")?,
-                None => [0.0, 0.0],
-            };
-            Ok(Some(About::Columns {
-                x,
-                y,
-                scale: *scale,
-                knee_centre_m,
-            }))
-        }
-    }
 }
 
 /// The mappings shipped with kneesim, by name: `--mapping NAME` reads one
