@@ -52,13 +52,12 @@ impl Destination {
     }
 
     /// The file that is replaced: the path, or where a link at the path
-    /// leads (so that the link stays a link).
+    /// leads, even a file that does not exist yet (so that the link stays a
+    /// link).
     fn file(&self) -> PathBuf {
-        let is_link = std::fs::symlink_metadata(&self.path).is_ok_and(|m| m.is_symlink());
-        match is_link.then(|| std::fs::canonicalize(&self.path)) {
-            Some(Ok(target)) => target,
-            _ => self.path.clone(),
-        }
+        link_chain(&self.path)
+            .pop()
+            .unwrap_or_else(|| self.path.clone())
     }
 
     /// The folder the file goes in (`.` for a bare name).
@@ -70,14 +69,14 @@ impl Destination {
         }
     }
 
-    /// Whether the path names something other than a regular file that
-    /// exists (a terminal, a pipe, `/dev/null`), or a file reached through
-    /// `/dev` or `/proc` (`/dev/stdout` redirected to a file): written in
-    /// place, as there is no file of its own to replace.
+    /// Whether the path names something other than a regular file (a
+    /// terminal, a pipe, `/dev/null`), or one of this process's open files
+    /// (`/dev/stdout`, `/proc/self/fd/1`, or a link to one), as a
+    /// redirection gives it: written in place, as there is no file of its own
+    /// to replace. Every other regular file follows the rules, wherever it is
+    /// (`/dev/shm` is an ordinary folder).
     pub fn is_special(&self) -> bool {
-        let through_the_system = |p: &Path| p.starts_with("/dev") || p.starts_with("/proc");
-        through_the_system(&self.path)
-            || through_the_system(&self.file())
+        link_chain(&self.path).iter().any(|p| is_descriptor(p))
             || std::fs::metadata(&self.path).is_ok_and(|m| !m.is_file())
     }
 
@@ -166,6 +165,43 @@ impl Destination {
             }
         })
     }
+}
+
+/// Most links followed from a path (as the system's own limit, a loop ends).
+const MOST_LINKS: usize = 40;
+
+/// The path, then where each link leads in turn: the last is not a link (or
+/// does not exist). A relative link leads from its own folder.
+fn link_chain(path: &Path) -> Vec<PathBuf> {
+    let mut chain = vec![path.to_path_buf()];
+    while chain.len() <= MOST_LINKS {
+        let last = &chain[chain.len() - 1];
+        let Ok(target) = std::fs::read_link(last) else {
+            break;
+        };
+        let next = match last.parent() {
+            Some(folder) if target.is_relative() => folder.join(target),
+            _ => target,
+        };
+        chain.push(next);
+    }
+    chain
+}
+
+/// Whether a path names an open file of a process: `/dev/stdin`,
+/// `/dev/stdout`, `/dev/stderr`, `/dev/fd/N`, `/proc/PID/fd/N`.
+fn is_descriptor(path: &Path) -> bool {
+    let parts: Vec<String> = path
+        .components()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect();
+    let parts: Vec<&str> = parts.iter().map(String::as_str).collect();
+    matches!(
+        parts.as_slice(),
+        ["/", "dev", "stdin" | "stdout" | "stderr"]
+            | ["/", "dev", "fd", _]
+            | ["/", "proc", _, "fd", _]
+    )
 }
 
 /// How kneesim's temporary files are named: `.kneesim-….tmp`, hidden and
@@ -320,6 +356,50 @@ mod tests {
             Destination::new(&dangling, false).check(&[]),
             Err(OutputError::Exists(_))
         ));
+        // With --force, a link to a file not yet there is written through:
+        // the target is made, the link stays (relative links from their folder).
+        std::fs::create_dir(dir.path().join("runs")).unwrap();
+        let latest = dir.path().join("latest.csv");
+        std::os::unix::fs::symlink("runs/r1.csv", &latest).unwrap();
+        let through = Destination::new(&latest, true);
+        through.check(&[]).unwrap();
+        through.write(|w| w.write_all(b"first")).unwrap();
+        assert!(std::fs::symlink_metadata(&latest).unwrap().is_symlink());
+        assert_eq!(text(&dir.path().join("runs/r1.csv")), "first");
+        assert_eq!(
+            others(&dir.path().join("runs"), &["r1.csv"]),
+            Vec::<String>::new()
+        );
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn a_regular_file_follows_the_rules_wherever_it_is() {
+        // A scratch folder under /dev (clusters' /dev/shm) or a path through
+        // /proc (its root link) is no special file: an existing file there is kept without
+        // --force and replaced whole with it; a new one is made.
+        let scratch = Path::new("/dev/shm");
+        let dir = if scratch.is_dir() {
+            tempfile::tempdir_in(scratch).unwrap()
+        } else {
+            tempfile::tempdir().unwrap()
+        };
+        let out = dir.path().join("r.csv");
+        std::fs::write(&out, "old\n").unwrap();
+        let through_proc = Path::new("/proc/self/root").join(out.strip_prefix("/").unwrap());
+        for path in [out.clone(), through_proc] {
+            let keep = Destination::new(&path, false);
+            assert!(!keep.is_special(), "{}", path.display());
+            assert!(matches!(keep.check(&[]), Err(OutputError::Exists(_))));
+            let replace = Destination::new(&path, true);
+            replace.write(|w| w.write_all(b"new\n")).unwrap();
+            assert_eq!(text(&out), "new\n");
+        }
+        let fresh = dir.path().join("fresh.csv");
+        let make = Destination::new(&fresh, false);
+        make.check(&[]).unwrap();
+        make.write(|w| w.write_all(b"x")).unwrap();
+        assert_eq!(text(&fresh), "x");
     }
 
     #[test]
@@ -327,7 +407,10 @@ mod tests {
     fn a_path_through_dev_is_written_in_place() {
         assert!(Destination::new("/dev/stdout", true).is_special());
         assert!(Destination::new("/proc/self/fd/1", true).is_special());
+        assert!(Destination::new("/dev/fd/2", true).is_special());
         assert!(!Destination::new("out.csv", true).is_special());
+        assert!(!Destination::new("/dev/shm/out.csv", true).is_special());
+        assert!(!Destination::new("/proc/self/cwd/out.csv", true).is_special());
     }
 
     #[test]
