@@ -12,6 +12,7 @@ use std::ops::Range;
 use serde::{Deserialize, Serialize};
 
 use super::record::{ConditionRecord, KneeRecord, KneeResult, KneeStudy, Plan};
+use super::sampling::LatinHypercube;
 use crate::error::{InputError, Location};
 use crate::outputs;
 
@@ -133,6 +134,10 @@ pub fn read(file: &str, text: &str) -> Result<ShardFile, InputError> {
     })?;
     check_header(&header).map_err(|(field, m)| InputError::new(at(1, None), Some(&field), m))?;
     let plan = &header.plan;
+    // Each knee is drawn from the seed and its index alone: its record's
+    // values can be drawn again and compared.
+    let bounds: Vec<(f64, f64)> = plan.parameters.iter().map(|p| (p.min, p.max)).collect();
+    let sampler = LatinHypercube::new(&bounds, plan.samples, plan.seed);
     let mut records: Vec<KneeRecord> = Vec::new();
     let mut record_lines = Vec::new();
     for (i, line) in lines {
@@ -186,6 +191,16 @@ pub fn read(file: &str, text: &str) -> Result<ShardFile, InputError> {
                 }
             ),
         ));
+    }
+    // The shard holds its knees: each holds the values drawn for it.
+    for (record, &line) in records.iter().zip(&record_lines) {
+        check_values(plan, &sampler, record).map_err(|(field, m)| {
+            InputError::new(
+                at(line, None),
+                Some(&field),
+                format!("knee {}: {m}", record.knee),
+            )
+        })?;
     }
     Ok(ShardFile {
         file: file.to_string(),
@@ -294,6 +309,46 @@ fn check_header(header: &Header) -> Result<(), Misfit> {
                     plan.conditions[c]
                 ),
             );
+        }
+    }
+    Ok(())
+}
+
+/// A knee's values are the ones the run's seed draws for it: within the
+/// plan's bounds, and each the very value drawn (a record edited after the
+/// run would change the merged report's sensitivities unseen).
+fn check_values(plan: &Plan, sampler: &LatinHypercube, record: &KneeRecord) -> Result<(), Misfit> {
+    if record.knee >= plan.samples {
+        return Err((
+            "knee".into(),
+            format!("the run samples {} knees, from 0", plan.samples),
+        ));
+    }
+    let drawn = sampler.point(record.knee);
+    for (j, ((value, expected), p)) in record
+        .values
+        .iter()
+        .zip(&drawn)
+        .zip(&plan.parameters)
+        .enumerate()
+    {
+        if !(p.min..=p.max).contains(value) {
+            return Err((
+                format!("values[{j}]"),
+                format!(
+                    "{} = {value} lies outside the plan's bounds [{}, {}]",
+                    p.path, p.min, p.max
+                ),
+            ));
+        }
+        if value != expected {
+            return Err((
+                format!("values[{j}]"),
+                format!(
+                    "{} = {value} is not the value the run's seed draws for this knee ({expected}): the record was changed after the run",
+                    p.path
+                ),
+            ));
         }
     }
     Ok(())
