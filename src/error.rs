@@ -58,9 +58,34 @@ impl fmt::Display for Location {
     }
 }
 
+/// Most characters of the input an error quotes: a cell or key beyond it is
+/// cut, with its length said, so that a message stays a message.
+pub const MOST_QUOTED_CHARS: usize = 80;
+
+/// `text` as an error quotes it: in quotes and escaped (`{:?}`), cut after
+/// [`MOST_QUOTED_CHARS`] characters with its whole length said.
+pub fn quoted(text: &str) -> String {
+    let length = text.chars().count();
+    if length <= MOST_QUOTED_CHARS {
+        return format!("{text:?}");
+    }
+    let head: String = text.chars().take(MOST_QUOTED_CHARS).collect();
+    format!("{head:?}… ({length} characters)")
+}
+
+/// A dotted key or column name as an error names it: cut like [`quoted`].
+fn shown_field(field: &str) -> String {
+    let length = field.chars().count();
+    if length <= MOST_QUOTED_CHARS {
+        return format!("`{field}`");
+    }
+    let head: String = field.chars().take(MOST_QUOTED_CHARS).collect();
+    format!("`{head}…` ({length} characters)")
+}
+
 /// A problem with an input file: where, which field, and what was expected.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{location}: {}{message}", field.as_ref().map(|f| format!("`{f}`: ")).unwrap_or_default())]
+#[error("{location}: {}{message}", field.as_deref().map(|f| format!("{}: ", shown_field(f))).unwrap_or_default())]
 pub struct InputError {
     pub location: Location,
     /// The dotted key or column name, where one is at fault.
@@ -81,6 +106,25 @@ impl InputError {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_long_quote_is_cut_and_its_length_said() {
+        assert_eq!(quoted("n/a"), "\"n/a\"");
+        let cell = "x".repeat(5_000_000);
+        let q = quoted(&cell);
+        assert!(
+            q.len() < 120 && q.ends_with("… (5000000 characters)"),
+            "{q}"
+        );
+        let path = vec!["a"; 100_000].join(".");
+        let e = InputError::new(Location::file("s.toml"), Some(&path), "unknown field");
+        let shown = e.to_string();
+        assert!(shown.len() < 200, "{shown}");
+        assert!(
+            shown.contains("(199999 characters): unknown field"),
+            "{shown}"
+        );
+    }
 
     #[test]
     fn offsets_become_lines_and_columns() {

@@ -21,6 +21,30 @@ impl Header<'_> {
         self.names.iter().position(|h| h == name)
     }
 
+    /// No label on two columns: which one is meant cannot be told.
+    fn labels_are_unique(&self) -> Result<(), InputError> {
+        for (i, name) in self.names.iter().enumerate() {
+            if name.is_empty() {
+                continue;
+            }
+            if let Some(j) = self.names.iter().skip(i + 1).position(|n| n == name) {
+                return Err(InputError::new(
+                    Location {
+                        column: Some(i + 1),
+                        ..self.location()
+                    },
+                    Some(name),
+                    format!(
+                        "`{name}` labels two columns (columns {} and {}); rename one",
+                        i + 1,
+                        i + j + 2
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
     pub fn location(&self) -> Location {
         Location {
             file: self.file.to_string(),
@@ -92,14 +116,17 @@ impl Header<'_> {
             InputError::new(
                 location.clone(),
                 Some(name),
-                format!("expected a number, found {raw:?}"),
+                format!("expected a number, found {}", crate::error::quoted(raw)),
             )
         })?;
         if !value.is_finite() {
             return Err(InputError::new(
                 location,
                 Some(name),
-                format!("expected a finite number, found {raw:?}"),
+                format!(
+                    "expected a finite number, found {}",
+                    crate::error::quoted(raw)
+                ),
             ));
         }
         if let Some(range) = ColumnRange::of(name) {
@@ -126,7 +153,9 @@ pub fn open<'a>(
         .lines()
         .position(|l| !l.trim_start().starts_with('#'))
         .map_or(1, |i| i + 1);
-    Ok((reader, Header { file, names, line }))
+    let header = Header { file, names, line };
+    header.labels_are_unique()?;
+    Ok((reader, header))
 }
 
 /// The 1-based line of a record.

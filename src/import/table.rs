@@ -127,7 +127,10 @@ impl Table {
             Some((row, j, raw)) => Err(InputError::new(
                 self.location(Some(*row), Some(*j)),
                 Some(&self.columns[*j]),
-                format!("expected a finite number, found {raw:?}"),
+                format!(
+                    "expected a finite number, found {}",
+                    crate::error::quoted(raw)
+                ),
             )),
         }
     }
@@ -231,6 +234,8 @@ fn csv_records(file: &str, text: &str) -> Result<Vec<(usize, Vec<String>)>, Inpu
     let lines: Vec<&str> = text.lines().collect();
     reader
         .records()
+        // A line of spaces is a blank line, not a row of one empty cell.
+        .filter(|r| !r.as_ref().is_ok_and(|r| r.iter().all(str::is_empty)))
         .map(|r| {
             let r = r.map_err(|e| crate::gait::csv_error(file, &e))?;
             let read_from = r.position().map_or(1, |p| p.line() as usize);
@@ -332,7 +337,7 @@ mod tests {
 
     #[test]
     fn csv_lines_count_the_comments_between_rows() {
-        let t = Table::parse("a.csv", "# x\ntime,fy\n0,1\n# y\n\n0.5,2\n").unwrap();
+        let t = Table::parse("a.csv", "# x\ntime,fy\n0,1\n# y\n  \n0.5,2\n").unwrap();
         assert_eq!(t.header_line, 2);
         assert_eq!(t.lines, [3, 6]);
     }
