@@ -182,13 +182,25 @@ impl SetArgs {
         }
         let mut doc = scenario.document();
         let mut edits = Vec::new();
+        let mut inserted = Vec::new();
         for change in &self.set {
             let (path, value) = change
                 .split_once('=')
                 .ok_or_else(|| Failure::input(format!("--set {change:?}: expected PATH=VALUE")))?;
             let path = path.trim();
-            let old = doc.value_text(path)?;
-            doc.set_value(path, value)?;
+            let old = match doc.value_text(path) {
+                Ok(old) => {
+                    doc.set_value(path, value)?;
+                    old
+                }
+                // A key the file leaves out (an optional one) is written in.
+                Err(kneesim::scenario::EditError::NoSuchField { .. }) => {
+                    doc.insert_value(path, value)?;
+                    inserted.push(path.to_string());
+                    "unset".to_string()
+                }
+                Err(e) => return Err(e.into()),
+            };
             edits.push(Edit {
                 path: path.to_string(),
                 old,
@@ -196,6 +208,15 @@ impl SetArgs {
             });
         }
         let edited = scenario.reparse(&doc.to_string()).map_err(|e| {
+            // A key written in that the scenario does not know is no field.
+            if let Some(path) = inserted.iter().find(|p| {
+                e.message.contains("unknown field")
+                    && e.message.contains(p.rsplit('.').next().unwrap_or(p))
+            }) {
+                return Failure::input(format!(
+                    "--set {path}: `{path}`: no such field in the scenario (docs/scenarios.md lists them)"
+                ));
+            }
             Failure::input(format!("{e}\n(after --set {})", self.set.join(" --set ")))
         })?;
         Ok((edited, edits))

@@ -92,6 +92,19 @@ fn copy(name: &str, args: &Args, out: &Path) -> Outcome {
         Some(given) => given.trim().to_string(),
         None => copy_name_of(out).unwrap_or_else(|| b.name.to_string()),
     };
+    // A name is shown on one line, in results and the interface.
+    if let Some(c) = copy_name.chars().find(|c| c.is_control()) {
+        let from = if args.name.is_some() {
+            "--name"
+        } else {
+            "--out (the copy is named after its file; --name gives another name)"
+        };
+        return Err(Failure::input(format!(
+            "{from}: the copy's name {} holds a control character ({}); a name is one line of text",
+            kneesim::error::quoted(&copy_name),
+            c.escape_default()
+        )));
+    }
     doc.set_string("scenario.name", &copy_name)?;
     doc.set_comment("scenario.name", &format!("a copy of {}", b.name))?;
     if let Some(gait) = &args.gait {

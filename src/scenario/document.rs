@@ -39,7 +39,9 @@ pub enum EditError {
         "`{path}`: malformed path (expected names separated by `.`, each with an optional `[index]`)"
     )]
     BadPath { path: String },
-    #[error("`{path}`: {text:?} is not a TOML value")]
+    #[error(
+        "`{path}`: {text:?} is not a TOML value (a string is written in quotes: --set '{path}=\"{text}\"')"
+    )]
     NotAValue { path: String, text: String },
     #[error("`{path}`: expected a {expected}, found {text:?}")]
     WrongKind {
@@ -51,6 +53,21 @@ pub enum EditError {
     NotAString { path: String },
     #[error("`{path}`: {value} is not a finite number")]
     NotFinite { path: String, value: String },
+}
+
+/// A comment's text kept on its line: control characters (a line break in
+/// a name or a path of the command line) written as escapes, so that the
+/// file still parses.
+fn one_line(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// One step of a path: a key, with an index into an array or array of tables.
@@ -253,7 +270,7 @@ impl ScenarioDocument {
             .map(|s| s.len() - s.trim_start().len())
             .filter(|n| *n > 0)
             .unwrap_or(2);
-        line.set_suffix(format!("{}# {comment}", " ".repeat(pad)));
+        line.set_suffix(format!("{}# {}", " ".repeat(pad), one_line(comment)));
         Ok(())
     }
 
@@ -275,12 +292,21 @@ impl ScenarioDocument {
     /// Replaces the value at `path` with `text` read as a TOML value (a
     /// number, boolean, string or array), keeping the comments around it; the
     /// new value must be of the same kind as the old.
+    /// Where the old value is a string, a bare word is that string
+    /// (`scenario.name=mine`), as well as a quoted one.
     pub fn set_value(&mut self, path: &str, text: &str) -> Result<(), EditError> {
-        let value: Value = text.trim().parse().map_err(|_| EditError::NotAValue {
-            path: path.to_string(),
-            text: text.to_string(),
-        })?;
         let target = self.value_mut(path, false)?;
+        let value: Value = match text.trim().parse() {
+            Ok(v @ Value::String(_)) => v,
+            _ if matches!(target, Value::String(_)) => Value::from(text.trim()),
+            Ok(v) => v,
+            Err(_) => {
+                return Err(EditError::NotAValue {
+                    path: path.to_string(),
+                    text: text.to_string(),
+                });
+            }
+        };
         let kind = |v: &Value| match v {
             Value::Integer(_) | Value::Float(_) => "number",
             Value::String(_) => "string",
@@ -302,9 +328,49 @@ impl ScenarioDocument {
         Ok(())
     }
 
+    /// Writes `key = text` (a TOML value) where the file leaves a key out:
+    /// the last step of `path` in the table the rest names, which must be
+    /// there. Whether the scenario has such a field is for loading to say.
+    pub fn insert_value(&mut self, path: &str, text: &str) -> Result<(), EditError> {
+        let missing = || EditError::NoSuchField {
+            path: path.to_string(),
+        };
+        let segments = segments(path)?;
+        let Some((last, parents)) = segments.split_last() else {
+            return Err(missing());
+        };
+        if last.index.is_some() {
+            return Err(missing());
+        }
+        let value: Value = text.trim().parse().map_err(|_| EditError::NotAValue {
+            path: path.to_string(),
+            text: text.to_string(),
+        })?;
+        let mut table: &mut dyn toml_edit::TableLike = self.doc.as_table_mut();
+        for segment in parents {
+            let item = table.get_mut(segment.key).ok_or_else(missing)?;
+            table = match segment.index {
+                None => item.as_table_like_mut(),
+                Some(i) => item
+                    .as_array_of_tables_mut()
+                    .and_then(|tables| tables.get_mut(i))
+                    .map(|t| t as &mut dyn toml_edit::TableLike),
+            }
+            .ok_or_else(missing)?;
+        }
+        if table.contains_key(last.key) {
+            return Err(missing());
+        }
+        table.insert(last.key, Item::Value(value));
+        Ok(())
+    }
+
     /// Puts comment lines at the top of the file, before its own.
     pub fn prepend_comment(&mut self, lines: &[String]) {
-        let mut header: String = lines.iter().map(|l| format!("# {l}\n")).collect();
+        let mut header: String = lines
+            .iter()
+            .map(|l| format!("# {}\n", one_line(l)))
+            .collect();
         header = header.replace("# \n", "#\n");
         let table = self.doc.as_table_mut();
         // The file's leading comments belong to its first table's header.
