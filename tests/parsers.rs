@@ -1,13 +1,16 @@
 //! No input makes a reader panic: the texts of every built-in scenario, the
-//! project's targets and claims files, the built-in gait data and a valid
-//! shard, mutated at random
+//! project's targets and claims files, the built-in gait data, a knee-loads
+//! gait file imported from real OpenSim output, the shipped import mappings
+//! and a valid shard, mutated at random
 //! (a byte range deleted, a line duplicated or swapped with another, a number
 //! replaced with an extreme value, the text cut short), are read, and where
 //! they read, used as the program uses them (a scenario's document, claims
 //! and targets checked against the scenario, shards merged and reported); each
 //! step gives a value or an error, never a panic.
 
+use std::collections::BTreeMap;
 use std::path::Path;
+use std::sync::OnceLock;
 
 use proptest::prelude::*;
 
@@ -144,6 +147,46 @@ fn files(folder: &str) -> Vec<String> {
     out
 }
 
+/// The committed tables of OpenSim's gait2392 trial, by the shipped
+/// mappings' names, read once.
+fn opensim_tables() -> &'static BTreeMap<String, kneesim::import::Table> {
+    static TABLES: OnceLock<BTreeMap<String, kneesim::import::Table>> = OnceLock::new();
+    TABLES.get_or_init(|| {
+        let dir = "tests/fixtures/opensim/gait2392-subject01";
+        [
+            "ik.mot",
+            "grf.mot",
+            "id.sto",
+            "jr.sto",
+            "knee.sto",
+            "ankle.sto",
+            "heel.sto",
+        ]
+        .iter()
+        .map(|file| {
+            let name = file.split('.').next().unwrap().to_string();
+            let text = read(&format!("{dir}/{file}"));
+            (name, kneesim::import::Table::parse(file, &text).unwrap())
+        })
+        .collect()
+    })
+}
+
+/// The gait2392 trial imported with its shipped mapping: a knee-loads gait
+/// file with markers.
+fn knee_loads_text() -> &'static str {
+    static TEXT: OnceLock<String> = OnceLock::new();
+    TEXT.get_or_init(|| {
+        let (file, text) = kneesim::import::mapping::builtin_mapping("gait2392").unwrap();
+        let mapping =
+            kneesim::import::Mapping::parse(&file, text, opensim_tables(), Default::default())
+                .unwrap();
+        kneesim::import::import(&mapping, opensim_tables(), &Default::default(), "g.csv")
+            .unwrap()
+            .text
+    })
+}
+
 /// `cases` cases, or `PROPTEST_CASES` where it is set (for a longer search).
 fn config(cases: u32) -> ProptestConfig {
     ProptestConfig {
@@ -206,6 +249,32 @@ proptest! {
         if let Ok(cycle) = GaitCycle::parse("g.csv", &text) {
             prop_assert!(cycle.len() >= kneesim::gait::MIN_SAMPLES);
             let _ = cycle.require_heel_marker();
+        }
+    }
+
+    #[test]
+    fn mutated_knee_loads_gait_files_read_or_are_refused(
+        ms in prop::collection::vec(mutation(), 1..4),
+    ) {
+        let text = mutated(knee_loads_text(), &ms);
+        if let Ok(cycle) = GaitCycle::parse("g.csv", &text) {
+            prop_assert!(cycle.len() >= kneesim::gait::MIN_SAMPLES);
+            let _ = cycle.require_heel_marker();
+        }
+    }
+
+    #[test]
+    fn mutated_mappings_read_and_import_or_are_refused(
+        which in 0..kneesim::import::mapping::BUILTIN_MAPPINGS.len(),
+        ms in prop::collection::vec(mutation(), 1..4),
+    ) {
+        let (_, file, shipped) = kneesim::import::mapping::BUILTIN_MAPPINGS[which];
+        let text = mutated(shipped, &ms);
+        let tables = opensim_tables();
+        let imported = kneesim::import::Mapping::parse(file, &text, tables, Default::default())
+            .and_then(|m| kneesim::import::import(&m, tables, &Default::default(), "g.csv"));
+        if let Ok(imported) = imported {
+            prop_assert!(imported.cycle.len() >= kneesim::gait::MIN_SAMPLES);
         }
     }
 

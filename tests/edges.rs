@@ -1,0 +1,226 @@
+//! Files and errors at the edges, through the program users run: a regular
+//! file under `/dev/shm` or reached through `/proc` follows the rules of any
+//! file, a link to a file not yet there is written through, `--set` takes a
+//! bare word for a string and a key the file leaves out, a copy's name is one
+//! line, and an error quotes no more of the input than a person reads.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Output;
+
+use common::{kneesim, stderr, stdout};
+
+const BAD_INPUT: i32 = 2;
+/// The first columns of `kneesim solve`'s CSV header.
+const HEADER: &str = "pct,knee_angle_deg";
+
+fn text(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+fn study_to(out: &Path, force: bool) -> Output {
+    let out = out.display().to_string();
+    let mut args = vec!["solve", "--scenario", "substitute", "--out", &out];
+    if force {
+        args.push("--force");
+    }
+    kneesim(&args)
+}
+
+/// A scratch folder on clusters' usual `/dev/shm` where it exists, else a
+/// temporary one.
+fn scratch() -> tempfile::TempDir {
+    let shm = Path::new("/dev/shm");
+    if shm.is_dir() {
+        tempfile::tempdir_in(shm).unwrap()
+    } else {
+        tempfile::tempdir().unwrap()
+    }
+}
+
+#[test]
+#[cfg(unix)]
+fn a_file_under_dev_or_proc_is_kept_or_replaced_whole_never_appended_to() {
+    let dir = scratch();
+    let out = dir.path().join("r.csv");
+    let first = study_to(&out, false);
+    assert!(first.status.success(), "{}", stderr(&first));
+    let written = text(&out);
+    assert_eq!(written.matches(HEADER).count(), 1, "{written}");
+    // Without --force the file stays as it is.
+    let again = study_to(&out, false);
+    assert_eq!(again.status.code(), Some(BAD_INPUT), "{}", stderr(&again));
+    assert!(
+        stderr(&again).contains("exists; give --force"),
+        "{}",
+        stderr(&again)
+    );
+    assert_eq!(text(&out), written);
+    // With --force it is replaced, not appended to: one header.
+    let forced = study_to(&out, true);
+    assert!(forced.status.success(), "{}", stderr(&forced));
+    assert_eq!(text(&out).matches(HEADER).count(), 1);
+    // The same file reached through /proc.
+    let through_proc: PathBuf = Path::new("/proc/self/root").join(out.strip_prefix("/").unwrap());
+    let again = study_to(&through_proc, false);
+    assert_eq!(again.status.code(), Some(BAD_INPUT), "{}", stderr(&again));
+    let forced = study_to(&through_proc, true);
+    assert!(forced.status.success(), "{}", stderr(&forced));
+    assert_eq!(text(&out).matches(HEADER).count(), 1);
+}
+
+#[test]
+#[cfg(unix)]
+fn a_link_to_a_file_not_yet_there_is_written_through_with_force() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("runs")).unwrap();
+    let latest = dir.path().join("latest.csv");
+    std::os::unix::fs::symlink("runs/r1.csv", &latest).unwrap();
+    let kept = study_to(&latest, false);
+    assert_eq!(kept.status.code(), Some(BAD_INPUT), "{}", stderr(&kept));
+    let run = study_to(&latest, true);
+    assert!(run.status.success(), "{}", stderr(&run));
+    assert!(std::fs::symlink_metadata(&latest).unwrap().is_symlink());
+    assert!(text(&dir.path().join("runs/r1.csv")).contains(HEADER));
+}
+
+#[test]
+fn set_takes_a_bare_word_for_a_string_and_a_key_the_file_leaves_out() {
+    let named = kneesim(&["study", "--set", "scenario.name=mine"]);
+    assert!(named.status.success(), "{}", stderr(&named));
+    assert!(
+        stdout(&named).starts_with("kneesim study: mine"),
+        "{}",
+        stdout(&named)
+    );
+    // A number where a number goes still must be one.
+    let wrong = kneesim(&["study", "--set", "plateau.slope-deg=steep"]);
+    assert_eq!(wrong.status.code(), Some(BAD_INPUT));
+    assert!(
+        stderr(&wrong)
+            .contains("a string is written in quotes: --set 'plateau.slope-deg=\"steep\"'"),
+        "{}",
+        stderr(&wrong)
+    );
+    // An optional key the built-in leaves out.
+    let shifted = kneesim(&[
+        "solve",
+        "--set",
+        "scenario.knee-angle-offset-deg=-5",
+        "--condition",
+        "healthy",
+        "--provenance",
+    ]);
+    assert!(shifted.status.success(), "{}", stderr(&shifted));
+    let plain = kneesim(&["solve", "--condition", "healthy"]);
+    let rows = |o: &Output| -> Vec<String> {
+        stdout(o)
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .map(str::to_string)
+            .collect()
+    };
+    assert_ne!(rows(&shifted), rows(&plain));
+    assert!(
+        stdout(&shifted).contains("# edit: scenario.knee-angle-offset-deg = -5 (was unset)"),
+        "the change is recorded: {}",
+        stdout(&shifted)
+    );
+    // A key no scenario has is still no field.
+    let unknown = kneesim(&["study", "--set", "scenario.colour=3"]);
+    assert_eq!(unknown.status.code(), Some(BAD_INPUT));
+    assert!(
+        stderr(&unknown).contains("`scenario.colour`: no such field in the scenario"),
+        "{}",
+        stderr(&unknown)
+    );
+}
+
+#[test]
+fn a_copy_s_name_is_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("copy.toml").display().to_string();
+    let two_lines = kneesim(&[
+        "scenarios",
+        "--copy",
+        "paper",
+        "--name",
+        "two\nlines",
+        "--out",
+        &out,
+    ]);
+    assert_eq!(
+        two_lines.status.code(),
+        Some(BAD_INPUT),
+        "{}",
+        stderr(&two_lines)
+    );
+    assert!(
+        stderr(&two_lines)
+            .contains("--name: the copy's name \"two\\nlines\" holds a control character"),
+        "{}",
+        stderr(&two_lines)
+    );
+    assert!(!Path::new(&out).exists());
+    let odd_file = dir.path().join("two\nlines.toml").display().to_string();
+    let from_file = kneesim(&["scenarios", "--copy", "paper", "--out", &odd_file]);
+    assert_eq!(
+        from_file.status.code(),
+        Some(BAD_INPUT),
+        "{}",
+        stderr(&from_file)
+    );
+    assert!(
+        stderr(&from_file).contains("--out (the copy is named after its file"),
+        "{}",
+        stderr(&from_file)
+    );
+    // Named otherwise, that file is written, and loads: the command line in
+    // its provenance comment keeps to its lines.
+    let named = kneesim(&[
+        "scenarios",
+        "--copy",
+        "paper",
+        "--name",
+        "ok",
+        "--out",
+        &odd_file,
+    ]);
+    assert!(named.status.success(), "{}", stderr(&named));
+    let study = kneesim(&["study", "--scenario", &odd_file]);
+    assert!(study.status.success(), "{}", stderr(&study));
+}
+
+#[test]
+fn an_error_quotes_a_long_cell_cut_with_its_length() {
+    let dir = tempfile::tempdir().unwrap();
+    let winter = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/gait/winter-normal.csv");
+    let original = text(&winter);
+    let huge = "x".repeat(5_000_000);
+    let line = original
+        .lines()
+        .find(|l| l.starts_with("40,"))
+        .expect("frame 40");
+    // The third cell (pct_stride) of frame 40, five million characters long.
+    let mut cells: Vec<&str> = line.split(',').collect();
+    cells[2] = &huge;
+    let broken = original.replacen(line, &cells.join(","), 1);
+    std::fs::write(dir.path().join("gait.csv"), broken).unwrap();
+    let scenario = text(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/substitute.toml"))
+        .replace("gait = \"gait/winter-normal.csv\"", "gait = \"gait.csv\"");
+    std::fs::write(dir.path().join("s.toml"), scenario).unwrap();
+    let run = kneesim(&[
+        "study",
+        "--scenario",
+        &dir.path().join("s.toml").display().to_string(),
+    ]);
+    assert_eq!(run.status.code(), Some(BAD_INPUT));
+    let err = stderr(&run);
+    assert!(err.len() < 1000, "{} bytes on stderr", err.len());
+    assert!(
+        err.contains("`pct_stride`: expected a number, found \"xxx"),
+        "{err}"
+    );
+    assert!(err.contains("… (5000000 characters)"), "{err}");
+}
