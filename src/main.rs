@@ -70,9 +70,11 @@ fn main() -> ExitCode {
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
+        // A reader that stopped early (`| head`) took what it wanted.
+        Err(failure) if failure.is_closed_pipe() => ExitCode::SUCCESS,
         Err(failure) => {
-            cli::say(&failure.message);
-            ExitCode::from(failure.status)
+            cli::say(&failure.to_string());
+            ExitCode::from(failure.status())
         }
     }
 }

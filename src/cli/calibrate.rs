@@ -87,7 +87,7 @@ pub fn run(args: &Args) -> Outcome {
     let (scenario, _) = open_scenario(&args.scenario)?;
     let mut inputs = scenario_files(&args.scenario, &scenario);
     inputs.push(args.targets.clone());
-    let scenario = provenance.apply_sets(scenario)?;
+    let scenario = provenance.apply_sets(scenario).map_err(Failure::input)?;
     let targets = TargetSet::load(&args.targets)?;
     let out = match &args.out {
         Some(path) => path.clone(),

@@ -7,7 +7,7 @@ use kneesim::tui::{self, app::App};
 
 use kneesim::tui::theme::Palette;
 
-use super::{Failure, Outcome, ScenarioArg, open_scenario, parse_palette, say, status, theme};
+use super::{Failure, Outcome, ScenarioArg, open_scenario, parse_palette, say, theme};
 
 /// The scenarios the interface opens: one to explore and edit, and maybe a
 /// second to compare it with.
@@ -45,9 +45,7 @@ impl Scenarios {
         let compared = match second {
             Some(name) => Some(
                 open_scenario(&arg(Some(name)))
-                    .map_err(|e| {
-                        Failure::with_status(e.status, format!("--compare: {}", e.message))
-                    })?
+                    .map_err(|e| e.about("--compare"))?
                     .0,
             ),
             None => None,
@@ -66,12 +64,6 @@ impl Scenarios {
     }
 }
 
-/// The exit status of an interface ended by signal `n`: 128 + n, as a shell
-/// reports a command a signal ended.
-pub fn signal_status(n: i32) -> u8 {
-    u8::try_from(i32::from(status::SIGNAL_BASE) + n).unwrap_or(u8::MAX)
-}
-
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
@@ -86,9 +78,9 @@ pub struct Args {
 
 pub fn run(args: &Args) -> Outcome {
     if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
-        return Err(Failure::with_status(
-            status::NO_TERMINAL,
-            "the interface needs a terminal (over SSH, `ssh -t`); without one, `kneesim render` draws it as text and `kneesim study` prints the results",
+        return Err(Failure::NoTerminal(
+            "the interface needs a terminal (over SSH, `ssh -t`); without one, `kneesim render` draws it as text and `kneesim study` prints the results"
+                .to_string(),
         ));
     }
     let app = args.scenarios.app()?.with_timings(true);
@@ -104,7 +96,7 @@ pub fn run(args: &Args) -> Outcome {
             } else {
                 format!("ended by {name}")
             };
-            Err(Failure::with_status(signal_status(n), message))
+            Err(Failure::Signal { number: n, message })
         }
         None => {
             if left.unsaved {

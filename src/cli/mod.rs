@@ -41,52 +41,106 @@ pub mod status {
     pub const SIGNAL_BASE: u8 = 128;
 }
 
-/// Why a command stopped: what to tell the user, and the exit status.
-#[derive(Debug)]
-pub struct Failure {
-    pub message: String,
-    pub status: u8,
+/// Why a command stopped. Each kind keeps what caused it (the located input
+/// error, the I/O error) for its message, and [`Failure::status`] is the one
+/// place an exit status is chosen.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Failure {
+    /// The command line asks for what cannot be done as asked (in the
+    /// command's own words).
+    #[error("{0}")]
+    Usage(String),
+    /// An input file is wrong: its located error, kept whole.
+    #[error(transparent)]
+    Input(Box<dyn std::error::Error + Send + Sync>),
+    /// An output that may not or cannot be written.
+    #[error(transparent)]
+    Output(#[from] OutputError),
+    /// Writing or reading failed: what was being done, and the I/O error.
+    #[error("{doing}: {source}")]
+    Io {
+        doing: String,
+        source: std::io::Error,
+    },
+    /// The work itself failed (in the command's own words).
+    #[error("{0}")]
+    Work(String),
+    /// The interface was asked for without a terminal to draw in.
+    #[error("{0}")]
+    NoTerminal(String),
+    /// The interface was ended by signal `number`.
+    #[error("{message}")]
+    Signal { number: i32, message: String },
+    /// Another failure, with what it was about said first (`--compare: …`).
+    #[error("{about}: {source}")]
+    About { about: String, source: Box<Failure> },
+    /// Another failure, with a note on a line of its own after it.
+    #[error("{source}\n({note})")]
+    Noted { source: Box<Failure>, note: String },
 }
 
 impl Failure {
-    /// A failure with its own exit status.
-    pub fn with_status(status: u8, message: impl Into<String>) -> Self {
-        Self {
-            message: message.into(),
-            status,
-        }
-    }
-
-    /// The command line or an input is wrong.
+    /// The command line or an input is wrong, in the command's own words.
     pub fn input(message: impl Into<String>) -> Self {
-        Self::with_status(status::BAD_INPUT, message)
+        Self::Usage(message.into())
     }
 
     /// The work itself failed.
     pub fn work(message: impl Into<String>) -> Self {
-        Self::with_status(status::WORK_FAILED, message)
+        Self::Work(message.into())
+    }
+
+    /// An input file's error, kept whole.
+    pub fn in_input(error: impl std::error::Error + Send + Sync + 'static) -> Self {
+        Self::Input(Box::new(error))
+    }
+
+    /// This failure, said to be about `about`.
+    pub fn about(self, about: impl Into<String>) -> Self {
+        Self::About {
+            about: about.into(),
+            source: Box::new(self),
+        }
+    }
+
+    /// The exit status, as the README's *Files and safety* lists them: the
+    /// one place it is chosen.
+    pub fn status(&self) -> u8 {
+        match self {
+            Self::Usage(_) | Self::Input(_) => status::BAD_INPUT,
+            Self::Output(e) if e.is_usage() => status::BAD_INPUT,
+            Self::Output(_) | Self::Io { .. } | Self::Work(_) => status::WORK_FAILED,
+            Self::NoTerminal(_) => status::NO_TERMINAL,
+            Self::Signal { number, .. } => {
+                u8::try_from(i32::from(status::SIGNAL_BASE) + number).unwrap_or(u8::MAX)
+            }
+            Self::About { source, .. } | Self::Noted { source, .. } => source.status(),
+        }
+    }
+
+    /// Whether a reader that stopped early (a closed pipe) is what ended the
+    /// command: found by walking the chain of causes, once.
+    pub fn is_closed_pipe(&self) -> bool {
+        let mut cause: Option<&(dyn std::error::Error + 'static)> = Some(self);
+        while let Some(e) = cause {
+            if e.downcast_ref::<std::io::Error>()
+                .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+            {
+                return true;
+            }
+            cause = e.source();
+        }
+        false
     }
 }
 
-/// A message of the command's own is about what it was given.
-impl From<String> for Failure {
-    fn from(message: String) -> Self {
-        Self::input(message)
-    }
-}
-
-impl From<&str> for Failure {
-    fn from(message: &str) -> Self {
-        Self::input(message)
-    }
-}
-
-/// Errors in input files, each a located message.
+/// Errors in input files, each a located message kept whole.
 macro_rules! input_errors {
     ($($error:ty),* $(,)?) => {
         $(impl From<$error> for Failure {
             fn from(e: $error) -> Self {
-                Self::input(e.to_string())
+                Self::in_input(e)
             }
         })*
     };
@@ -101,16 +155,6 @@ input_errors!(
     kneesim::robustness::shard::MergeError,
     kneesim::calibrate::CalibrationError,
 );
-
-impl From<OutputError> for Failure {
-    fn from(e: OutputError) -> Self {
-        if e.is_usage() {
-            Self::input(e.to_string())
-        } else {
-            Self::work(e.to_string())
-        }
-    }
-}
 
 pub type Outcome = Result<(), Failure>;
 
@@ -217,7 +261,10 @@ impl SetArgs {
                     "--set {path}: `{path}`: no such field in the scenario (docs/scenarios.md lists them)"
                 ));
             }
-            Failure::input(format!("{e}\n(after --set {})", self.set.join(" --set ")))
+            Failure::Noted {
+                source: Box::new(Failure::in_input(e)),
+                note: format!("after --set {}", self.set.join(" --set ")),
+            }
         })?;
         Ok((edited, edits))
     }
@@ -302,8 +349,8 @@ impl OutArgs {
 }
 
 /// Writes to the file (atomically, signals held off until it is in place),
-/// or to standard output; a reader that stops early (`| head`) ends the
-/// output quietly.
+/// or to standard output (a reader that stops early, `| head`, is a closed
+/// pipe the caller ends quietly on: [`Failure::is_closed_pipe`]).
 pub fn emit(
     out: Option<&Destination>,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
@@ -312,11 +359,12 @@ pub fn emit(
         Some(dest) => Ok(signals::held_off(|| dest.write(write))?),
         None => {
             let mut w = std::io::stdout().lock();
-            match write(&mut w).and_then(|()| w.flush()) {
-                Ok(()) => Ok(()),
-                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-                Err(e) => Err(Failure::work(format!("cannot write the results: {e}"))),
-            }
+            write(&mut w)
+                .and_then(|()| w.flush())
+                .map_err(|source| Failure::Io {
+                    doing: "cannot write the results".to_string(),
+                    source,
+                })
         }
     }
 }

@@ -9,7 +9,7 @@ use kneesim::tui::{self, keymap};
 use kneesim::tui::theme::Palette;
 
 use super::interactive::Scenarios;
-use super::{Outcome, emit, parse_palette, theme};
+use super::{Failure, Outcome, emit, parse_palette, theme};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -67,21 +67,26 @@ pub fn run(args: &Args) -> Outcome {
     let scenario = app.scenario();
     let plot = PlotKind::from_key(&args.plot).ok_or_else(|| {
         let names: Vec<&str> = PlotKind::ALL.iter().map(|p| p.key()).collect();
-        format!(
+        Failure::input(format!(
             "no plot named {:?}: expected one of {}",
             args.plot,
             names.join(", ")
-        )
+        ))
     })?;
     let samples = scenario.gait.len();
     if let Some(n) = args.sample.filter(|n| !(1..=samples).contains(n)) {
-        return Err(format!("--sample {n}: expected a sample from 1 to {samples}").into());
+        return Err(Failure::input(format!(
+            "--sample {n}: expected a sample from 1 to {samples}"
+        )));
     }
     let condition = match &args.condition {
         None => 0,
-        Some(name) => scenario.condition_index(name).map_err(|e| e.to_string())?,
+        Some(name) => scenario
+            .condition_index(name)
+            .map_err(|e| Failure::input(e.to_string()))?,
     };
-    let keys = keymap::parse_keys(&args.keys).map_err(|e| format!("--keys: {e}"))?;
+    let keys =
+        keymap::parse_keys(&args.keys).map_err(|e| Failure::input(format!("--keys: {e}")))?;
     let mut app = app
         .with_condition(condition)
         .with_plot(plot)

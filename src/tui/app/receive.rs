@@ -78,7 +78,7 @@ impl App {
                         points,
                         time,
                     },
-                    Err(message) => TradeOffState::Failed(message),
+                    Err(e) => TradeOffState::Failed(e.to_string()),
                 };
                 match knee {
                     Knee::Edited => self.tradeoff = state,

@@ -4,10 +4,12 @@
 //! back ([`Finished`]), tagged with the knee and the request it answers.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use crate::scenario::{Builtin, Scenario};
+use crate::scenario::{Builtin, Scenario, ScenarioError};
 use crate::study::StudyResult;
+use crate::sweep::SweepError;
 use crate::tradeoff::{TradeOffPoint, trade_off};
 
 use super::changes::FileKind;
@@ -77,11 +79,11 @@ impl Choice {
 
     /// Reads it: the scenario and the folder its relative paths resolve in
     /// (none for a built-in one).
-    pub fn load(&self) -> Result<(Scenario, Option<PathBuf>), String> {
+    pub fn load(&self) -> Result<(Scenario, Option<PathBuf>), ScenarioError> {
         match self {
             Choice::Builtin(b) => Ok((Scenario::from_builtin(b), None)),
             Choice::File(path) => {
-                let scenario = Scenario::load(path).map_err(|e| e.to_string())?;
+                let scenario = Scenario::load(path)?;
                 let dir = path.parent().map(PathBuf::from).unwrap_or_default();
                 Ok((scenario, Some(dir)))
             }
@@ -143,14 +145,16 @@ pub enum Finished {
         knee: Knee,
         generation: u64,
         name: String,
-        result: Result<Box<Opened>, String>,
+        /// Why it did not open: the scenario's own error, shared (a
+        /// result is cloned with the message that carries it).
+        result: Result<Box<Opened>, Arc<ScenarioError>>,
         time: Duration,
     },
     TradeOff {
         knee: Knee,
         generation: u64,
         condition: usize,
-        result: Result<Vec<TradeOffPoint>, String>,
+        result: Result<Vec<TradeOffPoint>, SweepError>,
         time: Duration,
     },
     Wrote {
@@ -219,14 +223,17 @@ impl Job {
                 knee,
                 generation,
                 name: choice.name(),
-                result: choice.load().map(|(scenario, dir)| {
-                    let study = scenario.run_study();
-                    Box::new(Opened {
-                        scenario,
-                        dir,
-                        study,
+                result: choice
+                    .load()
+                    .map(|(scenario, dir)| {
+                        let study = scenario.run_study();
+                        Box::new(Opened {
+                            scenario,
+                            dir,
+                            study,
+                        })
                     })
-                }),
+                    .map_err(Arc::new),
                 time: started.elapsed(),
             },
             Job::TradeOff {
@@ -238,7 +245,7 @@ impl Job {
                 knee,
                 generation,
                 condition,
-                result: trade_off(&scenario, condition).map_err(|e| e.to_string()),
+                result: trade_off(&scenario, condition),
                 time: started.elapsed(),
             },
         }
