@@ -9,6 +9,7 @@ use serde::de::DeserializeOwned;
 use toml::Spanned;
 
 use crate::error::{InputError, Location, char_boundary_at_or_before};
+use crate::format::shown;
 use crate::geometry::Vec2;
 
 /// A number as read, with where it was written.
@@ -127,16 +128,6 @@ impl Rule {
     }
 }
 
-/// A number as a message shows it: in exponent form where the decimal one
-/// would be long (`1e300`, not three hundred digits).
-pub fn shown(v: f64) -> String {
-    if v != 0.0 && v.is_finite() && !(1e-6..1e16).contains(&v.abs()) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
-
 /// The range a valid value is expected in for a real knee: a value far
 /// outside it is almost always a unit slip, and would only give a study of
 /// infeasible samples, so it is refused before any solve.
@@ -198,7 +189,7 @@ impl Plausible {
                 format!(
                     "is it in {unit}? the key is in {}, so write {}",
                     self.unit,
-                    crate::report::format_number(crate::report::round_significant(scaled, 6))
+                    crate::format::format_number(crate::format::round_significant(scaled, 6))
                 )
             })
         })
@@ -311,7 +302,7 @@ pub(crate) fn humanise(message: &str) -> String {
                 "{digits}, a whole number too large to read (TOML whole numbers stop at \
                  ±9223372036854775807); write a number this large with an exponent, such as {}",
                 digits.parse::<f64>().map_or("1e30".to_string(), |v| shown(
-                    crate::report::round_significant(v, 3)
+                    crate::format::round_significant(v, 3)
                 ))
             ),
             None => format!("the number {v}"),

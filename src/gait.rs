@@ -101,7 +101,7 @@ impl GaitCycle {
     pub fn parse(file: &str, text: &str) -> Result<Self, InputError> {
         // The provenance's SHA-256 is the file's own, byte-order mark and all.
         let sha256 = crate::fingerprint::sha256_hex(text.as_bytes());
-        let text = crate::scenario::checks::without_byte_order_mark(text);
+        let text = crate::checks::without_byte_order_mark(text);
         let (mut reader, header) = table::open(file, text)?;
         let format = GaitFormat::of_header(&header.names);
         let columns = match format {

@@ -19,8 +19,10 @@
 
 pub mod activation;
 pub mod calibrate;
+pub mod checks;
 pub mod error;
 pub mod fingerprint;
+pub mod format;
 pub mod gait;
 pub mod geometry;
 pub mod import;

@@ -8,6 +8,7 @@
 
 use std::sync::LazyLock;
 
+use crate::format::fixed;
 use crate::ligament::Ligament;
 use crate::solver::{Equilibrium, SampleSolution};
 
@@ -191,15 +192,6 @@ fn with_unit(label: &str, unit: &str) -> String {
         label.to_string()
     } else {
         format!("{label} ({unit})")
-    }
-}
-
-/// `v` with `decimals` decimals; a value that rounds to zero has no sign.
-pub fn fixed(v: f64, decimals: usize) -> String {
-    let text = format!("{v:.decimals$}");
-    match text.strip_prefix('-') {
-        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
-        _ => text,
     }
 }
 

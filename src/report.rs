@@ -2,11 +2,11 @@
 //! §7), written as CSV or JSON. Undefined values (an infeasible sample's
 //! forces) are empty cells in CSV and `null` in JSON, never NaN.
 
-use std::fmt::Write as _;
 use std::io::Write;
 
 use serde_json::{Map, Value};
 
+use crate::format::format_number;
 use crate::outputs::{Units, in_units, present};
 use crate::solver::SampleSolution;
 
@@ -75,56 +75,6 @@ pub fn csv_io(e: csv::Error) -> std::io::Error {
     }
 }
 
-/// Rows of cells as aligned columns: the first `left` left-aligned, the rest
-/// right-aligned, two spaces apart, trailing spaces trimmed.
-pub fn aligned_with(rows: &[Vec<String>], left: usize) -> String {
-    let Some(first) = rows.first() else {
-        return String::new();
-    };
-    let width = |i: usize| {
-        rows.iter()
-            .map(|r| r.get(i).map_or(0, |c| c.chars().count()))
-            .max()
-            .unwrap_or(0)
-    };
-    let widths: Vec<usize> = (0..first.len()).map(width).collect();
-    let mut out = String::new();
-    for row in rows {
-        let mut line = String::new();
-        for (i, cell) in row.iter().enumerate() {
-            let gap = if i == 0 { "" } else { "  " };
-            if i < left {
-                let _ = write!(line, "{gap}{cell:<w$}", w = widths[i]);
-            } else {
-                let _ = write!(line, "{gap}{cell:>w$}", w = widths[i]);
-            }
-        }
-        out += line.trim_end();
-        out.push('\n');
-    }
-    out
-}
-
-/// Rows of cells as aligned columns (the first left-aligned, the rest right).
-pub fn aligned(rows: &[Vec<String>]) -> String {
-    aligned_with(rows, 1)
-}
-
-/// The shortest text that reads back as the same number, in exponent form
-/// when very small or large (so residuals stay readable).
-pub fn format_number(v: f64) -> String {
-    format!("{v:?}")
-}
-
-/// `v` rounded to `digits` significant digits (at least 1), through its
-/// decimal form: what undoes the last-bit noise of `start + k · step`, or
-/// shortens a suggested value, without touching a number a person would type.
-/// Never returns `-0.0`.
-pub fn round_significant(v: f64, digits: usize) -> f64 {
-    let t: f64 = format!("{v:.*e}", digits.max(1) - 1).parse().unwrap_or(v);
-    if t == 0.0 { 0.0 } else { t }
-}
-
 /// The samples as JSON: `{"samples": [{COLUMN: number|null, …, "status": …}]}`.
 pub fn to_json(samples: &[SampleSolution]) -> Value {
     to_json_in(samples, Units::Newtons)
@@ -145,17 +95,4 @@ pub fn to_json_in(samples: &[SampleSolution], units: Units) -> Value {
         })
         .collect();
     serde_json::json!({ "samples": rows })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn rounds_to_significant_digits() {
-        assert_eq!(round_significant(0.1 + 0.2, 12), 0.3);
-        assert_eq!(round_significant(1234.5678, 6), 1234.57);
-        assert_eq!(round_significant(-0.0, 3).to_bits(), 0.0f64.to_bits());
-        assert_eq!(round_significant(7.4, 0), 7.0);
-    }
 }

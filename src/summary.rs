@@ -153,7 +153,7 @@ pub fn write_csv(out: impl std::io::Write, summaries: &[ConditionSummary]) -> st
     .map_err(report::csv_io)?;
     for s in summaries {
         for ((name, p), (_, c)) in s.peaks.iter().zip(&s.change_pct) {
-            let num = |v: Option<f64>| v.map(report::format_number).unwrap_or_default();
+            let num = |v: Option<f64>| v.map(crate::format::format_number).unwrap_or_default();
             w.write_record([
                 s.name.clone(),
                 s.solved.to_string(),

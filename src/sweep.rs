@@ -114,7 +114,7 @@ impl Axis {
         // Each value from the start and its index, so that steps do not drift;
         // written with the fewest digits that say it (0.30000000000000004 is 0.3).
         let values = (0..=intervals as usize)
-            .map(|k| crate::report::round_significant(start + k as f64 * step, 12))
+            .map(|k| crate::format::round_significant(start + k as f64 * step, 12))
             .collect();
         Ok(Self {
             argument: argument.to_string(),

@@ -387,3 +387,90 @@ fn files_stay_small() {
         );
     }
 }
+
+/// The lowest floor: the modules every other may use, which use none of
+/// the rest. Input checking (`checks`) and the formatting of numbers and
+/// tables (`format`) live here, with errors and geometry.
+const FOUNDATION: [&str; 4] = ["error", "geometry", "checks", "format"];
+
+/// The edges that leave the foundation for a module above it.
+fn upward(graph: &Graph) -> Vec<String> {
+    let on_floor = |m: &ModulePath| m.first().is_some_and(|n| FOUNDATION.contains(&n.as_str()));
+    graph
+        .iter()
+        .filter(|(m, _)| on_floor(m))
+        .flat_map(|(m, targets)| {
+            targets
+                .iter()
+                .filter(|(t, _)| !on_floor(t) && !t.is_empty())
+                .map(move |(t, path)| format!("{} → {} ({path})", show(m), show(t)))
+        })
+        .collect()
+}
+
+/// No arrow runs from the lowest floor back up: input checking and number
+/// formatting reach for nothing of the model, the formats or the interface.
+#[test]
+fn the_foundation_imports_nothing_above_it() {
+    let graph = import_graph(&library());
+    for floor in FOUNDATION {
+        assert!(
+            graph.contains_key(&vec![floor.to_string()]),
+            "no module {floor}"
+        );
+    }
+    let found = upward(&graph);
+    assert!(found.is_empty(), "upward imports:\n{}", found.join("\n"));
+    // The check finds one where there is one.
+    let parse = |text: &str| syn::parse_file(text).unwrap();
+    let mut modules = BTreeMap::new();
+    for (name, text) in [
+        (vec![], "pub mod format; pub mod report;"),
+        (vec!["format"], "use crate::report::Thing;"),
+        (vec!["report"], "use crate::format::number;"),
+    ] {
+        modules.insert(
+            name.into_iter().map(str::to_string).collect(),
+            Module {
+                file: PathBuf::new(),
+                syntax: parse(text),
+            },
+        );
+    }
+    assert_eq!(upward(&import_graph(&modules)).len(), 1);
+}
+
+/// The command line's failure is typed to the end: no string becomes a
+/// failure by `?` (each says what kind it is), and the exit status is chosen
+/// in one place, `Failure::status`.
+#[test]
+fn a_failure_is_typed_and_its_status_chosen_in_one_place() {
+    let cli = src().join("cli");
+    let mut files = vec![src().join("main.rs")];
+    rust_files(&cli, &mut files);
+    for file in &files {
+        let text = std::fs::read_to_string(file).unwrap();
+        for forbidden in [
+            "impl From<String> for Failure",
+            "impl From<&str> for Failure",
+        ] {
+            assert!(!text.contains(forbidden), "{}: {forbidden}", file.display());
+        }
+        let statuses = ["BAD_INPUT", "WORK_FAILED", "NO_TERMINAL", "SIGNAL_BASE"]
+            .map(|s| format!("status::{s}"));
+        let inside_status_fn = |at: usize| {
+            text[..at]
+                .rfind("pub fn status(&self) -> u8")
+                .is_some_and(|start| !text[start..at].contains("\n    }\n"))
+        };
+        for s in &statuses {
+            for (at, _) in text.match_indices(s.as_str()) {
+                assert!(
+                    file.ends_with("cli/mod.rs") && inside_status_fn(at),
+                    "{}: {s} outside Failure::status",
+                    file.display()
+                );
+            }
+        }
+    }
+}

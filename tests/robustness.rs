@@ -12,7 +12,7 @@ mod common;
 use std::path::{Path, PathBuf};
 
 use common::{assert_fixture_refused, fixtures, kneesim, stderr};
-use kneesim::report::format_number;
+use kneesim::format::format_number;
 use kneesim::scenario::Scenario;
 use serde_json::Value;
 

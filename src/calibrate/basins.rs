@@ -119,7 +119,7 @@ pub fn basin_table(basins: &[Basin], result: &SearchResult, targets: usize) -> S
     }
     format!(
         "{}{} of {} starts within {:.0}% of the best cost; {} distinct fit{} (points more than {:.0}% of the bounds apart, root mean square)\n",
-        crate::report::aligned_with(&rows, 2),
+        crate::format::aligned_with(&rows, 2),
         near_best(result),
         result.starts.len(),
         NEAR_BEST * 100.0,

@@ -126,9 +126,9 @@ impl Calibration {
             format!(
                 "{index}{}calibrated within [{}, {}], was {}",
                 if index.is_empty() { "" } else { " " },
-                crate::report::format_number(p.min),
-                crate::report::format_number(p.max),
-                crate::report::format_number(p.value)
+                crate::format::format_number(p.min),
+                crate::format::format_number(p.max),
+                crate::format::format_number(p.value)
             )
         };
         let comment = |p: &FreeParameter| {

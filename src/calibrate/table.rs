@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 
 use super::calibration::{Calibration, Evaluation};
-use crate::report::{aligned, format_number};
+use crate::format::{aligned, format_number};
 
 /// A number with few digits for a table.
 fn short(v: f64) -> String {

@@ -7,9 +7,10 @@ use toml::Spanned;
 use super::targets::{
     BODY_WEIGHT_UNIT, DEFAULT_TOLERANCE, Penalties, Target, TargetKind, TargetSet,
 };
+use crate::checks::{Checker, Num, Rule, Window, parse_toml, read_input};
 use crate::error::InputError;
+use crate::format::shown;
 use crate::outputs::catalogue;
-use crate::scenario::checks::{Checker, Num, Rule, Window, parse_toml, read_input, shown};
 use crate::study::{Condition, UnknownCondition};
 
 #[derive(Deserialize)]

@@ -126,14 +126,14 @@ impl Target {
         match self.kind {
             TargetKind::Peak { value, .. }
             | TargetKind::PeakPct { value, .. }
-            | TargetKind::At { value, .. } => crate::report::format_number(value),
+            | TargetKind::At { value, .. } => crate::format::format_number(value),
             TargetKind::Range { min, max, .. } if min == max => {
-                format!("= {}", crate::report::format_number(min))
+                format!("= {}", crate::format::format_number(min))
             }
             TargetKind::Range { min, max, .. } => format!(
                 "{}…{}",
-                crate::report::format_number(min),
-                crate::report::format_number(max)
+                crate::format::format_number(min),
+                crate::format::format_number(max)
             ),
         }
     }

@@ -5,10 +5,10 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+use kneesim::checks::read_input;
 use kneesim::import::{self, Mapping, Options, Table};
 use kneesim::output::Destination;
 use kneesim::provenance::{self, sha256_hex};
-use kneesim::scenario::checks::read_input;
 
 use super::{Failure, Outcome, command_line, emit, say};
 
@@ -241,7 +241,7 @@ pub fn run(args: &Args) -> Outcome {
 
 /// A time (s) as a person reads it: to 6 significant digits.
 fn seconds(t: f64) -> String {
-    kneesim::report::format_number(kneesim::report::round_significant(t, 6))
+    kneesim::format::format_number(kneesim::format::round_significant(t, 6))
 }
 
 fn parse_heel_strikes(text: &str) -> Result<[f64; 2], Failure> {

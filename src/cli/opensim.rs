@@ -392,5 +392,5 @@ fn quoted(path: &str) -> String {
 
 /// A number as the report shows it: to 2 significant digits.
 fn shown(v: f64) -> String {
-    kneesim::report::round_significant(v, 2).to_string()
+    kneesim::format::round_significant(v, 2).to_string()
 }

@@ -222,8 +222,8 @@ fn tell_fit(
         fit.samples - fit.unsolved_pct.len(),
         fit.samples,
         scenario.gait_path,
-        kneesim::report::format_number(first),
-        kneesim::report::format_number(last),
+        kneesim::format::format_number(first),
+        kneesim::format::format_number(last),
         reasons.join(", "),
         fit.rule
     ));

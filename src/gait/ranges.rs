@@ -257,7 +257,7 @@ impl ColumnRange {
         let hint = match self.slip {
             Some((factor, slip)) if (self.min..=self.max).contains(&(v * factor)) => format!(
                 "is it in {slip}? the column is in {unit}, so write {}",
-                crate::report::format_number(crate::report::round_significant(v * factor, 6))
+                crate::format::format_number(crate::format::round_significant(v * factor, 6))
             ),
             _ => self.meaning.to_string(),
         };

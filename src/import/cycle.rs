@@ -149,7 +149,7 @@ pub struct Given {
 
 /// A number as a message shows it: to 6 significant digits.
 fn shown(v: f64) -> String {
-    crate::report::round_significant(v, 6).to_string()
+    crate::format::round_significant(v, 6).to_string()
 }
 
 /// `samples` evenly spaced times from one heel strike to the next.

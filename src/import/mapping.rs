@@ -17,11 +17,11 @@ use columns::{column_checked, column_of};
 use raw::{RawMapping, RawQuantity};
 
 use super::table::Table;
+use crate::checks::{Checker, Rule, parse_toml};
 use crate::error::InputError;
 use crate::gait::{
     CHECK_COLUMNS, HEEL_COLUMNS, KNEE_LOADS_COLUMNS, MARKER_COLUMNS, REQUIRED_COLUMNS,
 };
-use crate::scenario::checks::{Checker, Rule, parse_toml};
 
 /// A table the mapping reads, by the name the command line gives it.
 #[derive(Debug, Clone, PartialEq)]
@@ -66,7 +66,7 @@ impl Quantity {
             .map(|&(j, w)| match w {
                 1.0 => table.columns[j].clone(),
                 -1.0 => format!("−{}", table.columns[j]),
-                w => format!("{} × {}", crate::report::format_number(w), table.columns[j]),
+                w => format!("{} × {}", crate::format::format_number(w), table.columns[j]),
             })
             .collect();
         format!("{}'s {}", spec.name, terms.join(" + "))

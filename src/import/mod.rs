@@ -173,7 +173,7 @@ fn comparison(
         .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
         .map_or((0, 0.0), |(k, d)| (k, *d));
     let peak = written.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    let shown = |v: f64| crate::report::round_significant(v, 3).to_string();
+    let shown = |v: f64| crate::format::round_significant(v, 3).to_string();
     // Within a hundredth of the column's peak, the two agree.
     if rms <= 0.01 * peak {
         // Below a thousandth of the unit, the difference is rounding.
@@ -193,7 +193,7 @@ fn comparison(
         q.column,
         shown(rms),
         shown(worst.abs()),
-        crate::report::round_significant(pct[worst_at], 6),
+        crate::format::round_significant(pct[worst_at], 6),
         shown(peak),
         q.note
             .as_deref()
@@ -260,7 +260,7 @@ fn check_rows(
     let last = times.partition_point(|&t| t < end).min(times.len() - 1);
     for (i, row) in table.rows.iter().enumerate().take(last + 1).skip(first) {
         let v = cycle::value_at_row(q, row);
-        let shown = crate::report::format_number(crate::report::round_significant(v, 6));
+        let shown = crate::format::format_number(crate::format::round_significant(v, 6));
         if let Err(m) = range.check(v, &shown) {
             return Err(InputError::new(
                 table.location(Some(i), Some(q.terms[0].0)),
@@ -406,14 +406,14 @@ fn gait_text(
         } else {
             ""
         };
-        let _ = write!(text, "{},{event}", crate::report::format_number(*p));
+        let _ = write!(text, "{},{event}", crate::format::format_number(*p));
         for (_, v) in columns {
             // 12 significant digits: exact to far below any measurement, and
             // free of the last digits' rounding noise.
             let _ = write!(
                 text,
                 ",{}",
-                crate::report::format_number(crate::report::round_significant(v[k], 12))
+                crate::format::format_number(crate::format::round_significant(v[k], 12))
             );
         }
         text.push('\n');

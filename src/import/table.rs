@@ -5,8 +5,8 @@
 //! row; quoted fields). Every cell must be a finite number; errors
 //! name the file, line and column.
 
+use crate::checks::without_byte_order_mark;
 use crate::error::{InputError, Location};
-use crate::scenario::checks::without_byte_order_mark;
 
 /// A table of numbers by column, one row per time. A column may hold text
 /// (an event label) as long as nothing reads it: the columns a mapping

@@ -11,10 +11,10 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::expression::{self, ClaimOutcome, Expression, Facts, Term, Tolerance, Undefined};
+use crate::checks::{Checker, parse_toml, read_input};
 use crate::error::{InputError, Location};
+use crate::format::format_number;
 use crate::outputs::Output;
-use crate::report::format_number;
-use crate::scenario::checks::{Checker, parse_toml, read_input};
 use crate::scenario::{Scenario, ScenarioDocument};
 use crate::solver::Status;
 use crate::study::{ActivationRule, Compensation, StudyResult};

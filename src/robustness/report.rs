@@ -14,8 +14,8 @@ use serde_json::{Value, json};
 use super::expression::{ClaimOutcome, Undefined};
 use super::record::{KneeRecord, KneeResult, KneeStudy, Plan};
 use super::stats::{percentile_rank, quantile, spearman};
+use crate::format::{aligned_with, format_number};
 use crate::outputs::{self, Output};
-use crate::report::{aligned_with, format_number};
 
 /// How many parameters a tornado chart shows (the JSON has them all).
 pub const TORNADO_ROWS: usize = 8;

@@ -223,7 +223,7 @@ fn json_message(e: &serde_json::Error) -> String {
     } else if message.starts_with("EOF while parsing") {
         "the line ends before the record does (is the file cut short?)".to_string()
     } else {
-        crate::scenario::checks::humanise(message)
+        crate::checks::humanise(message)
     }
 }
 

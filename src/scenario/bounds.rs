@@ -7,8 +7,8 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use super::checks::{Bounds, Checker};
 use super::document::ScenarioDocument;
+use crate::checks::{Bounds, Checker};
 use crate::error::InputError;
 
 /// A free parameter: a number of the scenario, by its dotted path, with its

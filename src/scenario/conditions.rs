@@ -2,8 +2,8 @@
 //! range, and compensation references that name uncompensated conditions
 //! (docs/model.md §6).
 
-use super::checks::{Checker, Rule};
 use super::schema::{RawCondition, RawKnee, RawRule};
+use crate::checks::{Checker, Rule};
 use crate::error::{InputError, Location};
 use crate::ligament::{Ligament, LigamentSet};
 use crate::study::{ActivationRule, Compensation, Condition, DEFAULT_CAP, UnknownCondition};

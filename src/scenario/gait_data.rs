@@ -7,7 +7,7 @@ use std::path::Path;
 use toml::Spanned;
 
 use super::builtin;
-use super::checks::{Checker, Num, Plausible, Rule};
+use crate::checks::{Checker, Num, Plausible, Rule};
 use crate::error::InputError;
 use crate::gait::{GaitCycle, GaitSample};
 

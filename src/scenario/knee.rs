@@ -2,12 +2,12 @@
 //! every number valid for the model and plausible for a knee (docs/model.md
 //! §9), each error at its line with its dotted field.
 
-use super::checks::{Checker, Num, Plausible, Rule};
 use super::schema::{
     RawCircle, RawGastrocnemius, RawHamstringUnit, RawLigament, RawNormalActivation,
     RawQuadricepsUnit, RawScenario, RawSubject,
 };
 use crate::activation::NormalActivation;
+use crate::checks::{Checker, Num, Plausible, Rule};
 use crate::error::InputError;
 use crate::gait::GaitCycle;
 use crate::geometry::{Ellipse, Vec2};

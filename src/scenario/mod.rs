@@ -11,7 +11,6 @@
 
 mod bounds;
 pub mod builtin;
-pub mod checks;
 mod conditions;
 mod document;
 mod gait_data;
@@ -31,7 +30,7 @@ use crate::gait::GaitCycle;
 use crate::params::KneeModel;
 use crate::study::{Condition, UnknownCondition, condition_index};
 
-use checks::{Checker, parse_toml};
+use crate::checks::{Checker, parse_toml};
 use schema::RawScenario;
 
 /// A loaded, validated scenario.

@@ -8,7 +8,7 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::checks::{Bounds, Num, Point, Window};
+use crate::checks::{Bounds, Num, Point, Window};
 use crate::ligament::Ligament;
 
 #[derive(Deserialize)]

@@ -7,8 +7,9 @@ use std::io::Write;
 use serde_json::{Value, json};
 
 use super::Axis;
+use crate::format::{aligned_with, format_number};
 use crate::outputs::{self, Output};
-use crate::report::{aligned_with, csv_io, format_number};
+use crate::report::csv_io;
 use crate::summary::ConditionSummary;
 
 /// How many headline outputs the table shows: ATT, both activations, TF and

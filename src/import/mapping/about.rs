@@ -4,9 +4,9 @@
 
 use super::columns::{column_of, units_of};
 use super::raw::RawQuantity;
+use crate::checks::{Checker, Plausible, Point};
 use crate::error::InputError;
 use crate::import::table::Table;
-use crate::scenario::checks::{Checker, Plausible, Point};
 
 /// Most a point of the knee lies from the knee joint centre (mm): a metre
 /// away is a unit slip.
@@ -102,7 +102,7 @@ pub(super) fn about(
                         format!(
                             "a point {} m from the tibia's origin, where {} reads the point the \
                              knee moment is about in {}: is the unit right?",
-                            crate::report::format_number(row[j] * scale),
+                            crate::format::format_number(row[j] * scale),
                             ck.file,
                             c.unit.get_ref()
                         ),

@@ -1,9 +1,9 @@
 //! A mapping's columns of a table, found by label and checked, and the
 //! units a gait column may be given in.
 
+use crate::checks::Checker;
 use crate::error::InputError;
 use crate::import::table::Table;
-use crate::scenario::checks::Checker;
 
 /// The units a gait column's values may be given in, each with its factor
 /// to the column's own unit (the first); by the unit its name ends with.

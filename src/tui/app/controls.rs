@@ -70,7 +70,7 @@ impl NumberSpec {
 
     /// A value without its unit, as `(was 60)` shows it.
     pub fn show_bare(&self, v: f64) -> String {
-        crate::outputs::fixed(v * self.scale, self.decimals)
+        crate::format::fixed(v * self.scale, self.decimals)
     }
 
     /// A change from `a` to `b`: `60 → 61 %`, `8.0 → 10.0°`.
@@ -81,7 +81,7 @@ impl NumberSpec {
     }
 
     pub fn show(&self, v: f64) -> String {
-        let text = crate::outputs::fixed(v * self.scale, self.decimals);
+        let text = crate::format::fixed(v * self.scale, self.decimals);
         match self.unit {
             "°" => format!("{text}°"),
             unit => format!("{text} {unit}"),

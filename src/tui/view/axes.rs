@@ -61,7 +61,7 @@ impl Scale {
         } else {
             (-self.step.log10()).ceil() as usize
         };
-        crate::outputs::fixed(v, decimals)
+        crate::format::fixed(v, decimals)
     }
 }
 
@@ -84,7 +84,7 @@ fn nice_step(raw: f64) -> f64 {
 
 /// `v` without the last-bit noise of a multiple of a step.
 fn tidy(v: f64) -> f64 {
-    crate::report::round_significant(v, 11)
+    crate::format::round_significant(v, 11)
 }
 
 /// Tick labels left of the surface, on the rows where the ticks fall.

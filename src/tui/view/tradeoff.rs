@@ -188,7 +188,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         };
         // Counts and large values whole, small ones to two decimals.
         let show = |v: f64| {
-            crate::outputs::fixed(
+            crate::format::fixed(
                 v,
                 if v.fract() == 0.0 || v.abs() >= 10.0 {
                     0
