@@ -74,6 +74,17 @@ pub fn shown(v: f64) -> String {
     }
 }
 
+/// A reading as a panel shows it: counts and large values whole, small ones
+/// to two decimals.
+pub fn compact(v: f64) -> String {
+    let decimals = if v.fract() == 0.0 || v.abs() >= 10.0 {
+        0
+    } else {
+        2
+    };
+    fixed(v, decimals)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -84,5 +95,13 @@ mod tests {
         assert_eq!(round_significant(1234.5678, 6), 1234.57);
         assert_eq!(round_significant(-0.0, 3).to_bits(), 0.0f64.to_bits());
         assert_eq!(round_significant(7.4, 0), 7.0);
+    }
+
+    #[test]
+    fn fixed_and_compact_readings_have_no_negative_zero() {
+        assert_eq!(fixed(-0.001, 2), "0.00");
+        assert_eq!(compact(3.0), "3");
+        assert_eq!(compact(12.345), "12");
+        assert_eq!(compact(0.456), "0.46");
     }
 }

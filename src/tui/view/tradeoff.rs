@@ -186,17 +186,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                 .and_then(|f| points.iter().position(|p| (p.fraction - f).abs() < 1e-9))
                 .and_then(|i| values.get(i).copied().flatten())
         };
-        // Counts and large values whole, small ones to two decimals.
-        let show = |v: f64| {
-            crate::format::fixed(
-                v,
-                if v.fract() == 0.0 || v.abs() >= 10.0 {
-                    0
-                } else {
-                    2
-                },
-            )
-        };
+        let show = crate::format::compact;
         let here = at_current(points, values);
         let there = theirs.zip(their_values).and_then(|(p, v)| at_current(p, v));
         let reading = match (here, there) {
