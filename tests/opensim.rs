@@ -518,6 +518,35 @@ fn the_belt_and_the_heel_strikes_can_be_given() {
     assert!(err.contains("warning: the ankle moves at"), "{err}");
     assert!(err.contains("say so with --treadmill"), "{err}");
 
+    // The belt's speed, given: near the ankle's own (about 1.1 m/s) quiet,
+    // far from it a warning that names it.
+    let at_speed = run(&["--treadmill", "1.2", "--out", "belt.csv"], true);
+    assert!(
+        !stderr(&at_speed).contains("warning"),
+        "{}",
+        stderr(&at_speed)
+    );
+    let too_slow = run(&["--treadmill", "0.5", "--out", "slow.csv"], true);
+    assert!(
+        stderr(&too_slow).contains("against the belt (0.50 m/s)"),
+        "{}",
+        stderr(&too_slow)
+    );
+    // Another contact column, named: here the left foot's, a stride later.
+    let left = run(
+        &[
+            "--treadmill",
+            "--contact-column",
+            "1_ground_force_vy",
+            "--out",
+            "left.csv",
+        ],
+        true,
+    );
+    assert!(left.status.success(), "{}", stderr(&left));
+    let text = std::fs::read_to_string(dir.path().join("left.csv")).unwrap();
+    assert!(text.contains("(where 1_ground_force_vy of "), "{text}");
+
     let by_contact = run(&["--treadmill", "--out", "contact.csv"], true);
     assert!(by_contact.status.success(), "{}", stderr(&by_contact));
     let cycle = std::fs::read_to_string(dir.path().join("contact.csv")).unwrap();
@@ -572,4 +601,67 @@ fn the_belt_and_the_heel_strikes_can_be_given() {
     // Toe-off at 63.8% of the stride: sample 44 of 0–69.
     assert_eq!(a.text(44, "event"), "TOR");
     assert_eq!(b.text(44, "event"), "TOR");
+}
+
+/// Where the ExternalLoads apply to the right foot a column the mapping does
+/// not look for, the step names it in the import command it prints, and that
+/// command imports the right foot's stride.
+#[test]
+fn the_opensim_step_names_a_right_foot_column_the_mapping_does_not_know() {
+    let Some(python) = python_with_opensim() else {
+        skipped(
+            "the OpenSim step's --contact-column: no Python here imports opensim (pip install opensim)",
+        );
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let rename = |text: &str| {
+        text.replace("\tground_force_", "\tR_ground_force_")
+            .replace("\tground_torque_", "\tR_ground_torque_")
+            .replace("> ground_force_", "> R_ground_force_")
+            .replace("> ground_torque_", "> R_ground_torque_")
+    };
+    for file in ["model.osim", "ik.mot"] {
+        std::fs::copy(trial(file), dir.path().join(file)).unwrap();
+    }
+    for file in ["grf.mot", "grf.xml"] {
+        let text = std::fs::read_to_string(trial(file)).unwrap();
+        let renamed = rename(&text);
+        assert_ne!(renamed, text, "{file}");
+        std::fs::write(dir.path().join(file), renamed).unwrap();
+    }
+    let at = |f: &str| dir.path().join(f).display().to_string();
+    let step = kneesim_in(
+        dir.path(),
+        &[
+            "opensim",
+            "--model",
+            &at("model.osim"),
+            "--ik",
+            &at("ik.mot"),
+            "--external-loads",
+            &at("grf.xml"),
+            "--out",
+            "tables",
+            "--python",
+            &python,
+        ]
+        .map(String::from),
+    );
+    let err = stderr(&step);
+    assert!(step.status.success(), "{err}");
+    let next = printed_after(&err, "kneesim: next: ");
+    assert!(
+        next.contains("--contact-column R_ground_force_vy"),
+        "{next}"
+    );
+    let mut import = command_args(next);
+    import.push("--treadmill".into());
+    let run = kneesim_in(dir.path(), &import);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let text = std::fs::read_to_string(dir.path().join("my-gait.csv")).unwrap();
+    assert!(
+        text.contains("heel strikes at 0.618178 s and 1.85222 s"),
+        "{text}"
+    );
 }
