@@ -94,13 +94,40 @@ pub struct InputError {
 }
 
 impl InputError {
+    /// A located error; a name in backticks in `message` longer than
+    /// [`MOST_QUOTED_CHARS`] is cut (an unknown key of 5000 characters, as
+    /// a parser quotes it).
     pub fn new(location: Location, field: Option<&str>, message: impl Into<String>) -> Self {
         Self {
             location,
             field: field.map(str::to_string),
-            message: message.into(),
+            message: cut_long_names(&message.into()),
         }
     }
+}
+
+/// `message` with every backticked name over [`MOST_QUOTED_CHARS`]
+/// characters cut, its length said.
+fn cut_long_names(message: &str) -> String {
+    let mut out = String::new();
+    let mut rest = message;
+    while let Some(open) = rest.find('`') {
+        let after = &rest[open + 1..];
+        let Some(close) = after.find('`') else {
+            break;
+        };
+        let name = &after[..close];
+        out += &rest[..open];
+        let length = name.chars().count();
+        if length > MOST_QUOTED_CHARS {
+            let head: String = name.chars().take(MOST_QUOTED_CHARS).collect();
+            out += &format!("`{head}…` ({length} characters)");
+        } else {
+            out += &format!("`{name}`");
+        }
+        rest = &after[close + 1..];
+    }
+    out + rest
 }
 
 #[cfg(test)]
@@ -123,6 +150,18 @@ mod tests {
         assert!(
             shown.contains("(199999 characters): unknown field"),
             "{shown}"
+        );
+        let key = "k".repeat(5000);
+        let e = InputError::new(
+            Location::file("s.toml"),
+            None,
+            format!("unknown field `{key}`, expected `a` or `b`"),
+        );
+        assert!(e.to_string().len() < 200, "{e}");
+        assert!(
+            e.message
+                .ends_with("…` (5000 characters), expected `a` or `b`"),
+            "{e}"
         );
     }
 

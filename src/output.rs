@@ -80,11 +80,28 @@ impl Destination {
             || std::fs::metadata(&self.path).is_ok_and(|m| !m.is_file())
     }
 
+    /// A path whose links lead round in a loop: there is no file to write.
+    fn loop_error(&self) -> Option<OutputError> {
+        let chain = link_chain(&self.path);
+        let last = chain.last()?;
+        std::fs::symlink_metadata(last)
+            .is_ok_and(|m| m.is_symlink())
+            .then(|| OutputError::NotWritable {
+                path: self.shown(),
+                source: io::Error::other(format!(
+                    "too many levels of links (more than {MOST_LINKS}: a loop)"
+                )),
+            })
+    }
+
     /// Checks, before any work: the output is none of `inputs` (compared as
     /// files, not as spellings: a link or another path to an input is that
     /// input), it does not exist unless it may be replaced, and its folder
     /// takes a new file.
     pub fn check(&self, inputs: &[PathBuf]) -> Result<(), OutputError> {
+        if let Some(e) = self.loop_error() {
+            return Err(e);
+        }
         for input in inputs {
             if same_file::is_same_file(&self.path, input).unwrap_or(false) {
                 return Err(OutputError::IsInput {
@@ -126,6 +143,9 @@ impl Destination {
             path: self.shown(),
             source,
         };
+        if let Some(e) = self.loop_error() {
+            return Err(e);
+        }
         if self.is_special() {
             // Appending writes where a redirection (`>`, `>>`) left off.
             let mut file = std::fs::OpenOptions::new()
@@ -189,19 +209,29 @@ fn link_chain(path: &Path) -> Vec<PathBuf> {
 }
 
 /// Whether a path names an open file of a process: `/dev/stdin`,
-/// `/dev/stdout`, `/dev/stderr`, `/dev/fd/N`, `/proc/PID/fd/N`.
+/// `/dev/stdout`, `/dev/stderr`, `/dev/fd/N`, `/proc/PID/fd/N`,
+/// `/proc/PID/task/TID/fd/N`, spelled so or through a linked folder (its
+/// folder is compared as the system resolves it).
 fn is_descriptor(path: &Path) -> bool {
-    let parts: Vec<String> = path
-        .components()
-        .map(|c| c.as_os_str().to_string_lossy().into_owned())
-        .collect();
-    let parts: Vec<&str> = parts.iter().map(String::as_str).collect();
-    matches!(
-        parts.as_slice(),
-        ["/", "dev", "stdin" | "stdout" | "stderr"]
-            | ["/", "dev", "fd", _]
-            | ["/", "proc", _, "fd", _]
-    )
+    let spelled = |p: &Path| {
+        let parts: Vec<String> = p
+            .components()
+            .map(|c| c.as_os_str().to_string_lossy().into_owned())
+            .collect();
+        let parts: Vec<&str> = parts.iter().map(String::as_str).collect();
+        matches!(
+            parts.as_slice(),
+            ["/", "dev", "stdin" | "stdout" | "stderr"]
+                | ["/", "dev", "fd", _]
+                | ["/", "proc", _, "fd", _]
+                | ["/", "proc", _, "task", _, "fd", _]
+        )
+    };
+    let resolved = || {
+        let folder = std::fs::canonicalize(path.parent()?).ok()?;
+        Some(folder.join(path.file_name()?))
+    };
+    spelled(path) || resolved().is_some_and(|p| spelled(&p))
 }
 
 /// How kneesim's temporary files are named: `.kneesim-….tmp`, hidden and
@@ -411,6 +441,36 @@ mod tests {
         assert!(!Destination::new("out.csv", true).is_special());
         assert!(!Destination::new("/dev/shm/out.csv", true).is_special());
         assert!(!Destination::new("/proc/self/cwd/out.csv", true).is_special());
+        assert!(Destination::new("/proc/self/task/1/fd/1", true).is_special());
+        // Through a linked folder.
+        let dir = tempfile::tempdir().unwrap();
+        let fds = dir.path().join("fds");
+        std::os::unix::fs::symlink("/proc/self/fd", &fds).unwrap();
+        assert!(Destination::new(fds.join("1"), true).is_special());
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn links_in_a_loop_are_refused_and_left_as_they_are() {
+        let dir = tempfile::tempdir().unwrap();
+        let (x, y, z) = (
+            dir.path().join("x"),
+            dir.path().join("y"),
+            dir.path().join("z"),
+        );
+        std::os::unix::fs::symlink("y", &x).unwrap();
+        std::os::unix::fs::symlink("z", &y).unwrap();
+        std::os::unix::fs::symlink("x", &z).unwrap();
+        for replace in [false, true] {
+            let d = Destination::new(&x, replace);
+            let e = d.check(&[]).unwrap_err();
+            assert!(e.to_string().contains("too many levels of links"), "{e}");
+            assert!(!e.is_usage());
+            assert!(d.write(|w| w.write_all(b"x")).is_err());
+        }
+        for link in [&x, &y, &z] {
+            assert!(std::fs::symlink_metadata(link).unwrap().is_symlink());
+        }
     }
 
     #[test]

@@ -453,8 +453,18 @@ fn a_failure_is_typed_and_its_status_chosen_in_one_place() {
         for forbidden in [
             "impl From<String> for Failure",
             "impl From<&str> for Failure",
+            "process::exit(",
         ] {
             assert!(!text.contains(forbidden), "{}: {forbidden}", file.display());
+        }
+        // An exit code from a number rather than a status (main's
+        // `ExitCode::from(failure.status())` is the one use).
+        for (at, _) in text.match_indices("ExitCode::from(") {
+            assert!(
+                text[at..].starts_with("ExitCode::from(failure.status())"),
+                "{}: an exit code not from Failure::status",
+                file.display()
+            );
         }
         let statuses = ["BAD_INPUT", "WORK_FAILED", "NO_TERMINAL", "SIGNAL_BASE"]
             .map(|s| format!("status::{s}"));

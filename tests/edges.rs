@@ -98,8 +98,7 @@ fn set_takes_a_bare_word_for_a_string_and_a_key_the_file_leaves_out() {
     let wrong = kneesim(&["study", "--set", "plateau.slope-deg=steep"]);
     assert_eq!(wrong.status.code(), Some(BAD_INPUT));
     assert!(
-        stderr(&wrong)
-            .contains("a string is written in quotes: --set 'plateau.slope-deg=\"steep\"'"),
+        stderr(&wrong).contains("`plateau.slope-deg`: expected a number, found \"steep\""),
         "{}",
         stderr(&wrong)
     );
@@ -127,11 +126,77 @@ fn set_takes_a_bare_word_for_a_string_and_a_key_the_file_leaves_out() {
         "the change is recorded: {}",
         stdout(&shifted)
     );
+    // A scenario without a [subject] table takes one for its key.
+    let dir = tempfile::tempdir().unwrap();
+    let paper =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/paper.toml"))
+            .unwrap();
+    let at = paper
+        .find("[subject]")
+        .expect("paper has a [subject] table");
+    let end = at + paper[at..].find("\n[").expect("a table after [subject]") + 1;
+    let without = format!("{}{}", &paper[..at], &paper[end..]).replace(
+        "gait = \"gait/",
+        &format!("gait = \"{}/scenarios/gait/", env!("CARGO_MANIFEST_DIR")),
+    );
+    // Nor a description: a bare word written in for it is a string.
+    let without: String = without
+        .lines()
+        .filter(|l| !l.starts_with("description = "))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let file = dir.path().join("no-subject.toml");
+    std::fs::write(&file, without).unwrap();
+    let file = file.display().to_string();
+    let massed = kneesim(&[
+        "study",
+        "--scenario",
+        &file,
+        "--set",
+        "subject.mass-kg=70",
+        "--unit",
+        "bw",
+    ]);
+    assert!(massed.status.success(), "{}", stderr(&massed));
+    // A bare word for a key the file leaves out is a string.
+    let described = kneesim(&[
+        "study",
+        "--scenario",
+        &file,
+        "--set",
+        "subject.mass-kg=70",
+        "--set",
+        "scenario.description=hello",
+    ]);
+    assert!(described.status.success(), "{}", stderr(&described));
+    // Of two keys written in, the unknown one is named.
+    let blamed = kneesim(&[
+        "study",
+        "--set",
+        "scenario.knee-angle-offset-deg=1",
+        "--set",
+        "plateau.bogus=2",
+    ]);
+    assert_eq!(blamed.status.code(), Some(BAD_INPUT));
+    assert!(
+        stderr(&blamed).contains("--set plateau.bogus: no such field in the scenario"),
+        "{}",
+        stderr(&blamed)
+    );
+    // A name of two lines is refused however it comes.
+    let two_lines = kneesim(&["study", "--set", "scenario.name=a\nb"]);
+    assert_eq!(two_lines.status.code(), Some(BAD_INPUT));
+    assert!(
+        stderr(&two_lines)
+            .contains("`scenario.name`: the name \"a\\nb\" holds a control character"),
+        "{}",
+        stderr(&two_lines)
+    );
     // A key no scenario has is still no field.
     let unknown = kneesim(&["study", "--set", "scenario.colour=3"]);
     assert_eq!(unknown.status.code(), Some(BAD_INPUT));
     assert!(
-        stderr(&unknown).contains("`scenario.colour`: no such field in the scenario"),
+        stderr(&unknown).contains("--set scenario.colour: no such field in the scenario"),
         "{}",
         stderr(&unknown)
     );
@@ -223,4 +288,45 @@ fn an_error_quotes_a_long_cell_cut_with_its_length() {
         "{err}"
     );
     assert!(err.contains("… (5000000 characters)"), "{err}");
+}
+
+/// `--out /dev/stdout` with standard output redirected to a file appends
+/// there, as a shell's `>>` asks; a link loop is refused, its links kept.
+#[test]
+#[cfg(unix)]
+fn a_redirection_is_written_in_place_and_a_link_loop_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("f.txt");
+    std::fs::write(&file, "before\n").unwrap();
+    let out = std::fs::OpenOptions::new()
+        .append(true)
+        .open(&file)
+        .unwrap();
+    let run = std::process::Command::new(env!("CARGO_BIN_EXE_kneesim"))
+        .args([
+            "solve",
+            "--scenario",
+            "substitute",
+            "--out",
+            "/dev/stdout",
+            "--force",
+        ])
+        .stdout(out)
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}", stderr(&run));
+    let written = text(&file);
+    assert!(written.starts_with("before\n"), "{written}");
+    assert_eq!(written.matches(HEADER).count(), 1);
+    let (x, y) = (dir.path().join("x"), dir.path().join("y"));
+    std::os::unix::fs::symlink("y", &x).unwrap();
+    std::os::unix::fs::symlink("x", &y).unwrap();
+    let looped = study_to(&x, true);
+    assert_eq!(looped.status.code(), Some(1), "{}", stderr(&looped));
+    assert!(
+        stderr(&looped).contains("too many levels of links"),
+        "{}",
+        stderr(&looped)
+    );
+    assert!(std::fs::symlink_metadata(&x).unwrap().is_symlink());
 }

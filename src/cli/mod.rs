@@ -122,17 +122,22 @@ impl Failure {
     /// Whether a reader that stopped early (a closed pipe) is what ended the
     /// command: found by walking the chain of causes, once.
     pub fn is_closed_pipe(&self) -> bool {
-        let mut cause: Option<&(dyn std::error::Error + 'static)> = Some(self);
-        while let Some(e) = cause {
-            if e.downcast_ref::<std::io::Error>()
-                .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
-            {
-                return true;
-            }
-            cause = e.source();
-        }
-        false
+        is_closed_pipe(self)
     }
+}
+
+/// Whether a closed pipe is the cause of `error`, anywhere in its chain.
+fn is_closed_pipe(error: &(dyn std::error::Error + 'static)) -> bool {
+    let mut cause = Some(error);
+    while let Some(e) = cause {
+        if e.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+        {
+            return true;
+        }
+        cause = e.source();
+    }
+    false
 }
 
 /// Errors in input files, each a located message kept whole.
@@ -253,17 +258,26 @@ impl SetArgs {
         }
         let edited = scenario.reparse(&doc.to_string()).map_err(|e| {
             // A key written in that the scenario does not know is no field.
-            if let Some(path) = inserted.iter().find(|p| {
-                e.message.contains("unknown field")
-                    && e.message.contains(p.rsplit('.').next().unwrap_or(p))
-            }) {
+            let unknown = e
+                .message
+                .strip_prefix("unknown field `")
+                .and_then(|rest| rest.split('`').next());
+            if let Some(path) = inserted
+                .iter()
+                .find(|p| unknown.is_some_and(|u| p.rsplit('.').next() == Some(u)))
+            {
                 return Failure::input(format!(
-                    "--set {path}: `{path}`: no such field in the scenario (docs/scenarios.md lists them)"
+                    "--set {path}: no such field in the scenario (docs/scenarios.md lists them)"
                 ));
             }
+            let lines = if inserted.is_empty() {
+                ""
+            } else {
+                "; lines as the file reads with the keys it wrote in"
+            };
             Failure::Noted {
                 source: Box::new(Failure::in_input(e)),
-                note: format!("after --set {}", self.set.join(" --set ")),
+                note: format!("after --set {}{lines}", self.set.join(" --set ")),
             }
         })?;
         Ok((edited, edits))
@@ -349,8 +363,8 @@ impl OutArgs {
 }
 
 /// Writes to the file (atomically, signals held off until it is in place),
-/// or to standard output (a reader that stops early, `| head`, is a closed
-/// pipe the caller ends quietly on: [`Failure::is_closed_pipe`]).
+/// or to standard output; a reader that stops early (`| head`) ends the
+/// output quietly, and the command goes on.
 pub fn emit(
     out: Option<&Destination>,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
@@ -359,12 +373,15 @@ pub fn emit(
         Some(dest) => Ok(signals::held_off(|| dest.write(write))?),
         None => {
             let mut w = std::io::stdout().lock();
-            write(&mut w)
-                .and_then(|()| w.flush())
-                .map_err(|source| Failure::Io {
+            match write(&mut w).and_then(|()| w.flush()) {
+                // The reader took what it wanted; the command goes on (its
+                // summary on standard error still said).
+                Err(e) if is_closed_pipe(&e) => Ok(()),
+                result => result.map_err(|source| Failure::Io {
                     doing: "cannot write the results".to_string(),
                     source,
-                })
+                }),
+            }
         }
     }
 }

@@ -23,11 +23,12 @@ impl Header<'_> {
 
     /// No label on two columns: which one is meant cannot be told.
     fn labels_are_unique(&self) -> Result<(), InputError> {
-        for (i, name) in self.names.iter().enumerate() {
+        let mut first = std::collections::HashMap::new();
+        for (j, name) in self.names.iter().enumerate() {
             if name.is_empty() {
                 continue;
             }
-            if let Some(j) = self.names.iter().skip(i + 1).position(|n| n == name) {
+            if let Some(&i) = first.get(name) {
                 return Err(InputError::new(
                     Location {
                         column: Some(i + 1),
@@ -35,12 +36,13 @@ impl Header<'_> {
                     },
                     Some(name),
                     format!(
-                        "`{name}` labels two columns (columns {} and {}); rename one",
+                        "this label is on two columns ({} and {}); rename one",
                         i + 1,
-                        i + j + 2
+                        j + 1
                     ),
                 ));
             }
+            first.insert(name, j);
         }
         Ok(())
     }

@@ -234,8 +234,9 @@ fn csv_records(file: &str, text: &str) -> Result<Vec<(usize, Vec<String>)>, Inpu
     let lines: Vec<&str> = text.lines().collect();
     reader
         .records()
-        // A line of spaces is a blank line, not a row of one empty cell.
-        .filter(|r| !r.as_ref().is_ok_and(|r| r.iter().all(str::is_empty)))
+        // A line of spaces is a blank line, not a row of one empty cell (a
+        // row of empty cells, `,,,`, is a row, refused where it is read).
+        .filter(|r| !r.as_ref().is_ok_and(|r| r.len() == 1 && r[0].is_empty()))
         .map(|r| {
             let r = r.map_err(|e| crate::gait::csv_error(file, &e))?;
             let read_from = r.position().map_or(1, |p| p.line() as usize);
@@ -340,6 +341,14 @@ mod tests {
         let t = Table::parse("a.csv", "# x\ntime,fy\n0,1\n# y\n  \n0.5,2\n").unwrap();
         assert_eq!(t.header_line, 2);
         assert_eq!(t.lines, [3, 6]);
+    }
+
+    #[test]
+    fn a_row_of_empty_cells_is_a_row_and_is_refused_where_read() {
+        let t = Table::parse("a.csv", "time,fy\n0,1\n,\n0.5,2\n").unwrap();
+        assert_eq!(t.lines, [2, 3, 4]);
+        let e = t.require_numbers(1).unwrap_err();
+        assert_eq!(e.location.line, Some(3), "{e}");
     }
 
     #[test]

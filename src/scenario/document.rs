@@ -39,11 +39,12 @@ pub enum EditError {
         "`{path}`: malformed path (expected names separated by `.`, each with an optional `[index]`)"
     )]
     BadPath { path: String },
-    #[error(
-        "`{path}`: {text:?} is not a TOML value (a string is written in quotes: --set '{path}=\"{text}\"')"
-    )]
+    #[error("`{path}`: {} is not a TOML value", crate::error::quoted(text))]
     NotAValue { path: String, text: String },
-    #[error("`{path}`: expected a {expected}, found {text:?}")]
+    #[error(
+        "`{path}`: expected a {expected}, found {}",
+        crate::error::quoted(text)
+    )]
     WrongKind {
         path: String,
         expected: &'static str,
@@ -300,12 +301,8 @@ impl ScenarioDocument {
             Ok(v @ Value::String(_)) => v,
             _ if matches!(target, Value::String(_)) => Value::from(text.trim()),
             Ok(v) => v,
-            Err(_) => {
-                return Err(EditError::NotAValue {
-                    path: path.to_string(),
-                    text: text.to_string(),
-                });
-            }
+            // Not TOML: no number, array or table, whatever the key takes.
+            Err(_) => Value::from(text.trim()),
         };
         let kind = |v: &Value| match v {
             Value::Integer(_) | Value::Float(_) => "number",
@@ -328,9 +325,11 @@ impl ScenarioDocument {
         Ok(())
     }
 
-    /// Writes `key = text` (a TOML value) where the file leaves a key out:
-    /// the last step of `path` in the table the rest names, which must be
-    /// there. Whether the scenario has such a field is for loading to say.
+    /// Writes `key = text` (a TOML value, or a bare word as a string) where
+    /// the file leaves a key out: the last step of `path` in the table the
+    /// rest names, made where the file has no such table (an array of
+    /// tables' element must be there). Whether the scenario has such a
+    /// field is for loading to say.
     pub fn insert_value(&mut self, path: &str, text: &str) -> Result<(), EditError> {
         let missing = || EditError::NoSuchField {
             path: path.to_string(),
@@ -342,12 +341,15 @@ impl ScenarioDocument {
         if last.index.is_some() {
             return Err(missing());
         }
-        let value: Value = text.trim().parse().map_err(|_| EditError::NotAValue {
-            path: path.to_string(),
-            text: text.to_string(),
-        })?;
+        let value: Value = text
+            .trim()
+            .parse()
+            .unwrap_or_else(|_| Value::from(text.trim()));
         let mut table: &mut dyn toml_edit::TableLike = self.doc.as_table_mut();
         for segment in parents {
+            if segment.index.is_none() && table.get(segment.key).is_none() {
+                table.insert(segment.key, Item::Table(Table::new()));
+            }
             let item = table.get_mut(segment.key).ok_or_else(missing)?;
             table = match segment.index {
                 None => item.as_table_like_mut(),

@@ -25,7 +25,7 @@ pub use builtin::{BUILTINS, Builtin};
 pub use document::{EditError, ScenarioDocument};
 
 use crate::activation::NormalActivation;
-use crate::error::InputError;
+use crate::error::{InputError, Location};
 use crate::gait::GaitCycle;
 use crate::params::KneeModel;
 use crate::study::{Condition, UnknownCondition, condition_index};
@@ -177,6 +177,18 @@ impl Scenario {
             &model,
             &gait_data::cycle_as_model_sees(&gait, knee_angle_offset_deg),
         )?;
+        // A name is shown on one line, in results, messages and the interface.
+        if let Some(c) = raw.scenario.name.chars().find(|c| c.is_control()) {
+            return Err(InputError::new(
+                Location::file(file),
+                Some("scenario.name"),
+                format!(
+                    "the name {} holds a control character ({}); a name is one line of text",
+                    crate::error::quoted(&raw.scenario.name),
+                    c.escape_default()
+                ),
+            ));
+        }
         Ok(Self {
             name: raw.scenario.name,
             description: raw.scenario.description,
