@@ -73,6 +73,16 @@ pub fn quoted(text: &str) -> String {
     format!("{head:?}… ({length} characters)")
 }
 
+/// `text` as written, cut like [`quoted`] (for a command line's argument).
+pub fn cut(text: &str) -> String {
+    let length = text.chars().count();
+    if length <= MOST_QUOTED_CHARS {
+        return text.to_string();
+    }
+    let head: String = text.chars().take(MOST_QUOTED_CHARS).collect();
+    format!("{head}… ({length} characters)")
+}
+
 /// A dotted key or column name as an error names it: cut like [`quoted`].
 fn shown_field(field: &str) -> String {
     let length = field.chars().count();
@@ -106,24 +116,30 @@ impl InputError {
     }
 }
 
-/// `message` with every backticked name over [`MOST_QUOTED_CHARS`]
-/// characters cut, its length said.
+/// `message` with every name in backticks and every text in double quotes
+/// over [`MOST_QUOTED_CHARS`] characters cut, its length said.
 fn cut_long_names(message: &str) -> String {
     let mut out = String::new();
     let mut rest = message;
-    while let Some(open) = rest.find('`') {
+    while let Some(open) = rest.find(['`', '"']) {
+        let quote = &rest[open..=open];
         let after = &rest[open + 1..];
-        let Some(close) = after.find('`') else {
+        // The closing mark: for a double quote, one not escaped.
+        let close = after.char_indices().find(|&(i, c)| {
+            c.to_string() == quote && !(quote == "\"" && after[..i].ends_with('\\'))
+        });
+        let Some((close, _)) = close else {
             break;
         };
-        let name = &after[..close];
+        let inside = &after[..close];
         out += &rest[..open];
-        let length = name.chars().count();
-        if length > MOST_QUOTED_CHARS {
-            let head: String = name.chars().take(MOST_QUOTED_CHARS).collect();
-            out += &format!("`{head}…` ({length} characters)");
+        let length = inside.chars().count();
+        // A quote already cut (by `quoted`) ends with "…" and says its length.
+        if length > MOST_QUOTED_CHARS && !inside.ends_with('…') {
+            let head: String = inside.chars().take(MOST_QUOTED_CHARS).collect();
+            out += &format!("{quote}{head}…{quote} ({length} characters)");
         } else {
-            out += &format!("`{name}`");
+            out += &format!("{quote}{inside}{quote}");
         }
         rest = &after[close + 1..];
     }

@@ -330,3 +330,26 @@ fn a_redirection_is_written_in_place_and_a_link_loop_refused() {
     );
     assert!(std::fs::symlink_metadata(&x).unwrap().is_symlink());
 }
+
+/// A long value on the command line is quoted cut, in the error and in the
+/// note of the --set changes that led to it.
+#[test]
+fn a_long_set_value_is_cut_where_it_is_quoted() {
+    let long = "k".repeat(5000);
+    let run = kneesim(&[
+        "study",
+        "--set",
+        &format!("scenario.knee-angle-offset-deg={long}"),
+    ]);
+    assert_eq!(run.status.code(), Some(BAD_INPUT));
+    let err = stderr(&run);
+    assert!(err.len() < 600, "{} bytes: {err}", err.len());
+    assert!(err.contains("(5000 characters)"), "{err}");
+    assert!(err.contains("(5031 characters)"), "{err}");
+    let unknown = kneesim(&["study", "--set", &format!("plateau.{long}=1")]);
+    assert!(
+        stderr(&unknown).contains("… (5008 characters): no such field in the scenario"),
+        "{}",
+        stderr(&unknown)
+    );
+}

@@ -262,10 +262,16 @@ impl SetArgs {
                 .message
                 .strip_prefix("unknown field `")
                 .and_then(|rest| rest.split('`').next());
+            // The name as the message quotes it, cut where it is long.
+            let names = |key: &str, u: &str| match u.strip_suffix('…') {
+                Some(head) => key.starts_with(head),
+                None => key == u,
+            };
             if let Some(path) = inserted
                 .iter()
-                .find(|p| unknown.is_some_and(|u| p.rsplit('.').next() == Some(u)))
+                .find(|p| unknown.is_some_and(|u| names(p.rsplit('.').next().unwrap_or(p), u)))
             {
+                let path = kneesim::error::cut(path);
                 return Failure::input(format!(
                     "--set {path}: no such field in the scenario (docs/scenarios.md lists them)"
                 ));
@@ -277,7 +283,14 @@ impl SetArgs {
             };
             Failure::Noted {
                 source: Box::new(Failure::in_input(e)),
-                note: format!("after --set {}{lines}", self.set.join(" --set ")),
+                note: format!(
+                    "after --set {}{lines}",
+                    self.set
+                        .iter()
+                        .map(|c| kneesim::error::cut(c))
+                        .collect::<Vec<_>>()
+                        .join(" --set ")
+                ),
             }
         })?;
         Ok((edited, edits))
