@@ -267,9 +267,16 @@ impl SetArgs {
                 Some(head) => key.starts_with(head),
                 None => key == u,
             };
+            // Any step of the path may be the unknown one (a table written in
+            // for it, too).
+            let steps = |p: &str| -> Vec<String> {
+                p.split('.')
+                    .map(|step| step.split('[').next().unwrap_or(step).to_string())
+                    .collect()
+            };
             if let Some(path) = inserted
                 .iter()
-                .find(|p| unknown.is_some_and(|u| names(p.rsplit('.').next().unwrap_or(p), u)))
+                .find(|p| unknown.is_some_and(|u| steps(p).iter().any(|step| names(step, u))))
             {
                 let path = kneesim::error::cut(path);
                 return Failure::input(format!(
