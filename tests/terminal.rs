@@ -146,8 +146,8 @@ fn interface_runs_in_a_terminal_and_restores_it() {
         closed.contains("trade-off of comp50"),
         "Esc closed the help only:\n{closed}"
     );
-    // Esc again leaves the trade-off, not the interface.
-    send(&["Escape"]);
+    // q leaves the trade-off, not the interface.
+    send(&["q"]);
     tmux.wait_for_absence("trade-off of comp50");
     tmux.wait_for("hamstring activation (MIF)");
     // r asks first; a key bound to nothing keeps the edits.
@@ -160,7 +160,12 @@ fn interface_runs_in_a_terminal_and_restores_it() {
     tmux.wait_for("undid: comp50 fraction 75 → 70 %");
     send(&["C-r"]);
     tmux.wait_for("redid: comp50 fraction 70 → 75 %");
-    // Unsaved edits: q asks once, q again quits.
+    // q closes the innermost of what is open: the message, then the
+    // controls' focus; then, over unsaved edits, it asks once, and quits.
+    send(&["q"]);
+    tmux.wait_for_absence("redid: comp50 fraction");
+    send(&["q"]);
+    tmux.wait_for("controls (Tab)");
     send(&["q"]);
     tmux.wait_for("unsaved edits");
     send(&["q"]);
@@ -334,7 +339,7 @@ fn a_hung_up_terminal_ends_the_interface() {
 /// Two knees in a real terminal, 160×48: the published knee compared with
 /// the knee with a gastrocnemius (picked with `O`, compared with `C`); an
 /// edit of comp100's window end saved with `s` (comp50's window stays as it
-/// was), undone with `u`; the presentation layout left with Esc, the
+/// was), undone with `u`; the presentation layout left with q, the
 /// interface still running; then comparing left with Esc, and a clean quit
 /// that restores the terminal.
 #[test]
@@ -398,17 +403,22 @@ fn comparing_two_knees_in_a_terminal() {
     // the interface keeps running, still comparing.
     send(&["f"]);
     tmux.wait_for_absence("controls (Tab)");
-    send(&["Escape"]);
+    send(&["q"]);
     let back = tmux.wait_for("controls (Tab)");
     assert!(
         back.contains("comparing paper with paper-gastrocnemius"),
-        "Esc left the presentation only:\n{back}"
+        "q left the presentation only:\n{back}"
     );
     // Esc again leaves compare mode, not the interface.
     send(&["Escape"]);
     let alone = tmux.wait_for("stopped comparing with paper-gastrocnemius");
     assert!(alone.contains("controls"), "{alone}");
-    // The undo left values other than those saved: q asks once first.
+    // q closes the message (the presentation layout took the focus back to
+    // the plot); the undo left values other than those saved, so it then
+    // asks once before it quits.
+    send(&["q"]);
+    let plain = tmux.wait_for_absence("stopped comparing with paper-gastrocnemius");
+    assert!(!plain.contains("unsaved edits"), "{plain}");
     send(&["q"]);
     let asked = tmux.wait_for("unsaved edits");
     assert!(asked.contains("controls"), "{asked}");

@@ -69,12 +69,12 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Char('q')],
         action: Action::Quit,
-        help: "quit (asks once if edits are unsaved); closes the help or picker",
+        help: "close help, picker, message, t, f, C, focus; then quit (asks once if unsaved)",
     },
     Binding {
         keys: &[Code(KeyCode::Esc)],
         action: Action::Escape,
-        help: "close help, picker, message, t, f, C, focus; twice: quit",
+        help: "close help, picker, message, t, f, C, focus; then twice: quit",
     },
     Binding {
         keys: &[Ctrl('c')],

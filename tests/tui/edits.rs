@@ -91,11 +91,18 @@ fn undo_and_redo_every_edit() {
     assert!(a.message().unwrap().starts_with("undid: reset"));
     keys(&mut a, "uu");
     assert_eq!(a.message(), Some("nothing to undo"));
-    // Up and back down: no edit, and `q` quits at once.
+    // Up and back down: no edit, and `q` quits without asking, once it has
+    // closed what is open (a message, the controls' focus).
     a.select_control(Control::Peak);
     keys(&mut a, "<Right><Left>");
     assert!(!a.unsaved(), "a value moved up and back is unchanged");
-    assert!(keys(&mut a, "q"), "{:?}", a.message());
+    let presses = (1..=3).find(|_| keys(&mut a, "q"));
+    assert!(presses.is_some(), "{:?}", a.message());
+    assert!(
+        a.message().is_none_or(|m| !m.contains("unsaved")),
+        "{:?}",
+        a.message()
+    );
 }
 
 /// An edited control says what it was (or is marked `*` where that does not

@@ -157,9 +157,24 @@ fn quitting() {
     a.focus = Focus::Controls;
     a.select_control(Control::Slope);
     act(&mut a, Action::Increase);
+    // q closes the innermost of what is open: the controls' focus first.
+    assert!(!quits(&a.update(Action::Quit)));
+    assert_eq!(a.focus, Focus::Plot);
+    assert!(a.message().is_none());
     assert!(!quits(&a.update(Action::Quit)));
     assert!(a.message().is_some_and(|m| m.contains("unsaved")));
     assert!(quits(&a.update(Action::Quit)));
+    // From the trade-off, presentation or a message, q closes it; nothing
+    // unsaved, the next q quits.
+    for open in [Action::ToggleTradeOff, Action::TogglePresentation] {
+        let mut a = app();
+        act(&mut a, open);
+        a.message = Some("a message".into());
+        assert!(!quits(&a.update(Action::Quit)), "{open:?}: the message");
+        assert!(!quits(&a.update(Action::Quit)), "{open:?}: the view");
+        assert!(!a.tradeoff_open && !a.presentation, "{open:?}");
+        assert!(quits(&a.update(Action::Quit)), "{open:?}");
+    }
     let mut a = app();
     a.focus = Focus::Controls;
     a.select_control(Control::Slope);

@@ -48,18 +48,25 @@ impl App {
         if self.picker.is_some() && self.in_picker(action) {
             return;
         }
+        // One rule for q and Esc: each closes the innermost of what is open
+        // (the help and the picker above; a message, the trade-off,
+        // presentation, the comparison, the focus on a panel here), so that
+        // neither ends a lecture from a mode; only from the plain view does
+        // q quit (asking once over unsaved edits) and Esc ask first.
+        let closes = matches!(action, Action::Escape | Action::Quit);
         match action {
             // A second Esc in a row, after the first said so, quits.
             Action::Escape if escape_armed => self.effects.push(Effect::Quit),
-            // Esc closes a message, the warning about unsaved edits too: the
-            // next Esc warns again, so Esc alone never loses edits.
-            Action::Escape if had_message => self.quit_warned = false,
-            // Esc leaves a view before it can quit.
-            Action::Escape if self.tradeoff_open => self.tradeoff_open = false,
-            Action::Escape if self.presentation => self.presentation = false,
-            Action::Escape if self.compare.is_some() => self.stop_comparing(),
-            // Esc takes the focus back from the controls or the peaks.
-            Action::Escape if self.focus != Focus::Plot => self.focus = Focus::Plot,
+            // q again, after the warning about unsaved edits, quits.
+            Action::Quit if self.quit_warned => self.effects.push(Effect::Quit),
+            // A message closes, the warning about unsaved edits too: the next
+            // key warns again, so no key alone loses edits.
+            _ if closes && had_message => self.quit_warned = false,
+            _ if closes && self.tradeoff_open => self.tradeoff_open = false,
+            _ if closes && self.presentation => self.presentation = false,
+            _ if closes && self.compare.is_some() => self.stop_comparing(),
+            // The focus comes back from the controls or the peaks.
+            _ if closes && self.focus != Focus::Plot => self.focus = Focus::Plot,
             // In the plain view Esc asks once: a stray Esc (or the first byte
             // of a key split on a slow link) never ends a lecture.
             Action::Escape if !self.unsaved() => {
