@@ -139,9 +139,9 @@ fn interface_runs_in_a_terminal_and_restores_it() {
     tmux.wait_for("trade-off of comp50");
     tmux.wait_for("peak hamstring activation");
     send(&["?"]);
-    tmux.wait_for("keys (? or Esc closes)");
+    tmux.wait_for("keys (? Esc q close)");
     send(&["Escape"]);
-    let closed = tmux.wait_for_absence("keys (? or Esc closes)");
+    let closed = tmux.wait_for_absence("keys (? Esc q close)");
     assert!(
         closed.contains("trade-off of comp50"),
         "Esc closed the help only:\n{closed}"
@@ -160,12 +160,12 @@ fn interface_runs_in_a_terminal_and_restores_it() {
     tmux.wait_for("undid: comp50 fraction 75 → 70 %");
     send(&["C-r"]);
     tmux.wait_for("redid: comp50 fraction 70 → 75 %");
-    // q closes the innermost of what is open: the message, then the
-    // controls' focus; then, over unsaved edits, it asks once, and quits.
+    // q closes the innermost of what is open, the controls' focus (the
+    // message goes with it, as with any key); then, over unsaved edits, it
+    // asks once, and quits.
     send(&["q"]);
-    tmux.wait_for_absence("redid: comp50 fraction");
-    send(&["q"]);
-    tmux.wait_for("controls (Tab)");
+    let plain = tmux.wait_for("controls (Tab)");
+    assert!(!plain.contains("redid: comp50"), "{plain}");
     send(&["q"]);
     tmux.wait_for("unsaved edits");
     send(&["q"]);
@@ -362,7 +362,7 @@ fn comparing_two_knees_in_a_terminal() {
     tmux.start_sized(&script, 160, 48);
     let send = |keys: &[&str]| tmux.send(keys);
     send(&["O"]);
-    tmux.wait_for("open a scenario (Esc closes)");
+    tmux.wait_for("open a scenario (Esc or q closes)");
     send(&["Down", "Down", "C"]);
     let both = tmux.wait_for("comparing paper with paper-gastrocnemius");
     assert!(
@@ -413,12 +413,9 @@ fn comparing_two_knees_in_a_terminal() {
     send(&["Escape"]);
     let alone = tmux.wait_for("stopped comparing with paper-gastrocnemius");
     assert!(alone.contains("controls"), "{alone}");
-    // q closes the message (the presentation layout took the focus back to
-    // the plot); the undo left values other than those saved, so it then
-    // asks once before it quits.
-    send(&["q"]);
-    let plain = tmux.wait_for_absence("stopped comparing with paper-gastrocnemius");
-    assert!(!plain.contains("unsaved edits"), "{plain}");
+    // In the plain view (the presentation layout took the focus back to
+    // the plot) q asks once, since the undo left values other than those
+    // saved, before it quits.
     send(&["q"]);
     let asked = tmux.wait_for("unsaved edits");
     assert!(asked.contains("controls"), "{asked}");

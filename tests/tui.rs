@@ -671,7 +671,7 @@ fn headless_frames_are_the_same_on_every_run() {
         ("<Tab><Down><Right><Right>", "comp50 [60%]"),
         ("t", "peak hamstring activation"),
         ("vv", "knee at "),
-        ("?", "keys (? or Esc closes)"),
+        ("?", "keys (? Esc q close)"),
     ] {
         for size in ["80x24", "160x48"] {
             let args = ["--size", size, "--keys", keys];

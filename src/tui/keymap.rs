@@ -69,12 +69,12 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Char('q')],
         action: Action::Quit,
-        help: "close help, picker, message, t, f, C, focus; then quit (asks once if unsaved)",
+        help: "close help, picker, trade-off, layout, compare, focus; then quit (asks if unsaved)",
     },
     Binding {
         keys: &[Code(KeyCode::Esc)],
         action: Action::Escape,
-        help: "close help, picker, message, t, f, C, focus; then twice: quit",
+        help: "as q, and a message; then asks (twice quits; never over unsaved edits)",
     },
     Binding {
         keys: &[Ctrl('c')],

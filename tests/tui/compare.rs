@@ -111,7 +111,10 @@ fn a_compared_scenario_that_cannot_be_read_is_refused() {
 #[test]
 fn the_picker_opens_a_scenario_or_compares_with_one() {
     let picker = text(&render(&["--keys", "O"]));
-    assert!(picker.contains("open a scenario (Esc closes)"), "{picker}");
+    assert!(
+        picker.contains("open a scenario (Esc or q closes)"),
+        "{picker}"
+    );
     for b in kneesim::scenario::BUILTINS {
         assert!(picker.contains(b.name), "{} missing\n{picker}", b.name);
     }

@@ -160,7 +160,11 @@ fn the_help_ends_in_view() {
     keys(&mut a, "?");
     kneesim::tui::fit(&mut a, 80, 24, PLAIN);
     let first = frame(&mut a, 80, 24, PLAIN);
-    assert!(first.contains(" more (↑↓) "), "{first}");
+    assert!(first.contains(" more (↑↓ Space) "), "{first}");
+    // Space pages down, as in a pager, and keeps the help open.
+    keys(&mut a, "<Space>");
+    let paged = frame(&mut a, 80, 24, PLAIN);
+    assert!(paged.contains("help and keys") && paged != first, "{paged}");
     keys(&mut a, &"<Down>".repeat(300));
     kneesim::tui::fit(&mut a, 80, 24, PLAIN);
     let end = frame(&mut a, 80, 24, PLAIN);

@@ -9,7 +9,7 @@ use super::work::{Choice, Effect, Job, Knee};
 use super::{Action, App};
 
 /// What the picker says it does, when a key does something else.
-const PICKER_KEYS: &str = "in the picker: ↑↓ choose, Enter opens, C compares, Esc closes";
+const PICKER_KEYS: &str = "in the picker: ↑↓ choose, Enter opens, C compares, Esc or q closes";
 
 impl App {
     /// What the picker offers, in order.

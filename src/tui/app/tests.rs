@@ -164,17 +164,22 @@ fn quitting() {
     assert!(!quits(&a.update(Action::Quit)));
     assert!(a.message().is_some_and(|m| m.contains("unsaved")));
     assert!(quits(&a.update(Action::Quit)));
-    // From the trade-off, presentation or a message, q closes it; nothing
-    // unsaved, the next q quits.
+    // From the trade-off or presentation, q closes it (and the message
+    // shown, as any key does); nothing unsaved, the next q quits.
     for open in [Action::ToggleTradeOff, Action::TogglePresentation] {
         let mut a = app();
         act(&mut a, open);
         a.message = Some("a message".into());
-        assert!(!quits(&a.update(Action::Quit)), "{open:?}: the message");
         assert!(!quits(&a.update(Action::Quit)), "{open:?}: the view");
         assert!(!a.tradeoff_open && !a.presentation, "{open:?}");
+        assert!(a.message().is_none());
         assert!(quits(&a.update(Action::Quit)), "{open:?}");
     }
+    // After Esc's "Esc again quits", q quits too.
+    let mut a = app();
+    assert!(!quits(&a.update(Action::Escape)));
+    assert!(a.message().is_some_and(|m| m.contains("Esc again quits")));
+    assert!(quits(&a.update(Action::Quit)));
     let mut a = app();
     a.focus = Focus::Controls;
     a.select_control(Control::Slope);

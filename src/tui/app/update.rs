@@ -7,6 +7,9 @@ use super::choices::{Focus, PLAY_SPEEDS_MS, Panel, PlotKind, PlotMode};
 use super::controls::Control;
 use super::{Action, App, Effect, FileKind, compensation};
 
+/// Lines Space moves the help by.
+const HELP_PAGE: u16 = 10;
+
 impl App {
     /// Applies one action, and returns what it asks the runtime to do.
     #[must_use = "the effects are for the runtime to perform"]
@@ -29,11 +32,12 @@ impl App {
             }
             return;
         }
-        if self.help && matches!(action, Action::Up | Action::Down) {
-            self.help_scroll = if action == Action::Down {
-                (self.help_scroll + 1).min(self.help_limit)
-            } else {
-                self.help_scroll.saturating_sub(1)
+        if self.help && matches!(action, Action::Up | Action::Down | Action::TogglePlay) {
+            // Space pages down, as in a pager.
+            self.help_scroll = match action {
+                Action::Down => (self.help_scroll + 1).min(self.help_limit),
+                Action::TogglePlay => (self.help_scroll + HELP_PAGE).min(self.help_limit),
+                _ => self.help_scroll.saturating_sub(1),
             };
             return;
         }
@@ -49,19 +53,20 @@ impl App {
             return;
         }
         // One rule for q and Esc: each closes the innermost of what is open
-        // (the help and the picker above; a message, the trade-off,
-        // presentation, the comparison, the focus on a panel here), so that
-        // neither ends a lecture from a mode; only from the plain view does
-        // q quit (asking once over unsaved edits) and Esc ask first.
+        // (the help and the picker above; the trade-off, presentation, the
+        // comparison, the focus on a panel here), so that neither ends a
+        // lecture from a mode; only from the plain view does q quit (asking
+        // once over unsaved edits) and Esc ask first. A message goes with any
+        // key; Esc spends itself on it, q does not.
         let closes = matches!(action, Action::Escape | Action::Quit);
         match action {
-            // A second Esc in a row, after the first said so, quits.
-            Action::Escape if escape_armed => self.effects.push(Effect::Quit),
+            // A second Esc in a row, or q, after the first Esc said so, quits.
+            Action::Escape | Action::Quit if escape_armed => self.effects.push(Effect::Quit),
             // q again, after the warning about unsaved edits, quits.
             Action::Quit if self.quit_warned => self.effects.push(Effect::Quit),
-            // A message closes, the warning about unsaved edits too: the next
-            // key warns again, so no key alone loses edits.
-            _ if closes && had_message => self.quit_warned = false,
+            // Esc closes a message, the warning about unsaved edits too: the
+            // next Esc warns again, so Esc alone never loses edits.
+            Action::Escape if had_message => self.quit_warned = false,
             _ if closes && self.tradeoff_open => self.tradeoff_open = false,
             _ if closes && self.presentation => self.presentation = false,
             _ if closes && self.compare.is_some() => self.stop_comparing(),

@@ -153,11 +153,11 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let scroll = app.help_scroll().min(last);
     let below = last - scroll;
     let mark = match (below > 0, scroll > 0) {
-        (true, _) => Some(format!("{} {below} more (↑↓)", theme.more_below())),
+        (true, _) => Some(format!("{} {below} more (↑↓ Space)", theme.more_below())),
         (false, true) => Some(format!("{} back to the top", theme.more_above())),
         _ => None,
     };
-    let forms = ["help and keys (? or Esc closes)", "help (? or Esc)"];
+    let forms = ["help and keys (? Esc q close)", "help (? Esc q)"];
     frame.render_widget(Clear, popup);
     frame.render_widget(
         Paragraph::new(lines.into_iter().map(Line::from).collect::<Vec<_>>())

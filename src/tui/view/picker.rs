@@ -71,7 +71,11 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         "↑↓ choose · Enter opens it here · C compares it with this one",
         theme.dim(),
     )));
-    let titles = ["open a scenario (Esc closes)", "open a scenario", "open"];
+    let titles = [
+        "open a scenario (Esc or q closes)",
+        "open a scenario",
+        "open",
+    ];
     frame.render_widget(Clear, popup);
     frame.render_widget(
         Paragraph::new(lines)
