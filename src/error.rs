@@ -62,40 +62,41 @@ impl fmt::Display for Location {
 /// cut, with its length said, so that a message stays a message.
 pub const MOST_QUOTED_CHARS: usize = 80;
 
+/// The first [`MOST_QUOTED_CHARS`] characters of `text` and its length in
+/// characters, where it is longer than that; `None` where it is not.
+fn long(text: &str) -> Option<(String, usize)> {
+    let length = text.chars().count();
+    (length > MOST_QUOTED_CHARS).then(|| (text.chars().take(MOST_QUOTED_CHARS).collect(), length))
+}
+
 /// `text` as an error quotes it: in quotes and escaped (`{:?}`), cut after
 /// [`MOST_QUOTED_CHARS`] characters with its whole length said.
 pub fn quoted(text: &str) -> String {
-    let length = text.chars().count();
-    if length <= MOST_QUOTED_CHARS {
-        return format!("{text:?}");
+    match long(text) {
+        None => format!("{text:?}"),
+        Some((head, length)) => format!("{head:?}… ({length} characters)"),
     }
-    let head: String = text.chars().take(MOST_QUOTED_CHARS).collect();
-    format!("{head:?}… ({length} characters)")
 }
 
 /// `text` as written, cut like [`quoted`] (for a command line's argument).
 pub fn cut(text: &str) -> String {
-    let length = text.chars().count();
-    if length <= MOST_QUOTED_CHARS {
-        return text.to_string();
+    match long(text) {
+        None => text.to_string(),
+        Some((head, length)) => format!("{head}… ({length} characters)"),
     }
-    let head: String = text.chars().take(MOST_QUOTED_CHARS).collect();
-    format!("{head}… ({length} characters)")
 }
 
-/// A dotted key or column name as an error names it: cut like [`quoted`].
-fn shown_field(field: &str) -> String {
-    let length = field.chars().count();
-    if length <= MOST_QUOTED_CHARS {
-        return format!("`{field}`");
+/// `text` between `mark`s (a backtick, a double quote), cut like [`quoted`].
+fn marked(mark: &str, text: &str) -> String {
+    match long(text) {
+        None => format!("{mark}{text}{mark}"),
+        Some((head, length)) => format!("{mark}{head}…{mark} ({length} characters)"),
     }
-    let head: String = field.chars().take(MOST_QUOTED_CHARS).collect();
-    format!("`{head}…` ({length} characters)")
 }
 
 /// A problem with an input file: where, which field, and what was expected.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{location}: {}{message}", field.as_deref().map(|f| format!("{}: ", shown_field(f))).unwrap_or_default())]
+#[error("{location}: {}{message}", field.as_deref().map(|f| format!("{}: ", marked("`", f))).unwrap_or_default())]
 pub struct InputError {
     pub location: Location,
     /// The dotted key or column name, where one is at fault.
@@ -133,13 +134,11 @@ fn cut_long_names(message: &str) -> String {
         };
         let inside = &after[..close];
         out += &rest[..open];
-        let length = inside.chars().count();
         // A quote already cut (by `quoted`) ends with "…" and says its length.
-        if length > MOST_QUOTED_CHARS && !inside.ends_with('…') {
-            let head: String = inside.chars().take(MOST_QUOTED_CHARS).collect();
-            out += &format!("{quote}{head}…{quote} ({length} characters)");
-        } else {
+        if inside.ends_with('…') {
             out += &format!("{quote}{inside}{quote}");
+        } else {
+            out += &marked(quote, inside);
         }
         rest = &after[close + 1..];
     }

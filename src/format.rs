@@ -85,6 +85,20 @@ pub fn compact(v: f64) -> String {
     fixed(v, decimals)
 }
 
+/// `text` with its control characters escaped, on one line (a path with a
+/// newline must not end a comment line).
+pub fn one_line(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

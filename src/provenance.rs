@@ -125,7 +125,7 @@ impl Provenance {
         }
         // A newline in a value (a path, a description) must not end the
         // comment: control characters are written escaped (`\n`).
-        lines.iter().map(|l| one_line(l)).collect()
+        lines.iter().map(|l| crate::format::one_line(l)).collect()
     }
 
     /// Reads back the lines of [`Provenance::comment_lines`] from the start of
@@ -155,20 +155,6 @@ impl Provenance {
         }
         scenario.map(|s| (s, edits))
     }
-}
-
-/// `text` with its control characters escaped, on one line (a path with a
-/// newline must not end a comment line).
-pub fn one_line(text: &str) -> String {
-    text.chars()
-        .map(|c| {
-            if c.is_control() {
-                c.escape_default().to_string()
-            } else {
-                c.to_string()
-            }
-        })
-        .collect()
 }
 
 /// A command line as one string, each word quoted where a shell would need

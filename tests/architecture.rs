@@ -284,26 +284,32 @@ fn no_module_imports_one_that_imports_it_back() {
     assert!(found.is_empty(), "import cycles:\n{}", text.join("\n"));
 }
 
+/// A library made of source snippets, by module path, to try a check on.
+fn modules_of(sources: &[(&[&str], &str)]) -> BTreeMap<ModulePath, Module> {
+    sources
+        .iter()
+        .map(|(name, text)| {
+            (
+                name.iter().map(|n| n.to_string()).collect(),
+                Module {
+                    file: PathBuf::new(),
+                    syntax: syn::parse_file(text).unwrap(),
+                },
+            )
+        })
+        .collect()
+}
+
 /// The checker itself finds a cycle when there is one, through a third module
 /// and through `super`.
 #[test]
 fn the_cycle_check_can_fail() {
-    let parse = |text: &str| syn::parse_file(text).unwrap();
-    let mut modules = BTreeMap::new();
-    for (name, text) in [
-        (vec![], "pub mod a; pub mod b; pub mod c;"),
-        (vec!["a"], "use crate::b::Thing;"),
-        (vec!["b"], "pub fn f() { crate::c::g() }"),
-        (vec!["c"], "use super::a::X;"),
-    ] {
-        modules.insert(
-            name.into_iter().map(str::to_string).collect(),
-            Module {
-                file: PathBuf::new(),
-                syntax: parse(text),
-            },
-        );
-    }
+    let modules = modules_of(&[
+        (&[], "pub mod a; pub mod b; pub mod c;"),
+        (&["a"], "use crate::b::Thing;"),
+        (&["b"], "pub fn f() { crate::c::g() }"),
+        (&["c"], "use super::a::X;"),
+    ]);
     let found = cycles(&import_graph(&modules));
     assert_eq!(found.len(), 1);
     assert_eq!(found[0].len(), 3);
@@ -422,21 +428,11 @@ fn the_foundation_imports_nothing_above_it() {
     let found = upward(&graph);
     assert!(found.is_empty(), "upward imports:\n{}", found.join("\n"));
     // The check finds one where there is one.
-    let parse = |text: &str| syn::parse_file(text).unwrap();
-    let mut modules = BTreeMap::new();
-    for (name, text) in [
-        (vec![], "pub mod format; pub mod report;"),
-        (vec!["format"], "use crate::report::Thing;"),
-        (vec!["report"], "use crate::format::number;"),
-    ] {
-        modules.insert(
-            name.into_iter().map(str::to_string).collect(),
-            Module {
-                file: PathBuf::new(),
-                syntax: parse(text),
-            },
-        );
-    }
+    let modules = modules_of(&[
+        (&[], "pub mod format; pub mod report;"),
+        (&["format"], "use crate::report::Thing;"),
+        (&["report"], "use crate::format::number;"),
+    ]);
     assert_eq!(upward(&import_graph(&modules)).len(), 1);
 }
 

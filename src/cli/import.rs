@@ -185,9 +185,11 @@ pub fn run(args: &Args) -> Outcome {
     }
     let options = Options {
         samples: Some(args.samples as usize),
-        heel_strikes,
-        toe_off: args.toe_off,
-        after: args.after,
+        cycle: import::cycle::Given {
+            heel_strikes,
+            toe_off: args.toe_off,
+            after: args.after,
+        },
         ground: match args.treadmill {
             None => import::checks::Ground::Still,
             Some(belt_m_s) => import::checks::Ground::Treadmill { belt_m_s },
@@ -217,7 +219,7 @@ pub fn run(args: &Args) -> Outcome {
     ));
     emit(destination.as_ref(), |w| {
         for line in &comments {
-            writeln!(w, "{}", kneesim::provenance::one_line(line))?;
+            writeln!(w, "{}", kneesim::format::one_line(line))?;
         }
         write!(w, "{}", imported.text)
     })?;

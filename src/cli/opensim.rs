@@ -360,16 +360,8 @@ fn shipped_mapping(knee_joint: &str) -> Option<&'static str> {
 /// The contact column a shipped mapping would take from the ground
 /// reaction's labels (the first of its labels the table has).
 fn contact_label_of(mapping: &str, summary: &serde_json::Value) -> Option<String> {
-    let (_, text) = kneesim::import::mapping::builtin_mapping(mapping)?;
-    let doc: toml::Table = toml::from_str(text).ok()?;
-    let labels: Vec<String> = match &doc["cycle"]["contact"]["column"] {
-        toml::Value::String(s) => vec![s.clone()],
-        toml::Value::Array(a) => a
-            .iter()
-            .filter_map(|v| v.as_str().map(String::from))
-            .collect(),
-        _ => return None,
-    };
+    let (file, text) = kneesim::import::mapping::builtin_mapping(mapping)?;
+    let labels = kneesim::import::mapping::contact_labels(&file, text).ok()?;
     let present: Vec<&str> = summary["grf_labels"]
         .as_array()?
         .iter()
@@ -378,16 +370,9 @@ fn contact_label_of(mapping: &str, summary: &serde_json::Value) -> Option<String
     labels.into_iter().find(|l| present.contains(&l.as_str()))
 }
 
-/// A path as a shell reads it: quoted where it holds a space or a quote.
+/// A path as a shell reads it: quoted where a shell would need it.
 fn quoted(path: &str) -> String {
-    if path
-        .chars()
-        .all(|c| c.is_ascii_alphanumeric() || "/._-+=:,@".contains(c))
-    {
-        path.to_string()
-    } else {
-        format!("'{}'", path.replace('\'', r"'\''"))
-    }
+    kneesim::provenance::command_line([path.to_string()])
 }
 
 /// A number as the report shows it: to 2 significant digits.

@@ -38,8 +38,8 @@ pub struct Args {
 }
 
 /// The built-in knee to start your own subject's from: its healthy knee's
-/// hamstrings give the least walking needs (with a floor), so it suits any
-/// subject's gait, where the published study's follow Winter's subject.
+/// hamstrings give the least activation the subject's loads need (with a
+/// floor), where the published study's follow Winter's subject.
 pub const RECOMMENDED: &str = "physiological";
 
 /// How to start from your own walking data, as `kneesim scenarios` ends.
@@ -181,7 +181,7 @@ fn tell_fit(
         .into_iter()
         .filter_map(|path| doc.value_text(path).ok().map(|v| (path, v)))
         .collect();
-    let solving: Vec<&str> = BUILTINS
+    let mut solving: Vec<&str> = BUILTINS
         .iter()
         .filter(|other| other.name != copied.name)
         .filter(|other| {
@@ -197,7 +197,6 @@ fn tell_fit(
         .map(|other| other.name)
         .collect();
     // The knee whose activation follows the subject first.
-    let mut solving = solving;
     solving.sort_by_key(|name| *name != RECOMMENDED);
     let instead = match solving.first() {
         Some(name) => format!(

@@ -566,6 +566,24 @@ fn quantity<'t>(
     })
 }
 
+/// The labels a mapping's `[cycle] contact` column may have, in the order
+/// tried; none where it cuts the cycle otherwise.
+pub fn contact_labels(file: &str, text: &str) -> Result<Vec<String>, InputError> {
+    let raw: RawMapping = parse_toml(file, text)?;
+    Ok(raw
+        .cycle
+        .contact
+        .map(|c| {
+            c.column
+                .get_ref()
+                .all()
+                .into_iter()
+                .map(str::to_string)
+                .collect()
+        })
+        .unwrap_or_default())
+}
+
 /// The mappings shipped with kneesim, by name: `--mapping NAME` reads one
 /// (their files are under scenarios/mappings/).
 pub const BUILTIN_MAPPINGS: [(&str, &str, &str); 2] = [

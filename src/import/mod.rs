@@ -29,12 +29,9 @@ pub const DEFAULT_SAMPLES: usize = 70;
 pub struct Options {
     /// Samples in the cycle (default [`DEFAULT_SAMPLES`]).
     pub samples: Option<usize>,
-    /// The heel strikes' times (s), instead of the mapping's.
-    pub heel_strikes: Option<[f64; 2]>,
-    /// Toe-off's time (s), instead of the mapping's or the contact column's.
-    pub toe_off: Option<f64>,
-    /// With a contact column: the first cycle starting at or after this time (s).
-    pub after: Option<f64>,
+    /// The heel strikes, toe-off or first cycle given instead of the
+    /// mapping's.
+    pub cycle: cycle::Given,
     /// What the stance foot stands on, for the self-checks.
     pub ground: checks::Ground,
     /// The `#` lines the gait file starts with (provenance).
@@ -82,12 +79,7 @@ pub fn import(
         .zip(&ordered)
         .map(|(s, t)| t.times(&s.time_column))
         .collect::<Result<_, _>>()?;
-    let given = cycle::Given {
-        heel_strikes: options.heel_strikes,
-        toe_off: options.toe_off,
-        after: options.after,
-    };
-    let events = cycle::events(mapping, &ordered, &times, given)?;
+    let events = cycle::events(mapping, &ordered, &times, options.cycle)?;
     for q in &mapping.quantities {
         check_rows(q, ordered[q.table], &times[q.table], &events, mapping)?;
     }
@@ -138,7 +130,7 @@ pub fn import(
 
 /// Where the heel strikes come from, as the provenance says it.
 fn cut_by(mapping: &Mapping, tables: &[&Table], options: &Options) -> String {
-    match (options.heel_strikes, &mapping.cut, &mapping.contact) {
+    match (options.cycle.heel_strikes, &mapping.cut, &mapping.contact) {
         (Some(_), _, _) => "given on the command line (--heel-strikes)".to_string(),
         (None, Some(mapping::Cut::Times(_)), _) => "the mapping's heel-strikes-s".to_string(),
         (None, _, Some(c)) => format!(
@@ -147,6 +139,7 @@ fn cut_by(mapping: &Mapping, tables: &[&Table], options: &Options) -> String {
             tables[c.table].file,
             c.threshold,
             options
+                .cycle
                 .after
                 .map(|a| format!(", the first at or after {a} s"))
                 .unwrap_or_default()
@@ -515,7 +508,10 @@ toe-off-s = 0.6
         let tables = tables();
         let mapping = Mapping::parse("m.toml", MAPPING, &tables, Default::default()).unwrap();
         let late = Options {
-            heel_strikes: Some([0.5, 1.5]),
+            cycle: cycle::Given {
+                heel_strikes: Some([0.5, 1.5]),
+                ..Default::default()
+            },
             ..Options::default()
         };
         let e = import(&mapping, &tables, &late, "out.csv").unwrap_err();

@@ -8,6 +8,7 @@
 use toml_edit::{DocumentMut, Item, Table, Value};
 
 use crate::error::{InputError, Location};
+use crate::format::one_line;
 
 /// A scenario file's text, parsed for editing.
 #[derive(Debug, Clone)]
@@ -54,21 +55,6 @@ pub enum EditError {
     NotAString { path: String },
     #[error("`{path}`: {value} is not a finite number")]
     NotFinite { path: String, value: String },
-}
-
-/// A comment's text kept on its line: control characters (a line break in
-/// a name or a path of the command line) written as escapes, so that the
-/// file still parses.
-fn one_line(text: &str) -> String {
-    text.chars()
-        .map(|c| {
-            if c.is_control() {
-                c.escape_default().to_string()
-            } else {
-                c.to_string()
-            }
-        })
-        .collect()
 }
 
 /// One step of a path: a key, with an index into an array or array of tables.
