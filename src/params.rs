@@ -88,6 +88,14 @@ pub struct KneeParams {
     pub groove: Circle,
     pub patella_height: f64,
     pub patella_thickness: f64,
+    /// Whether the patella's base corner may bear on the groove where the
+    /// contact runs off the face (docs/model.md §2.1); `false` in the
+    /// published model.
+    pub patella_extended_contact: bool,
+    /// Whether the extensor mechanism may go slack, the hamstrings then
+    /// balancing the tibia (docs/model.md §5.5); `false` in the published
+    /// model.
+    pub extensors_may_go_slack: bool,
     pub tendon_length: f64,
     /// Tibial tuberosity in T (mm).
     pub tuberosity: Vec2,

@@ -227,7 +227,7 @@ pub fn schematic(
         Arrow {
             force: ForceKind::PfContact,
             at: pat.contact,
-            direction: -pat.face_normal,
+            direction: -pat.contact_normal,
             magnitude: eq.pf_contact_force,
         },
     ];

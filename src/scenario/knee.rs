@@ -105,6 +105,8 @@ pub fn knee(
             "patella.thickness-mm",
             PATELLA_THICKNESS,
         )?,
+        patella_extended_contact: raw.patella.extended_contact.unwrap_or(false),
+        extensors_may_go_slack: raw.patellar_tendon.may_go_slack.unwrap_or(false),
         tendon_length: length(
             ck,
             &raw.patellar_tendon.length_mm,

@@ -122,6 +122,11 @@ pub struct RawCircle {
 pub struct RawPatella {
     pub height_mm: Num,
     pub thickness_mm: Num,
+    /// The corners of the posterior face may bear on the groove (docs/model.md
+    /// §2.1); absent, the published model (a contact off the face is
+    /// infeasible).
+    #[serde(default)]
+    pub extended_contact: Option<bool>,
 }
 
 #[derive(Deserialize)]
@@ -129,6 +134,10 @@ pub struct RawPatella {
 pub struct RawTendon {
     pub length_mm: Num,
     pub tuberosity_mm: Point,
+    /// The extensor mechanism may go slack (docs/model.md §5.5); absent, the
+    /// published model (the tendon's tension must be positive).
+    #[serde(default)]
+    pub may_go_slack: Option<bool>,
 }
 
 #[derive(Deserialize)]

@@ -19,6 +19,10 @@ pub struct PatellaProblem {
     pub tendon_length: f64,
     pub quadriceps_origins: [Vec2; 2],
     pub quadriceps_weights: [f64; 2],
+    /// Whether the patella may bear on the groove with its base's posterior
+    /// corner where the contact runs off its face (docs/model.md §2.1); without
+    /// it, a contact beyond the base has the face formula and is infeasible.
+    pub extended_contact: bool,
 }
 
 /// The patella placed for one contact position `s`, with the force ratios its
@@ -32,6 +36,10 @@ pub struct PatellaState {
     pub tendon_dir: Vec2,
     /// `e_p`: unit normal of the posterior face, pointing to the femur.
     pub face_normal: Vec2,
+    /// The unit normal of the contact, from the patella to the groove centre:
+    /// `e_p` on the face; on the base's corner (`s > l_p`, docs/model.md
+    /// §2.1) `e_p` turned toward the base by the overhang angle.
+    pub contact_normal: Vec2,
     /// The patellofemoral contact point.
     pub contact: Vec2,
     /// B: the middle of the base, where the quadriceps attach.
@@ -40,17 +48,37 @@ pub struct PatellaState {
     pub quadriceps_dir: Vec2,
     /// `G(s)`: the patella's moment balance; zero at equilibrium.
     pub residual: f64,
+    /// Lifted off the groove (docs/model.md §2.1): tendon and quadriceps in
+    /// one line through A and B, no PF force; `s` is then the contact root
+    /// the patella left, and `contact` its point nearest the groove.
+    pub lifted: bool,
 }
 
 impl PatellaState {
-    /// Quadriceps force per unit tendon tension, `(e_p × u)/(e_p × q)`.
+    /// Quadriceps force per unit tendon tension, `(m × u)/(m × q)`, with `m`
+    /// the contact's normal (`e_p` on the face).
     pub fn quadriceps_per_tension(&self) -> f64 {
-        cross(self.face_normal, self.tendon_dir) / cross(self.face_normal, self.quadriceps_dir)
+        if self.lifted {
+            // Lifted, the quadriceps' pull lies along the tendon: F_Q |q| = T.
+            return 1.0 / self.quadriceps_dir.norm();
+        }
+        cross(self.contact_normal, self.tendon_dir)
+            / cross(self.contact_normal, self.quadriceps_dir)
     }
 
-    /// Patellofemoral contact force per unit tendon tension, `(q × u)/(e_p × q)`.
+    /// Patellofemoral contact force per unit tendon tension, `(q × u)/(m × q)`.
     pub fn contact_per_tension(&self) -> f64 {
-        cross(self.quadriceps_dir, self.tendon_dir) / cross(self.face_normal, self.quadriceps_dir)
+        if self.lifted {
+            return 0.0;
+        }
+        cross(self.quadriceps_dir, self.tendon_dir)
+            / cross(self.contact_normal, self.quadriceps_dir)
+    }
+
+    /// Whether the contact is on a corner (the apex's or the base's) rather
+    /// than the face.
+    pub fn on_corner(&self, height: f64) -> bool {
+        !(0.0..=height).contains(&self.s)
     }
 
     /// `e_l = R(−90°) e_p`, from apex to base along the posterior face.
@@ -105,9 +133,38 @@ impl PatellaProblem {
             return None;
         }
         Some(ContactRange {
-            lo: (rho2(psi_lo) - k2).max(0.0).sqrt(),
-            hi: hi2.sqrt(),
+            lo: self.s_at(rho2(psi_lo)),
+            hi: self.s_at(rho2(psi_hi)),
         })
+    }
+
+    /// The largest overhang angle of a corner contact: turned further, the
+    /// apex would come back toward the groove (`ρ` falls), so the corner
+    /// branch ends where `ρ` is largest, at `atan(l_p / t_p)`.
+    fn max_overhang(&self) -> f64 {
+        self.height.atan2(self.thickness)
+    }
+
+    /// The contact position at which the apex lies `ρ` from the groove centre
+    /// (given `ρ²`; `ρ` grows with `s`): on the face `ρ² = k² + s²`; on the
+    /// base's corner `ρ² = r² + t² + l² + 2r(t cos γ + l sin γ)` with
+    /// `s = l + r γ`, on the apex's `ρ² = r² + t² + 2rt cos γ` with `s = −r γ`.
+    /// Without corner contacts, never below 0.
+    fn s_at(&self, rho2: f64) -> f64 {
+        let k = self.k();
+        let (r, t, h) = (self.groove_radius, self.thickness, self.height);
+        if self.extended_contact && rho2 < k * k {
+            let cos = (rho2 - r * r - t * t) / (2.0 * r * t);
+            return -r * cos.max(0.0).acos();
+        }
+        let on_face = (rho2 - k * k).max(0.0).sqrt();
+        if !self.extended_contact || on_face <= h {
+            return on_face;
+        }
+        let amplitude = (t * t + h * h).sqrt();
+        let cos = (rho2 - r * r - t * t - h * h) / (2.0 * r * amplitude);
+        let gamma = self.max_overhang() - cos.min(1.0).acos();
+        h + r * gamma.max(0.0)
     }
 
     /// What every contact position of this pose shares: the unit vector `e`
@@ -141,7 +198,30 @@ impl PatellaProblem {
             inv_two_d,
             inv_length,
         } = *frame;
-        let rho2 = k * k + s * s;
+        let (r, t, h) = (self.groove_radius, self.thickness, self.height);
+        let overhang = if self.extended_contact && !(0.0..=h).contains(&s) {
+            let (gamma, limit) = if s > h {
+                ((s - h) / r, self.max_overhang())
+            } else {
+                (-s / r, std::f64::consts::FRAC_PI_2)
+            };
+            if gamma > limit {
+                return None;
+            }
+            Some(gamma)
+        } else {
+            None
+        };
+        // The apex lies `along_normal e_p + along_face e_l` from the groove
+        // centre: `k e_p + s e_l` on the face; on a corner (docs/model.md
+        // §2.1), with the overhang γ, `(r cos γ + t) e_p + (r sin γ + l) e_l`
+        // for the base's and `(r cos γ + t) e_p − r sin γ e_l` for the apex's.
+        let (along_normal, along_face) = match overhang {
+            Some(gamma) if s > h => (r * gamma.cos() + t, r * gamma.sin() + h),
+            Some(gamma) => (r * gamma.cos() + t, -r * gamma.sin()),
+            None => (k, s),
+        };
+        let rho2 = along_normal * along_normal + along_face * along_face;
         let l = self.tendon_length;
         let a = (l * l - rho2 + d * d) * inv_two_d;
         let off2 = l * l - a * a;
@@ -152,10 +232,17 @@ impl PatellaProblem {
         let apex = self.tuberosity + to_apex;
         let tendon_dir = to_apex * inv_length;
         let w = self.groove_centre - apex;
-        let face_normal = (k * w + s * perp(w)) * (1.0 / rho2);
-        let contact = self.groove_centre - self.groove_radius * face_normal;
+        let face_normal = (along_normal * w + along_face * perp(w)) * (1.0 / rho2);
         let face_dir = -perp(face_normal);
-        let base = apex + self.height * face_dir + 0.5 * self.thickness * face_normal;
+        // On a corner the contact's normal is the groove's radius through it:
+        // `e_p` turned by γ toward the base (base corner) or the apex.
+        let contact_normal = match overhang {
+            Some(gamma) if s > h => gamma.cos() * face_normal + gamma.sin() * face_dir,
+            Some(gamma) => gamma.cos() * face_normal - gamma.sin() * face_dir,
+            None => face_normal,
+        };
+        let contact = self.groove_centre - r * contact_normal;
+        let base = apex + h * face_dir + 0.5 * t * face_normal;
         let mut quadriceps_dir = Vec2::zeros();
         for (origin, weight) in self.quadriceps_origins.iter().zip(self.quadriceps_weights) {
             let to_origin = origin - base;
@@ -164,25 +251,41 @@ impl PatellaProblem {
         // The moment balance about the contact point C, with the apex and the
         // base written from C along the face (A − C = −t e_p − s e_l, B − C =
         // (h − s) e_l − t/2 e_p, and a × b for e_l is e_p · b): the same `G` as
-        // `(e_p × q)((A − C) × −u) + (e_p × u)((B − C) × q)`, from products of
-        // unit vectors rather than differences of positions.
-        let (t, h) = (self.thickness, self.height);
+        // `(m × q)((A − C) × −u) + (m × u)((B − C) × q)`, from products of
+        // unit vectors rather than differences of positions. On a corner the
+        // contact sits at the face's end, `s` clamped to `0..=h` in those
+        // differences, and only the contact's normal `m` differs from `e_p`.
         let (np_q, np_u) = (
             cross(face_normal, quadriceps_dir),
             cross(face_normal, tendon_dir),
         );
-        let residual = 0.5 * t * np_q * np_u
-            + s * np_q * face_normal.dot(&tendon_dir)
-            + (h - s) * np_u * face_normal.dot(&quadriceps_dir);
+        let residual = match overhang {
+            None => {
+                0.5 * t * np_q * np_u
+                    + s * np_q * face_normal.dot(&tendon_dir)
+                    + (h - s) * np_u * face_normal.dot(&quadriceps_dir)
+            }
+            Some(_) => {
+                let end = s.clamp(0.0, h);
+                let (m_q, m_u) = (
+                    cross(contact_normal, quadriceps_dir),
+                    cross(contact_normal, tendon_dir),
+                );
+                m_q * (t * np_u + end * face_normal.dot(&tendon_dir))
+                    + m_u * ((h - end) * face_normal.dot(&quadriceps_dir) - 0.5 * t * np_q)
+            }
+        };
         Some(PatellaState {
             s,
             apex,
             tendon_dir,
             face_normal,
+            contact_normal,
             contact,
             base,
             quadriceps_dir,
             residual,
+            lifted: false,
         })
     }
 }
@@ -229,14 +332,23 @@ impl PatellaProblem {
     /// with the default parameters; the tests check this fast path against the
     /// full scan). Without a hint, or when that root is negative, every root is
     /// scanned for.
+    ///
+    /// With the extended contact (docs/model.md §2.1), a contact that would
+    /// pull gives way to the patella lifted off the groove where that is clear
+    /// of it; the hint still follows the contact's root.
     pub fn solve(&self, hint: Option<PatellaHint>) -> Option<(PatellaState, PatellaHint)> {
+        let (state, next) = self.solve_contact(hint)?;
+        Some((self.lifted_if_pulled(state), next))
+    }
+
+    fn solve_contact(&self, hint: Option<PatellaHint>) -> Option<(PatellaState, PatellaHint)> {
         if let Some(hint) = hint {
             let found = self.solve_near(hint);
             if found.is_some() {
                 return found;
             }
         }
-        let state = self.solve_by_scan(self.contact_range()?)?;
+        let state = self.contact_by_scan(self.contact_range()?)?;
         Some((state, PatellaHint::at(state.s)))
     }
 
@@ -249,8 +361,9 @@ impl PatellaProblem {
         // needs no range, only that check on its root.
         let frame = self.frame();
         let reach = self.tendon_length + frame.d;
-        let admissible =
-            |st: &PatellaState| st.s >= 0.0 && st.tendon_dir.y >= MAX_TENDON_ANGLE_RAD.cos();
+        let admissible = |st: &PatellaState| {
+            (st.s >= 0.0 || self.extended_contact) && st.tendon_dir.y >= MAX_TENDON_ANGLE_RAD.cos()
+        };
         let first = self.state_in(&frame, hint.s)?;
         if let Some(found) = self.secant(&frame, first, hint.slope, reach) {
             return Some(found).filter(|(st, _)| admissible(st));
@@ -327,15 +440,27 @@ impl PatellaProblem {
     /// Every root of `G` found on a regular scan of the range, chosen by the rule
     /// of [`solve`](Self::solve).
     pub fn solve_by_scan(&self, range: ContactRange) -> Option<PatellaState> {
+        Some(self.lifted_if_pulled(self.contact_by_scan(range)?))
+    }
+
+    fn contact_by_scan(&self, range: ContactRange) -> Option<PatellaState> {
         let frame = self.frame();
-        let found = scan_roots(-range.hi, range.hi, SCAN_INTERVALS, S_TOLERANCE, |s| {
+        // With corner contacts, every contact from the apex's corner turned a
+        // right angle to the base's is a placement; without, the mirror range
+        // below 0 keeps the residual continuous.
+        let from = if self.extended_contact {
+            -self.groove_radius * std::f64::consts::FRAC_PI_2
+        } else {
+            -range.hi
+        };
+        let found = scan_roots(from, range.hi, SCAN_INTERVALS, S_TOLERANCE, |s| {
             self.g(&frame, s)
         });
         let middle = 0.5 * self.height;
         let best = found
             .iter()
             .copied()
-            .filter(|s| *s >= 0.0)
+            .filter(|s| *s >= 0.0 || self.extended_contact)
             .min_by(|x, y| (x - middle).abs().total_cmp(&(y - middle).abs()))
             .or_else(|| found.iter().copied().max_by(f64::total_cmp))?;
         self.state_in(&frame, best)
@@ -343,6 +468,8 @@ impl PatellaProblem {
 }
 
 use super::roots::{bracket_outward, brent, geometric_steps, scan_roots};
+
+mod lift;
 
 #[cfg(test)]
 mod tests {
@@ -361,6 +488,7 @@ mod tests {
             tendon_length: 46.3,
             quadriceps_origins: [Vec2::new(29.0, 162.0), Vec2::new(30.0, 423.0)],
             quadriceps_weights: [4723.0 / 5572.0, 849.0 / 5572.0],
+            extended_contact: false,
         }
     }
 
@@ -428,5 +556,54 @@ mod tests {
         };
         assert!(near.contact_range().is_none());
         assert!(near.solve(None).is_none());
+    }
+
+    /// The corners continue the face: the placement and `G` run on across
+    /// `s = 0` and `s = l_p`; on a corner the contact is that corner, on the
+    /// groove, and `G` is the moment balance about it written from positions.
+    #[test]
+    fn corner_contacts_continue_the_face() {
+        let p = PatellaProblem {
+            extended_contact: true,
+            ..problem()
+        };
+        let (h, t, r) = (p.height, p.thickness, p.groove_radius);
+        for end in [0.0, h] {
+            let (a, b) = (p.state(end - 1e-7).unwrap(), p.state(end + 1e-7).unwrap());
+            assert!((a.apex - b.apex).norm() < 1e-5, "apex at {end}");
+            assert!((a.residual - b.residual).abs() < 1e-5, "G at {end}");
+            assert!((a.contact - b.contact).norm() < 1e-5, "contact at {end}");
+        }
+        for s in [-30.0, -10.0, -1.0, h + 1.0, h + 10.0] {
+            let st = p.state(s).unwrap();
+            assert!(st.on_corner(h));
+            let e_l = st.face_direction();
+            let corner = if s < 0.0 {
+                st.apex + t * st.face_normal
+            } else {
+                st.apex + t * st.face_normal + h * e_l
+            };
+            assert_relative_eq!(st.contact, corner, epsilon = 1e-9);
+            assert_relative_eq!((st.contact - p.groove_centre).norm(), r, epsilon = 1e-9);
+            assert_relative_eq!(
+                (p.groove_centre - st.contact) / r,
+                st.contact_normal,
+                epsilon = 1e-9
+            );
+            // The rest of the face stands off the groove.
+            for k in 0..=10 {
+                let on_face = st.apex + t * st.face_normal + (h * k as f64 / 10.0) * e_l;
+                assert!((on_face - p.groove_centre).norm() >= r - 1e-9, "s = {s}");
+            }
+            let (m, q, u) = (st.contact_normal, st.quadriceps_dir, st.tendon_dir);
+            let g = cross(m, q) * cross(st.apex - st.contact, -u)
+                + cross(m, u) * cross(st.base - st.contact, q);
+            assert_relative_eq!(st.residual, g, epsilon = 1e-9, max_relative = 1e-9);
+        }
+        // Turned past its limit, a corner has no placement.
+        assert!(p.state(-r * std::f64::consts::FRAC_PI_2 - 0.1).is_none());
+        // Without the extended contact, the face's formula holds beyond its ends.
+        let face = problem().state(-10.0).unwrap();
+        assert_eq!(face.contact_normal, face.face_normal);
     }
 }

@@ -165,7 +165,7 @@ impl<'a> SampleGeometry<'a> {
     }
 
     /// The femur origin `(X0, Y0)` with the condyle on the plateau.
-    fn femur_origin(&self, x0: f64) -> Vec2 {
+    pub(super) fn femur_origin(&self, x0: f64) -> Vec2 {
         Vec2::new(x0, self.tangency.y0(x0))
     }
 
@@ -199,7 +199,7 @@ impl<'a> SampleGeometry<'a> {
         h
     }
 
-    fn patella_problem(&self, origin: Vec2) -> PatellaProblem {
+    pub(super) fn patella_problem(&self, origin: Vec2) -> PatellaProblem {
         let p = &self.model.params;
         PatellaProblem {
             groove_centre: self.groove_centre + origin,
@@ -210,6 +210,7 @@ impl<'a> SampleGeometry<'a> {
             tendon_length: p.tendon_length,
             quadriceps_origins: self.quadriceps_origins.map(|q| q + origin),
             quadriceps_weights: self.model.quadriceps_weights,
+            extended_contact: p.patella_extended_contact,
         }
     }
 

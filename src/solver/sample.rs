@@ -14,10 +14,13 @@ use crate::params::KneeModel;
 
 use super::patella::{PatellaHint, S_TOLERANCE};
 use super::pose::{Inner, InnerHint, PoseBase, SampleGeometry};
-use super::roots::{Bracket, bracket_outward, brackets, brent};
+use super::roots::{Bracket, bracket_outward, brent};
 use super::solution::{
     Equilibrium, FeasibilityCheck, Infeasibility, SampleSolution, Status, WarmStart,
 };
+
+mod scan;
+mod slack;
 
 /// The moment lever (mm) that turns the force scale into the moment scale of the
 /// relative residuals (docs/model.md §5).
@@ -36,9 +39,6 @@ const SLOPE_STEP_MM: f64 = 1e-4;
 
 /// Newton and secant steps tried from a warm start with known slopes.
 const SECANT_ITERATIONS: usize = 8;
-
-/// The brute-force scan's spacing (mm).
-const EXHAUSTIVE_SCAN_STEP_MM: f64 = 0.25;
 
 /// Everything about one sample and one knee that does not depend on X0 or on
 /// the hamstring activation. It is shared by every activation tried at the
@@ -250,14 +250,17 @@ impl<'a> SampleProblem<'a> {
             tendon_pulls: f.tension > 0.0 && t.base.patella.tendon_dir.y > 0.0,
             pf_pushes: f.pf >= 0.0,
             quadriceps_pulls: f.quadriceps >= 0.0,
-            contact_on_face: (0.0..=p.patella_height).contains(&s),
+            contact_on_face: p.patella_extended_contact || (0.0..=p.patella_height).contains(&s),
             margin: [
                 f.tf / load_scale,
                 f.tension / load_scale,
                 f.pf / load_scale,
                 f.quadriceps / load_scale,
-                s / p.patella_height,
-                (p.patella_height - s) / p.patella_height,
+                if p.patella_extended_contact {
+                    f64::INFINITY
+                } else {
+                    (s / p.patella_height).min((p.patella_height - s) / p.patella_height)
+                },
             ]
             .into_iter()
             .fold(f64::INFINITY, f64::min),
@@ -305,7 +308,7 @@ impl<'a> SampleProblem<'a> {
         let tibia_force = tf_force + tendon + ext - self.geometry.loads.force;
         let tibia_moment = cross(contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment
             - self.geometry.loads.moment_p;
-        let pf_force = -pf * t.base.patella.face_normal;
+        let pf_force = -pf * t.base.patella.contact_normal;
         let quad_force = quadriceps * t.base.patella.quadriceps_dir;
         let patella_force = -tendon + pf_force + quad_force;
         let patella_moment = cross(t.base.patella.apex, -tendon)
@@ -339,6 +342,7 @@ impl<'a> SampleProblem<'a> {
             ligament_forces,
             ligament_tensions,
             residuals,
+            extensors_slack: false,
         }
     }
 
@@ -584,73 +588,6 @@ impl<'a> SampleProblem<'a> {
         None
     }
 
-    /// Solves the sample by brute force: every root of the patella's balance and
-    /// of `H` on a 0.25 mm scan of the whole X0 range, the feasible one nearest
-    /// X_ref kept. The reference the fast [`solve`](Self::solve) is tested against.
-    pub fn solve_exhaustive(&self, activation: f64) -> SampleSolution {
-        let (lo, hi) = self.geometry.model.x0_range();
-        let steps = ((hi - lo) / EXHAUSTIVE_SCAN_STEP_MM).round() as usize;
-        let values = (0..=steps).map(|i| {
-            let x = if i == steps {
-                hi
-            } else {
-                lo + EXHAUSTIVE_SCAN_STEP_MM * i as f64
-            };
-            (x, self.residual(x, activation, Inner::Scan))
-        });
-        match self.best_root(values, activation, Inner::Scan, None) {
-            (Some(eq), _) => self.solved(eq, activation),
-            (None, failure) => self.infeasible(activation, failure),
-        }
-    }
-
-    /// Of the roots of `H` between consecutive scan points `(x, H(x))`, the
-    /// feasible one nearest X_ref, or else the failure of the root nearest X_ref.
-    /// `known` is a root already found to be infeasible: the interval holding it
-    /// is not searched again.
-    fn best_root(
-        &self,
-        values: impl Iterator<Item = (f64, f64)>,
-        activation: f64,
-        inner: Inner<'_>,
-        known: Option<(f64, FeasibilityCheck)>,
-    ) -> (Option<Equilibrium>, Option<FeasibilityCheck>) {
-        let x_ref = self.geometry.model.params.x_ref;
-        let mut best: Option<Equilibrium> = None;
-        let mut failure: Option<(f64, FeasibilityCheck)> =
-            known.map(|(x, c)| ((x - x_ref).abs(), c));
-        let mut previous: Option<(f64, f64)> = None;
-        for (b, h_b) in values {
-            let holds_known = |a: f64| known.is_some_and(|(x, _)| a <= x && x <= b);
-            if let Some((a, h_a)) = previous
-                && brackets(h_a, h_b)
-                && !holds_known(a)
-                && let Some((pose, x0)) = self.root_in(
-                    Bracket {
-                        a,
-                        fa: h_a,
-                        b,
-                        fb: h_b,
-                    },
-                    activation,
-                    inner,
-                )
-            {
-                let check = self.feasibility(&pose, activation);
-                let distance = (x0 - x_ref).abs();
-                if check.feasible() {
-                    if best.is_none_or(|b| distance < (b.x0 - x_ref).abs()) {
-                        best = Some(self.equilibrium_of(&pose, x0, activation));
-                    }
-                } else if failure.is_none_or(|(d, _)| distance < d) {
-                    failure = Some((distance, check));
-                }
-            }
-            previous = Some((b, h_b));
-        }
-        (best, failure.map(|(_, c)| c))
-    }
-
     fn solved(&self, eq: Equilibrium, activation: f64) -> SampleSolution {
         SampleSolution {
             insertion_inside_circle: eq
@@ -663,11 +600,9 @@ impl<'a> SampleProblem<'a> {
         }
     }
 
-    fn infeasible(&self, activation: f64, failure: Option<FeasibilityCheck>) -> SampleSolution {
+    fn infeasible(&self, activation: f64, failure: Option<Infeasibility>) -> SampleSolution {
         SampleSolution {
-            infeasibility: Some(
-                failure.map_or(Infeasibility::NoEquilibrium, Infeasibility::Violates),
-            ),
+            infeasibility: Some(failure.unwrap_or(Infeasibility::NoEquilibrium)),
             ..self.blank(activation)
         }
     }

@@ -42,9 +42,21 @@ pub enum Infeasibility {
     /// condition that asks for the minimum activation where there is none),
     /// with the conditions the equilibrium nearest X_ref fails without the
     /// hamstrings (none where there is no equilibrium then).
-    NoFeasibleActivation(Option<FeasibilityCheck>),
+    NoFeasibleActivation(Unaided),
     /// Equilibria exist, but the nearest to X_ref fails a condition of §5.
     Violates(FeasibilityCheck),
+    /// `H` changes sign between these X0 (mm) only across poses where the
+    /// patella has no equilibrium against the groove (docs/model.md §4.2): the
+    /// tibia's equilibrium lies where the patella's contact has none.
+    PatellaUnbalanced { att_from_mm: f64, att_to_mm: f64 },
+}
+
+/// Why a sample fails without the hamstrings, where no activation helps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Unaided {
+    Violates(FeasibilityCheck),
+    PatellaUnbalanced { att_from_mm: f64, att_to_mm: f64 },
+    NoEquilibrium,
 }
 
 /// The feasibility conditions of docs/model.md §5 at one equilibrium.
@@ -98,8 +110,15 @@ impl Infeasibility {
     /// the hamstrings.
     pub fn no_feasible_activation(unaided: Option<Infeasibility>) -> Self {
         Self::NoFeasibleActivation(match unaided {
-            Some(Self::Violates(check)) => Some(check),
-            _ => None,
+            Some(Self::Violates(check)) => Unaided::Violates(check),
+            Some(Self::PatellaUnbalanced {
+                att_from_mm,
+                att_to_mm,
+            }) => Unaided::PatellaUnbalanced {
+                att_from_mm,
+                att_to_mm,
+            },
+            _ => Unaided::NoEquilibrium,
         })
     }
 }
@@ -111,13 +130,34 @@ impl std::fmt::Display for Infeasibility {
             Infeasibility::NoFeasibleActivation(unaided) => {
                 write!(f, "no feasible hamstring activation up to the limit")?;
                 match unaided {
-                    Some(check) => write!(f, " (at 0: {})", check.failures().join("; ")),
-                    None => write!(f, " (at 0: no equilibrium in the X0 range)"),
+                    Unaided::Violates(check) => {
+                        write!(f, " (at 0: {})", check.failures().join("; "))
+                    }
+                    Unaided::PatellaUnbalanced {
+                        att_from_mm,
+                        att_to_mm,
+                    } => write!(
+                        f,
+                        " (at 0: {})",
+                        patella_unbalanced(*att_from_mm, *att_to_mm)
+                    ),
+                    Unaided::NoEquilibrium => write!(f, " (at 0: no equilibrium in the X0 range)"),
                 }
             }
             Infeasibility::Violates(check) => write!(f, "{}", check.failures().join("; ")),
+            Infeasibility::PatellaUnbalanced {
+                att_from_mm,
+                att_to_mm,
+            } => write!(f, "{}", patella_unbalanced(*att_from_mm, *att_to_mm)),
         }
     }
+}
+
+fn patella_unbalanced(att_from_mm: f64, att_to_mm: f64) -> String {
+    format!(
+        "the patella has no equilibrium against the groove where the tibia's lies \
+         (ATT {att_from_mm:.0} to {att_to_mm:.0} mm)"
+    )
 }
 
 /// A solved equilibrium: every force and point of docs/model.md §7, in T.
@@ -149,6 +189,9 @@ pub struct Equilibrium {
     /// The six equilibrium residuals relative to the load scale: tibia x, y,
     /// moment; patella x, y, moment.
     pub residuals: [f64; 6],
+    /// The extensor mechanism is slack (docs/model.md §5.5): no tendon,
+    /// quadriceps or PF force, the hamstrings' activation balancing the tibia.
+    pub extensors_slack: bool,
 }
 
 impl Equilibrium {
@@ -167,6 +210,22 @@ impl Equilibrium {
     pub fn tendon_angle_deg(&self) -> f64 {
         let u = self.patella.tendon_dir;
         u.x.atan2(u.y).to_degrees()
+    }
+
+    /// Where the equilibrium is in a state the published model does not have
+    /// (docs/model.md §2.1, §5.5), in words.
+    pub fn extended_state(&self, patella_height: f64) -> Option<&'static str> {
+        if self.extensors_slack {
+            Some("extensors slack: the hamstrings alone balance the knee")
+        } else if self.patella.lifted {
+            Some("patella lifted off the groove: no PF contact")
+        } else if self.patella.s < 0.0 {
+            Some("PF contact on the patella's apex corner")
+        } else if self.patella.s > patella_height {
+            Some("PF contact on the patella's base corner")
+        } else {
+            None
+        }
     }
 
     /// The largest relative residual.

@@ -20,33 +20,56 @@ pub fn minimum_activations(problems: &[SampleProblem<'_>]) -> Vec<Option<f64>> {
     problems
         .iter()
         .map(|problem| {
-            // Each feasible solution is the next search's warm start.
-            let solve = |a: f64| {
-                let s = problem.solve(a, warm.get());
-                if s.status == Status::Solved
-                    && let Some(w) = WarmStart::from_solution(&s)
+            let loaded = minimum_with_extensors_loaded(problem, &warm);
+            if !problem.extensors_may_go_slack() || loaded == Some(0.0) {
+                return loaded;
+            }
+            // The equilibrium with the extensors slack is another branch: the
+            // minimum is the lower of the two (docs/model.md §5.5). Where the
+            // loaded branch's minimum is bound by the tendon, the two agree
+            // to the tolerance and the loaded one is kept.
+            match problem.slack_extensors(MIN_ACTIVATION_LIMIT) {
+                Some(slack)
+                    if loaded.is_none_or(|a| slack.activation < a - ACTIVATION_TOLERANCE) =>
                 {
-                    warm.set(w);
+                    Some(slack.activation)
                 }
-                s
-            };
-            let mut feasible = |a: f64| solve(a).status == Status::Solved;
-            if feasible(0.0) {
-                return Some(0.0);
+                _ => loaded,
             }
-            let steps = (MIN_ACTIVATION_LIMIT / MIN_ACTIVATION_STEP).round() as usize;
-            let mut below = 0.0;
-            for k in 1..=steps {
-                let a = MIN_ACTIVATION_STEP * k as f64;
-                let s = solve(a);
-                if let (Status::Solved, Some(eq)) = (s.status, s.equilibrium) {
-                    return Some(refine(problem, below, a, &eq, &mut feasible));
-                }
-                below = a;
-            }
-            None
         })
         .collect()
+}
+
+/// The minimum activation with the extensor mechanism loaded (`T > 0`).
+fn minimum_with_extensors_loaded(
+    problem: &SampleProblem<'_>,
+    warm: &Cell<WarmStart>,
+) -> Option<f64> {
+    // Each feasible solution is the next search's warm start.
+    let solve = |a: f64| {
+        let s = problem.solve(a, warm.get());
+        if s.status == Status::Solved
+            && let Some(w) = WarmStart::from_solution(&s)
+        {
+            warm.set(w);
+        }
+        s
+    };
+    let mut feasible = |a: f64| solve(a).status == Status::Solved;
+    if feasible(0.0) {
+        return Some(0.0);
+    }
+    let steps = (MIN_ACTIVATION_LIMIT / MIN_ACTIVATION_STEP).round() as usize;
+    let mut below = 0.0;
+    for k in 1..=steps {
+        let a = MIN_ACTIVATION_STEP * k as f64;
+        let s = solve(a);
+        if let (Status::Solved, Some(eq)) = (s.status, s.equilibrium) {
+            return Some(refine(problem, below, a, &eq, &mut feasible));
+        }
+        below = a;
+    }
+    None
 }
 
 /// The feasibility threshold in `(lo, hi]`, where `lo` is infeasible and `hi`

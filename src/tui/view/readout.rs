@@ -285,9 +285,14 @@ pub fn draw_detail(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
 pub fn readout_lines(app: &App, width: usize, height: usize) -> Vec<String> {
     let samples = &app.study().conditions[app.condition()].samples;
     let s = &samples[app.cursor()];
-    // A solved sample needs no word; the others say what they are.
+    // A solved sample needs no word but where the knee is in a state the
+    // published model does not have; the others say what they are.
+    let height_mm = app.scenario().model.params.patella_height;
     let status = match s.status {
-        Status::Solved => None,
+        Status::Solved => s
+            .equilibrium
+            .and_then(|eq| eq.extended_state(height_mm))
+            .map(str::to_string),
         Status::Unreachable => Some("unreachable: the lowest-ATT solution found".to_string()),
         Status::Infeasible => Some(match s.infeasibility {
             Some(why) => format!("infeasible: {why}"),
