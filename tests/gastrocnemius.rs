@@ -64,7 +64,9 @@ fn samples<'a>(study: &'a StudyResult, condition: &str) -> &'a [SampleSolution] 
 }
 
 /// The scenario of the reference results holds the defaults, and differs
-/// from the substitute scenario in nothing else.
+/// from the substitute scenario in nothing else but the patella's extended
+/// contact and the slack extensors (docs/model.md §2.1, §5.5), which change
+/// none of its results on this stride (the reference tests below).
 #[test]
 fn the_defaults_are_those_of_the_model() {
     assert_eq!(GastrocnemiusParams::DEFAULT, DEFAULTS);
@@ -72,6 +74,9 @@ fn the_defaults_are_those_of_the_model() {
     assert_eq!(with.model.params.gastrocnemius, Some(DEFAULTS));
     let mut params = with.model.params.clone();
     params.gastrocnemius = None;
+    assert!(params.patella_extended_contact && params.extensors_may_go_slack);
+    params.patella_extended_contact = false;
+    params.extensors_may_go_slack = false;
     assert_eq!(params, substitute().model.params);
     assert_eq!(with.conditions, substitute().conditions);
 }
@@ -180,8 +185,9 @@ fn no_hamstring_force_is_needed_from_8_to_73_percent() {
     );
 }
 
-/// With a share of 0 the gastrocnemius carries nothing, and every result is
-/// that of the published model.
+/// With a share of 0 (and the published patella and tendon) the
+/// gastrocnemius carries nothing, and every result is that of the published
+/// model.
 #[test]
 fn share_zero_is_the_published_model() {
     let published = substitute();
@@ -189,6 +195,11 @@ fn share_zero_is_the_published_model() {
         share: 0.0,
         ..DEFAULTS
     });
+    let mut doc = silent.document();
+    doc.set_value("patella.extended-contact", "false").unwrap();
+    doc.set_value("patellar-tendon.may-go-slack", "false")
+        .unwrap();
+    let silent = silent.reparse(&doc.to_string()).unwrap();
     let loads = silent.loads();
     assert!(
         loads.iter().all(|l| l.gastrocnemius_force_n == Some(0.0)),

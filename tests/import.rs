@@ -540,9 +540,12 @@ fn every_bad_import_is_refused_with_a_located_message() {
 
 /// Winter's stride with every knee angle 10° lower (the knee hyperextended
 /// to −10.6° at heel strike, as an implant's coordinates may put it): the
-/// knee with a gastrocnemius cannot solve the samples beyond about −4°, and
-/// says why; the scenario's knee-angle offset of 10° gives the built-in study
-/// back.
+/// knee with a gastrocnemius in the published structure (without the extended
+/// contact and the slack extensors of docs/model.md §2.1, §5.5) cannot solve
+/// the samples beyond about −4°, and says why; as built in, it solves them
+/// all; the physiological knee's samples below −10° say why, and the detail
+/// panel shows it; the scenario's knee-angle offset of 10° gives the built-in
+/// study back.
 #[test]
 fn hyperextended_samples_say_why_and_a_knee_angle_offset_moves_them_back() {
     let reference = Scenario::open("paper-gastrocnemius").unwrap();
@@ -563,27 +566,34 @@ fn hyperextended_samples_say_why_and_a_knee_angle_offset_moves_them_back() {
     }
     std::fs::write(dir.path().join("shifted.csv"), shifted).unwrap();
     let ours = scenario_with_gait("paper-gastrocnemius", dir.path(), "shifted.csv");
-    let healthy = ours.run_study();
-    let healthy = healthy.condition("healthy").unwrap();
-    let unsolved: Vec<_> = healthy
-        .samples
-        .iter()
-        .zip(&ours.gait.samples)
-        .filter(|(s, _)| s.status != kneesim::solver::Status::Solved)
-        .collect();
-    assert!(unsolved.len() >= 10, "{} unsolved", unsolved.len());
-    for (s, g) in &unsolved {
-        assert!(
-            g.knee_angle_deg < -2.5,
-            "{}% at {}°",
-            s.pct,
-            g.knee_angle_deg
-        );
-        let why = s.infeasibility.map(|w| w.to_string()).unwrap_or_default();
+    let unsolved = |s: &Scenario| -> Vec<(f64, f64, String)> {
+        let study = s.run_study();
+        study
+            .condition("healthy")
+            .unwrap()
+            .samples
+            .iter()
+            .zip(&s.gait.samples)
+            .filter(|(s, _)| s.status != kneesim::solver::Status::Solved)
+            .map(|(s, g)| {
+                let why = s.infeasibility.map(|w| w.to_string()).unwrap_or_default();
+                (s.pct, g.knee_angle_deg, why)
+            })
+            .collect()
+    };
+    assert_eq!(unsolved(&ours), vec![], "as built in, every sample solves");
+    let mut doc = ours.document();
+    doc.set_value("patella.extended-contact", "false").unwrap();
+    doc.set_value("patellar-tendon.may-go-slack", "false")
+        .unwrap();
+    let published = ours.reparse(&doc.to_string()).unwrap();
+    let failing = unsolved(&published);
+    assert!(failing.len() >= 10, "{} unsolved", failing.len());
+    for (pct, angle, why) in &failing {
+        assert!(*angle < -2.5, "{pct}% at {angle}°");
         assert!(
             why.contains("PF contact off the patella's face"),
-            "{}%: {why}",
-            s.pct
+            "{pct}%: {why}"
         );
     }
     // Where a condition asks for the minimum activation and none is feasible,
@@ -609,22 +619,35 @@ fn hyperextended_samples_say_why_and_a_knee_angle_offset_moves_them_back() {
             "{why}"
         );
     }
-    // The interface's detail panel shows that reason whole, wrapped between
-    // words, at 80×24 (sample 4, 4.3% of the cycle, is hyperextended).
+    // Every sample at −10° or above solves; the interface's detail panel shows
+    // the reason of one below it whole, wrapped between words, at 80×24
+    // (sample 69, 98.6% of the cycle, at −12.3°).
+    assert!(
+        study
+            .conditions
+            .iter()
+            .flat_map(|c| &c.samples)
+            .all(|s| s.flexion_deg < -10.0 || s.status != kneesim::solver::Status::Infeasible)
+    );
     let frame = kneesim(&[
         "render",
         "--scenario",
         dir.path().join("physiological.toml").to_str().unwrap(),
         "--sample",
-        "4",
+        "69",
         "--keys",
         "v",
     ]);
     let text = stdout(&frame);
     assert!(frame.status.success(), "{}", stderr(&frame));
+    let joined = text
+        .lines()
+        .map(|l| l.trim_matches(|c: char| c == '│' || c.is_whitespace()))
+        .collect::<Vec<_>>()
+        .join(" ");
     assert!(
-        text.contains("infeasible: no feasible hamstring activation up to")
-            && text.contains("the limit (at 0: PF contact off the patella's face)"),
+        joined.contains("infeasible: the patella has no equilibrium against")
+            && joined.contains("the groove where the tibia's lies (ATT"),
         "{text}"
     );
     // The offset, stated in the scenario, gives the model its own flexion back.
