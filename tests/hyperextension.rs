@@ -133,15 +133,16 @@ const SAMPLES: [usize; 5] = [5, 24, 28, 34, 67];
 
 /// Under a sample's walking loads, the knee angle stepped from +5° to −10°:
 /// the minimum activation's equilibrium moves by no more than the bounds per
-/// step, for every built-in with a gastrocnemius, healthy and ACL-deficient,
-/// and every step down to −5.9° (terminal stance in Winter's stride lowered
-/// by 11°) solves; where the mechanics change, the solution says so.
+/// step, for every built-in with a gastrocnemius, healthy and ACL-deficient;
+/// every step solves down to −10° (`physiological`: −7.25°, docs/model.md
+/// §4.2), every equilibrium balances, and where the mechanics change, the
+/// solution says so.
 #[test]
 fn the_solution_is_continuous_through_full_extension() {
-    for name in [
-        "paper-gastrocnemius",
-        "substitute-gastrocnemius",
-        "physiological",
+    for (name, solves_to) in [
+        ("paper-gastrocnemius", -10.0),
+        ("substitute-gastrocnemius", -10.0),
+        ("physiological", -7.25),
     ] {
         let scenario = Scenario::open(name).unwrap();
         assert!(scenario.model.params.gastrocnemius.is_some(), "{name}");
@@ -165,11 +166,13 @@ fn the_solution_is_continuous_through_full_extension() {
                             .map(|eq| (a, eq))
                     });
                     let Some((a, eq)) = solved else {
-                        assert!(angle < -5.9, "{what}: unsolved");
+                        assert!(angle < solves_to, "{what}: unsolved");
                         previous = None;
                         continue;
                     };
-                    changes[0] |= eq.patella.on_corner(scenario.model.params.patella_height);
+                    assert!(eq.residual() < 1e-9, "{what}: residuals {:?}", eq.residuals);
+                    let height = scenario.model.params.patella_height;
+                    changes[0] |= eq.patella.on_corner(height) && !eq.patella.lifted;
                     changes[1] |= eq.patella.lifted;
                     changes[2] |= eq.extensors_slack;
                     let now = (eq.tf_contact_force / bw, a, eq.quadriceps_activation);
@@ -196,6 +199,9 @@ fn the_solution_is_continuous_through_full_extension() {
         assert!(changes[0], "{name}: no corner contact in the range");
         if name == "paper-gastrocnemius" {
             assert!(changes[1], "{name}: the patella never lifted");
+        }
+        if name == "physiological" {
+            assert!(changes[2], "{name}: the extensors never went slack");
         }
     }
 }

@@ -14,6 +14,6 @@ pub use cycle::{
 pub use pose::SampleGeometry;
 pub use sample::SampleProblem;
 pub use solution::{
-    Equilibrium, FeasibilityCheck, Infeasibility, SampleSolution, Status, Unaided, WarmStart,
-    count_status,
+    Equilibrium, FeasibilityCheck, Infeasibility, PatellaGap, SampleSolution, Status, Unaided,
+    WarmStart, count_status,
 };

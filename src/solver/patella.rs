@@ -19,9 +19,10 @@ pub struct PatellaProblem {
     pub tendon_length: f64,
     pub quadriceps_origins: [Vec2; 2],
     pub quadriceps_weights: [f64; 2],
-    /// Whether the patella may bear on the groove with its base's posterior
-    /// corner where the contact runs off its face (docs/model.md §2.1); without
-    /// it, a contact beyond the base has the face formula and is infeasible.
+    /// Whether the patella may bear on the groove with the posterior corner at
+    /// either end of its face, and lift off it where the contact would pull
+    /// (docs/model.md §2.1); without it, a contact off the face has the face's
+    /// formula and is infeasible.
     pub extended_contact: bool,
 }
 
@@ -37,8 +38,9 @@ pub struct PatellaState {
     /// `e_p`: unit normal of the posterior face, pointing to the femur.
     pub face_normal: Vec2,
     /// The unit normal of the contact, from the patella to the groove centre:
-    /// `e_p` on the face; on the base's corner (`s > l_p`, docs/model.md
-    /// §2.1) `e_p` turned toward the base by the overhang angle.
+    /// `e_p` on the face; on a corner (`s < 0` the apex's, `s > l_p` the
+    /// base's, docs/model.md §2.1) `e_p` turned away from the face by the
+    /// overhang angle.
     pub contact_normal: Vec2,
     /// The patellofemoral contact point.
     pub contact: Vec2,
@@ -98,9 +100,10 @@ struct Frame {
     inv_length: f64,
 }
 
-/// The range of `s ≥ 0` over which the tendon stays within
-/// [`MAX_TENDON_ANGLE_RAD`] of the tibial axis; the mirror range `−hi..−lo` holds
-/// the contacts beyond the apex.
+/// The range of `s` over which the tendon stays within
+/// [`MAX_TENDON_ANGLE_RAD`] of the tibial axis: `s ≥ 0` on the face and past
+/// the base; without the extended contact the mirror range `−hi..−lo` holds the
+/// contacts beyond the apex, with it `lo` may be negative (the apex's corner).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactRange {
     pub lo: f64,
@@ -128,8 +131,9 @@ impl PatellaProblem {
         }
         let rho2 = |psi: f64| l * l + d * d - 2.0 * l * d * psi.cos();
         let k2 = self.k() * self.k();
+        // Nearer the groove than `k`, only the apex's corner can be placed.
         let hi2 = rho2(psi_hi) - k2;
-        if hi2.is_nan() || hi2 < 0.0 {
+        if hi2.is_nan() || (hi2 < 0.0 && !self.extended_contact) {
             return None;
         }
         Some(ContactRange {
@@ -138,11 +142,24 @@ impl PatellaProblem {
         })
     }
 
-    /// The largest overhang angle of a corner contact: turned further, the
-    /// apex would come back toward the groove (`ρ` falls), so the corner
-    /// branch ends where `ρ` is largest, at `atan(l_p / t_p)`.
+    /// The largest overhang angle of the base's corner: turned further, the
+    /// apex would come back toward the groove (`ρ` falls) and one contact
+    /// position would stand for two placements, so the branch ends where `ρ`
+    /// is largest, at `atan(l_p / t_p)` — a limit of this parametrisation, not
+    /// of the contact (docs/model.md §2.1).
     fn max_overhang(&self) -> f64 {
         self.height.atan2(self.thickness)
+    }
+
+    /// `q = Σ w_k unit(Q_k − B)`, the quadriceps' resultant per unit force.
+    #[inline(always)]
+    fn quadriceps_dir(&self, base: Vec2) -> Vec2 {
+        let mut q = Vec2::zeros();
+        for (origin, weight) in self.quadriceps_origins.iter().zip(self.quadriceps_weights) {
+            let to_origin = origin - base;
+            q += (weight / to_origin.norm()) * to_origin;
+        }
+        q
     }
 
     /// The contact position at which the apex lies `ρ` from the groove centre
@@ -243,11 +260,7 @@ impl PatellaProblem {
         };
         let contact = self.groove_centre - r * contact_normal;
         let base = apex + h * face_dir + 0.5 * t * face_normal;
-        let mut quadriceps_dir = Vec2::zeros();
-        for (origin, weight) in self.quadriceps_origins.iter().zip(self.quadriceps_weights) {
-            let to_origin = origin - base;
-            quadriceps_dir += (weight / to_origin.norm()) * to_origin;
-        }
+        let quadriceps_dir = self.quadriceps_dir(base);
         // The moment balance about the contact point C, with the apex and the
         // base written from C along the face (A − C = −t e_p − s e_l, B − C =
         // (h − s) e_l − t/2 e_p, and a × b for e_l is e_p · b): the same `G` as
@@ -337,8 +350,12 @@ impl PatellaProblem {
     /// pull gives way to the patella lifted off the groove where that is clear
     /// of it; the hint still follows the contact's root.
     pub fn solve(&self, hint: Option<PatellaHint>) -> Option<(PatellaState, PatellaHint)> {
-        let (state, next) = self.solve_contact(hint)?;
-        Some((self.lifted_if_pulled(state), next))
+        match self.solve_contact(hint) {
+            Some((state, next)) => Some((self.lifted_if_pulled(state), next)),
+            None => self
+                .lifted_without_contact()
+                .map(|state| (state, PatellaHint::at(state.s))),
+        }
     }
 
     fn solve_contact(&self, hint: Option<PatellaHint>) -> Option<(PatellaState, PatellaHint)> {
@@ -440,7 +457,10 @@ impl PatellaProblem {
     /// Every root of `G` found on a regular scan of the range, chosen by the rule
     /// of [`solve`](Self::solve).
     pub fn solve_by_scan(&self, range: ContactRange) -> Option<PatellaState> {
-        Some(self.lifted_if_pulled(self.contact_by_scan(range)?))
+        match self.contact_by_scan(range) {
+            Some(state) => Some(self.lifted_if_pulled(state)),
+            None => self.lifted_without_contact(),
+        }
     }
 
     fn contact_by_scan(&self, range: ContactRange) -> Option<PatellaState> {

@@ -257,19 +257,17 @@ impl<'a> SampleGeometry<'a> {
     /// whichever knee asks first).
     pub(super) fn scan_bases(&self) -> &[(f64, Option<PoseBase>)] {
         self.scan_bases.get_or_init(|| {
-            let (lo, hi) = self.model.x0_range();
-            let steps = ((hi - lo) / SCAN_STEP_MM).round().max(1.0) as usize;
             let hint = Cell::new(None);
-            (0..=steps)
-                .map(|i| {
-                    let x = if i == steps {
-                        hi
-                    } else {
-                        lo + SCAN_STEP_MM * i as f64
-                    };
-                    (x, self.pose_base(x, Inner::Warm(&hint)))
-                })
+            self.x0_grid(SCAN_STEP_MM)
+                .map(|x| (x, self.pose_base(x, Inner::Warm(&hint))))
                 .collect()
         })
+    }
+
+    /// The X0 range at about `step` mm, both ends included.
+    pub(super) fn x0_grid(&self, step: f64) -> impl Iterator<Item = f64> {
+        let (lo, hi) = self.model.x0_range();
+        let steps = ((hi - lo) / step).round().max(1.0) as usize;
+        (0..=steps).map(move |i| if i == steps { hi } else { lo + step * i as f64 })
     }
 }

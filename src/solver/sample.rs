@@ -254,7 +254,12 @@ impl<'a> SampleProblem<'a> {
             margin: [
                 f.tf / load_scale,
                 f.tension / load_scale,
-                f.pf / load_scale,
+                // Lifted off the groove, no PF force is the state, not a bound.
+                if t.base.patella.lifted {
+                    f64::INFINITY
+                } else {
+                    f.pf / load_scale
+                },
                 f.quadriceps / load_scale,
                 if p.patella_extended_contact {
                     f64::INFINITY
@@ -277,7 +282,6 @@ impl<'a> SampleProblem<'a> {
     /// femur origin here, as the trial poses do not keep them.
     fn equilibrium_of(&self, t: &Pose, x0: f64, activation: f64) -> Equilibrium {
         let p = &self.geometry.model.params;
-        let n = self.geometry.model.plateau.normal;
         let u = t.base.patella.tendon_dir;
         let Forces {
             tf,
@@ -291,23 +295,9 @@ impl<'a> SampleProblem<'a> {
 
         // The six equations, evaluated from the forces themselves.
         let tendon = tension * u;
-        let tf_force = -tf * n;
         let hamstring_forces = hamstrings.unit_forces.map(|f| activation * f);
-        let ext: Vec2 =
-            ligament_forces.iter().sum::<Vec2>() + hamstring_forces.iter().sum::<Vec2>();
-        let ext_moment: f64 = self
-            .ligaments
-            .iter()
-            .map(|l| cross(l.tibial, ligament_forces[l.index]))
-            .sum::<f64>()
-            + p.hamstrings
-                .iter()
-                .zip(hamstring_forces)
-                .map(|(h, f)| cross(h.insertion, f))
-                .sum::<f64>();
-        let tibia_force = tf_force + tendon + ext - self.geometry.loads.force;
-        let tibia_moment = cross(contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment
-            - self.geometry.loads.moment_p;
+        let (tibia_force, tibia_moment) =
+            self.tibia_imbalance(contact, tf, tendon, &ligament_forces, hamstring_forces);
         let pf_force = -pf * t.base.patella.contact_normal;
         let quad_force = quadriceps * t.base.patella.quadriceps_dir;
         let patella_force = -tendon + pf_force + quad_force;
@@ -344,6 +334,36 @@ impl<'a> SampleProblem<'a> {
             residuals,
             extensors_slack: false,
         }
+    }
+
+    /// What is left of the tibia's force balance and of its moment balance
+    /// about P under these forces (docs/model.md §5): zero at equilibrium.
+    fn tibia_imbalance(
+        &self,
+        contact: Vec2,
+        tf: f64,
+        tendon: Vec2,
+        ligament_forces: &[Vec2; 7],
+        hamstring_forces: [Vec2; 2],
+    ) -> (Vec2, f64) {
+        let p = &self.geometry.model.params;
+        let tf_force = -tf * self.geometry.model.plateau.normal;
+        let ext: Vec2 =
+            ligament_forces.iter().sum::<Vec2>() + hamstring_forces.iter().sum::<Vec2>();
+        let ext_moment: f64 = self
+            .ligaments
+            .iter()
+            .map(|l| cross(l.tibial, ligament_forces[l.index]))
+            .sum::<f64>()
+            + p.hamstrings
+                .iter()
+                .zip(hamstring_forces)
+                .map(|(h, f)| cross(h.insertion, f))
+                .sum::<f64>();
+        let force = tf_force + tendon + ext - self.geometry.loads.force;
+        let moment = cross(contact, tf_force) + cross(p.tuberosity, tendon) + ext_moment
+            - self.geometry.loads.moment_p;
+        (force, moment)
     }
 
     /// Refines a bracket of `H`: the root, with the pose there.

@@ -45,17 +45,35 @@ pub enum Infeasibility {
     NoFeasibleActivation(Unaided),
     /// Equilibria exist, but the nearest to X_ref fails a condition of §5.
     Violates(FeasibilityCheck),
-    /// `H` changes sign between these X0 (mm) only across poses where the
-    /// patella has no equilibrium against the groove (docs/model.md §4.2): the
-    /// tibia's equilibrium lies where the patella's contact has none.
-    PatellaUnbalanced { att_from_mm: f64, att_to_mm: f64 },
+    /// The tibia's equilibrium lies where the patella has none against the
+    /// groove (docs/model.md §4.2, §5.3).
+    PatellaUnbalanced(PatellaGap),
+}
+
+/// Where `H` changes sign only across poses at which the patella cannot be
+/// placed in equilibrium against the groove: the ATT (mm) at the gap's ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PatellaGap {
+    pub att_from_mm: f64,
+    pub att_to_mm: f64,
+}
+
+impl std::fmt::Display for PatellaGap {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "the patella has no equilibrium against the groove where the tibia's lies \
+             (ATT {:.0} to {:.0} mm)",
+            self.att_from_mm, self.att_to_mm
+        )
+    }
 }
 
 /// Why a sample fails without the hamstrings, where no activation helps.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Unaided {
     Violates(FeasibilityCheck),
-    PatellaUnbalanced { att_from_mm: f64, att_to_mm: f64 },
+    PatellaUnbalanced(PatellaGap),
     NoEquilibrium,
 }
 
@@ -111,13 +129,7 @@ impl Infeasibility {
     pub fn no_feasible_activation(unaided: Option<Infeasibility>) -> Self {
         Self::NoFeasibleActivation(match unaided {
             Some(Self::Violates(check)) => Unaided::Violates(check),
-            Some(Self::PatellaUnbalanced {
-                att_from_mm,
-                att_to_mm,
-            }) => Unaided::PatellaUnbalanced {
-                att_from_mm,
-                att_to_mm,
-            },
+            Some(Self::PatellaUnbalanced(gap)) => Unaided::PatellaUnbalanced(gap),
             _ => Unaided::NoEquilibrium,
         })
     }
@@ -133,31 +145,14 @@ impl std::fmt::Display for Infeasibility {
                     Unaided::Violates(check) => {
                         write!(f, " (at 0: {})", check.failures().join("; "))
                     }
-                    Unaided::PatellaUnbalanced {
-                        att_from_mm,
-                        att_to_mm,
-                    } => write!(
-                        f,
-                        " (at 0: {})",
-                        patella_unbalanced(*att_from_mm, *att_to_mm)
-                    ),
+                    Unaided::PatellaUnbalanced(gap) => write!(f, " (at 0: {gap})"),
                     Unaided::NoEquilibrium => write!(f, " (at 0: no equilibrium in the X0 range)"),
                 }
             }
             Infeasibility::Violates(check) => write!(f, "{}", check.failures().join("; ")),
-            Infeasibility::PatellaUnbalanced {
-                att_from_mm,
-                att_to_mm,
-            } => write!(f, "{}", patella_unbalanced(*att_from_mm, *att_to_mm)),
+            Infeasibility::PatellaUnbalanced(gap) => write!(f, "{gap}"),
         }
     }
-}
-
-fn patella_unbalanced(att_from_mm: f64, att_to_mm: f64) -> String {
-    format!(
-        "the patella has no equilibrium against the groove where the tibia's lies \
-         (ATT {att_from_mm:.0} to {att_to_mm:.0} mm)"
-    )
 }
 
 /// A solved equilibrium: every force and point of docs/model.md §7, in T.

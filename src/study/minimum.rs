@@ -12,6 +12,9 @@ pub const MIN_ACTIVATION_STEP: f64 = 0.05;
 pub const MIN_ACTIVATION_LIMIT: f64 = 3.0;
 /// The bisection's resolution.
 pub const ACTIVATION_TOLERANCE: f64 = 1e-3;
+/// A minimum whose tendon carries at most this (N) is bound by the tendon:
+/// the extensors are slack there to the activation's resolution.
+const TENDON_BOUND_N: f64 = 1.0;
 
 /// The minimum activation of every sample: 0 where the sample is feasible with
 /// no hamstring force, `None` where no activation up to the limit is feasible.
@@ -26,12 +29,21 @@ pub fn minimum_activations(problems: &[SampleProblem<'_>]) -> Vec<Option<f64>> {
             }
             // The equilibrium with the extensors slack is another branch: the
             // minimum is the lower of the two (docs/model.md §5.5). Where the
-            // loaded branch's minimum is bound by the tendon, the two agree
-            // to the tolerance and the loaded one is kept.
+            // loaded branch's minimum is bound by the tendon it is that
+            // branch's equilibrium already, and the loaded one is kept.
+            if let Some(a) = loaded
+                && problem
+                    .solve(a, warm.get())
+                    .equilibrium
+                    .is_some_and(|eq| eq.tendon_tension <= TENDON_BOUND_N)
+            {
+                return loaded;
+            }
             match problem.slack_extensors(MIN_ACTIVATION_LIMIT) {
                 Some(slack)
                     if loaded.is_none_or(|a| slack.activation < a - ACTIVATION_TOLERANCE) =>
                 {
+                    problem.keep(slack);
                     Some(slack.activation)
                 }
                 _ => loaded,

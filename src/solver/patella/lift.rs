@@ -6,7 +6,7 @@
 
 use crate::geometry::{Rotation, Vec2, cross, perp};
 
-use super::super::roots::{Bracket, bracket_outward, brent};
+use super::super::roots::{bracket_outward, brent};
 use super::{MAX_TENDON_ANGLE_RAD, PatellaProblem, PatellaState};
 
 /// Outward steps (rad) from the contact's tendon angle to the lifted one's.
@@ -25,6 +25,15 @@ impl PatellaProblem {
         self.lifted(&contact).unwrap_or(contact)
     }
 
+    /// Where no contact balances the patella, the lifted patella, if it is
+    /// clear of the groove (searched from the pose with mid-face contact).
+    pub(super) fn lifted_without_contact(&self) -> Option<PatellaState> {
+        if !self.extended_contact {
+            return None;
+        }
+        self.lifted(&self.state(0.5 * self.height)?)
+    }
+
     /// The lifted patella nearest the contact's pose: the tendon angle ψ
     /// (from the tibial axis, toward anterior) at which the quadriceps' pull at
     /// B lies along the tendon, B on the tendon's line.
@@ -35,7 +44,7 @@ impl PatellaProblem {
             cross(st.quadriceps_dir, st.tendon_dir)
         };
         let limit = MAX_TENDON_ANGLE_RAD;
-        let bracket: Bracket = bracket_outward(
+        let bracket = bracket_outward(
             start,
             misalignment(start),
             -limit,
@@ -45,7 +54,9 @@ impl PatellaProblem {
         )?;
         let psi = brent(bracket, ANGLE_TOLERANCE, misalignment)?;
         let lifted = self.lifted_at(psi);
-        (self.clearance(&lifted) >= 0.0).then_some(PatellaState {
+        // The quadriceps must pull along the tendon, not against it.
+        let along = lifted.quadriceps_dir.dot(&lifted.tendon_dir) > 0.0;
+        (along && self.clearance(&lifted) >= 0.0).then_some(PatellaState {
             s: contact.s,
             ..lifted
         })
@@ -61,11 +72,7 @@ impl PatellaProblem {
         let face_dir = Rotation::new(-(0.5 * t).atan2(h)).apply(tendon_dir);
         let face_normal = perp(face_dir);
         let base = apex + h * face_dir + 0.5 * t * face_normal;
-        let mut quadriceps_dir = Vec2::zeros();
-        for (origin, weight) in self.quadriceps_origins.iter().zip(self.quadriceps_weights) {
-            let to_origin = origin - base;
-            quadriceps_dir += (weight / to_origin.norm()) * to_origin;
-        }
+        let quadriceps_dir = self.quadriceps_dir(base);
         let contact = self.nearest_point(apex, face_normal, face_dir);
         PatellaState {
             s: f64::NAN,
@@ -142,7 +149,7 @@ mod tests {
         // The quadriceps pull along the tendon, from a base on its line.
         assert!(cross(lifted.quadriceps_dir, u).abs() < 1e-12);
         assert!(cross(lifted.base - lifted.apex, u).abs() < 1e-9);
-        assert!((lifted.apex - p.tuberosity).norm() - p.tendon_length < 1e-9);
+        assert!(((lifted.apex - p.tuberosity).norm() - p.tendon_length).abs() < 1e-9);
         // Per unit tendon tension: no PF force, and the patella balances.
         assert_eq!(lifted.contact_per_tension(), 0.0);
         let net = -u + lifted.quadriceps_per_tension() * lifted.quadriceps_dir;

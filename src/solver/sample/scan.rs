@@ -4,7 +4,9 @@
 
 use super::super::pose::Inner;
 use super::super::roots::{Bracket, brackets};
-use super::super::solution::{Equilibrium, FeasibilityCheck, Infeasibility, SampleSolution};
+use super::super::solution::{
+    Equilibrium, FeasibilityCheck, Infeasibility, PatellaGap, SampleSolution,
+};
 use super::SampleProblem;
 
 /// The brute-force scan's spacing (mm).
@@ -15,16 +17,10 @@ impl SampleProblem<'_> {
     /// of `H` on a 0.25 mm scan of the whole X0 range, the feasible one nearest
     /// X_ref kept. The reference the fast [`solve`](Self::solve) is tested against.
     pub fn solve_exhaustive(&self, activation: f64) -> SampleSolution {
-        let (lo, hi) = self.geometry.model.x0_range();
-        let steps = ((hi - lo) / EXHAUSTIVE_SCAN_STEP_MM).round() as usize;
-        let values = (0..=steps).map(|i| {
-            let x = if i == steps {
-                hi
-            } else {
-                lo + EXHAUSTIVE_SCAN_STEP_MM * i as f64
-            };
-            (x, self.residual(x, activation, Inner::Scan))
-        });
+        let values = self
+            .geometry
+            .x0_grid(EXHAUSTIVE_SCAN_STEP_MM)
+            .map(|x| (x, self.residual(x, activation, Inner::Scan)));
         match self.best_root(values, activation, Inner::Scan, None) {
             (Some(eq), _) => self.solved(eq, activation),
             (None, failure) => self.infeasible(activation, failure),
@@ -47,9 +43,9 @@ impl SampleProblem<'_> {
         let mut failure: Option<(f64, FeasibilityCheck)> =
             known.map(|(x, c)| ((x - x_ref).abs(), c));
         let mut previous: Option<(f64, f64)> = None;
-        // The last pose the patella could be placed at, and the first gap
-        // across which `H` changes sign: the tibia's equilibrium lies where the
-        // patella has none.
+        // The last pose the patella could be placed at, and the gap nearest
+        // X_ref across which `H` changes sign: the tibia's equilibrium lies
+        // where the patella has none.
         let mut placed: Option<(f64, f64)> = None;
         let mut gap: Option<(f64, f64)> = None;
         for (b, h_b) in values {
@@ -57,7 +53,9 @@ impl SampleProblem<'_> {
                 if let Some((a, h_a)) = placed
                     && previous.is_some_and(|(_, h)| h.is_nan())
                     && (h_a < 0.0) != (h_b < 0.0)
-                    && gap.is_none()
+                    && gap.is_none_or(|(ga, gb): (f64, f64)| {
+                        ((a + b) / 2.0 - x_ref).abs() < ((ga + gb) / 2.0 - x_ref).abs()
+                    })
                 {
                     gap = Some((a, b));
                 }
@@ -92,10 +90,10 @@ impl SampleProblem<'_> {
         }
         let why = match (failure, gap) {
             (Some((_, check)), _) => Some(Infeasibility::Violates(check)),
-            (None, Some((a, b))) => Some(Infeasibility::PatellaUnbalanced {
+            (None, Some((a, b))) => Some(Infeasibility::PatellaUnbalanced(PatellaGap {
                 att_from_mm: x_ref - b,
                 att_to_mm: x_ref - a,
-            }),
+            })),
             (None, None) => None,
         };
         (best, why)

@@ -38,9 +38,15 @@ impl SampleProblem<'_> {
         let h = hamstrings.force;
         let d = cross(-n, h);
         let (tf, activation) = decompose(rhs, -n, h);
-        let residual = cross(contact, -n) * cross(rhs, h)
-            + hamstrings.moment * cross(-n, rhs)
-            + (moment - g.loads.moment_p) * d;
+        // With the hamstrings' pull along the plateau's normal (or none) the
+        // two unknowns cannot be told apart: no equilibrium of this kind.
+        let residual = if d == 0.0 {
+            f64::NAN
+        } else {
+            cross(contact, -n) * cross(rhs, h)
+                + hamstrings.moment * cross(-n, rhs)
+                + (moment - g.loads.moment_p) * d
+        };
         SlackPose {
             x0,
             origin,
@@ -52,81 +58,70 @@ impl SampleProblem<'_> {
 
     /// The equilibrium with the extensors slack nearest X_ref that has
     /// `N_TF ≥ 0` and `0 ≤ a_H ≤ limit`, found on the 1 mm scan of the X0
-    /// range; `None` where there is none (or the patella cannot be placed at
-    /// all there, to draw it). The solution is kept, so that solving the
-    /// sample at its activation gives it again.
+    /// range; `None` where there is none (or the patella cannot be placed,
+    /// to draw it). [`keep`](Self::keep) it where it is the knee's minimum.
     pub fn slack_extensors(&self, limit: f64) -> Option<SampleSolution> {
-        let (lo, hi) = self.geometry.model.x0_range();
         let x_ref = self.geometry.model.params.x_ref;
-        let steps = ((hi - lo) / SCAN_STEP_MM).round().max(1.0) as usize;
-        let at = |i: usize| {
-            if i == steps {
-                hi
-            } else {
-                lo + SCAN_STEP_MM * i as f64
-            }
-        };
         let residual = |x: f64| self.slack_pose(x).residual;
-        let mut best: Option<SlackPose> = None;
-        let mut previous = (lo, residual(lo));
-        for i in 1..=steps {
-            let (b, fb) = (at(i), residual(at(i)));
-            let (a, fa) = previous;
-            previous = (b, fb);
-            if !brackets(fa, fb) {
-                continue;
-            }
-            let Some(x0) = brent(Bracket { a, fa, b, fb }, S_TOLERANCE, residual) else {
+        let mut best: Option<(SlackPose, Equilibrium)> = None;
+        let mut previous: Option<(f64, f64)> = None;
+        for b in self.geometry.x0_grid(SCAN_STEP_MM) {
+            let fb = residual(b);
+            let bracket = previous.filter(|&(_, fa)| brackets(fa, fb));
+            previous = Some((b, fb));
+            let Some(x0) =
+                bracket.and_then(|(a, fa)| brent(Bracket { a, fa, b, fb }, S_TOLERANCE, residual))
+            else {
                 continue;
             };
             let pose = self.slack_pose(x0);
             let admissible = pose.tf >= 0.0 && (0.0..=limit).contains(&pose.activation);
             let nearer = best
                 .as_ref()
-                .is_none_or(|b| (x0 - x_ref).abs() < (b.x0 - x_ref).abs());
-            if admissible && nearer {
-                best = Some(pose);
+                .is_none_or(|(b, _)| (x0 - x_ref).abs() < (b.x0 - x_ref).abs());
+            if admissible
+                && nearer
+                && let Some(eq) = self.slack_equilibrium(&pose)
+            {
+                best = Some((pose, eq));
             }
         }
-        let pose = best?;
-        let eq = self.slack_equilibrium(&pose)?;
-        let solution = self.solved(eq, pose.activation);
-        // First in the memo: the loaded search may have tried this activation.
-        lock(&self.solved).insert(0, (pose.activation, solution));
-        Some(solution)
+        let (pose, eq) = best?;
+        Some(self.solved(eq, pose.activation))
+    }
+
+    /// Keeps a solution found outside the searches as the sample's solution at
+    /// its activation, first in the memo (the loaded search may have tried
+    /// that activation).
+    pub fn keep(&self, solution: SampleSolution) {
+        lock(&self.solved).insert(0, (solution.activation, solution));
+    }
+
+    /// Whether the scenario lets this knee's extensors go slack.
+    pub fn extensors_may_go_slack(&self) -> bool {
+        self.geometry.model.params.extensors_may_go_slack
     }
 
     fn slack_equilibrium(&self, pose: &SlackPose) -> Option<Equilibrium> {
-        let x0 = pose.x0;
         let g = &self.geometry;
         let p = &g.model.params;
-        let n = g.model.plateau.normal;
         let a = pose.activation;
         let (ligament_forces, ligament_tensions) = self.ligament_forces(pose.origin);
         let hamstrings = g.hamstrings(pose.origin);
         let contact = g.contact_point(pose.origin);
         let hamstring_forces = hamstrings.unit_forces.map(|f| a * f);
-        let tf_force = -pose.tf * n;
-        let tibia_force =
-            tf_force + ligament_forces.iter().sum::<Vec2>() + hamstring_forces.iter().sum::<Vec2>()
-                - g.loads.force;
-        let tibia_moment = cross(contact, tf_force)
-            + self
-                .ligaments
-                .iter()
-                .map(|l| cross(l.tibial, ligament_forces[l.index]))
-                .sum::<f64>()
-            + p.hamstrings
-                .iter()
-                .zip(hamstring_forces)
-                .map(|(h, f)| cross(h.insertion, f))
-                .sum::<f64>()
-            - g.loads.moment_p;
+        let (tibia_force, tibia_moment) = self.tibia_imbalance(
+            contact,
+            pose.tf,
+            Vec2::zeros(),
+            &ligament_forces,
+            hamstring_forces,
+        );
         let scale = 1f64.max(g.loads.force.norm()).max(pose.tf.abs());
         Some(Equilibrium {
-            x0,
+            x0: pose.x0,
             y0: pose.origin.y,
-            att: p.x_ref - x0,
+            att: p.x_ref - pose.x0,
             hamstring_force: a * g.model.hamstring_total_mif,
             hamstring_forces,
             hamstring_paths: hamstrings.paths,
@@ -164,13 +159,6 @@ impl SampleProblem<'_> {
     }
 }
 
-impl SampleProblem<'_> {
-    /// Whether the scenario lets this knee's extensors go slack.
-    pub fn extensors_may_go_slack(&self) -> bool {
-        self.geometry.model.params.extensors_may_go_slack
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use crate::ligament::LigamentSet;
@@ -192,6 +180,11 @@ mod tests {
         // Winter's 97.1% lowered by 3°: the loaded branch has no minimum there.
         let loads = late_swing(&scenario, 67, -6.0);
         let problem = SampleProblem::new(&scenario.model, loads, LigamentSet::EMPTY);
+        let minimum = minimum_activations(std::slice::from_ref(&problem))[0];
+        let mut published = scenario.model.clone();
+        published.params.extensors_may_go_slack = false;
+        let loaded = SampleProblem::new(&published, loads, LigamentSet::EMPTY);
+        assert_eq!(minimum_activations(std::slice::from_ref(&loaded))[0], None);
         let slack = problem.slack_extensors(MIN_ACTIVATION_LIMIT).unwrap();
         let eq = slack.equilibrium.unwrap();
         assert!(eq.extensors_slack);
@@ -202,12 +195,9 @@ mod tests {
         assert!(eq.tf_contact_force > 0.0);
         assert!((0.0..=MIN_ACTIVATION_LIMIT).contains(&slack.activation));
         assert!(eq.residual() < 1e-9, "{:?}", eq.residuals);
-        // Solving at its activation gives it again.
+        // It is the minimum, and solving at it gives it again.
+        assert_eq!(minimum, Some(slack.activation));
         assert_eq!(problem.solve(slack.activation, Default::default()), slack);
-        assert_eq!(
-            minimum_activations(std::slice::from_ref(&problem))[0],
-            Some(slack.activation)
-        );
     }
 
     #[test]
