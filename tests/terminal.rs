@@ -148,7 +148,7 @@ fn interface_runs_in_a_terminal_and_restores_it() {
     );
     // q leaves the trade-off, not the interface.
     send(&["q"]);
-    tmux.wait_for_absence("trade-off of comp50");
+    tmux.wait_for_absence("trade-off of comp100");
     tmux.wait_for("hamstring activation (MIF)");
     // r asks first; a key bound to nothing keeps the edits.
     send(&["r"]);
@@ -440,4 +440,38 @@ fn comparing_two_knees_in_a_terminal() {
         "the terminal is still raw:\n{stty}"
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `kneesim --keys` opens the live interface at a prepared step: the screen
+/// is the frame `kneesim render --keys` draws after the same keys (but for
+/// the status line, where the live interface says how long a solve took), and
+/// the interface goes on from there.
+#[test]
+fn the_interface_opens_after_prepared_keys() {
+    let tmux = Tmux {
+        socket: format!("kneesim-test-{}-keys", std::process::id()),
+    };
+    let bin = env!("CARGO_BIN_EXE_kneesim");
+    let keys = "o234t";
+    let script = format!("{bin} --keys {keys}; echo exit=$?; sleep 60");
+    tmux.start_sized(&script, 80, 24);
+    let live = tmux.wait_for("peak patellofemoral contact force");
+    let out = Command::new(bin)
+        .args(["render", "--size", "80x24", "--keys", keys])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let frame = String::from_utf8(out.stdout).unwrap();
+    let rows = |s: &str| -> Vec<String> {
+        s.lines()
+            .take(23)
+            .map(|l| l.trim_end().to_string())
+            .collect()
+    };
+    assert_eq!(rows(&live), rows(&frame), "live:\n{live}\nrender:\n{frame}");
+    // The interface goes on: `t` closes the trade-off, `q` quits.
+    tmux.send(&["t"]);
+    tmux.wait_for_absence("trade-off of comp100");
+    tmux.send(&["q"]);
+    tmux.wait_for("exit=0");
 }

@@ -3,7 +3,7 @@
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
-use kneesim::tui::{self, app::App};
+use kneesim::tui::{self, app::App, keymap};
 
 use kneesim::tui::theme::Palette;
 
@@ -74,20 +74,37 @@ pub struct Args {
     /// The palette: dark, or light (dark ink on white, for a projector).
     #[arg(long, value_name = "dark|light", default_value = "dark", value_parser = parse_palette)]
     pub theme: Palette,
+    /// Open the interface after pressing these keys, as `kneesim render
+    /// --keys` does (a lecture's prepared step): characters, and <Tab>,
+    /// <S-Tab>, <Left>, <Right>, <Up>, <Down>, <S-Left>, <S-Right>, <Space>,
+    /// <Esc>, <Enter>, <C-c>, <C-r>, <lt> (for <). If they quit, the
+    /// interface does not open.
+    #[arg(long, value_name = "KEYS", default_value = "")]
+    pub keys: String,
 }
 
 pub fn run(args: &Args) -> Outcome {
+    let keys =
+        keymap::parse_keys(&args.keys).map_err(|e| Failure::input(format!("--keys: {e}")))?;
     if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
         return Err(Failure::NoTerminal(
             "the interface needs a terminal (over SSH, `ssh -t`); without one, `kneesim render` draws it as text and `kneesim study` prints the results"
                 .to_string(),
         ));
     }
-    let app = args.scenarios.app()?.with_timings(true);
+    let mut app = args.scenarios.app()?.with_timings(true);
     let here = std::env::current_dir()
         .map_err(|e| Failure::work(format!("cannot find the current folder: {e}")))?;
-    let left = tui::run(app, theme(args.ascii, args.theme), &here)
-        .map_err(|e| Failure::work(format!("terminal: {e}")))?;
+    let theme = theme(args.ascii, args.theme);
+    // The prepared step, at the terminal's own size (as each frame is fitted).
+    let size = ratatui::crossterm::terminal::size().unwrap_or((80, 24));
+    if tui::replay(&mut app, &keys, size, theme, Some(&here)) {
+        if app.unsaved() {
+            say("quit with unsaved edits: they were not saved");
+        }
+        return Ok(());
+    }
+    let left = tui::run(app, theme, &here).map_err(|e| Failure::work(format!("terminal: {e}")))?;
     match left.signal {
         Some(n) => {
             let name = tui::signal_name(n);

@@ -96,18 +96,8 @@ pub fn run(args: &Args) -> Outcome {
     }
     let (w, h) = args.size;
     let theme = theme(args.ascii, args.theme);
-    for key in keys {
-        match keymap::action_for(key) {
-            Some(action) => {
-                tui::fit(&mut app, w, h, theme);
-                // Keys after a quit are pressed too: the frame shows them.
-                let _quits = tui::press(&mut app, action, None);
-            }
-            // As in the live interface: a key bound to nothing answers a
-            // pending question (a reset) with no.
-            None => app.unbound_key(),
-        }
-    }
+    // Keys after a quit are pressed too: the frame shows them.
+    let _quits = tui::replay(&mut app, &keys, (w, h), theme, None);
     let text = tui::render_text(&app, w, h, theme);
     emit(None, |out| write!(out, "{text}"))
 }

@@ -189,6 +189,32 @@ fn signal_soon(events: &Receiver<Event>) -> Option<i32> {
     }
 }
 
+/// Presses `keys` in turn, as the live interface does at a `width × height`
+/// terminal: the one replay of `kneesim render --keys`, `kneesim --keys` and
+/// the frame tests. Each key is pressed at the size the frame has (`fit`
+/// first); a key bound to nothing answers a pending question with no, as it
+/// does live. Keys after a quit are pressed too (a frame shows them); returns
+/// whether one of them quit.
+pub fn replay(
+    app: &mut App,
+    keys: &[ratatui::crossterm::event::KeyEvent],
+    (width, height): (u16, u16),
+    theme: Theme,
+    out_dir: Option<&Path>,
+) -> bool {
+    let mut quit = false;
+    for &key in keys {
+        match action_for(key) {
+            Some(action) => {
+                fit(app, width, height, theme);
+                quit |= press(app, action, out_dir);
+            }
+            None => app.unbound_key(),
+        }
+    }
+    quit
+}
+
 /// Tells the model how far its panels can scroll at a terminal's size (before
 /// each frame, so that the frame drawn and the limits agree).
 pub fn fit(app: &mut App, width: u16, height: u16, theme: Theme) {
