@@ -90,6 +90,11 @@ impl LigamentSet {
         LigamentSet(self.0 | other.0)
     }
 
+    /// The ligaments of `self` that `other` does not hold.
+    pub fn difference(self, other: LigamentSet) -> Self {
+        LigamentSet(self.0 & !other.0)
+    }
+
     pub fn iter(self) -> impl Iterator<Item = Ligament> {
         Ligament::ALL.into_iter().filter(move |l| self.contains(*l))
     }

@@ -475,3 +475,60 @@ fn the_interface_opens_after_prepared_keys() {
     tmux.send(&["q"]);
     tmux.wait_for("exit=0");
 }
+
+/// A lecturer's saved edit, opened beside the knee it was made from: the
+/// save (pressed through `--keys`) names the file's knee after it, the
+/// comparison pairs its `comp70` with the published `comp50` and names both
+/// files, and the cut it saved in every condition is lifted in every one.
+#[test]
+fn a_saved_edit_compared_with_its_original_in_a_terminal() {
+    let id = format!("{}-origin", std::process::id());
+    let tmux = Tmux {
+        socket: format!("kneesim-test-{id}"),
+    };
+    let bin = env!("CARGO_BIN_EXE_kneesim");
+    let dir = std::env::temp_dir().join(format!("kneesim-origin-{id}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    // comp50 to 70 %, aPCL cut in every condition, saved.
+    let edit = "<Tab><Down><Right><Right><Right><Right><Down><Down><Down><Down><Down><Down><Down><Down><Down><Right>s";
+    let script = format!(
+        "cd {dir}; {bin} --keys '{edit}'; {bin} --scenario kneesim-edited.toml --compare paper --keys 3; echo exit=$?; sleep 60",
+        dir = dir.display()
+    );
+    tmux.start_sized(&script, 160, 48);
+    tmux.wait_for("scenario written to");
+    let text = read_when_written(&dir.join("kneesim-edited.toml"));
+    assert!(text.contains("name = \"kneesim-edited\""), "{text}");
+    assert!(text.contains("edited-from = \"comp50\""), "{text}");
+    // Quit the first interface: q leaves the controls, then quits (the
+    // edits are saved: it does not ask).
+    tmux.send(&["q"]);
+    tmux.wait_for("controls (Tab)");
+    tmux.send(&["q"]);
+    let both = tmux.wait_for("comparing kneesim-edited (kneesim-edited.toml) with paper");
+    assert!(both.contains("comp70"), "{both}");
+    assert!(
+        both.contains("paper: □ comp50"),
+        "the original's comp50 beside it:\n{both}"
+    );
+    // The saved cut is every knee's own; ← → lifts it in every condition.
+    tmux.send(&[
+        "Tab", "Down", "Down", "Down", "Down", "Down", "Down", "Down", "Down", "Down", "Down",
+        "Right",
+    ]);
+    tmux.wait_for("aPCL restored in every condition");
+    tmux.send(&["Right"]);
+    tmux.wait_for("aPCL cut again in every condition");
+    // Each q closes what is open (the message, the controls' focus, the
+    // comparison), the last quits.
+    for _ in 0..6 {
+        if tmux.screen().contains("exit=0") {
+            break;
+        }
+        tmux.send(&["q"]);
+        sleep(Duration::from_millis(400));
+    }
+    tmux.wait_for("exit=0");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

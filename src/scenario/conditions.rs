@@ -101,7 +101,16 @@ pub fn conditions(ck: &Checker<'_>, raw: &[RawCondition]) -> Result<Vec<Conditio
                 })
             }
         };
-        out.push(Condition { name, cut, rule });
+        let edited_from = c
+            .edited_from
+            .as_ref()
+            .map(|from| from.get_ref().trim().to_string());
+        out.push(Condition {
+            name,
+            cut,
+            rule,
+            edited_from,
+        });
     }
     // References name conditions that exist and are not compensated themselves.
     for (i, c) in raw.iter().enumerate() {

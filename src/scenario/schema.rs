@@ -49,6 +49,10 @@ pub struct RawCondition {
     pub name: Spanned<String>,
     pub knee: Spanned<RawKnee>,
     pub activation: Spanned<RawRule>,
+    /// The condition of another scenario this one was edited from (written by
+    /// the interface's save), so that the two stay comparable.
+    #[serde(default)]
+    pub edited_from: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]

@@ -47,6 +47,9 @@ pub struct Condition {
     /// The ligaments cut in this knee.
     pub cut: LigamentSet,
     pub rule: ActivationRule,
+    /// The condition of another scenario it was edited from, where a saved
+    /// edit says so (`edited-from`): the one it is compared with.
+    pub edited_from: Option<String>,
 }
 
 /// One condition's results over the cycle.

@@ -31,25 +31,28 @@ pub fn edits(app: &App) -> Vec<Edit> {
             })
         })
         .collect();
-    if app.extra_cuts() != LigamentSet::EMPTY {
-        for (i, (was, now)) in app
-            .original()
-            .conditions
-            .iter()
-            .zip(&app.scenario().conditions)
-            .enumerate()
-        {
-            let keys = |cut: LigamentSet| cut.iter().map(|l| l.key()).collect::<Vec<_>>();
-            if was.cut != now.cut {
-                edits.push(Edit {
-                    path: format!("conditions[{i}].knee.cut"),
-                    old: format!("{:?}", keys(was.cut)),
-                    new: format!("{:?}", keys(now.cut)),
-                });
-            }
-        }
+    let keys = |cut: LigamentSet| cut.iter().map(|l| l.key()).collect::<Vec<_>>();
+    for (i, was, now) in changed_cuts(app) {
+        edits.push(Edit {
+            path: format!("conditions[{i}].knee.cut"),
+            old: format!("{:?}", keys(was)),
+            new: format!("{:?}", keys(now)),
+        });
     }
     edits
+}
+
+/// Each condition whose knee the edits cut differently: its index, its cuts
+/// as the scenario was loaded, and now.
+fn changed_cuts(app: &App) -> Vec<(usize, LigamentSet, LigamentSet)> {
+    app.original()
+        .conditions
+        .iter()
+        .zip(&app.scenario().conditions)
+        .enumerate()
+        .filter(|(_, (was, now))| was.cut != now.cut)
+        .map(|(i, (was, now))| (i, was.cut, now.cut))
+        .collect()
 }
 
 /// Each condition's name as the files call it: its own, or, where its own
@@ -140,11 +143,24 @@ pub fn export(app: &App, dir: &Path) -> io::Result<PathBuf> {
 }
 
 /// The edited scenario, written so that kneesim loads it back unchanged;
-/// every edited value is commented with what it was, an edited condition is
-/// renamed for what it now is, and a header says so.
+/// it is named after its file, every edited value is commented with what it
+/// was, an edited condition is renamed for what it now is and records the
+/// condition it was edited from (`edited-from`, which keeps the two
+/// comparable), each knee keeps its own cuts, and a header says so.
 pub fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
     let path = fresh_path(dir, "kneesim-edited", "toml");
     let mut doc = app.document();
+    let stem = path.file_stem().map_or("kneesim-edited".into(), |s| {
+        s.to_string_lossy().into_owned()
+    });
+    let was_named = app.original().name.clone();
+    doc.set_string("scenario.name", &stem)
+        .map_err(io::Error::other)?;
+    doc.set_comment(
+        "scenario.name",
+        &format!("saved by kneesim (was {was_named})"),
+    )
+    .map_err(io::Error::other)?;
     let edits = edits(app);
     for e in edits.iter().filter(|e| !e.path.ends_with(".knee.cut")) {
         doc.set_comment(&e.path, &format!("edited in kneesim (was {})", e.old))
@@ -163,22 +179,35 @@ pub fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
             doc.set_string(&at, &name).map_err(io::Error::other)?;
             doc.set_comment(&at, &format!("edited in kneesim (was {})", c.name))
                 .map_err(io::Error::other)?;
+            // Where it came from: its own origin if it had one, else itself.
+            let from = c.edited_from.clone().unwrap_or_else(|| c.name.clone());
+            let key = format!("conditions[{i}].edited-from");
+            if doc.set_string(&key, &from).is_err() {
+                doc.insert_value(&key, &format!("{from:?}"))
+                    .map_err(io::Error::other)?;
+            }
             renames.push(format!("{} is now {name}", c.name));
         }
     }
     let cuts: Vec<&str> = app.extra_cuts().iter().map(|l| l.key()).collect();
+    let lifted: Vec<&str> = app.lifted_cuts().iter().map(|l| l.key()).collect();
     let numbers = edits
         .iter()
         .filter(|e| !e.path.ends_with(".knee.cut"))
         .count();
     let mut header = vec![format!(
-        "Saved by kneesim's interface from {} (sha256 {}): {numbers} value(s) commented `edited in kneesim`{}{}.",
+        "Saved by kneesim's interface from {} ({was_named}, sha256 {}): {numbers} value(s) commented `edited in kneesim`{}{}{}.",
         app.original().source,
         app.original().sha256(),
         if cuts.is_empty() {
             String::new()
         } else {
             format!(", {} cut in every condition", cuts.join(", "))
+        },
+        if lifted.is_empty() {
+            String::new()
+        } else {
+            format!(", {} restored in every condition", lifted.join(", "))
         },
         if renames.is_empty() {
             String::new()
@@ -188,10 +217,8 @@ pub fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
     )];
     header.push(String::new());
     doc.prepend_comment(&header);
-    if app.extra_cuts() != LigamentSet::EMPTY {
-        for (i, c) in app.scenario().conditions.iter().enumerate() {
-            doc.set_knee_cut(i, c.cut).map_err(io::Error::other)?;
-        }
+    for (i, _, now) in changed_cuts(app) {
+        doc.set_knee_cut(i, now).map_err(io::Error::other)?;
     }
     let text = doc.to_string();
     Destination::new(&path, false)

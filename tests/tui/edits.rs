@@ -339,3 +339,95 @@ fn ascii_glyphs_mean_one_thing() {
         assert!(!unicode[..i].contains(g), "{g} is two conditions'");
     }
 }
+
+/// A saved, edited knee is named after its file and stays comparable with
+/// the knee it was made from: its renamed condition records the condition it
+/// was edited from, the comparison pairs them and its title names the files;
+/// a cut saved in every condition comes back as each knee's own cut and can
+/// be lifted in every condition, and pressed again, cut back.
+#[test]
+fn a_saved_edit_stays_comparable_and_its_cuts_can_be_lifted() {
+    let dir = std::env::temp_dir().join(format!("kneesim-tui-origin-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut a = app().with_focus(Focus::Controls);
+    a.select_control(Control::Compensation);
+    keys(&mut a, "<Right><Right><Right><Right>");
+    a.select_control(Control::Ligament(Ligament::Apcl));
+    keys(&mut a, "<Right>");
+    press(&mut a, Action::Save, Some(&dir));
+    let path = dir.join("kneesim-edited.toml");
+    let saved = Scenario::load(&path).unwrap();
+    assert_eq!(saved.name, "kneesim-edited");
+    let comp = saved.condition_index("comp70").unwrap();
+    assert_eq!(
+        saved.conditions[comp].edited_from.as_deref(),
+        Some("comp50")
+    );
+    assert!(
+        saved
+            .conditions
+            .iter()
+            .all(|c| c.cut.contains(Ligament::Apcl))
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.contains("(was paper)"), "{text}");
+
+    // Compared with the published knee, comp70 is drawn with its comp50.
+    let paper = Scenario::embedded();
+    let b = App::new(saved, Some(&dir))
+        .with_comparison(paper.clone())
+        .with_condition(comp);
+    assert_eq!(b.compared_condition(), paper.condition_index("comp50").ok());
+    assert_eq!(
+        b.comparison_title().as_deref(),
+        Some("comparing kneesim-edited (kneesim-edited.toml) with paper")
+    );
+
+    // The cut is every knee's own now, and can be lifted in all of them.
+    let mut b = b.with_focus(Focus::Controls);
+    b.select_control(Control::Ligament(Ligament::Apcl));
+    assert_eq!(
+        b.control_value(Control::Ligament(Ligament::Apcl)),
+        "cut (knee)"
+    );
+    keys(&mut b, "<Right>");
+    assert_eq!(b.control_value(Control::Ligament(Ligament::Apcl)), "on");
+    assert!(
+        b.scenario()
+            .conditions
+            .iter()
+            .all(|c| !c.cut.contains(Ligament::Apcl))
+    );
+    assert!(
+        b.message()
+            .is_some_and(|m| m.contains("restored in every condition"))
+    );
+    assert!(b.unsaved());
+    keys(&mut b, "<Right>");
+    assert_eq!(
+        b.control_value(Control::Ligament(Ligament::Apcl)),
+        "cut (knee)"
+    );
+    assert!(
+        !b.unsaved(),
+        "cut again, the knees are as the file has them"
+    );
+    keys(&mut b, "u");
+    assert_eq!(b.control_value(Control::Ligament(Ligament::Apcl)), "on");
+    press(&mut b, Action::Save, Some(&dir));
+    let again = Scenario::load(&dir.join("kneesim-edited-2.toml")).unwrap();
+    assert_eq!(again.name, "kneesim-edited-2");
+    assert!(
+        again
+            .conditions
+            .iter()
+            .all(|c| !c.cut.contains(Ligament::Apcl))
+    );
+    let again_comp = again.condition_index("comp70").unwrap();
+    assert_eq!(
+        again.conditions[again_comp].edited_from.as_deref(),
+        Some("comp50")
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

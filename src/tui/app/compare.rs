@@ -18,13 +18,14 @@ impl App {
     }
 
     /// The compared knee's condition drawn with the edited knee's condition
-    /// `i` (by name), if comparing and the plot shows it.
+    /// `i` (its counterpart), if comparing and the plot shows it.
     pub fn compared_shown(&self, i: usize) -> Option<usize> {
         if !self.compare_all && i != self.condition {
             return None;
         }
-        let name = &self.scenario.conditions.get(i)?.name;
-        self.compare.as_ref()?.condition_named(name)
+        self.compare
+            .as_ref()?
+            .counterpart(self.scenario.conditions.get(i)?)
     }
 
     /// `b`: the compared knee's curves for every shown condition, or for
@@ -38,19 +39,35 @@ impl App {
         self.compare_all = !self.compare_all;
     }
 
-    /// The compared knee's condition of the selected condition's name, if
+    /// The compared knee's counterpart of the selected condition, if
     /// comparing and it has one.
     pub fn compared_condition(&self) -> Option<usize> {
-        let name = &self.scenario.conditions[self.condition].name;
-        self.compare.as_ref()?.condition_named(name)
+        self.compare
+            .as_ref()?
+            .counterpart(&self.scenario.conditions[self.condition])
     }
 
     /// What a title says when comparing: `comparing paper with
-    /// paper-gastrocnemius`.
+    /// paper-gastrocnemius`, each knee's file named where it is not a
+    /// built-in one's (`comparing kneesim-edited (kneesim-edited.toml) with
+    /// paper`).
     pub fn comparison_title(&self) -> Option<String> {
-        self.compare
-            .as_ref()
-            .map(|c| format!("comparing {} with {}", self.scenario.name, c.name()))
+        let named = |s: &crate::scenario::Scenario| {
+            if s.source.ends_with("(built in)") {
+                return s.name.clone();
+            }
+            let file = std::path::Path::new(&s.source)
+                .file_name()
+                .map_or(s.source.clone(), |f| f.to_string_lossy().into_owned());
+            format!("{} ({file})", s.name)
+        };
+        self.compare.as_ref().map(|c| {
+            format!(
+                "comparing {} with {}",
+                named(&self.scenario),
+                named(c.scenario())
+            )
+        })
     }
 
     /// Whether a scenario asked for as the comparison has not arrived yet.
@@ -78,15 +95,15 @@ impl App {
     /// Asks for the compared knee's trade-off, for the condition of the
     /// edited knee's trade-off (by name), while comparing.
     pub(super) fn request_compared_tradeoff(&mut self) {
-        let name = self
+        let mine = self
             .compensated_condition()
-            .map(|i| self.scenario.conditions[i].name.clone());
+            .map(|i| self.scenario.conditions[i].clone());
         let Some(c) = &mut self.compare else {
             return;
         };
         let k = Knee::Compared.index();
         self.latest_tradeoff[k] += 1;
-        match c.compensated_condition(name.as_deref()) {
+        match c.compensated_condition(mine.as_ref()) {
             Some(condition) => {
                 c.tradeoff = TradeOffState::Computing { condition };
                 self.effects.push(super::Effect::Run(super::Job::TradeOff {

@@ -1,10 +1,11 @@
 //! The knee compared with the edited one: a scenario of its own, read-only,
 //! with its study, summaries and trade-off; its conditions are matched to
-//! the edited knee's by name.
+//! the edited knee's by name, or by the condition a saved edit was made from
+//! (`edited-from`).
 
 use super::work::TradeOffState;
 use crate::scenario::Scenario;
-use crate::study::{ActivationRule, StudyResult};
+use crate::study::{ActivationRule, Condition, StudyResult};
 use crate::summary::{self, ConditionSummary};
 
 /// A second knee, shown beside the edited one and never edited.
@@ -55,16 +56,33 @@ impl Comparison {
         self.scenario.conditions.iter().position(|c| c.name == name)
     }
 
-    /// The compensated condition its trade-off is for: the one named
-    /// `name` if that is compensated, else its first compensated one.
-    pub(super) fn compensated_condition(&self, name: Option<&str>) -> Option<usize> {
+    /// Its condition to compare with `c`: the one of the same name, else the
+    /// one edited from `c`, else the one `c` was edited from.
+    pub fn counterpart(&self, c: &Condition) -> Option<usize> {
+        let conditions = &self.scenario.conditions;
+        self.condition_named(&c.name)
+            .or_else(|| {
+                conditions
+                    .iter()
+                    .position(|o| o.edited_from.as_deref() == Some(c.name.as_str()))
+            })
+            .or_else(|| {
+                c.edited_from
+                    .as_deref()
+                    .and_then(|n| self.condition_named(n))
+            })
+    }
+
+    /// The compensated condition its trade-off is for: the counterpart of
+    /// `c` if that is compensated, else its first compensated one.
+    pub(super) fn compensated_condition(&self, c: Option<&Condition>) -> Option<usize> {
         let is_comp = |i: &usize| {
             matches!(
                 self.scenario.conditions[*i].rule,
                 ActivationRule::Compensate(_)
             )
         };
-        name.and_then(|n| self.condition_named(n))
+        c.and_then(|c| self.counterpart(c))
             .filter(is_comp)
             .or_else(|| (0..self.scenario.conditions.len()).find(is_comp))
     }

@@ -74,20 +74,34 @@ impl App {
             Control::Ligament(l) => {
                 let before = self.values();
                 let was = self.control_value(control);
-                let extra = self.extra_cuts();
-                let (extra, said) = if extra.contains(l) {
-                    let fewer = extra.iter().filter(|x| *x != l).collect();
-                    (
-                        fewer,
-                        format!("{} restored where its knee has it", l.label()),
-                    )
+                let (extra, lifted) = (self.extra_cuts(), self.lifted_cuts());
+                let one = LigamentSet::EMPTY.with(l);
+                let everywhere = self.original.conditions.iter().all(|c| c.cut.contains(l));
+                // Cut where the file has it, or in every condition; a ligament
+                // the file cuts in every condition is restored in every one.
+                let (extra, lifted, said) = if extra.contains(l) {
+                    let said = format!("{} restored where its knee has it", l.label());
+                    (extra.difference(one), lifted, said)
+                } else if lifted.contains(l) {
+                    let said = format!(
+                        "{} cut again in every condition, as the file has it",
+                        l.label()
+                    );
+                    (extra, lifted.difference(one), said)
+                } else if everywhere {
+                    let said = format!(
+                        "{} restored in every condition (the file cuts it in each)",
+                        l.label()
+                    );
+                    (extra, lifted.with(l), said)
                 } else {
                     (
                         extra.with(l),
+                        lifted,
                         format!("{} cut in every condition", l.label()),
                     )
                 };
-                match self.with_cuts(extra) {
+                match self.with_cuts(extra, lifted) {
                     Ok(doc) => self.doc = doc,
                     Err(e) => {
                         self.message = Some(format!("not applied: {e}"));
@@ -99,6 +113,10 @@ impl App {
                     return;
                 }
                 self.message = Some(said);
+                if self.doc.to_string() == before.doc.to_string() {
+                    // Nothing changed: no step to undo.
+                    return;
+                }
                 let now = self.control_value(control);
                 let subject = format!("{} (every condition)", l.label());
                 self.record(
@@ -163,9 +181,14 @@ impl App {
     }
 
     /// The document with `extra` cut in every condition on top of each
-    /// condition's own cuts, and the numbers as edited: a condition whose
-    /// cuts are its own keeps its knee as the file wrote it.
-    fn with_cuts(&self, extra: LigamentSet) -> Result<ScenarioDocument, EditError> {
+    /// condition's own cuts and `lifted` restored in every one, and the
+    /// numbers as edited: a condition whose cuts are its own keeps its knee
+    /// as the file wrote it.
+    fn with_cuts(
+        &self,
+        extra: LigamentSet,
+        lifted: LigamentSet,
+    ) -> Result<ScenarioDocument, EditError> {
         let mut doc = self.original.document();
         let mut now = self.doc.clone();
         for path in self.editable_paths() {
@@ -176,7 +199,7 @@ impl App {
             }
         }
         for (i, c) in self.original.conditions.iter().enumerate() {
-            let cut = c.cut.union(extra);
+            let cut = c.cut.union(extra).difference(lifted);
             if cut != c.cut {
                 doc.set_knee_cut(i, cut)?;
             }

@@ -150,7 +150,8 @@ impl App {
                 a.number(p).ok() != b.number(p).ok()
             })
             .count()
-            + self.extra_cuts().iter().count();
+            + self.extra_cuts().iter().count()
+            + self.lifted_cuts().iter().count();
         if !self.restore(self.original_values()) {
             return;
         }

@@ -349,6 +349,18 @@ impl App {
             .collect()
     }
 
+    /// The ligaments the scenario's file cuts in every condition that the
+    /// edits have restored in every condition.
+    pub fn lifted_cuts(&self) -> LigamentSet {
+        Ligament::ALL
+            .into_iter()
+            .filter(|l| {
+                self.original.conditions.iter().all(|c| c.cut.contains(*l))
+                    && self.scenario.conditions.iter().all(|c| !c.cut.contains(*l))
+            })
+            .collect()
+    }
+
     pub fn samples(&self) -> usize {
         self.scenario.gait.len()
     }
@@ -449,7 +461,7 @@ impl App {
             Control::Width => number(n.width_pct),
             Control::Slope => number(s.model.params.slope_rad.to_degrees()),
             Control::Ligament(l) => {
-                let own = self.original.conditions[self.condition].cut.contains(l);
+                let own = s.conditions[self.condition].cut.contains(l);
                 if cuts.contains(l) {
                     "cut".into()
                 } else if own {
