@@ -98,7 +98,7 @@ pub fn run(args: &Args) -> Outcome {
     let theme = theme(args.ascii, args.theme);
     // The prepared step, at the terminal's own size (as each frame is fitted).
     let size = ratatui::crossterm::terminal::size().unwrap_or((80, 24));
-    if tui::replay(&mut app, &keys, size, theme, Some(&here)) {
+    if tui::replay(&mut app, &keys, size, theme, Some(&here), false) {
         if app.unsaved() {
             say("quit with unsaved edits: they were not saved");
         }

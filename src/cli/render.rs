@@ -97,7 +97,7 @@ pub fn run(args: &Args) -> Outcome {
     let (w, h) = args.size;
     let theme = theme(args.ascii, args.theme);
     // Keys after a quit are pressed too: the frame shows them.
-    let _quits = tui::replay(&mut app, &keys, (w, h), theme, None);
+    let _quits = tui::replay(&mut app, &keys, (w, h), theme, None, true);
     let text = tui::render_text(&app, w, h, theme);
     emit(None, |out| write!(out, "{text}"))
 }

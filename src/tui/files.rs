@@ -180,11 +180,12 @@ pub fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
             doc.set_comment(&at, &format!("edited in kneesim (was {})", c.name))
                 .map_err(io::Error::other)?;
             // Where it came from: its own origin if it had one, else itself.
+            // (A file that lists its conditions inline has no table to add
+            // the key to: the header's rename then says it alone.)
             let from = c.edited_from.clone().unwrap_or_else(|| c.name.clone());
             let key = format!("conditions[{i}].edited-from");
             if doc.set_string(&key, &from).is_err() {
-                doc.insert_value(&key, &format!("{from:?}"))
-                    .map_err(io::Error::other)?;
+                let _ = doc.insert_value(&key, &format!("{from:?}"));
             }
             renames.push(format!("{} is now {name}", c.name));
         }

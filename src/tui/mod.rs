@@ -190,20 +190,24 @@ fn signal_soon(events: &Receiver<Event>) -> Option<i32> {
 }
 
 /// Presses `keys` in turn, as the live interface does at a `width × height`
-/// terminal: the one replay of `kneesim render --keys`, `kneesim --keys` and
-/// the frame tests. Each key is pressed at the size the frame has (`fit`
-/// first); a key bound to nothing answers a pending question with no, as it
-/// does live. Keys after a quit are pressed too (a frame shows them); returns
-/// whether one of them quit.
+/// terminal: the one replay of `kneesim render --keys` and `kneesim --keys`.
+/// Each key is pressed at the size the frame has (`fit` first); a key bound
+/// to nothing answers a pending question with no, as it does live. With
+/// `after_quit`, keys after a quit are pressed too (a frame shows them:
+/// `render`); without, the replay stops there. Returns whether one quit.
 pub fn replay(
     app: &mut App,
     keys: &[ratatui::crossterm::event::KeyEvent],
     (width, height): (u16, u16),
     theme: Theme,
     out_dir: Option<&Path>,
+    after_quit: bool,
 ) -> bool {
     let mut quit = false;
     for &key in keys {
+        if quit && !after_quit {
+            break;
+        }
         match action_for(key) {
             Some(action) => {
                 fit(app, width, height, theme);

@@ -429,5 +429,27 @@ fn a_saved_edit_stays_comparable_and_its_cuts_can_be_lifted() {
         again.conditions[again_comp].edited_from.as_deref(),
         Some("comp50")
     );
+
+    // Edited again (70 → 80 %) and saved, it keeps its first origin, and is
+    // drawn with the file it was made from as with the published knee.
+    let first = Scenario::load(&path).unwrap();
+    let mut c = App::new(first.clone(), Some(&dir))
+        .with_condition(comp)
+        .with_focus(Focus::Controls);
+    c.select_control(Control::Compensation);
+    keys(&mut c, "<Right><Right>");
+    press(&mut c, Action::Save, Some(&dir));
+    let third = Scenario::load(&dir.join("kneesim-edited-3.toml")).unwrap();
+    let comp80 = third.condition_index("comp80").unwrap();
+    assert_eq!(
+        third.conditions[comp80].edited_from.as_deref(),
+        Some("comp50")
+    );
+    for (with, expected) in [(first, "comp70"), (paper, "comp50")] {
+        let d = App::new(third.clone(), Some(&dir))
+            .with_comparison(with.clone())
+            .with_condition(comp80);
+        assert_eq!(d.compared_condition(), with.condition_index(expected).ok());
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -57,19 +57,25 @@ impl Comparison {
     }
 
     /// Its condition to compare with `c`: the one of the same name, else the
-    /// one edited from `c`, else the one `c` was edited from.
+    /// one `c` was edited from, else one edited from the same condition,
+    /// else one edited from `c` (`edited-from` names the first scenario's
+    /// condition through later saves); the first in the file where several.
     pub fn counterpart(&self, c: &Condition) -> Option<usize> {
         let conditions = &self.scenario.conditions;
+        let origin = c.edited_from.as_deref();
         self.condition_named(&c.name)
+            .or_else(|| origin.and_then(|n| self.condition_named(n)))
+            .or_else(|| {
+                origin.and_then(|n| {
+                    conditions
+                        .iter()
+                        .position(|o| o.edited_from.as_deref() == Some(n))
+                })
+            })
             .or_else(|| {
                 conditions
                     .iter()
                     .position(|o| o.edited_from.as_deref() == Some(c.name.as_str()))
-            })
-            .or_else(|| {
-                c.edited_from
-                    .as_deref()
-                    .and_then(|n| self.condition_named(n))
             })
     }
 

@@ -102,6 +102,11 @@ impl App {
                     )
                 };
                 match self.with_cuts(extra, lifted) {
+                    // Nothing would change: no step to undo, nothing to solve.
+                    Ok(doc) if doc.to_string() == before.doc.to_string() => {
+                        self.message = Some(format!("{} is as it was", l.label()));
+                        return;
+                    }
                     Ok(doc) => self.doc = doc,
                     Err(e) => {
                         self.message = Some(format!("not applied: {e}"));
@@ -113,10 +118,6 @@ impl App {
                     return;
                 }
                 self.message = Some(said);
-                if self.doc.to_string() == before.doc.to_string() {
-                    // Nothing changed: no step to undo.
-                    return;
-                }
                 let now = self.control_value(control);
                 let subject = format!("{} (every condition)", l.label());
                 self.record(
