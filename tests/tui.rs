@@ -432,6 +432,8 @@ fn help_overlay() {
 fn too_small_terminal_says_what_it_needs() {
     let text = frame(&mut app(), 60, 20, PLAIN);
     assert!(text.contains("at least 80×24"), "{text}");
+    // Right for `kneesim render` too: a size to give it, not itself.
+    assert!(text.contains("a --size of 80x24 or more"), "{text}");
     snapshot!("too-small-60x20", text);
 }
 

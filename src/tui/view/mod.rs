@@ -120,7 +120,8 @@ fn draw_views(frame: &mut Frame, app: &App, theme: Theme) {
 
 fn too_small(frame: &mut Frame, area: Rect, theme: &Theme) {
     let text = format!(
-        "kneesim needs a terminal of at least {MIN_WIDTH}×{MIN_HEIGHT}; this one is {}×{}. Enlarge it, or use `kneesim render` or `kneesim study`.",
+        // The same words serve the live interface and `kneesim render`.
+        "kneesim needs at least {MIN_WIDTH}×{MIN_HEIGHT}; this is {}×{}. Enlarge the terminal (for `kneesim render`, a --size of {MIN_WIDTH}x{MIN_HEIGHT} or more), or see the results with `kneesim study`.",
         area.width, area.height
     );
     frame.render_widget(
