@@ -498,7 +498,7 @@ mod tests {
     use approx::assert_relative_eq;
 
     /// Roughly the default knee near extension, in T.
-    fn problem() -> PatellaProblem {
+    pub(super) fn problem() -> PatellaProblem {
         PatellaProblem {
             groove_centre: Vec2::new(9.3, 32.3),
             groove_radius: 24.1,

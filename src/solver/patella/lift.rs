@@ -122,19 +122,13 @@ impl PatellaProblem {
 mod tests {
     use super::*;
 
-    /// A knee near extension whose groove lies far enough behind the
-    /// extensors' line for the patella to clear it.
+    /// The patella tests' knee near extension, its groove moved far enough
+    /// behind the extensors' line for the patella to clear it.
     fn problem() -> PatellaProblem {
         PatellaProblem {
             groove_centre: Vec2::new(-15.0, 32.3),
-            groove_radius: 24.1,
-            thickness: 22.0,
-            height: 34.0,
-            tuberosity: Vec2::new(34.9, -26.2),
-            tendon_length: 46.3,
-            quadriceps_origins: [Vec2::new(29.0, 162.0), Vec2::new(30.0, 423.0)],
-            quadriceps_weights: [4723.0 / 5572.0, 849.0 / 5572.0],
             extended_contact: true,
+            ..super::super::tests::problem()
         }
     }
 
