@@ -37,7 +37,7 @@ fn key_during_sweep(c: &mut Criterion) {
             }
         })
     };
-    let mut app = App::new(s, None);
+    let mut app = App::new(s);
     key_and_frame(c, "interface/key-and-frame-160x48-during-sweep", &mut app);
     stop.store(true, Ordering::Relaxed);
     background.join().unwrap();
@@ -72,7 +72,7 @@ fn key_and_frame(c: &mut Criterion, name: &str, app: &mut App) {
 /// scenarios shown: the published knee and the knee with a gastrocnemius,
 /// every condition's curves of both.
 fn key_comparing(c: &mut Criterion) {
-    let mut app = App::new(Scenario::embedded(), None)
+    let mut app = App::new(Scenario::embedded())
         .with_comparison(Scenario::open("paper-gastrocnemius").unwrap());
     press(&mut app, Action::CompareScope, None);
     key_and_frame(c, "interface/key-and-frame-160x48-two-scenarios", &mut app);

@@ -60,7 +60,7 @@ fn resolve_and_frame(c: &mut Criterion) {
     use kneesim::tui::keymap::Action;
     use kneesim::tui::render_text;
     use kneesim::tui::theme::Theme;
-    let mut app = App::new(Scenario::embedded(), None).with_focus(Focus::Controls);
+    let mut app = App::new(Scenario::embedded()).with_focus(Focus::Controls);
     app.select_control(Control::Slope);
     let theme = Theme {
         color: true,

@@ -245,13 +245,15 @@ fn temporary() -> tempfile::Builder<'static, 'static> {
 /// A path in `dir` named `stem.ext`, or `stem-2.ext`, … if that exists, for
 /// files written under a name of their own (the interface's export and save).
 pub fn fresh_path(dir: &Path, stem: &str, ext: &str) -> PathBuf {
+    // A name is taken by any entry, a dangling link too.
+    let free = |p: &Path| p.symlink_metadata().is_err();
     let first = dir.join(format!("{stem}.{ext}"));
-    if !first.exists() {
+    if free(&first) {
         return first;
     }
     (2..)
         .map(|n| dir.join(format!("{stem}-{n}.{ext}")))
-        .find(|p| !p.exists())
+        .find(|p| free(p))
         .expect("some numbered name is free")
 }
 

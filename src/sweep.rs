@@ -266,12 +266,26 @@ pub fn run<T: Send>(
     done: &AtomicUsize,
     what: impl Fn(&Point, StudyResult) -> T + Sync,
 ) -> Vec<T> {
+    run_unless(points, done, &|| false, what).unwrap_or_default()
+}
+
+/// As [`run`], given up (`None`) once `stale` says so: each point asks
+/// before its study, so that work no one waits for stops within a study.
+pub fn run_unless<T: Send>(
+    points: &[Point],
+    done: &AtomicUsize,
+    stale: &(dyn Fn() -> bool + Sync),
+    what: impl Fn(&Point, StudyResult) -> T + Sync,
+) -> Option<Vec<T>> {
     points
         .par_iter()
         .map(|p| {
+            if stale() {
+                return None;
+            }
             let result = what(p, p.scenario.run_study());
             done.fetch_add(1, Ordering::Relaxed);
-            result
+            Some(result)
         })
         .collect()
 }

@@ -42,6 +42,16 @@ pub struct TradeOffPoint {
 
 /// The trade-off of condition `index` (a compensated one) of `scenario`.
 pub fn trade_off(scenario: &Scenario, index: usize) -> Result<Vec<TradeOffPoint>, SweepError> {
+    trade_off_unless(scenario, index, &|| false).map(|points| points.unwrap_or_default())
+}
+
+/// The trade-off, given up (`None`) as soon as `stale` says no one waits
+/// for it any more: each fraction's study asks first.
+pub fn trade_off_unless(
+    scenario: &Scenario,
+    index: usize,
+    stale: &(dyn Fn() -> bool + Sync),
+) -> Result<Option<Vec<TradeOffPoint>>, SweepError> {
     let name = scenario.conditions[index].name.clone();
     let ActivationRule::Compensate(comp) = &scenario.conditions[index].rule else {
         return Err(SweepError::Axis {
@@ -54,9 +64,35 @@ pub fn trade_off(scenario: &Scenario, index: usize) -> Result<Vec<TradeOffPoint>
     let axis = Axis::new(&format!("{path}=0:1:{STEP}"), &path, 0.0, 1.0, STEP)?;
     let points = sweep::points(scenario, &[axis])?;
     let done = AtomicUsize::new(0);
-    Ok(sweep::run(&points, &done, |p, study| {
+    Ok(sweep::run_unless(&points, &done, stale, |p, study| {
         point(p.values[0], &study, &name, &healthy, &deficient)
     }))
+}
+
+/// The points as CSV: one row per fraction, each cost's peak and where in
+/// the cycle it is (empty where no sample solved), the share of the extra
+/// ATT taken back, and the targets missed of those in the window.
+pub fn write_csv(w: &mut dyn std::io::Write, points: &[TradeOffPoint]) -> std::io::Result<()> {
+    let mut header = vec!["fraction_pct".to_string()];
+    for key in COSTS {
+        header.push(format!("peak_{key}"));
+        header.push(format!("peak_{key}_at_pct"));
+    }
+    header.extend(["att_taken_back_pct", "unreachable", "targets"].map(String::from));
+    writeln!(w, "{}", header.join(","))?;
+    let number = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v}"));
+    for p in points {
+        let mut row = vec![format!("{}", (p.fraction * 100.0 * 1e6).round() / 1e6)];
+        for peak in &p.peaks {
+            row.push(number(peak.map(|k| k.value)));
+            row.push(number(peak.map(|k| k.pct)));
+        }
+        row.push(number(p.att_reduction_pct));
+        row.push(p.unreachable.to_string());
+        row.push(p.targets.to_string());
+        writeln!(w, "{}", row.join(","))?;
+    }
+    Ok(())
 }
 
 fn point(
@@ -141,5 +177,33 @@ mod tests {
             trade_off(&scenario, 0).is_err(),
             "healthy is not compensated"
         );
+    }
+
+    /// A sweep made stale stops: no study runs once `stale` says so, and
+    /// none is answered. Not stale, it runs whole.
+    #[test]
+    fn a_stale_trade_off_stops() {
+        use std::sync::atomic::{AtomicBool, Ordering};
+        let scenario = Scenario::embedded();
+        let comp50 = scenario.condition_index("comp50").unwrap();
+        assert!(
+            trade_off_unless(&scenario, comp50, &|| true)
+                .unwrap()
+                .is_none()
+        );
+        let asked = AtomicBool::new(false);
+        let fresh = trade_off_unless(&scenario, comp50, &|| {
+            asked.store(true, Ordering::Relaxed);
+            false
+        })
+        .unwrap()
+        .unwrap();
+        assert!(asked.load(Ordering::Relaxed), "each study asks first");
+        assert_eq!(fresh.len(), 21);
+        let mut csv = Vec::new();
+        write_csv(&mut csv, &fresh).unwrap();
+        let csv = String::from_utf8(csv).unwrap();
+        assert_eq!(csv.lines().count(), 22, "{csv}");
+        assert!(csv.starts_with("fraction_pct,peak_"), "{csv}");
     }
 }

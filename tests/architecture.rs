@@ -480,3 +480,27 @@ fn a_failure_is_typed_and_its_status_chosen_in_one_place() {
         }
     }
 }
+
+/// The most fields the interface's state, `App`, may have: it stays
+/// readable in one screen, and new state goes into the part it belongs to
+/// (a knee's session, the selection, the layers, the edits).
+const APP_FIELDS: usize = 14;
+
+#[test]
+fn the_interface_state_stays_readable_in_one_screen() {
+    let path = src().join("tui/app/mod.rs");
+    let file = syn::parse_file(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let app = file
+        .items
+        .iter()
+        .find_map(|item| match item {
+            syn::Item::Struct(s) if s.ident == "App" => Some(s),
+            _ => None,
+        })
+        .expect("src/tui/app/mod.rs defines App");
+    let fields = app.fields.len();
+    assert!(
+        fields <= APP_FIELDS,
+        "App has {fields} fields (at most {APP_FIELDS}): put the new state in the part it belongs to"
+    );
+}

@@ -140,7 +140,7 @@ fn looks_like_value(v: &str) -> bool {
 
 #[test]
 fn the_readout_names_every_output_by_its_catalogue_label_and_no_other() {
-    let app = App::new(gastrocnemius_scenario(), None).with_cursor(19);
+    let app = App::new(gastrocnemius_scenario()).with_cursor(19);
     let shown: Vec<_> = catalogue().iter().filter(|o| o.key != "pct").collect();
     // The 80×24 readout (48 × 9 inside its border) and a roomy one.
     for (width, height, names) in [

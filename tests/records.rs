@@ -496,12 +496,15 @@ fn keys(app: &mut App, keys: &str) {
 #[test]
 fn an_exported_result_runs_again_from_its_provenance() {
     let dir = workspace("export");
-    let mut app = App::new(Scenario::embedded(), None).with_focus(Focus::Controls);
+    let mut app = App::new(Scenario::embedded()).with_focus(Focus::Controls);
     keys(&mut app, "4");
     app.select_control(Control::Compensation);
     keys(&mut app, "<Left><Left><Left><Left><Left><Left>");
-    press(&mut app, Action::Export, Some(&dir));
-    press(&mut app, Action::Save, Some(&dir));
+    // Each asks for a name; Enter takes the one offered.
+    for action in [Action::Export, Action::Save] {
+        press(&mut app, action, Some(&dir));
+        press(&mut app, Action::Choose, Some(&dir));
+    }
     let csv = std::fs::read_to_string(dir.join("kneesim-results.csv")).unwrap();
     let (source, edits) = Provenance::read_comment_lines(&csv).expect("provenance lines");
     assert_eq!(source.sha256, Scenario::embedded().sha256());

@@ -374,8 +374,11 @@ fn comparing_two_knees_in_a_terminal() {
     tmux.wait_for("△ comp100");
     send(&["Tab", "Down", "Down", "Down", "Right"]);
     tmux.wait_for("61 % (was 60)");
+    // s asks for the name, a free one offered; Enter writes it.
     send(&["s"]);
-    let saved = tmux.wait_for("kneesim-edited");
+    tmux.wait_for("kneesim-edited.toml");
+    send(&["Enter"]);
+    let saved = tmux.wait_for("scenario written to");
     let file = dir.join("kneesim-edited.toml");
     let text = read_when_written(&file);
     let doc: toml::Value = toml::from_str(&text).expect("the saved file is TOML");
@@ -404,9 +407,9 @@ fn comparing_two_knees_in_a_terminal() {
     send(&["f"]);
     tmux.wait_for_absence("controls (Tab)");
     send(&["q"]);
-    let back = tmux.wait_for("controls (Tab)");
+    let back = tmux.wait_for("comparing paper with paper-gastrocnemius");
     assert!(
-        back.contains("comparing paper with paper-gastrocnemius"),
+        back.contains("controls (Tab)"),
         "q left the presentation only:\n{back}"
     );
     // Esc again leaves compare mode, not the interface.
@@ -491,7 +494,7 @@ fn a_saved_edit_compared_with_its_original_in_a_terminal() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     // comp50 to 70 %, aPCL cut in every condition, saved.
-    let edit = "<Tab><Down><Right><Right><Right><Right><Down><Down><Down><Down><Down><Down><Down><Down><Down><Right>s";
+    let edit = "<Tab><Down><Right><Right><Right><Right><Down><Down><Down><Down><Down><Down><Down><Down><Down><Right>s<Enter>";
     let script = format!(
         "cd {dir}; {bin} --keys '{edit}'; {bin} --scenario kneesim-edited.toml --compare paper --keys 3; echo exit=$?; sleep 60",
         dir = dir.display()
@@ -531,4 +534,82 @@ fn a_saved_edit_compared_with_its_original_in_a_terminal() {
     }
     tmux.wait_for("exit=0");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The lecture's rule, in a terminal at 80×24: in every mode (the help, the
+/// picker, the trade-off, the presentation view, the focus on the controls,
+/// a typed value, a message, the comparison) `q` and then Esc close that
+/// mode and nothing more; the interface runs until the plain view's `q`.
+#[test]
+fn q_and_esc_close_every_mode_and_only_it() {
+    let tmux = Tmux {
+        socket: format!("kneesim-test-{}-modes", std::process::id()),
+    };
+    let bin = env!("CARGO_BIN_EXE_kneesim");
+    let script = format!("{bin} --compare paper-gastrocnemius --keys 3; echo exit=$?; sleep 60");
+    tmux.start_sized(&script, 80, 24);
+    let comparing = "comparing paper with paper-gastrocnemius";
+    tmux.wait_for(comparing);
+    // Still running and comparing: the screen comes back to the title (a
+    // capture can catch a frame half drawn, so it is waited for).
+    let running = |screen: &str, what: &str| {
+        assert!(
+            !screen.contains("exit="),
+            "{what} ended the interface:\n{screen}"
+        );
+        let now = tmux.wait_for(comparing);
+        assert!(!now.contains("exit="), "{what} ended the interface:\n{now}");
+    };
+    for close in ["q", "Escape"] {
+        // (mode, keys that open it, what shows it open)
+        for (mode, open, shown) in [
+            ("help", "?", "help and keys"),
+            ("picker", "O", "open a scenario"),
+            ("trade-off", "t", "trade-off of comp50"),
+            ("focus", "Tab", "▶ controls"),
+        ] {
+            tmux.send(&[open]);
+            tmux.wait_for(shown);
+            tmux.send(&[close]);
+            let after = tmux.wait_for_absence(shown);
+            running(&after, &format!("{close} in the {mode}"));
+        }
+        // The presentation view hides the controls; closed, they are back.
+        tmux.send(&["f"]);
+        tmux.wait_for_absence("controls (Tab)");
+        tmux.send(&[close]);
+        let after = tmux.wait_for("controls (Tab)");
+        running(&after, &format!("{close} in the presentation view"));
+    }
+    // A typed value: q is a character there; Esc closes the line, and the
+    // next Esc the focus (the message the line left goes with it).
+    tmux.send(&["Tab", "Down", "Enter"]);
+    tmux.wait_for("fraction, 0 % to 100 %");
+    tmux.send(&["q"]);
+    tmux.wait_for("q▏");
+    tmux.send(&["Escape"]);
+    let kept = tmux.wait_for("fraction kept");
+    running(&kept, "Esc in a typed value");
+    assert!(
+        kept.contains("▶ controls"),
+        "Esc closed the line only:\n{kept}"
+    );
+    tmux.send(&["Escape"]);
+    let after = tmux.wait_for_absence("▶ controls");
+    running(&after, "Esc on the controls");
+    assert!(!after.contains("fraction kept"), "{after}");
+    // The comparison, with q; then the plain view: Esc asks, q quits.
+    tmux.send(&["q"]);
+    let alone = tmux.wait_for("stopped comparing with paper-gastrocnemius");
+    assert!(!alone.contains("exit="), "{alone}");
+    tmux.send(&["Escape"]);
+    tmux.wait_for("Esc again quits");
+    tmux.send(&["x"]);
+    let stayed = tmux.wait_for_absence("Esc again quits");
+    assert!(
+        !stayed.contains("exit="),
+        "a key after Esc keeps it running:\n{stayed}"
+    );
+    tmux.send(&["q"]);
+    tmux.wait_for("exit=0");
 }

@@ -15,7 +15,7 @@ use kneesim::summary;
 use kneesim::tui::app::{
     App, Control, FileKind, Finished, Focus, Knee, Panel, PlotKind, PlotMode, Written,
 };
-use kneesim::tui::keymap::{Action, action_for, parse_keys};
+use kneesim::tui::keymap::{Action, parse_keys};
 use kneesim::tui::theme::{Palette, Theme};
 use kneesim::tui::view::plot::{SeriesKind, series};
 use kneesim::tui::{press, render_buffer, render_text};
@@ -41,18 +41,28 @@ const ASCII: Theme = Theme {
 };
 
 fn app() -> App {
-    App::new(Scenario::embedded(), None)
+    App::new(Scenario::embedded())
 }
 
-/// Presses keys as `kneesim render --keys` does; says whether one quit.
+/// Presses keys as `kneesim render --keys` does at its default size, 80×24
+/// (the same replay: each key fitted to the frame first); says whether one
+/// quit.
 fn keys(app: &mut App, keys: &str) -> bool {
-    let mut quit = false;
-    for key in parse_keys(keys).unwrap() {
-        if let Some(action) = action_for(key) {
-            quit |= press(app, action, None);
-        }
-    }
-    quit
+    keys_at(app, keys, (80, 24))
+}
+
+/// Presses keys as `kneesim render --size W×H --keys` does.
+fn keys_at(app: &mut App, keys: &str, size: (u16, u16)) -> bool {
+    let keys = parse_keys(keys).unwrap();
+    kneesim::tui::replay(app, &keys, size, PLAIN, None, true)
+}
+
+/// `s` or `e`, and Enter on the name offered: the file written in `dir`, as
+/// the interface writes it.
+fn write_file(app: &mut App, action: Action, dir: &std::path::Path) -> bool {
+    app.set_out_dir(dir);
+    press(app, action, Some(dir))
+        || (app.prompt().is_some() && press(app, Action::Choose, Some(dir)))
 }
 
 /// A frame's text (headless: no solve time, which varies from run to run).
@@ -145,6 +155,14 @@ mod fit;
 #[path = "tui/hidden.rs"]
 mod hidden;
 
+/// Typing a value or a file's name.
+#[path = "tui/prompt.rs"]
+mod prompt;
+
+/// `kneesim render --color`.
+#[path = "tui/colour.rs"]
+mod colour;
+
 /// Every plot with the four conditions on it, at 80×24 and 160×48, without
 /// colour and with it; each condition's glyph stands in its legend entry.
 #[test]
@@ -203,7 +221,7 @@ fn unreachable_samples_are_marked_not_drawn() {
 /// several); the knee panel says there is nothing to draw.
 #[test]
 fn infeasible_samples_are_called_so() {
-    let mut a = App::new(Scenario::open("substitute").unwrap(), None).with_cursor(0);
+    let mut a = App::new(Scenario::open("substitute").unwrap()).with_cursor(0);
     let text = frame(&mut a, 80, 24, PLAIN);
     assert!(text.contains("● healthy ✕ infeasible"), "{text}");
     assert!(!text.contains("no equilibrium"), "{text}");
@@ -590,7 +608,7 @@ fn export_and_save_write_new_files_that_load_back() {
     // The saved file names the edited condition for what it now is.
     edited.conditions[2].name = "comp75".into();
     for action in [Action::Save, Action::Export] {
-        press(&mut a, action, Some(&dir));
+        write_file(&mut a, action, &dir);
         assert!(
             a.message().is_some_and(|m| m.contains("written to")),
             "{:?}",
@@ -600,10 +618,10 @@ fn export_and_save_write_new_files_that_load_back() {
     // Saving after an edit writes a second file: nothing is overwritten.
     a.select_control(Control::Slope);
     keys(&mut a, "<Right><Left>");
-    press(&mut a, Action::Save, Some(&dir));
+    write_file(&mut a, Action::Save, &dir);
     assert!(a.message().unwrap().contains("nothing changed"));
     keys(&mut a, "<Right>");
-    press(&mut a, Action::Save, Some(&dir));
+    write_file(&mut a, Action::Save, &dir);
     assert!(dir.join("kneesim-edited.toml").exists() && dir.join("kneesim-edited-2.toml").exists());
     let reloaded = Scenario::load(&dir.join("kneesim-edited.toml")).unwrap();
     assert_eq!(
@@ -632,7 +650,7 @@ fn long_messages_wrap() {
         result: Written::To(path.into()),
     });
     let text = frame(&mut a, 80, 24, PLAIN);
-    assert!(text.contains("message (Esc closes)"), "{text}");
+    assert!(text.contains("message (any key closes)"), "{text}");
     assert!(text.contains("kneesim-edited.toml"), "{text}");
 }
 

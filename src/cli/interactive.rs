@@ -41,7 +41,7 @@ impl Scenarios {
         let arg = |name: Option<&String>| ScenarioArg {
             name: name.cloned(),
         };
-        let (scenario, dir) = open_scenario(&arg(first))?;
+        let (scenario, _) = open_scenario(&arg(first))?;
         let compared = match second {
             Some(name) => Some(
                 open_scenario(&arg(Some(name)))
@@ -56,7 +56,7 @@ impl Scenarios {
             .filter(|p| p.is_file())
             .map(Path::to_path_buf)
             .collect();
-        let app = App::new(scenario, dir.as_deref()).with_files(files);
+        let app = App::new(scenario).with_files(files);
         Ok(match compared {
             Some(c) => app.with_comparison(c),
             None => app,
@@ -77,7 +77,7 @@ pub struct Args {
     /// Open the interface after pressing these keys, as `kneesim render
     /// --keys` does (a lecture's prepared step): characters, and <Tab>,
     /// <S-Tab>, <Left>, <Right>, <Up>, <Down>, <S-Left>, <S-Right>, <Space>,
-    /// <Esc>, <Enter>, <C-c>, <C-r>, <lt> (for <). If they quit, the
+    /// <Esc>, <Enter>, <BS>, <C-c>, <C-r>, <lt> (for <). If they quit, the
     /// interface does not open.
     #[arg(long, value_name = "KEYS", default_value = "")]
     pub keys: String,
@@ -92,9 +92,9 @@ pub fn run(args: &Args) -> Outcome {
                 .to_string(),
         ));
     }
-    let mut app = args.scenarios.app()?.with_timings(true);
     let here = std::env::current_dir()
         .map_err(|e| Failure::work(format!("cannot find the current folder: {e}")))?;
+    let mut app = args.scenarios.app()?.with_timings(true).with_out_dir(&here);
     let theme = theme(args.ascii, args.theme);
     // The prepared step, at the terminal's own size (as each frame is fitted).
     let size = ratatui::crossterm::terminal::size().unwrap_or((80, 24));

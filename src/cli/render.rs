@@ -1,7 +1,8 @@
 //! `kneesim render`: the interface drawn into a text buffer after an optional
 //! key sequence, and printed (headless). The work each key asks for is done
 //! before the next, and no wall-clock figure is drawn unless asked for, so
-//! every run prints the same bytes.
+//! every run prints the same bytes. With `--color` the frame is written with
+//! its styles as ANSI sequences (`tui::ansi`).
 
 use kneesim::tui::app::PlotKind;
 use kneesim::tui::{self, keymap};
@@ -28,8 +29,8 @@ pub struct Args {
     #[arg(long, value_name = "WxH", default_value = "80x24", value_parser = parse_size)]
     pub size: (u16, u16),
     /// Keys to press first: characters, and <Tab>, <S-Tab>, <Left>, <Right>,
-    /// <Up>, <Down>, <S-Left>, <S-Right>, <Space>, <Esc>, <Enter>, <C-c>,
-    /// <C-r>, <lt> (for <).
+    /// <Up>, <Down>, <S-Left>, <S-Right>, <Space>, <Esc>, <Enter>, <BS>,
+    /// <C-c>, <C-r>, <lt> (for <).
     #[arg(long, value_name = "KEYS", default_value = "")]
     pub keys: String,
     /// Plain characters only, for fonts without Braille and symbols.
@@ -42,6 +43,11 @@ pub struct Args {
     /// The palette: dark, or light (dark ink on white, for a projector).
     #[arg(long, value_name = "dark|light", default_value = "dark", value_parser = parse_palette)]
     pub theme: Palette,
+    /// Write the frame in colour (ANSI escape sequences, in the --theme
+    /// palette), for a terminal or a slide; asked for, it holds even where
+    /// NO_COLOR is set.
+    #[arg(long)]
+    pub color: bool,
 }
 
 fn parse_size(s: &str) -> Result<(u16, u16), String> {
@@ -95,9 +101,14 @@ pub fn run(args: &Args) -> Outcome {
         app = app.with_cursor(n - 1);
     }
     let (w, h) = args.size;
-    let theme = theme(args.ascii, args.theme);
+    let mut theme = theme(args.ascii, args.theme);
+    theme.color |= args.color;
     // Keys after a quit are pressed too: the frame shows them.
     let _quits = tui::replay(&mut app, &keys, (w, h), theme, None, true);
-    let text = tui::render_text(&app, w, h, theme);
+    let text = if args.color {
+        tui::ansi::buffer_ansi(&tui::render_buffer(&app, w, h, theme))
+    } else {
+        tui::render_text(&app, w, h, theme)
+    };
     emit(None, |out| write!(out, "{text}"))
 }

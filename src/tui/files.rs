@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use super::app::App;
 use crate::ligament::LigamentSet;
-use crate::output::{Destination, fresh_path};
+use crate::output::Destination;
 use crate::provenance::{Edit, Provenance};
 use crate::study::ActivationRule;
 
@@ -120,8 +120,7 @@ fn written(e: crate::output::OutputError) -> io::Error {
 
 /// Every condition's per-sample results, one CSV with a `condition` column,
 /// after `#` lines of provenance.
-pub fn export(app: &App, dir: &Path) -> io::Result<PathBuf> {
-    let path = fresh_path(dir, "kneesim-results", "csv");
+pub fn export(app: &App, path: &Path) -> io::Result<PathBuf> {
     let names = condition_names(app);
     let groups: Vec<(&str, &[crate::solver::SampleSolution])> = app
         .study()
@@ -131,7 +130,7 @@ pub fn export(app: &App, dir: &Path) -> io::Result<PathBuf> {
         .map(|(c, name)| (name.as_str(), c.samples.as_slice()))
         .collect();
     let lines = provenance(app).comment_lines();
-    Destination::new(&path, false)
+    Destination::new(path, false)
         .write(|w| {
             for line in &lines {
                 writeln!(w, "{line}")?;
@@ -139,7 +138,33 @@ pub fn export(app: &App, dir: &Path) -> io::Result<PathBuf> {
             crate::report::write_conditions_csv(w, &groups)
         })
         .map_err(written)?;
-    Ok(path)
+    Ok(path.to_path_buf())
+}
+
+/// The open trade-off's points, one CSV row per fraction, after `#` lines of
+/// provenance and one naming the condition swept.
+pub fn export_tradeoff(app: &App, path: &Path) -> io::Result<PathBuf> {
+    let crate::tui::app::TradeOffState::Ready {
+        condition, points, ..
+    } = app.tradeoff()
+    else {
+        return Err(io::Error::other("the trade-off is not computed"));
+    };
+    let name = &condition_names(app)[*condition];
+    let mut lines = provenance(app).comment_lines();
+    lines.push(format!(
+        "# trade-off of {name}: its compensation fraction swept 0 to 100 % in steps of {} %",
+        crate::tradeoff::STEP * 100.0
+    ));
+    Destination::new(path, false)
+        .write(|w| {
+            for line in &lines {
+                writeln!(w, "{line}")?;
+            }
+            crate::tradeoff::write_csv(w, points)
+        })
+        .map_err(written)?;
+    Ok(path.to_path_buf())
 }
 
 /// The edited scenario, written so that kneesim loads it back unchanged;
@@ -147,8 +172,7 @@ pub fn export(app: &App, dir: &Path) -> io::Result<PathBuf> {
 /// was, an edited condition is renamed for what it now is and records the
 /// condition it was edited from (`edited-from`, which keeps the two
 /// comparable), each knee keeps its own cuts, and a header says so.
-pub fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
-    let path = fresh_path(dir, "kneesim-edited", "toml");
+pub fn save(app: &App, path: &Path) -> io::Result<PathBuf> {
     let mut doc = app.document();
     let stem = path.file_stem().map_or("kneesim-edited".into(), |s| {
         s.to_string_lossy().into_owned()
@@ -162,8 +186,38 @@ pub fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
     )
     .map_err(io::Error::other)?;
     let edits = edits(app);
-    for e in edits.iter().filter(|e| !e.path.ends_with(".knee.cut")) {
-        doc.set_comment(&e.path, &format!("edited in kneesim (was {})", e.old))
+    // The edits of one condition's compensation may share a line (an inline
+    // table): each of them carries the comment of all, so that whichever the
+    // line shows names every change (`fraction was 0.5, window-pct[0] was 7`).
+    let numbers: Vec<&Edit> = edits
+        .iter()
+        .filter(|e| !e.path.ends_with(".knee.cut"))
+        .collect();
+    for e in &numbers {
+        let group = e.path.rsplit_once('.').map_or("", |(g, _)| g);
+        let together: Vec<&&Edit> = numbers
+            .iter()
+            .filter(|o| {
+                group.starts_with("conditions[")
+                    && o.path.rsplit_once('.').map(|(g, _)| g) == Some(group)
+            })
+            .collect();
+        let comment = if together.len() > 1 {
+            let parts: Vec<String> = together
+                .iter()
+                .map(|o| {
+                    format!(
+                        "{} was {}",
+                        o.path.rsplit_once('.').map_or(o.path.as_str(), |(_, k)| k),
+                        o.old
+                    )
+                })
+                .collect();
+            format!("edited in kneesim ({})", parts.join(", "))
+        } else {
+            format!("edited in kneesim (was {})", e.old)
+        };
+        doc.set_comment(&e.path, &comment)
             .map_err(io::Error::other)?;
     }
     let mut renames = Vec::new();
@@ -222,10 +276,10 @@ pub fn save(app: &App, dir: &Path) -> io::Result<PathBuf> {
         doc.set_knee_cut(i, now).map_err(io::Error::other)?;
     }
     let text = doc.to_string();
-    Destination::new(&path, false)
+    Destination::new(path, false)
         .write(|w| w.write_all(text.as_bytes()))
         .map_err(written)?;
-    Ok(path)
+    Ok(path.to_path_buf())
 }
 
 #[cfg(test)]

@@ -69,12 +69,12 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Char('q')],
         action: Action::Quit,
-        help: "close help, picker, trade-off, layout, compare, focus; then quit (asks if unsaved)",
+        help: "close help, picker, trade-off, layout, focus, compare; then quit (asks if unsaved)",
     },
     Binding {
         keys: &[Code(KeyCode::Esc)],
         action: Action::Escape,
-        help: "as q, and a message; then asks (twice quits; never over unsaved edits)",
+        help: "as q, but from the plain view asks (twice quits; never over unsaved edits)",
     },
     Binding {
         keys: &[Ctrl('c')],
@@ -94,7 +94,7 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Shift(KeyCode::BackTab), Code(KeyCode::BackTab)],
         action: Action::FocusPrevious,
-        help: "focus the previous pane",
+        help: "focus the previous pane (comparing: the peaks of both knees)",
     },
     Binding {
         keys: &[Code(KeyCode::Up), Char('k')],
@@ -194,7 +194,7 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Char('f')],
         action: Action::TogglePresentation,
-        help: "presentation layout: the plot large, no controls",
+        help: "presentation: the plot has the screen, values at the cursor",
     },
     Binding {
         keys: &[Char(' ')],
@@ -234,12 +234,12 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Char('e')],
         action: Action::Export,
-        help: "export the per-sample results (CSV)",
+        help: "export the results (CSV; in the trade-off, its sweep), asks the name",
     },
     Binding {
         keys: &[Char('s')],
         action: Action::Save,
-        help: "save the edited parameters (scenario TOML)",
+        help: "save the edited parameters (scenario TOML), asks the name",
     },
     Binding {
         keys: &[Char('O')],
@@ -249,7 +249,7 @@ pub const BINDINGS: &[Binding] = &[
     Binding {
         keys: &[Code(KeyCode::Enter)],
         action: Action::Choose,
-        help: "in the picker: open the picked one (asks if unsaved)",
+        help: "type a focused control's value; in the picker: open the picked one",
     },
     Binding {
         keys: &[Char('C')],
@@ -276,6 +276,24 @@ pub fn action_for(event: KeyEvent) -> Option<Action> {
     })
 }
 
+/// The action of a key press in the interface as it stands: while a line is
+/// typed (a value, a file name), every printable key types, Backspace
+/// erases, Enter takes the line and Esc cancels it.
+pub fn action_in(app: &super::app::App, event: KeyEvent) -> Option<Action> {
+    if app.prompt().is_none() {
+        return action_for(event);
+    }
+    let ctrl = event.modifiers.contains(KeyModifiers::CONTROL);
+    match event.code {
+        KeyCode::Char('c') if ctrl => Some(Action::ForceQuit),
+        KeyCode::Char(c) if !ctrl => Some(Action::Type(c)),
+        KeyCode::Backspace => Some(Action::Erase),
+        KeyCode::Enter => Some(Action::Choose),
+        KeyCode::Esc => Some(Action::Escape),
+        _ => None,
+    }
+}
+
 /// The help screen's lines: each binding's keys and what it does.
 pub fn help_lines() -> Vec<(String, &'static str)> {
     BINDINGS
@@ -290,7 +308,7 @@ pub fn help_lines() -> Vec<(String, &'static str)> {
 
 /// Parses a key sequence as `kneesim render --keys` takes it: characters stand
 /// for themselves; `<Tab>`, `<S-Tab>`, `<Left>`, `<Right>`, `<Up>`, `<Down>`,
-/// `<Esc>`, `<Enter>`, `<Space>`, `<S-Left>`, `<S-Right>`, `<C-c>`, `<C-r>`
+/// `<Esc>`, `<Enter>`, `<BS>` (Backspace), `<Space>`, `<S-Left>`, `<S-Right>`, `<C-c>`, `<C-r>`
 /// for the others.
 pub fn parse_keys(keys: &str) -> Result<Vec<KeyEvent>, String> {
     let mut out = Vec::new();
@@ -312,13 +330,14 @@ pub fn parse_keys(keys: &str) -> Result<Vec<KeyEvent>, String> {
             "Down" => KeyEvent::new(KeyCode::Down, KeyModifiers::NONE),
             "Esc" => KeyEvent::new(KeyCode::Esc, KeyModifiers::NONE),
             "Enter" => KeyEvent::new(KeyCode::Enter, KeyModifiers::NONE),
+            "BS" => KeyEvent::new(KeyCode::Backspace, KeyModifiers::NONE),
             "Space" => KeyEvent::new(KeyCode::Char(' '), KeyModifiers::NONE),
             "C-c" => KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL),
             "C-r" => KeyEvent::new(KeyCode::Char('r'), KeyModifiers::CONTROL),
             "lt" => KeyEvent::new(KeyCode::Char('<'), KeyModifiers::NONE),
             other => {
                 return Err(format!(
-                    "unknown key <{other}> (expected Tab, S-Tab, Left, Right, S-Left, S-Right, Up, Down, Esc, Enter, Space, C-c, C-r or lt)"
+                    "unknown key <{other}> (expected Tab, S-Tab, Left, Right, S-Left, S-Right, Up, Down, Esc, Enter, BS, Space, C-c, C-r or lt)"
                 ));
             }
         };

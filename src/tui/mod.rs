@@ -5,6 +5,7 @@
 //! `worker`), so that studies and sweeps run off the input thread. The same view draws into the
 //! terminal and, for `kneesim render`, into a text buffer.
 
+pub mod ansi;
 pub mod app;
 mod event;
 mod files;
@@ -27,7 +28,7 @@ use ratatui::{DefaultTerminal, Terminal};
 
 use app::{Action, App, Effect, FileKind, Finished, Written};
 use event::{Event, Input, Interrupts};
-use keymap::action_for;
+use keymap::action_in;
 use theme::Theme;
 use worker::Worker;
 
@@ -143,7 +144,7 @@ fn event_loop(
             events.recv().map_err(|_| RecvTimeoutError::Disconnected)
         };
         let effects = match event {
-            Ok(Event::Key(key)) => match action_for(key) {
+            Ok(Event::Key(key)) => match action_in(app, key) {
                 Some(action) => app.update(action),
                 None => {
                     app.unbound_key();
@@ -208,7 +209,7 @@ pub fn replay(
         if quit && !after_quit {
             break;
         }
-        match action_for(key) {
+        match action_in(app, key) {
             Some(action) => {
                 fit(app, width, height, theme);
                 quit |= press(app, action, out_dir);
@@ -256,10 +257,10 @@ fn perform(app: &mut App, effects: Vec<Effect>, runner: &Runner) -> bool {
                 }
                 None => job.run(),
             },
-            Effect::Write(kind) => Finished::Wrote {
+            Effect::Write(kind, name) => Finished::Wrote {
                 kind,
                 result: match runner.out_dir {
-                    Some(dir) => write(app, kind, dir),
+                    Some(dir) => write(app, kind, &dir.join(name)),
                     None => Written::NotHere,
                 },
             },
@@ -269,11 +270,13 @@ fn perform(app: &mut App, effects: Vec<Effect>, runner: &Runner) -> bool {
     quit
 }
 
-/// Writes the file the model asked for, in `dir`.
-fn write(app: &App, kind: FileKind, dir: &Path) -> Written {
+/// Writes the file the model asked for, at `path` (never over a file:
+/// the write is refused where one is).
+fn write(app: &App, kind: FileKind, path: &Path) -> Written {
     let written = match kind {
-        FileKind::Results => files::export(app, dir),
-        FileKind::Scenario => files::save(app, dir),
+        FileKind::Results => files::export(app, path),
+        FileKind::Scenario => files::save(app, path),
+        FileKind::TradeOff => files::export_tradeoff(app, path),
     };
     match written {
         Ok(path) => Written::To(path),
@@ -286,6 +289,12 @@ fn write(app: &App, kind: FileKind, dir: &Path) -> Written {
 /// write files in `out_dir` (none, as in headless rendering: nothing is
 /// written). Returns whether the action ends the interface.
 pub fn press(app: &mut App, action: Action, out_dir: Option<&Path>) -> bool {
+    // The folder names are checked in is the folder files are written in.
+    if let Some(dir) = out_dir
+        && app.out_dir() != Some(dir)
+    {
+        app.set_out_dir(dir);
+    }
     let effects = app.update(action);
     perform(
         app,

@@ -258,12 +258,14 @@ impl Theme {
     }
 
     /// Less important text: units, slack ligaments, the window's label.
+    /// On the light ground a dark grey of its own, not the terminal's grey
+    /// (often too pale to read on a projector).
     pub fn dim(&self) -> Style {
-        self.fg(Color::Gray, Color::DarkGray)
+        self.fg(Color::Gray, Color::Rgb(85, 85, 85))
     }
 
     pub fn axis(&self) -> Style {
-        self.fg(Color::Gray, Color::DarkGray)
+        self.fg(Color::Gray, Color::Rgb(60, 60, 60))
     }
 
     /// Headings: bold in the text's colour, never faint.

@@ -1,31 +1,43 @@
 //! Doing the interface's slow work off the input thread: one thread for
 //! studies (solves and scenarios to open) and one for trade-off sweeps, each
 //! doing only the newest request waiting for each knee, and sending what it
-//! finishes into the interface's event loop.
+//! finishes into the interface's event loop. Work a newer request of its
+//! slot has made stale is dropped before it starts, and a sweep under way
+//! stops at its next fraction.
 
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::thread;
 
-use super::app::{Finished, Job};
+use super::app::{Finished, Job, Slot};
 use super::event::Event;
+
+/// The newest request handed over for each slot.
+type Newest = Arc<[AtomicU64; Slot::COUNT]>;
 
 /// The two work threads' inboxes.
 pub struct Worker {
     solves: Sender<Job>,
     sweeps: Sender<Job>,
+    newest: Newest,
 }
 
 impl Worker {
     /// Starts the threads; finished work arrives on `events`.
     pub fn start(events: Sender<Event>) -> Self {
+        let newest: Newest = Arc::new(std::array::from_fn(|_| AtomicU64::new(0)));
         Self {
-            solves: spawn(events.clone()),
-            sweeps: spawn(events),
+            solves: spawn(events.clone(), newest.clone()),
+            sweeps: spawn(events, newest.clone()),
+            newest,
         }
     }
 
-    /// Hands a job to its thread.
+    /// Hands a job to its thread; any older one of its slot is stale from
+    /// now on.
     pub fn submit(&self, job: Job) {
+        self.newest[job.slot().index()].fetch_max(job.generation(), Ordering::SeqCst);
         let inbox = if job.is_study() {
             &self.solves
         } else {
@@ -36,16 +48,17 @@ impl Worker {
     }
 }
 
-fn spawn(events: Sender<Event>) -> Sender<Job> {
+fn spawn(events: Sender<Event>, newest: Newest) -> Sender<Job> {
     let (tx, rx) = channel::<Job>();
-    thread::spawn(move || work(&rx, &events));
+    thread::spawn(move || work(&rx, &events, &newest));
     tx
 }
 
 /// Takes jobs until the interface goes; of several waiting for one slot (a
 /// knee's study, a knee's trade-off), only the newest is done (the others'
-/// results would be dropped anyway), and every slot's newest is done.
-fn work(jobs: &Receiver<Job>, events: &Sender<Event>) {
+/// results would be dropped anyway), and every slot's newest is done; one
+/// made stale while it runs stops where it can and sends nothing.
+fn work(jobs: &Receiver<Job>, events: &Sender<Event>, newest: &Newest) {
     let mut pending: Vec<Job> = Vec::new();
     loop {
         if pending.is_empty() {
@@ -58,7 +71,12 @@ fn work(jobs: &Receiver<Job>, events: &Sender<Event>) {
             pending.retain(|j| j.slot() != newer.slot());
             pending.push(newer);
         }
-        let finished: Finished = pending.remove(0).run();
+        let job = pending.remove(0);
+        let (slot, generation) = (job.slot().index(), job.generation());
+        let stale = || newest[slot].load(Ordering::SeqCst) != generation;
+        let Some(finished): Option<Finished> = job.run_unless(&stale) else {
+            continue;
+        };
         if events.send(Event::Finished(Box::new(finished))).is_err() {
             return;
         }

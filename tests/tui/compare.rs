@@ -78,8 +78,23 @@ fn render_compares_two_knees() {
     assert!(
         comp50
             .lines()
-            .any(|l| l.contains("comp50") && l.contains("at 7.2%") && l.contains("peaks")),
+            .any(|l| l.contains("comp50") && l.contains("ATT mm") && l.contains("PF N")),
         "{comp50}"
+    );
+    assert!(comp50.contains("1st at 7.2%"), "{comp50}");
+    // At 80×24 the peaks are a key away, and said so.
+    assert!(comp50.contains("peaks: Shift-Tab"), "{comp50}");
+    let peaks = text(&render(&[
+        "--compare",
+        "paper-gastrocnemius",
+        "--condition",
+        "comp50",
+        "--keys",
+        "<S-Tab>",
+    ]));
+    assert!(
+        peaks.contains("1st peak") && peaks.contains("2nd peak"),
+        "{peaks}"
     );
 }
 
@@ -158,7 +173,10 @@ fn comparing_in_ascii_and_in_the_trade_off() {
     assert!(frame.is_ascii(), "{frame}");
     // Both sweeps, named; each strip reads both at the current fraction.
     assert!(frame.contains("& paper  S paper-gastrocnemius"), "{frame}");
-    assert!(frame.contains("peak ham (MIF): 1.44 vs 0.68"), "{frame}");
+    assert!(
+        frame.contains("peak hamstring activation (MIF): 1.44 vs 0.68"),
+        "{frame}"
+    );
     keys(&mut a, "t");
     let frame = render_text(&a, 80, 24, ASCII);
     assert!(frame.contains("comparing paper with paper-gastrocnemius"));
@@ -270,12 +288,21 @@ fn b_chooses_the_selected_condition_or_every_one() {
             .count()
     };
     assert_eq!(count(&a), 1);
-    assert!(render_text(&a, 160, 48, PLAIN).contains("(b: every condition)"));
+    // The legend says what is shown, then what b shows instead.
+    let text = render_text(&a, 160, 48, PLAIN);
+    assert!(
+        text.contains("(selected condition only; b: every one)")
+            || text.contains("(selected only; b: all)")
+            || text.contains("(one; b: all)"),
+        "{text}"
+    );
     keys(&mut a, "b");
     assert_eq!(count(&a), 4);
     let text = render_text(&a, 160, 48, PLAIN);
     assert!(
-        text.contains("(b: selected only)") || text.contains("(b: one)"),
+        text.contains("(every shown condition; b: selected only)")
+            || text.contains("(every condition; b: one)")
+            || text.contains("(all; b: one)"),
         "{text}"
     );
     // Hiding a condition hides both knees' curves of it.

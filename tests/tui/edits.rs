@@ -41,7 +41,7 @@ fn a_window_edit_changes_only_the_condition_it_names() {
     let text = frame(&mut a, 80, 24, PLAIN);
     assert!(text.contains("compensation: comp100"), "{text}");
     assert!(text.contains("knee (every condition)"), "{text}");
-    press(&mut a, Action::Save, Some(&dir));
+    write_file(&mut a, Action::Save, &dir);
     let saved = Scenario::load(&dir.join("kneesim-edited.toml")).unwrap();
     let original = Scenario::embedded();
     for (was, now) in original.conditions.iter().zip(&saved.conditions) {
@@ -171,8 +171,8 @@ fn repeated_export_and_save_write_once_per_change() {
     };
     let mut a = app();
     for _ in 0..20 {
-        press(&mut a, Action::Export, Some(&dir));
-        press(&mut a, Action::Save, Some(&dir));
+        write_file(&mut a, Action::Export, &dir);
+        write_file(&mut a, Action::Save, &dir);
     }
     assert_eq!((count("csv"), count("toml")), (1, 1));
     assert_eq!(
@@ -181,7 +181,7 @@ fn repeated_export_and_save_write_once_per_change() {
             .map(|m| m.replace("{}", &dir.display().to_string()))
             .as_deref()
     );
-    press(&mut a, Action::Export, Some(&dir));
+    write_file(&mut a, Action::Export, &dir);
     assert!(
         a.message()
             .unwrap()
@@ -193,8 +193,8 @@ fn repeated_export_and_save_write_once_per_change() {
     a.select_control(Control::Slope);
     keys(&mut a, "<Right>");
     for _ in 0..5 {
-        press(&mut a, Action::Export, Some(&dir));
-        press(&mut a, Action::Save, Some(&dir));
+        write_file(&mut a, Action::Export, &dir);
+        write_file(&mut a, Action::Save, &dir);
     }
     assert_eq!((count("csv"), count("toml")), (2, 2));
     std::fs::remove_dir_all(&dir).unwrap();
@@ -355,7 +355,7 @@ fn a_saved_edit_stays_comparable_and_its_cuts_can_be_lifted() {
     keys(&mut a, "<Right><Right><Right><Right>");
     a.select_control(Control::Ligament(Ligament::Apcl));
     keys(&mut a, "<Right>");
-    press(&mut a, Action::Save, Some(&dir));
+    write_file(&mut a, Action::Save, &dir);
     let path = dir.join("kneesim-edited.toml");
     let saved = Scenario::load(&path).unwrap();
     assert_eq!(saved.name, "kneesim-edited");
@@ -375,7 +375,7 @@ fn a_saved_edit_stays_comparable_and_its_cuts_can_be_lifted() {
 
     // Compared with the published knee, comp70 is drawn with its comp50.
     let paper = Scenario::embedded();
-    let b = App::new(saved, Some(&dir))
+    let b = App::new(saved)
         .with_comparison(paper.clone())
         .with_condition(comp);
     assert_eq!(b.compared_condition(), paper.condition_index("comp50").ok());
@@ -415,7 +415,7 @@ fn a_saved_edit_stays_comparable_and_its_cuts_can_be_lifted() {
     );
     keys(&mut b, "u");
     assert_eq!(b.control_value(Control::Ligament(Ligament::Apcl)), "on");
-    press(&mut b, Action::Save, Some(&dir));
+    write_file(&mut b, Action::Save, &dir);
     let again = Scenario::load(&dir.join("kneesim-edited-2.toml")).unwrap();
     assert_eq!(again.name, "kneesim-edited-2");
     assert!(
@@ -433,12 +433,12 @@ fn a_saved_edit_stays_comparable_and_its_cuts_can_be_lifted() {
     // Edited again (70 → 80 %) and saved, it keeps its first origin, and is
     // drawn with the file it was made from as with the published knee.
     let first = Scenario::load(&path).unwrap();
-    let mut c = App::new(first.clone(), Some(&dir))
+    let mut c = App::new(first.clone())
         .with_condition(comp)
         .with_focus(Focus::Controls);
     c.select_control(Control::Compensation);
     keys(&mut c, "<Right><Right>");
-    press(&mut c, Action::Save, Some(&dir));
+    write_file(&mut c, Action::Save, &dir);
     let third = Scenario::load(&dir.join("kneesim-edited-3.toml")).unwrap();
     let comp80 = third.condition_index("comp80").unwrap();
     assert_eq!(
@@ -446,10 +446,53 @@ fn a_saved_edit_stays_comparable_and_its_cuts_can_be_lifted() {
         Some("comp50")
     );
     for (with, expected) in [(first, "comp70"), (paper, "comp50")] {
-        let d = App::new(third.clone(), Some(&dir))
+        let d = App::new(third.clone())
             .with_comparison(with.clone())
             .with_condition(comp80);
         assert_eq!(d.compared_condition(), with.condition_index(expected).ok());
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A control step re-reads the scenario in memory: with the scenario and its
+/// gait file gone from the disk after the scenario opened, steps, a typed
+/// value and undo still apply and solve (a read per step would fail here,
+/// naming the file).
+#[test]
+fn a_control_step_reads_no_file() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("gait")).unwrap();
+    let gait = dir.path().join("gait/winter-normal.csv");
+    std::fs::copy("scenarios/gait/winter-normal.csv", &gait).unwrap();
+    let file = dir.path().join("paper.toml");
+    std::fs::copy("scenarios/paper.toml", &file).unwrap();
+    let mut a = App::new(Scenario::load(&file).unwrap());
+    // Neither the scenario nor its gait data is on the disk any more.
+    std::fs::remove_file(&gait).unwrap();
+    std::fs::remove_file(&file).unwrap();
+    a = a.with_focus(Focus::Controls);
+    a.select_control(Control::Compensation);
+    keys(&mut a, "<Right><Right>");
+    a.select_control(Control::Slope);
+    keys(&mut a, "<Left><Enter>9<Enter>");
+    let c = a.scenario().condition_index("comp50").unwrap();
+    let fraction = match &a.scenario().conditions[c].rule {
+        kneesim::study::ActivationRule::Compensate(c) => c.fraction,
+        other => panic!("{other:?}"),
+    };
+    assert!((fraction - 0.6).abs() < 1e-9, "{fraction}");
+    let slope = a.scenario().model.params.slope_rad.to_degrees();
+    assert!((slope - 9.0).abs() < 1e-9, "{slope}");
+    assert!(
+        a.message().is_none_or(|m| !m.contains("winter-normal")),
+        "{:?}",
+        a.message()
+    );
+    keys(&mut a, "u");
+    assert!(
+        a.message().unwrap().starts_with("undid"),
+        "{:?}",
+        a.message()
+    );
+    assert!(a.study().conditions.iter().all(|c| c.samples.len() == 70));
 }

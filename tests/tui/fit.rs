@@ -70,7 +70,8 @@ fn vocabulary(app: &App) -> BTreeSet<String> {
         marks isometric force maximal the muscle's unit activations
         labels short stance before after cursor axis plot and trade-off
         scenario warnings help end deg
-        enlarge terminal see not top plots above against than cap reaches unused here value edited room where its before",
+        enlarge terminal see not top plots above against than cap reaches unused here value edited room where its before
+        need rows fewer aimed every one shown under misses leaves only that",
     );
     text.split(|c: char| !c.is_alphanumeric() && c != '-')
         .flat_map(|w| w.split('-').chain([w]))
@@ -189,10 +190,12 @@ fn check_frame(
     if ascii && !text.is_ascii() {
         return fail("an ASCII frame holds other characters".into());
     }
-    for line in text.lines() {
+    let last = text.lines().count().saturating_sub(1);
+    for (k, line) in text.lines().enumerate() {
+        // The status line is never under the help: it is read whole.
         let line: String = match &only {
-            Some(r) => line.chars().skip(r.start).take(r.len()).collect(),
-            None => line.to_string(),
+            Some(r) if k < last => line.chars().skip(r.start).take(r.len()).collect(),
+            _ => line.to_string(),
         };
         let line = line.as_str();
         if let Some(t) = touching(line, ascii) {
@@ -225,7 +228,7 @@ fn check_frame(
 fn every_builtin_fits_every_size_and_view() {
     let mut failures = Vec::new();
     for builtin in BUILTINS {
-        let mut a = App::new(Scenario::from_builtin(builtin), None);
+        let mut a = App::new(Scenario::from_builtin(builtin));
         check_views(&mut a, builtin.name, &VIEWS, &mut failures);
     }
     report(failures);
@@ -242,8 +245,7 @@ fn compare_mode_fits_every_size_and_view() {
     views.push(("strips, every condition", "bm", "mmb"));
     views.push(("comp100, every condition", "4b", "b1"));
     for other in ["paper-gastrocnemius", "physiological"] {
-        let mut a =
-            App::new(Scenario::embedded(), None).with_comparison(Scenario::open(other).unwrap());
+        let mut a = App::new(Scenario::embedded()).with_comparison(Scenario::open(other).unwrap());
         check_views(&mut a, &format!("paper vs {other}"), &views, &mut failures);
         assert!(a.comparison().is_some(), "the views keep comparing");
     }
@@ -343,4 +345,56 @@ fn the_frame_checks_can_fail() {
             .iter()
             .all(|w| v.contains(w))
     );
+}
+
+/// The presentation view gives the plot the screen: at 80×24 every plot of
+/// every built-in has at least 16 rows of graph, its legend and its axis.
+#[test]
+fn the_presentation_plot_has_sixteen_rows_at_80x24() {
+    for builtin in BUILTINS {
+        let mut a = App::new(Scenario::from_builtin(builtin));
+        keys(&mut a, "f");
+        for _ in kneesim::tui::app::PlotKind::ALL {
+            let text = render_text(&a, 80, 24, PLAIN);
+            let rows = plot_graph_rows(&a, 80, 24, &PLAIN).unwrap_or(0);
+            assert!(rows >= 16, "{}: {rows} rows\n{text}", builtin.name);
+            assert!(
+                text.contains("toe-off"),
+                "{}: no axis\n{text}",
+                builtin.name
+            );
+            assert!(!text.contains("controls (Tab)"), "{}\n{text}", builtin.name);
+            keys(&mut a, "p");
+        }
+    }
+}
+
+/// Comparing, the readout at 80×24 holds TF and PF for every built-in
+/// against the published knee, at the cursor and, after Shift-Tab, at the
+/// peaks; each way says how to see the other.
+#[test]
+fn the_comparison_readout_holds_tf_and_pf_at_80x24() {
+    for builtin in BUILTINS {
+        let other = Scenario::from_builtin(builtin);
+        let mut a = App::new(Scenario::embedded()).with_comparison(other);
+        let text = render_text(&a, 80, 24, PLAIN);
+        for word in ["ATT mm", "TF N", "PF N", "1st at", "2nd at", "2nd-1st"] {
+            assert!(text.contains(word), "{}: no {word:?}\n{text}", builtin.name);
+        }
+        assert!(
+            text.contains("peaks: Shift-Tab"),
+            "{}\n{text}",
+            builtin.name
+        );
+        keys(&mut a, "<S-Tab>");
+        let text = render_text(&a, 80, 24, PLAIN);
+        for word in ["TF N", "PF N", "1st peak", "2nd peak"] {
+            assert!(text.contains(word), "{}: no {word:?}\n{text}", builtin.name);
+        }
+        assert!(
+            text.contains("at the cursor: v"),
+            "{}\n{text}",
+            builtin.name
+        );
+    }
 }

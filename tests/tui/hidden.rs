@@ -18,14 +18,14 @@ macro_rules! snapshot {
 
 fn builtin(name: &str) -> App {
     let b = BUILTINS.iter().find(|b| b.name == name).unwrap();
-    App::new(Scenario::from_builtin(b), None)
+    App::new(Scenario::from_builtin(b))
 }
 
 /// Every built-in at 80×24 draws its plot (no "enlarge the terminal").
 #[test]
 fn every_builtin_draws_its_plot_at_80x24() {
     for b in BUILTINS {
-        let mut a = App::new(Scenario::from_builtin(b), None);
+        let mut a = App::new(Scenario::from_builtin(b));
         for mode in ["", "m", "m"] {
             keys(&mut a, mode);
             let text = frame(&mut a, 80, 24, PLAIN);
@@ -42,9 +42,17 @@ fn every_builtin_draws_its_plot_at_80x24() {
 fn strips_share_the_rows() {
     let mut a = app();
     keys(&mut a, "m");
+    // At 80×24 four strips would have two rows each, too few for a scale:
+    // the overlay is drawn, and the frame says what strips need.
     let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("strips need 12 rows: f"), "{text}");
+    assert!(!text.contains("one strip per condition"), "{text}");
+    // The presentation view has the rows.
+    keys(&mut a, "f");
+    let text = frame(&mut a, 80, 24, PLAIN);
+    assert!(text.contains("one strip per condition"), "{text}");
     let rows = kneesim::tui::view::plot_graph_rows(&a, 80, 24, &PLAIN).unwrap();
-    assert!(rows >= 8, "{rows}\n{text}");
+    assert!(rows >= 16, "{rows}\n{text}");
     // Each condition's glyph in the gutter of its strip, on its own row.
     let gutter_rows = text
         .lines()
@@ -215,7 +223,7 @@ fn the_peaks_explain_their_cells() {
 fn no_ligament_is_most_loaded_with_nothing() {
     let mut said_none = false;
     for b in BUILTINS {
-        let mut a = App::new(Scenario::from_builtin(b), None);
+        let mut a = App::new(Scenario::from_builtin(b));
         keys(&mut a, "vv");
         for c in 1..=a.scenario().conditions.len() {
             keys(&mut a, &format!("{c}{}", "<lt>".repeat(10)));

@@ -58,6 +58,9 @@ pub enum Action {
     /// In the picker: compare the scenario picked with the edited one;
     /// elsewhere, stop comparing, or open the picker to pick one.
     Compare,
+    /// While a line is typed: a character, and Backspace.
+    Type(char),
+    Erase,
     /// While comparing: the compared knee's curves for the selected
     /// condition only, or for every shown condition.
     CompareScope,

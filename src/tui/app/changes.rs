@@ -36,13 +36,48 @@ pub enum FileKind {
     Results,
     /// The edited scenario (`s`).
     Scenario,
+    /// The open trade-off's points (`e` while it shows).
+    TradeOff,
 }
 
 impl FileKind {
-    pub(super) fn what(self) -> &'static str {
+    pub fn what(self) -> &'static str {
         match self {
             FileKind::Results => "results",
             FileKind::Scenario => "scenario",
+            FileKind::TradeOff => "trade-off",
+        }
+    }
+
+    /// The stem and extension of the name it is written under by default.
+    pub fn default_name(self) -> (&'static str, &'static str) {
+        match self {
+            FileKind::Results => ("kneesim-results", "csv"),
+            FileKind::Scenario => ("kneesim-edited", "toml"),
+            FileKind::TradeOff => ("kneesim-tradeoff", "csv"),
+        }
+    }
+}
+
+/// The edited knee's edits: what can be undone and redone, and the values
+/// as last saved (as loaded, before a save) and of the last save and the
+/// last export, with their files.
+#[derive(Debug, Clone)]
+pub(super) struct Edits {
+    pub history: History,
+    pub saved: Values,
+    pub saved_file: Option<(Values, std::path::PathBuf)>,
+    pub exported: Option<(Values, std::path::PathBuf)>,
+}
+
+impl Edits {
+    /// None yet, on a document as loaded.
+    pub fn new(doc: &ScenarioDocument) -> Self {
+        Self {
+            history: History::default(),
+            saved: Values { doc: doc.clone() },
+            saved_file: None,
+            exported: None,
         }
     }
 }

@@ -104,9 +104,89 @@ pub const PLAY_SPEEDS_MS: [u64; 5] = [320, 160, 80, 40, 20];
 
 /// Where the open scenario picker stands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(super) struct Picker {
+pub struct Picker {
     /// An index into the choices.
     pub selected: usize,
     /// Enter was told of unsaved edits; a second Enter opens anyway.
     pub asked: bool,
+}
+
+/// What is selected and shown: the parts of the interface's state that a
+/// key moves and that outlive the scenario shown (but for the condition,
+/// the shown conditions and the cursor, set again when a scenario opens).
+#[derive(Debug, Clone)]
+pub(super) struct Selection {
+    /// The selected condition (the readout's detail, the ligament plot, the
+    /// conditions the compensation controls edit).
+    pub condition: usize,
+    /// Which conditions the plot shows.
+    pub shown: Vec<bool>,
+    pub plot: PlotKind,
+    pub mode: PlotMode,
+    pub panel: Panel,
+    /// The cursor's sample.
+    pub cursor: usize,
+    pub focus: Focus,
+    /// The selected control, an index into `Control::all`.
+    pub control: usize,
+    pub playing: bool,
+    /// An index into [`PLAY_SPEEDS_MS`].
+    pub speed: usize,
+    pub peaks_scroll: usize,
+    /// Whether the plot shows the compared knee's curves for every shown
+    /// condition (else for the selected one only).
+    pub compare_all: bool,
+}
+
+impl Selection {
+    /// The selection a scenario of `conditions` conditions opens with, the
+    /// cursor at `cursor`.
+    pub fn new(conditions: usize, cursor: usize) -> Self {
+        Self {
+            condition: 0,
+            shown: vec![true; conditions],
+            plot: PlotKind::Att,
+            mode: PlotMode::Overlay,
+            panel: Panel::Compare,
+            cursor,
+            focus: Focus::Plot,
+            control: 0,
+            playing: false,
+            speed: 2,
+            peaks_scroll: 0,
+            compare_all: false,
+        }
+    }
+
+    /// The same views on another scenario: what was selected in the one
+    /// that went goes with it.
+    pub fn on_another(&self, conditions: usize, cursor: usize) -> Self {
+        Self {
+            condition: 0,
+            shown: vec![true; conditions],
+            cursor,
+            peaks_scroll: 0,
+            ..self.clone()
+        }
+    }
+}
+
+/// What the terminal's size allows, as the view says before each frame.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Limits {
+    /// How far the help and the peaks can scroll.
+    pub help: u16,
+    pub peaks: usize,
+    /// Whether the frame is large enough to show every panel at once.
+    pub large: bool,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Self {
+            help: u16::MAX,
+            peaks: usize::MAX,
+            large: false,
+        }
+    }
 }

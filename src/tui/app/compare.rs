@@ -1,31 +1,31 @@
 //! Comparing with a second knee: what the view asks of it, leaving compare
 //! mode, and the compared knee's trade-off.
 
-use super::comparison::Comparison;
+use super::Session;
 use super::work::TradeOffState;
 use super::{App, Knee};
 
 impl App {
     /// The knee compared with the edited one, if there is one.
-    pub fn comparison(&self) -> Option<&Comparison> {
+    pub fn comparison(&self) -> Option<&Session> {
         self.compare.as_ref()
     }
 
     /// Whether the plot shows the compared knee's curves for every shown
     /// condition, or for the selected condition only (`b`).
     pub fn compare_all(&self) -> bool {
-        self.compare_all
+        self.view.compare_all
     }
 
     /// The compared knee's condition drawn with the edited knee's condition
     /// `i` (its counterpart), if comparing and the plot shows it.
     pub fn compared_shown(&self, i: usize) -> Option<usize> {
-        if !self.compare_all && i != self.condition {
+        if !self.view.compare_all && i != self.view.condition {
             return None;
         }
         self.compare
             .as_ref()?
-            .counterpart(self.scenario.conditions.get(i)?)
+            .counterpart(self.edited.scenario.conditions.get(i)?)
     }
 
     /// `b`: the compared knee's curves for every shown condition, or for
@@ -36,7 +36,7 @@ impl App {
             return;
         }
         // The legend says which.
-        self.compare_all = !self.compare_all;
+        self.view.compare_all = !self.view.compare_all;
     }
 
     /// The compared knee's counterpart of the selected condition, if
@@ -44,13 +44,15 @@ impl App {
     pub fn compared_condition(&self) -> Option<usize> {
         self.compare
             .as_ref()?
-            .counterpart(&self.scenario.conditions[self.condition])
+            .counterpart(&self.edited.scenario.conditions[self.view.condition])
     }
 
     /// What a title says when comparing: `comparing paper with
     /// paper-gastrocnemius`, each knee's file named where it is not a
     /// built-in one's (`comparing kneesim-edited (kneesim-edited.toml) with
-    /// paper`).
+    /// paper`), and the edited knee marked so while it has edits (`comparing
+    /// paper, edited, with paper-gastrocnemius`: its conditions are then not
+    /// the file's).
     pub fn comparison_title(&self) -> Option<String> {
         let named = |s: &crate::scenario::Scenario| {
             if s.source.ends_with("(built in)") {
@@ -61,10 +63,11 @@ impl App {
                 .map_or(s.source.clone(), |f| f.to_string_lossy().into_owned());
             format!("{} ({file})", s.name)
         };
+        let edited = if self.edited() { ", edited," } else { "" };
         self.compare.as_ref().map(|c| {
             format!(
-                "comparing {} with {}",
-                named(&self.scenario),
+                "comparing {}{edited} with {}",
+                named(&self.edited.scenario),
                 named(c.scenario())
             )
         })
@@ -72,22 +75,19 @@ impl App {
 
     /// Whether a scenario asked for as the comparison has not arrived yet.
     pub fn comparison_pending(&self) -> bool {
-        let k = Knee::Compared.index();
-        self.latest_study[k] != self.shown_study[k]
+        self.opening.iter().any(|o| o.knee == Knee::Compared)
     }
 
     /// Esc or `C` while comparing: the edited knee alone again. Work still
-    /// coming for the compared knee is dropped when it arrives.
+    /// coming for the compared knee is dropped when it arrives (it has no
+    /// session to go to, nor an opening to answer).
     pub(super) fn stop_comparing(&mut self) {
-        let k = Knee::Compared.index();
+        self.opening.retain(|o| o.knee != Knee::Compared);
         let name = self.compare.take().map(|c| c.name().to_string());
-        self.latest_study[k] += 1;
-        self.shown_study[k] = self.latest_study[k];
-        self.latest_tradeoff[k] += 1;
         if let Some(name) = name {
             self.message = Some(format!(
                 "stopped comparing with {name}: {} alone",
-                self.scenario.name
+                self.edited.scenario.name
             ));
         }
     }
@@ -97,18 +97,21 @@ impl App {
     pub(super) fn request_compared_tradeoff(&mut self) {
         let mine = self
             .compensated_condition()
-            .map(|i| self.scenario.conditions[i].clone());
+            .map(|i| self.edited.scenario.conditions[i].clone());
+        if self.compare.is_none() {
+            return;
+        }
+        let id = self.next_request();
         let Some(c) = &mut self.compare else {
             return;
         };
-        let k = Knee::Compared.index();
-        self.latest_tradeoff[k] += 1;
-        match c.compensated_condition(mine.as_ref()) {
+        c.asked_tradeoff = id;
+        match c.compensated_counterpart(mine.as_ref()) {
             Some(condition) => {
                 c.tradeoff = TradeOffState::Computing { condition };
                 self.effects.push(super::Effect::Run(super::Job::TradeOff {
                     knee: Knee::Compared,
-                    generation: self.latest_tradeoff[k],
+                    generation: id,
                     scenario: Box::new(c.scenario.clone()),
                     condition,
                 }));

@@ -141,6 +141,12 @@ impl Control {
         }
     }
 
+    /// The range of the number it edits, in words: `0 % to 100 %`.
+    pub fn range(self) -> Option<String> {
+        self.number()
+            .map(|s| format!("{} to {}", s.show(s.min), s.show(s.max)))
+    }
+
     /// The number this control edits, where it edits one.
     pub fn number(self) -> Option<NumberSpec> {
         let spec = |small, big, min, max, scale, decimals, unit| NumberSpec {

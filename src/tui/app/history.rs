@@ -7,10 +7,9 @@
 
 use std::path::PathBuf;
 
-use super::App;
 use super::changes::{Change, FileKind, Values};
 use super::controls::Control;
-use super::work::Effect;
+use super::{App, Layer, Leaving};
 
 impl App {
     /// The dotted paths of every number the controls can edit.
@@ -20,7 +19,7 @@ impl App {
             .filter_map(Control::scenario_path)
             .map(str::to_string)
             .collect();
-        for i in 0..self.scenario.conditions.len() {
+        for i in 0..self.edited.scenario.conditions.len() {
             for key in ["fraction", "window-pct[0]", "window-pct[1]"] {
                 paths.push(format!("conditions[{i}].activation.compensate.{key}"));
             }
@@ -30,7 +29,7 @@ impl App {
 
     pub(super) fn values(&self) -> Values {
         Values {
-            doc: self.doc.clone(),
+            doc: self.edited.doc.clone(),
         }
     }
 
@@ -41,7 +40,7 @@ impl App {
         self.editable_paths()
             .iter()
             .all(|p| a_doc.number(p).ok() == b_doc.number(p).ok())
-            && (0..self.original.conditions.len()).all(|i| {
+            && (0..self.edited.original.conditions.len()).all(|i| {
                 let knee = format!("conditions[{i}].knee");
                 a_doc.value_text(&knee).ok() == b_doc.value_text(&knee).ok()
             })
@@ -55,33 +54,33 @@ impl App {
     /// Whether any value differs from the scenario as last saved (as
     /// loaded, before a save).
     pub fn unsaved(&self) -> bool {
-        !self.same(&self.values(), &self.saved)
+        !self.same(&self.values(), &self.edits.saved)
     }
 
     pub(super) fn original_values(&self) -> Values {
         Values {
-            doc: self.original.document(),
+            doc: self.edited.original.document(),
         }
     }
 
     /// Records a change just made (from `before` to the values now).
     pub(super) fn record(&mut self, before: Values, forward: String, backward: String) {
-        self.history.undo.push(Change {
+        self.edits.history.undo.push(Change {
             before,
             after: self.values(),
             forward,
             backward,
         });
-        self.history.redo.clear();
+        self.edits.history.redo.clear();
     }
 
     /// Puts back values recorded before or after a change; `false` where
     /// they no longer load (said).
     fn restore(&mut self, values: Values) -> bool {
-        let now = std::mem::replace(&mut self.doc, values.doc);
+        let now = std::mem::replace(&mut self.edited.doc, values.doc);
         let loaded = self.reload();
         if !loaded {
-            self.doc = now;
+            self.edited.doc = now;
         }
         loaded
     }
@@ -90,32 +89,32 @@ impl App {
         if self.edits_wait() {
             return;
         }
-        let Some(change) = self.history.undo.pop() else {
+        let Some(change) = self.edits.history.undo.pop() else {
             self.message = Some("nothing to undo".into());
             return;
         };
         if !self.restore(change.before.clone()) {
-            self.history.undo.push(change);
+            self.edits.history.undo.push(change);
             return;
         }
         self.message = Some(format!("undid: {}", change.backward));
-        self.history.redo.push(change);
+        self.edits.history.redo.push(change);
     }
 
     pub(super) fn redo(&mut self) {
         if self.edits_wait() {
             return;
         }
-        let Some(change) = self.history.redo.pop() else {
+        let Some(change) = self.edits.history.redo.pop() else {
             self.message = Some("nothing to redo".into());
             return;
         };
         if !self.restore(change.after.clone()) {
-            self.history.redo.push(change);
+            self.edits.history.redo.push(change);
             return;
         }
         self.message = Some(format!("redid: {}", change.forward));
-        self.history.undo.push(change);
+        self.edits.history.undo.push(change);
     }
 
     /// `r`: with edits, asks first; a second `r` (or `y`) resets.
@@ -126,7 +125,7 @@ impl App {
         if !self.edited() {
             self.message = Some("nothing to reset: every value is the scenario's".into());
         } else {
-            self.reset_pending = true;
+            self.layers.open(Layer::ResetQuestion);
             self.message = Some(
                 "reset every edit? r or y resets (u undoes it); any other key keeps them".into(),
             );
@@ -135,8 +134,13 @@ impl App {
 
     /// A key bound to nothing: it answers a reset's question with no.
     pub fn unbound_key(&mut self) {
-        if std::mem::take(&mut self.reset_pending) {
+        if self.layers.top() == Some(&Layer::ResetQuestion) {
+            self.layers.pop();
             self.message = Some("reset cancelled: the edits are kept".into());
+        } else if self.leaving != Leaving::No {
+            // "Esc again quits" or "q again quits" is answered no.
+            self.leaving = Leaving::No;
+            self.message = None;
         }
     }
 
@@ -146,7 +150,7 @@ impl App {
             .editable_paths()
             .iter()
             .filter(|p| {
-                let (mut a, mut b) = (self.doc.clone(), self.original.document());
+                let (mut a, mut b) = (self.edited.doc.clone(), self.edited.original.document());
                 a.number(p).ok() != b.number(p).ok()
             })
             .count()
@@ -165,12 +169,21 @@ impl App {
         ));
     }
 
-    /// `e`, `s`: asks the runtime to write the file, unless the values are
-    /// those it last wrote, which it says instead.
+    /// `e`, `s`: asks for the name to write the file under, unless the
+    /// values are those it last wrote, which it says instead. `e` while the
+    /// trade-off shows writes the trade-off, once it is computed.
     pub(super) fn ask_write(&mut self, kind: FileKind) {
         let last = match kind {
-            FileKind::Results => &self.exported,
-            FileKind::Scenario => &self.saved_file,
+            FileKind::Results => &self.edits.exported,
+            FileKind::Scenario => &self.edits.saved_file,
+            FileKind::TradeOff => {
+                if matches!(self.edited.tradeoff, super::TradeOffState::Ready { .. }) {
+                    self.ask_file_name(kind);
+                } else {
+                    self.message = Some("the trade-off is not computed yet: e waits for it".into());
+                }
+                return;
+            }
         };
         if let Some((values, path)) = last
             && self.same(values, &self.values())
@@ -182,17 +195,18 @@ impl App {
             ));
             return;
         }
-        self.effects.push(Effect::Write(kind));
+        self.ask_file_name(kind);
     }
 
     /// Notes a file written with the values now.
     pub(super) fn written(&mut self, kind: FileKind, path: PathBuf) {
         let values = self.values();
         match kind {
-            FileKind::Results => self.exported = Some((values, path)),
+            FileKind::Results => self.edits.exported = Some((values, path)),
+            FileKind::TradeOff => {}
             FileKind::Scenario => {
-                self.saved = values.clone();
-                self.saved_file = Some((values, path));
+                self.edits.saved = values.clone();
+                self.edits.saved_file = Some((values, path));
             }
         }
     }

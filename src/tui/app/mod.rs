@@ -11,12 +11,14 @@ mod action;
 mod changes;
 mod choices;
 mod compare;
-mod comparison;
 mod controls;
 mod editing;
 mod history;
+mod layers;
 mod picker;
+mod prompt;
 mod receive;
+mod session;
 mod update;
 mod work;
 
@@ -24,185 +26,137 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 pub use action::Action;
+use changes::Edits;
 pub use changes::FileKind;
-use choices::Picker;
 pub use choices::{Focus, PLAY_SPEEDS_MS, Panel, PlotKind, PlotMode};
-pub use comparison::Comparison;
+use choices::{Limits, Selection};
 pub use controls::{Control, Group, NumberSpec};
+use layers::Layers;
+pub use layers::{Layer, Prompt, Purpose};
+pub use session::Session;
+use session::compensation;
 pub use work::{Choice, Effect, Finished, Job, Knee, Opened, Slot, TradeOffState, Written};
 
 use crate::ligament::{Ligament, LigamentSet};
 use crate::scenario::{BUILTINS, Scenario, ScenarioDocument};
-use crate::study::{ActivationRule, Compensation, StudyResult};
+use crate::study::StudyResult;
 use crate::summary::{self, ConditionSummary};
 
-/// The interface's whole state.
+/// The interface's whole state, readable in one screen: the architecture
+/// test (`tests/architecture.rs`) keeps it to at most 14 fields, so that a
+/// new part of the state goes into the part it belongs to (a knee's
+/// [`Session`], the selection, the layers).
 pub struct App {
-    /// The scenario as loaded, for `r` and to tell edited values.
-    original: Scenario,
-    dir: Option<PathBuf>,
-    /// The edited file: the source of truth for every value the controls
-    /// edit, numbers and ligament cuts alike.
-    doc: ScenarioDocument,
-    /// The edited scenario, as read from `doc` (kept, not re-read per frame).
-    scenario: Scenario,
-    study: StudyResult,
-    summaries: Vec<ConditionSummary>,
-    solve_time: Duration,
+    /// The knee explored and edited.
+    edited: Session,
+    /// Its edits: what undo and redo take back, what was written.
+    edits: Edits,
+    /// The knee compared with it (read-only).
+    compare: Option<Session>,
+    /// What is selected and shown.
+    view: Selection,
+    /// What the terminal's size allows.
+    limits: Limits,
+    /// What is open over the plain view, innermost last.
+    layers: Layers,
+    /// The last thing to tell the user (a file written, a key that does
+    /// nothing here).
+    message: Option<String>,
+    /// Where a quit stands: warned of unsaved edits, or armed by an Esc.
+    leaving: Leaving,
+    /// What the current action or result asks the runtime to do.
+    effects: Vec<Effect>,
+    /// The id of the newest request for work (each one a new id), and the
+    /// scenarios asked for that have not arrived: edits wait for one in
+    /// place of the edited knee.
+    requests: u64,
+    opening: Vec<Opening>,
+    /// What the scenario picker offers.
+    choices: Vec<Choice>,
+    /// The folder files are written in (none headless: then a name is
+    /// not checked against the files there).
+    out_dir: Option<PathBuf>,
     /// Whether the status line says how long the last solve took: in the
     /// live interface; not in headless frames, which must be the same on
     /// every run.
     timings: bool,
-    /// The selected condition (the readout's detail, the ligament plot, the
-    /// conditions the compensation controls edit).
-    condition: usize,
-    /// Which conditions the plot shows.
-    shown: Vec<bool>,
-    plot: PlotKind,
-    mode: PlotMode,
-    panel: Panel,
-    cursor: usize,
-    focus: Focus,
-    control: usize,
-    playing: bool,
-    /// An index into [`PLAY_SPEEDS_MS`].
-    speed: usize,
-    help: bool,
-    /// How far the help is scrolled, and how far it can be (the view says,
-    /// for the terminal's size: see [`App::set_scroll_limits`]).
-    help_scroll: u16,
-    help_limit: u16,
-    /// The plot large and the controls hidden, for a room.
-    presentation: bool,
-    /// The compensation trade-off in place of the cycle plot.
-    tradeoff_open: bool,
-    tradeoff: TradeOffState,
-    peaks_scroll: usize,
-    peaks_limit: usize,
-    /// Whether the frame is large enough to show every panel at once.
-    large: bool,
-    /// The last thing to tell the user (a file written, a key that does
-    /// nothing here).
-    message: Option<String>,
-    /// Whether the user was told of unsaved edits on a quit.
-    quit_warned: bool,
-    /// Whether the last key was an Esc that said the next one quits.
-    escape_armed: bool,
-    /// The edits, to undo and redo.
-    history: changes::History,
-    /// The values as last saved (as loaded, before a save), and the values
-    /// and file of the last save and of the last export.
-    saved: changes::Values,
-    saved_file: Option<(changes::Values, PathBuf)>,
-    exported: Option<(changes::Values, PathBuf)>,
-    /// `r` asked whether to reset; the next key answers.
-    reset_pending: bool,
-    /// What the current action or result asks the runtime to do.
-    effects: Vec<Effect>,
-    /// Per knee ([`Knee::index`]): the newest study asked for (a solve or
-    /// an open), the one shown, and the newest trade-off asked for.
-    latest_study: [u64; 2],
-    shown_study: [u64; 2],
-    latest_tradeoff: [u64; 2],
-    /// The scenario asked for in place of the edited one, until it arrives
-    /// (edits wait for it).
-    opening: Option<String>,
-    /// The knee compared with the edited one (read-only).
-    compare: Option<Comparison>,
-    /// Whether the plot shows the compared knee's curves for every shown
-    /// condition (else for the selected one only).
-    compare_all: bool,
-    /// What the scenario picker offers, and where it stands when open.
-    choices: Vec<Choice>,
-    picker: Option<Picker>,
+}
+
+/// Where a quit stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+enum Leaving {
+    #[default]
+    No,
+    /// The user was told of unsaved edits on a quit: q again quits.
+    Warned,
+    /// The last key was an Esc that said the next one quits.
+    EscapeArmed,
+}
+
+/// A scenario asked for, for a knee, not yet arrived.
+#[derive(Debug, Clone)]
+struct Opening {
+    knee: Knee,
+    id: u64,
+    name: String,
 }
 
 impl App {
-    /// An interface on a scenario; `dir` is where relative gait paths
-    /// resolve. The study is solved here, before the first frame.
-    pub fn new(scenario: Scenario, dir: Option<&Path>) -> Self {
-        let doc = scenario.document();
-        let saved_doc = doc.clone();
-        let started = std::time::Instant::now();
-        let study = scenario.run_study();
-        let solve_time = started.elapsed();
-        let summaries = summary::summarise(&study);
-        let n = scenario.conditions.len();
-        let cursor = telling_sample(&scenario, &study);
+    /// An interface on a scenario. The study is solved here, before the
+    /// first frame.
+    pub fn new(scenario: Scenario) -> Self {
+        let edited = Session::solved(scenario);
+        let cursor = telling_sample(edited.scenario(), edited.study());
         Self {
-            original: scenario.clone(),
-            dir: dir.map(Path::to_path_buf),
-            doc,
-            scenario,
-            study,
-            summaries,
-            solve_time,
-            timings: false,
-            condition: 0,
-            shown: vec![true; n],
-            plot: PlotKind::Att,
-            mode: PlotMode::Overlay,
-            panel: Panel::Compare,
-            cursor,
-            focus: Focus::Plot,
-            control: 0,
-            playing: false,
-            speed: 2,
-            help: false,
-            help_scroll: 0,
-            help_limit: u16::MAX,
-            presentation: false,
-            tradeoff_open: false,
-            tradeoff: TradeOffState::Idle,
-            peaks_scroll: 0,
-            peaks_limit: usize::MAX,
-            large: false,
-            message: None,
-            quit_warned: false,
-            escape_armed: false,
-            history: changes::History::default(),
-            saved: changes::Values { doc: saved_doc },
-            saved_file: None,
-            exported: None,
-            reset_pending: false,
-            effects: Vec::new(),
-            latest_study: [0; 2],
-            shown_study: [0; 2],
-            latest_tradeoff: [0; 2],
-            opening: None,
+            edits: Edits::new(&edited.doc),
+            view: Selection::new(edited.scenario().conditions.len(), cursor),
+            edited,
             compare: None,
-            compare_all: false,
+            limits: Limits::default(),
+            layers: Layers::default(),
+            message: None,
+            leaving: Leaving::No,
+            effects: Vec::new(),
+            requests: 0,
+            opening: Vec::new(),
             choices: BUILTINS.iter().map(Choice::Builtin).collect(),
-            picker: None,
+            out_dir: None,
+            timings: false,
         }
+    }
+
+    /// A new id for a request for work.
+    fn next_request(&mut self) -> u64 {
+        self.requests += 1;
+        self.requests
     }
 
     /// Opens on condition `i` (the first if there is no such condition).
     pub fn with_condition(mut self, i: usize) -> Self {
-        if i < self.scenario.conditions.len() {
-            self.condition = i;
+        if i < self.edited.scenario.conditions.len() {
+            self.view.condition = i;
         }
         self
     }
 
     pub fn with_plot(mut self, plot: PlotKind) -> Self {
-        self.plot = plot;
+        self.view.plot = plot;
         self
     }
 
     /// Opens with the cursor at sample `i` (0-based; the last past the end).
     pub fn with_cursor(mut self, i: usize) -> Self {
-        self.cursor = i.min(self.samples() - 1);
+        self.view.cursor = i.min(self.samples() - 1);
         self
     }
 
     pub fn with_panel(mut self, panel: Panel) -> Self {
-        self.panel = panel;
+        self.view.panel = panel;
         self
     }
 
     pub fn with_focus(mut self, focus: Focus) -> Self {
-        self.focus = focus;
+        self.view.focus = focus;
         self
     }
 
@@ -211,6 +165,23 @@ impl App {
     pub fn with_timings(mut self, on: bool) -> Self {
         self.timings = on;
         self
+    }
+
+    /// Writes files in `dir` (the names a save or export offers are free
+    /// there).
+    pub fn with_out_dir(mut self, dir: &Path) -> Self {
+        self.set_out_dir(dir);
+        self
+    }
+
+    /// The folder files are written in, where the interface has one.
+    pub fn out_dir(&self) -> Option<&Path> {
+        self.out_dir.as_deref()
+    }
+
+    /// As [`App::with_out_dir`], on the interface as it stands.
+    pub fn set_out_dir(&mut self, dir: &Path) {
+        self.out_dir = Some(dir.to_path_buf());
     }
 
     /// Offers these scenario files in the picker too, after the built-in
@@ -227,38 +198,37 @@ impl App {
 
     /// Opens comparing with `scenario` (solved here, as the first is).
     pub fn with_comparison(mut self, scenario: Scenario) -> Self {
-        let study = scenario.run_study();
-        self.compare = Some(Comparison::new(scenario, study));
+        self.compare = Some(Session::solved(scenario));
         self
     }
 
     /// The edited scenario file.
     pub fn document(&self) -> ScenarioDocument {
-        self.doc.clone()
+        self.edited.doc.clone()
     }
 
     /// The scenario as loaded, before any edit.
     pub fn original(&self) -> &Scenario {
-        &self.original
+        &self.edited.original
     }
 
     /// The edited scenario.
     pub fn scenario(&self) -> &Scenario {
-        &self.scenario
+        &self.edited.scenario
     }
 
     /// The study shown: the newest that has arrived.
     pub fn study(&self) -> &StudyResult {
-        &self.study
+        self.edited.study()
     }
 
     pub fn summaries(&self) -> &[ConditionSummary] {
-        &self.summaries
+        self.edited.summaries()
     }
 
     /// How long the study shown took.
     pub fn solve_time(&self) -> Duration {
-        self.solve_time
+        self.edited.solve_time()
     }
 
     pub fn timings(&self) -> bool {
@@ -267,69 +237,93 @@ impl App {
 
     /// The selected condition.
     pub fn condition(&self) -> usize {
-        self.condition
+        self.view.condition
     }
 
     pub fn plot(&self) -> PlotKind {
-        self.plot
+        self.view.plot
     }
 
     pub fn mode(&self) -> PlotMode {
-        self.mode
+        self.view.mode
     }
 
     pub fn panel(&self) -> Panel {
-        self.panel
+        self.view.panel
     }
 
     /// The cursor's sample (0-based).
     pub fn cursor(&self) -> usize {
-        self.cursor
+        self.view.cursor
     }
 
     pub fn focus(&self) -> Focus {
-        self.focus
+        self.view.focus
     }
 
     /// The selected control, an index into [`Control::all`].
     pub fn control(&self) -> usize {
-        self.control
+        self.view.control
     }
 
     pub fn playing(&self) -> bool {
-        self.playing
+        self.view.playing
     }
 
     /// The play speed, an index into [`PLAY_SPEEDS_MS`].
     pub fn speed(&self) -> usize {
-        self.speed
+        self.view.speed
     }
 
     /// Whether the help is open.
     pub fn help(&self) -> bool {
-        self.help
+        self.layers.has(&Layer::Help { scroll: 0 })
     }
 
     pub fn help_scroll(&self) -> u16 {
-        self.help_scroll
+        self.layers
+            .iter()
+            .find_map(|l| match l {
+                Layer::Help { scroll } => Some(*scroll),
+                _ => None,
+            })
+            .unwrap_or(0)
     }
 
     pub fn presentation(&self) -> bool {
-        self.presentation
+        self.layers.has(&Layer::Presentation)
     }
 
     /// Whether the trade-off shows in place of the cycle plot.
     pub fn tradeoff_open(&self) -> bool {
-        self.tradeoff_open
+        self.layers.has(&Layer::TradeOff)
+    }
+
+    /// What is open over the plain view, innermost last.
+    pub fn layers(&self) -> impl Iterator<Item = &Layer> {
+        self.layers.iter()
+    }
+
+    /// The line being typed, if one is.
+    pub fn prompt(&self) -> Option<&Prompt> {
+        match self.layers.top() {
+            Some(Layer::Prompt(p)) => Some(p),
+            _ => None,
+        }
+    }
+
+    /// The edited knee.
+    pub fn edited_knee(&self) -> &Session {
+        &self.edited
     }
 
     /// The edited knee's trade-off.
     pub fn tradeoff(&self) -> &TradeOffState {
-        &self.tradeoff
+        self.edited.tradeoff()
     }
 
     pub fn peaks_scroll(&self) -> usize {
-        self.peaks_scroll
+        self.view.peaks_scroll
     }
 
     /// What to tell the user, if anything.
@@ -343,8 +337,17 @@ impl App {
         Ligament::ALL
             .into_iter()
             .filter(|l| {
-                self.scenario.conditions.iter().all(|c| c.cut.contains(*l))
-                    && self.original.conditions.iter().any(|c| !c.cut.contains(*l))
+                self.edited
+                    .scenario
+                    .conditions
+                    .iter()
+                    .all(|c| c.cut.contains(*l))
+                    && self
+                        .edited
+                        .original
+                        .conditions
+                        .iter()
+                        .any(|c| !c.cut.contains(*l))
             })
             .collect()
     }
@@ -355,36 +358,50 @@ impl App {
         Ligament::ALL
             .into_iter()
             .filter(|l| {
-                self.original.conditions.iter().all(|c| c.cut.contains(*l))
-                    && self.scenario.conditions.iter().all(|c| !c.cut.contains(*l))
+                self.edited
+                    .original
+                    .conditions
+                    .iter()
+                    .all(|c| c.cut.contains(*l))
+                    && self
+                        .edited
+                        .scenario
+                        .conditions
+                        .iter()
+                        .all(|c| !c.cut.contains(*l))
             })
             .collect()
     }
 
     pub fn samples(&self) -> usize {
-        self.scenario.gait.len()
+        self.edited.scenario.gait.len()
     }
 
-    /// Whether a study asked for the edited knee has not arrived yet.
+    /// Whether a study asked for the edited knee (a solve, or a scenario
+    /// to open in its place) has not arrived yet.
     pub fn solving(&self) -> bool {
-        self.latest_study[0] != self.shown_study[0]
+        self.edited.solving() || self.opening.iter().any(|o| o.knee == Knee::Edited)
     }
 
     /// How far the help and the peaks can scroll at the terminal's size, so
     /// that a key past the end does nothing and the way back is immediate.
     pub fn set_scroll_limits(&mut self, help: u16, peaks: usize, large: bool) {
-        self.large = large;
-        self.help_limit = help;
-        self.peaks_limit = peaks;
-        self.help_scroll = self.help_scroll.min(help);
-        self.peaks_scroll = self.peaks_scroll.min(peaks);
+        self.limits.large = large;
+        self.limits.help = help;
+        self.limits.peaks = peaks;
+        for layer in self.layers.iter_mut() {
+            if let Layer::Help { scroll } = layer {
+                *scroll = (*scroll).min(help);
+            }
+        }
+        self.view.peaks_scroll = self.view.peaks_scroll.min(peaks);
     }
     /// A condition's name as shown: with its current fraction where it was
     /// edited (`comp100 [50%]`), so a name never says what it no longer is.
     pub fn condition_label(&self, i: usize) -> String {
-        let name = &self.scenario.conditions[i].name;
-        let now = compensation(&self.scenario, i).map(|c| c.fraction);
-        let was = compensation(&self.original, i).map(|c| c.fraction);
+        let name = &self.edited.scenario.conditions[i].name;
+        let now = compensation(&self.edited.scenario, i).map(|c| c.fraction);
+        let was = compensation(&self.edited.original, i).map(|c| c.fraction);
         match now {
             Some(f) if now != was => format!("{name} [{:.0}%]", f * 100.0),
             _ => name.clone(),
@@ -393,18 +410,18 @@ impl App {
 
     /// The conditions the plot shows, in order.
     pub fn shown_conditions(&self) -> Vec<usize> {
-        (0..self.scenario.conditions.len())
-            .filter(|&i| self.shown.get(i).copied().unwrap_or(false))
+        (0..self.edited.scenario.conditions.len())
+            .filter(|&i| self.view.shown.get(i).copied().unwrap_or(false))
             .collect()
     }
 
     /// The compensated condition the compensation controls edit: the selected
     /// one if it is compensated, else the first compensated one.
     pub fn compensated_condition(&self) -> Option<usize> {
-        let is_comp = |i: &usize| compensation(&self.scenario, *i).is_some();
-        Some(self.condition)
+        let is_comp = |i: &usize| compensation(&self.edited.scenario, *i).is_some();
+        Some(self.view.condition)
             .filter(is_comp)
-            .or_else(|| (0..self.scenario.conditions.len()).find(is_comp))
+            .or_else(|| (0..self.edited.scenario.conditions.len()).find(is_comp))
     }
 
     /// The healthy reference of the selected compensated condition, or the
@@ -412,21 +429,21 @@ impl App {
     pub fn baseline(&self) -> Option<usize> {
         let name = self
             .compensated_condition()
-            .and_then(|i| compensation(&self.scenario, i))
+            .and_then(|i| compensation(&self.edited.scenario, i))
             .map_or(summary::BASELINE.to_string(), |c| c.healthy.clone());
-        self.scenario.condition_index(&name).ok()
+        self.edited.scenario.condition_index(&name).ok()
     }
 
     /// Moves the controls' selection to `control`.
     pub fn select_control(&mut self, control: Control) {
         if let Some(i) = Control::all().iter().position(|c| *c == control) {
-            self.control = i;
+            self.view.control = i;
         }
     }
 
     /// A control's value, as shown.
     pub fn control_value(&self, control: Control) -> String {
-        self.value_in(&self.scenario, self.extra_cuts(), control, false)
+        self.value_in(&self.edited.scenario, self.extra_cuts(), control, false)
     }
 
     /// A control's value as the scenario was loaded, where it is edited
@@ -435,9 +452,9 @@ impl App {
         if control == Control::Condition {
             return None;
         }
-        let was = self.value_in(&self.original, LigamentSet::EMPTY, control, false);
+        let was = self.value_in(&self.edited.original, LigamentSet::EMPTY, control, false);
         (was != self.control_value(control))
-            .then(|| self.value_in(&self.original, LigamentSet::EMPTY, control, true))
+            .then(|| self.value_in(&self.edited.original, LigamentSet::EMPTY, control, true))
     }
 
     fn value_in(&self, s: &Scenario, cuts: LigamentSet, control: Control, bare: bool) -> String {
@@ -452,7 +469,7 @@ impl App {
                 })
             };
         match control {
-            Control::Condition => self.condition_label(self.condition),
+            Control::Condition => self.condition_label(self.view.condition),
             Control::Compensation => comp.map_or("—".into(), |c| number(c.fraction)),
             Control::WindowStart => comp.map_or("—".into(), |c| number(c.window_pct.0)),
             Control::WindowEnd => comp.map_or("—".into(), |c| number(c.window_pct.1)),
@@ -461,7 +478,7 @@ impl App {
             Control::Width => number(n.width_pct),
             Control::Slope => number(s.model.params.slope_rad.to_degrees()),
             Control::Ligament(l) => {
-                let own = s.conditions[self.condition].cut.contains(l);
+                let own = s.conditions[self.view.condition].cut.contains(l);
                 if cuts.contains(l) {
                     "cut".into()
                 } else if own {
@@ -500,14 +517,6 @@ fn telling_sample(scenario: &Scenario, study: &StudyResult) -> usize {
         .filter_map(|(k, (_, (h, d)))| Some((k, att(d)? - att(h)?)))
         .max_by(|a, b| a.1.total_cmp(&b.1))
         .map_or(0, |(k, _)| k)
-}
-
-/// Condition `i`'s compensation, if it is compensated.
-fn compensation(scenario: &Scenario, i: usize) -> Option<&Compensation> {
-    match &scenario.conditions.get(i)?.rule {
-        ActivationRule::Compensate(c) => Some(c),
-        _ => None,
-    }
 }
 
 #[cfg(test)]

@@ -6,7 +6,7 @@
 
 use super::choices::Picker;
 use super::work::{Choice, Effect, Job, Knee};
-use super::{Action, App};
+use super::{Action, App, Layer, Opening};
 
 /// What the picker says it does, when a key does something else.
 const PICKER_KEYS: &str = "in the picker: ↑↓ choose, Enter opens, C compares, Esc or q closes";
@@ -20,13 +20,16 @@ impl App {
     /// The picked choice (an index into [`App::choices`]), while the
     /// picker is open.
     pub fn picker(&self) -> Option<usize> {
-        self.picker.map(|p| p.selected)
+        self.layers.iter().find_map(|l| match l {
+            Layer::Picker(p) => Some(p.selected),
+            _ => None,
+        })
     }
 
     /// The choice a knee's scenario was read from, where it is one of them.
     pub fn choice_shown(&self, knee: Knee) -> Option<usize> {
         let source = match knee {
-            Knee::Edited => &self.original.source,
+            Knee::Edited => &self.edited.original.source,
             Knee::Compared => &self.compare.as_ref()?.scenario().source,
         };
         self.choices.iter().position(|c| c.source() == *source)
@@ -34,17 +37,17 @@ impl App {
 
     pub(super) fn open_picker(&mut self) {
         let selected = self.choice_shown(Knee::Edited).unwrap_or(0);
-        self.picker = Some(Picker {
+        self.layers.open(Layer::Picker(Picker {
             selected,
             asked: false,
-        });
+        }));
     }
 
     /// An action while the picker is open; `false` where it acts as
     /// anywhere (quitting, the help).
     pub(super) fn in_picker(&mut self, action: Action) -> bool {
         let unsaved = self.unsaved();
-        let Some(picker) = &mut self.picker else {
+        let Some(Layer::Picker(picker)) = self.layers.top_mut() else {
             return false;
         };
         let n = self.choices.len();
@@ -58,7 +61,9 @@ impl App {
                 picker.asked = false;
             }
             // q closes the picker as Esc does: it never quits from here.
-            Action::Escape | Action::Quit => self.picker = None,
+            Action::Escape | Action::Quit => {
+                self.layers.pop();
+            }
             Action::Choose => {
                 let choice = self.choices[picker.selected].clone();
                 if unsaved && !picker.asked {
@@ -68,13 +73,13 @@ impl App {
                         choice.name()
                     ));
                 } else {
-                    self.picker = None;
+                    self.layers.pop();
                     self.request_open(Knee::Edited, choice);
                 }
             }
             Action::Compare => {
                 let choice = self.choices[picker.selected].clone();
-                self.picker = None;
+                self.layers.pop();
                 self.request_open(Knee::Compared, choice);
             }
             Action::ForceQuit | Action::ToggleHelp => return false,
@@ -83,21 +88,20 @@ impl App {
         true
     }
 
-    /// Asks for a scenario to be read and studied for a knee.
+    /// Asks for a scenario to be read and studied for a knee (in place of
+    /// any asked for it before).
     fn request_open(&mut self, knee: Knee, choice: Choice) {
-        let k = knee.index();
-        self.latest_study[k] += 1;
+        let id = self.next_request();
         let name = choice.name();
         self.message = Some(match knee {
             Knee::Edited => format!("opening {name}…"),
             Knee::Compared => format!("opening {name} to compare…"),
         });
-        if knee == Knee::Edited {
-            self.opening = Some(name);
-        }
+        self.opening.retain(|o| o.knee != knee);
+        self.opening.push(Opening { knee, id, name });
         self.effects.push(Effect::Run(Job::Open {
             knee,
-            generation: self.latest_study[k],
+            generation: id,
             choice,
         }));
     }
@@ -105,8 +109,8 @@ impl App {
     /// While a scenario opens in place of the edited one, an edit would be
     /// lost when it arrives: it waits, and says so.
     pub(super) fn edits_wait(&mut self) -> bool {
-        match &self.opening {
-            Some(name) => {
+        match self.opening.iter().find(|o| o.knee == Knee::Edited) {
+            Some(Opening { name, .. }) => {
                 self.message = Some(format!("{name} is opening: edits wait until it is shown"));
                 true
             }

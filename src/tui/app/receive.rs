@@ -5,10 +5,9 @@
 
 use std::time::Duration;
 
-use super::changes::Values;
+use super::changes::Edits;
 use super::work::{Effect, Finished, Job, Knee, Opened, TradeOffState, Written};
-use super::{App, FileKind, telling_sample};
-use crate::summary;
+use super::{App, FileKind, Layer, Leaving, Session, telling_sample};
 
 impl App {
     /// Takes a finished piece of work, and returns what it asks the runtime
@@ -27,20 +26,8 @@ impl App {
                 study,
                 time,
             } => {
-                if !self.is_newest_study(knee, generation) {
-                    return;
-                }
-                match knee {
-                    Knee::Edited => {
-                        self.solve_time = time;
-                        self.summaries = summary::summarise(&study);
-                        self.study = study;
-                    }
-                    Knee::Compared => {
-                        if let Some(c) = &mut self.compare {
-                            c.set_study(study);
-                        }
-                    }
+                if let Some(session) = self.session_mut(knee) {
+                    session.take_study(generation, study, time);
                 }
             }
             Finished::Opened {
@@ -50,16 +37,19 @@ impl App {
                 result,
                 time,
             } => {
-                if !self.is_newest_study(knee, generation) {
+                // Only the newest scenario asked for a knee is shown.
+                let Some(at) = self
+                    .opening
+                    .iter()
+                    .position(|o| o.knee == knee && o.id == generation)
+                else {
                     return;
-                }
-                if knee == Knee::Edited {
-                    self.opening = None;
-                }
+                };
+                self.opening.remove(at);
                 match (result, knee) {
                     (Err(e), _) => self.message = Some(format!("cannot open {name}: {e}")),
-                    (Ok(opened), Knee::Edited) => self.replace(*opened, time),
-                    (Ok(opened), Knee::Compared) => self.compare_with(*opened),
+                    (Ok(opened), Knee::Edited) => self.replace(*opened, time, generation),
+                    (Ok(opened), Knee::Compared) => self.compare_with(*opened, time, generation),
                 }
             }
             Finished::TradeOff {
@@ -69,10 +59,13 @@ impl App {
                 result,
                 time,
             } => {
-                if generation != self.latest_tradeoff[knee.index()] {
+                let Some(session) = self.session_mut(knee) else {
+                    return;
+                };
+                if generation != session.asked_tradeoff {
                     return;
                 }
-                let state = match result {
+                session.tradeoff = match result {
                     Ok(points) => TradeOffState::Ready {
                         condition,
                         points,
@@ -80,14 +73,6 @@ impl App {
                     },
                     Err(e) => TradeOffState::Failed(e.to_string()),
                 };
-                match knee {
-                    Knee::Edited => self.tradeoff = state,
-                    Knee::Compared => {
-                        if let Some(c) = &mut self.compare {
-                            c.set_tradeoff(state);
-                        }
-                    }
-                }
             }
             Finished::Wrote { kind, result } => {
                 self.message = Some(match result {
@@ -97,7 +82,7 @@ impl App {
                         text
                     }
                     Written::Failed(e) => match kind {
-                        FileKind::Results => format!("export failed: {e}"),
+                        FileKind::Results | FileKind::TradeOff => format!("export failed: {e}"),
                         FileKind::Scenario => format!("save failed: {e}"),
                     },
                     Written::NotHere => {
@@ -108,83 +93,59 @@ impl App {
         }
     }
 
-    /// Whether a study (or an open) is the newest asked for its knee; if
-    /// so, it is the one shown from now on.
-    fn is_newest_study(&mut self, knee: Knee, generation: u64) -> bool {
-        let k = knee.index();
-        let newest = generation == self.latest_study[k];
-        if newest {
-            self.shown_study[k] = generation;
+    /// A knee's session, if it is on screen.
+    fn session_mut(&mut self, knee: Knee) -> Option<&mut super::Session> {
+        match knee {
+            Knee::Edited => Some(&mut self.edited),
+            Knee::Compared => self.compare.as_mut(),
         }
-        newest
     }
 
-    /// A scenario opened in place of the edited one: everything about the
-    /// old one goes (its edits, its undo history, the files written from
-    /// it), the views stay as they were.
-    fn replace(&mut self, opened: Opened, time: Duration) {
+    /// A scenario opened in place of the edited one: the session is rebuilt
+    /// whole (its edits, its undo history, the files written from it go),
+    /// the views stay as they were but for what was the old scenario's.
+    fn replace(&mut self, opened: Opened, time: Duration, id: u64) {
         let Opened {
-            scenario,
-            dir,
-            study,
+            scenario, study, ..
         } = opened;
-        self.doc = scenario.document();
-        self.saved = Values {
-            doc: self.doc.clone(),
-        };
-        self.saved_file = None;
-        self.exported = None;
-        self.history = Default::default();
-        self.reset_pending = false;
-        self.quit_warned = false;
-        self.original = scenario.clone();
-        self.dir = dir;
-        self.summaries = summary::summarise(&study);
-        self.cursor = telling_sample(&scenario, &study);
-        self.condition = 0;
-        self.shown = vec![true; scenario.conditions.len()];
-        self.peaks_scroll = 0;
-        self.solve_time = time;
-        self.study = study;
-        self.scenario = scenario;
-        let warnings = self.scenario.warnings.len();
+        let cursor = telling_sample(&scenario, &study);
+        self.view = self.view.on_another(scenario.conditions.len(), cursor);
+        self.edited = Session::new(scenario, study, time, id);
+        self.edits = Edits::new(&self.edited.doc);
+        self.layers.close(&Layer::ResetQuestion);
+        self.leaving = Leaving::No;
+        let scenario = &self.edited.scenario;
+        let warnings = scenario.warnings.len();
         self.message = Some(if warnings == 0 {
-            format!("opened {}", self.scenario.name)
+            format!("opened {}", scenario.name)
         } else {
             format!(
                 "opened {} ({warnings} warning(s): {})",
-                self.scenario.name,
-                self.scenario.warnings.join("; ")
+                scenario.name,
+                scenario.warnings.join("; ")
             )
         });
-        // A trade-off under way was for the scenario that went.
-        self.latest_tradeoff[Knee::Edited.index()] += 1;
-        self.tradeoff = TradeOffState::Idle;
-        if self.tradeoff_open {
+        if self.tradeoff_open() {
             if self.compensated_condition().is_some() {
                 self.request_tradeoff();
                 self.request_compared_tradeoff();
             } else {
-                self.tradeoff_open = false;
+                self.layers.close(&Layer::TradeOff);
             }
         }
     }
 
     /// A scenario opened to compare with the edited one.
-    fn compare_with(&mut self, opened: Opened) {
-        self.latest_tradeoff[Knee::Compared.index()] += 1;
-        self.compare = Some(super::comparison::Comparison::new(
-            opened.scenario,
-            opened.study,
-        ));
-        if self.tradeoff_open {
+    fn compare_with(&mut self, opened: Opened, time: Duration, id: u64) {
+        self.compare = Some(Session::new(opened.scenario, opened.study, time, id));
+        if self.tradeoff_open() {
             self.request_compared_tradeoff();
         }
         self.message = self.compare.as_ref().map(|c| {
             format!(
                 "comparing with {} (read-only): edits apply to {}",
                 c.name(),
-                self.scenario.name
+                self.edited.scenario.name
             )
         });
     }
@@ -194,13 +155,13 @@ impl App {
         let Some(condition) = self.compensated_condition() else {
             return;
         };
-        let k = Knee::Edited.index();
-        self.latest_tradeoff[k] += 1;
-        self.tradeoff = TradeOffState::Computing { condition };
+        let id = self.next_request();
+        self.edited.asked_tradeoff = id;
+        self.edited.tradeoff = TradeOffState::Computing { condition };
         self.effects.push(Effect::Run(Job::TradeOff {
             knee: Knee::Edited,
-            generation: self.latest_tradeoff[k],
-            scenario: Box::new(self.scenario.clone()),
+            generation: id,
+            scenario: Box::new(self.edited.scenario.clone()),
             condition,
         }));
     }

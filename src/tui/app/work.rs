@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 use crate::scenario::{Builtin, Scenario, ScenarioError};
 use crate::study::StudyResult;
 use crate::sweep::SweepError;
-use crate::tradeoff::{TradeOffPoint, trade_off};
+use crate::tradeoff::{TradeOffPoint, trade_off_unless};
 
 use super::changes::FileKind;
 
@@ -23,7 +23,7 @@ pub enum Knee {
 }
 
 impl Knee {
-    pub(super) fn index(self) -> usize {
+    pub fn index(self) -> usize {
         match self {
             Knee::Edited => 0,
             Knee::Compared => 1,
@@ -37,8 +37,10 @@ impl Knee {
 pub enum Effect {
     /// Work that takes time, off the input thread.
     Run(Job),
-    /// Write a file (the model asks only when it would hold something new).
-    Write(FileKind),
+    /// Write a file under this name, in the folder files are written in
+    /// (the model asks only when it would hold something new, under a name
+    /// no file has).
+    Write(FileKind, String),
     /// End the interface.
     Quit,
 }
@@ -187,6 +189,18 @@ pub enum Slot {
     TradeOff(Knee),
 }
 
+impl Slot {
+    /// The four slots, for a table indexed by [`Slot::index`].
+    pub const COUNT: usize = 4;
+
+    pub fn index(self) -> usize {
+        match self {
+            Slot::Study(k) => k.index(),
+            Slot::TradeOff(k) => 2 + k.index(),
+        }
+    }
+}
+
 impl Job {
     /// The slot it competes in.
     pub fn slot(&self) -> Slot {
@@ -201,25 +215,42 @@ impl Job {
         matches!(self.slot(), Slot::Study(_))
     }
 
+    /// The request it answers.
+    pub fn generation(&self) -> u64 {
+        match self {
+            Job::Solve { generation, .. }
+            | Job::Open { generation, .. }
+            | Job::TradeOff { generation, .. } => *generation,
+        }
+    }
+
     /// Does the work.
     pub fn run(self) -> Finished {
+        self.run_unless(&|| false)
+            .expect("work that is never stale is always done")
+    }
+
+    /// Does the work, given up (`None`) where `stale` says a newer request
+    /// has made it worthless before it is done (a trade-off's sweep asks
+    /// before each fraction's study).
+    pub fn run_unless(self, stale: &(dyn Fn() -> bool + Sync)) -> Option<Finished> {
         let started = Instant::now();
         match self {
             Job::Solve {
                 knee,
                 generation,
                 scenario,
-            } => Finished::Solved {
+            } => Some(Finished::Solved {
                 knee,
                 generation,
                 study: scenario.run_study(),
                 time: started.elapsed(),
-            },
+            }),
             Job::Open {
                 knee,
                 generation,
                 choice,
-            } => Finished::Opened {
+            } => Some(Finished::Opened {
                 knee,
                 generation,
                 name: choice.name(),
@@ -235,19 +266,26 @@ impl Job {
                     })
                     .map_err(Arc::new),
                 time: started.elapsed(),
-            },
+            }),
             Job::TradeOff {
                 knee,
                 generation,
                 scenario,
                 condition,
-            } => Finished::TradeOff {
-                knee,
-                generation,
-                condition,
-                result: trade_off(&scenario, condition),
-                time: started.elapsed(),
-            },
+            } => {
+                let result = match trade_off_unless(&scenario, condition, stale) {
+                    Ok(None) => return None,
+                    Ok(Some(points)) => Ok(points),
+                    Err(e) => Err(e),
+                };
+                Some(Finished::TradeOff {
+                    knee,
+                    generation,
+                    condition,
+                    result,
+                    time: started.elapsed(),
+                })
+            }
         }
     }
 }

@@ -43,6 +43,16 @@ pub fn glossary(app: &App, theme: &Theme) -> Vec<String> {
             "{}    unreachable: no activation up to the cap reaches the target",
             theme.unreachable_glyph()
         ),
+        format!(
+            "(4{})  in the legend: 4 samples of the condition unreachable",
+            theme.unreachable_glyph()
+        ),
+        format!(
+            "={}   in the legend: the curve lies under {}'s (drawn over it) at",
+            theme.glyph(1),
+            theme.glyph(1)
+        ),
+        "     half or more of its samples, so look for it there".to_string(),
         format!("{}    compensation target", theme.target_glyph()),
         format!(
             "{}    compensation window (under the axis)",

@@ -78,9 +78,13 @@ pub fn areas(app: &App, area: Rect, theme: &Theme) -> Areas {
         status: status_line,
         ..Areas::default()
     };
-    let right = if app.presentation() {
-        main
-    } else {
+    if app.presentation() {
+        // The plot (or the trade-off) has the screen: the values at the
+        // cursor go in its bottom border.
+        out.plot = Some(main);
+        return out;
+    }
+    let right = {
         let width = if area.width >= WIDE {
             CONTROLS_WIDTH_WIDE
         } else {
@@ -153,9 +157,11 @@ pub fn areas(app: &App, area: Rect, theme: &Theme) -> Areas {
                     .areas(right);
             out.plot = Some(top);
             match app.panel() {
-                Panel::Peaks => out.peaks = Some(lower),
-                // While comparing knees, the lower panel compares them.
+                // While comparing knees, the lower panel compares them; the
+                // peaks panel is that readout with room for the peaks (both
+                // knees' of the selected condition).
                 _ if comparing => out.knees = Some(lower),
+                Panel::Peaks => out.peaks = Some(lower),
                 _ => out.compare = Some(lower),
             }
         }

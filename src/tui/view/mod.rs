@@ -48,15 +48,23 @@ pub fn plot_graph_rows(app: &App, width: u16, height: u16, theme: &Theme) -> Opt
 /// height`: the runtime tells the model before each frame.
 pub fn scroll_limits(app: &App, width: u16, height: u16, theme: &Theme) -> (u16, usize) {
     let area = Rect::new(0, 0, width, height);
-    let help = help::max_scroll(app, area, theme);
-    let peaks = if width < MIN_WIDTH || height < MIN_HEIGHT {
-        0
-    } else {
-        areas(app, area, theme)
-            .peaks
-            .map_or(0, |rect| peaks::max_scroll(app, rect))
-    };
+    if width < MIN_WIDTH || height < MIN_HEIGHT {
+        return (help::max_scroll(app, area, theme), 0);
+    }
+    let a = areas(app, area, theme);
+    let help = help::max_scroll(app, overlay_area(&a, area), theme);
+    let peaks = a.peaks.map_or(0, |rect| peaks::max_scroll(app, rect));
     (help, peaks)
+}
+
+/// Where the picker and the help lie: over the panels, never over a message
+/// or the status line, so that what a key in them answered stays in view.
+fn overlay_area(a: &Areas, area: Rect) -> Rect {
+    let top = a.message.map_or(a.status.y, |m| m.y);
+    Rect {
+        height: top.saturating_sub(area.y),
+        ..area
+    }
 }
 
 /// Draws the whole interface.
@@ -112,9 +120,10 @@ fn draw_views(frame: &mut Frame, app: &App, theme: Theme) {
         peaks::draw(frame, r, app, &theme);
     }
     status::draw(frame, a.status, a.message, app, &theme);
-    picker::draw(frame, area, app, &theme);
+    let above = overlay_area(&a, area);
+    picker::draw(frame, above, app, &theme);
     if app.help() {
-        help::draw(frame, area, app, &theme);
+        help::draw(frame, above, app, &theme);
     }
 }
 

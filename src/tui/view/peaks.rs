@@ -19,6 +19,10 @@ use crate::tui::theme::Theme;
 /// The widest short label: longer ones drop their unit.
 const SHORT_LABEL: usize = 12;
 
+/// The blanks at least between two cells of several parts (`6.35 (13%) +26%`):
+/// one blank would read as a gap inside a cell.
+const CELL_GAP: usize = 3;
+
 /// How much a cell holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Form {
@@ -131,7 +135,8 @@ fn titles(form: Form) -> [&'static str; 3] {
 
 /// The panel's header (the conditions, and what a cell holds) and its
 /// quantities' lines (one or two each) for `area`. Every column is wider
-/// than its widest cell: no two numbers touch.
+/// than its widest cell, by `CELL_GAP` where a cell has several parts: no two
+/// cells run together.
 fn content(app: &App, area: Rect, theme: &Theme) -> (Form, Line<'static>, Vec<Vec<Line<'static>>>) {
     let n = app.summaries().len().max(1);
     let inner_width = area.width.saturating_sub(2) as usize;
@@ -152,7 +157,7 @@ fn content(app: &App, area: Rect, theme: &Theme) -> (Form, Line<'static>, Vec<Ve
     };
     let form = [Form::Full, Form::Change]
         .into_iter()
-        .find(|f| widest(*f) < cell)
+        .find(|f| widest(*f) + CELL_GAP <= cell)
         .unwrap_or(Form::TwoLines);
     let names: Vec<[String; 2]> = (0..app.summaries().len())
         .map(|i| labels::condition(theme.glyph(i), &app.condition_label(i)))

@@ -223,9 +223,9 @@ fn first_shown(groups: &[Group], selected: usize, room: usize) -> usize {
         .unwrap_or(target)
 }
 
-/// Draws the comparison: the rows that fit, those of the selected condition
-/// among them, and on the bottom border how many more there are above and
-/// below and the keys that show them (the condition keys).
+/// Draws the comparison: the conditions whose rows fit, the selected one
+/// among them, and on the bottom border how many more conditions there are
+/// above and below and the keys that show them (the condition keys).
 pub fn draw_compare(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let forms: Vec<String> = cursor_forms(app)
         .iter()
@@ -236,18 +236,26 @@ pub fn draw_compare(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let (mut lines, groups) = compare_table(app, theme, inner.width as usize);
     let room = (inner.height as usize).saturating_sub(lines.len());
     let start = first_shown(&groups, app.condition(), room);
-    let above: usize = groups[..start].iter().map(|g| g.lines.len()).sum();
+    // Whole conditions only (a row and its change), counted as conditions.
+    let above = start;
+    let mut used = 0;
     let mut shown = 0;
     for g in &groups[start..] {
-        for line in &g.lines {
-            if shown < room {
-                lines.push(line.clone());
-                shown += 1;
-            }
+        if used + g.lines.len() > room {
+            break;
         }
+        lines.extend(g.lines.iter().cloned());
+        used += g.lines.len();
+        shown += 1;
     }
-    let total: usize = groups.iter().map(|g| g.lines.len()).sum();
-    let below = total - above - shown;
+    // Too few rows for one whole condition: the selected one's first rows.
+    if shown == 0
+        && let Some(g) = groups.get(start)
+    {
+        lines.extend(g.lines.iter().take(room).cloned());
+        shown = 1;
+    }
+    let below = groups.len() - above - shown;
     let mut marks = Vec::new();
     if above > 0 {
         marks.push(format!("{} {above} more", theme.more_above()));

@@ -9,7 +9,7 @@ use ratatui::widgets::{Clear, Paragraph};
 
 use super::frame::pane;
 use crate::solver::Status;
-use crate::tui::app::{App, PLAY_SPEEDS_MS};
+use crate::tui::app::{App, FileKind, PLAY_SPEEDS_MS, Prompt, Purpose};
 use crate::tui::theme::Theme;
 
 const HELP: &str = " │ ? help";
@@ -90,8 +90,14 @@ pub fn warnings(app: &App) -> Vec<String> {
         .collect()
 }
 
-/// The rows a message needs above the status line (0 when it fits on it).
+/// The rows a message needs above the status line (0 when it fits on it);
+/// while a line is typed, the prompt's box, with the message in it.
 pub fn message_height(app: &App, width: u16) -> u16 {
+    if app.prompt().is_some() {
+        let inner = width.saturating_sub(2).max(1) as usize;
+        let said = app.message().map_or(0, |m| message_lines(m, inner).len());
+        return (3 + said as u16).min(6);
+    }
     match &app.message() {
         Some(m) if m.chars().count() + HELP.len() > width as usize => {
             let inner = width.saturating_sub(2).max(1) as usize;
@@ -146,6 +152,12 @@ pub fn draw(frame: &mut Frame, area: Rect, message_area: Option<Rect>, app: &App
             m.to_string()
         }
     });
+    if let (Some(prompt), Some(rect)) = (app.prompt(), message_area) {
+        draw_prompt(frame, rect, app, prompt, message.as_deref(), theme);
+        let line = Line::styled(prompt_keys(prompt), theme.text());
+        frame.render_widget(Paragraph::new(line).style(theme.base()), area);
+        return;
+    }
     match (&message, message_area) {
         (Some(m), Some(rect)) => {
             let inner = rect.width.saturating_sub(2).max(1) as usize;
@@ -156,7 +168,7 @@ pub fn draw(frame: &mut Frame, area: Rect, message_area: Option<Rect>, app: &App
             frame.render_widget(Clear, rect);
             frame.render_widget(
                 Paragraph::new(lines).style(theme.warning()).block(pane(
-                    &["message (Esc closes)", "message"],
+                    &["message (any key closes)", "message"],
                     rect.width,
                     false,
                     theme,
@@ -183,6 +195,67 @@ pub fn draw(frame: &mut Frame, area: Rect, message_area: Option<Rect>, app: &App
         Span::styled(HELP, theme.dim()),
     ]);
     frame.render_widget(Paragraph::new(line).style(theme.base()), area);
+}
+
+/// What the keys do while a line is typed.
+fn prompt_keys(prompt: &Prompt) -> String {
+    match prompt.purpose {
+        Purpose::Value(_) => "typing a value: Enter sets it │ Esc keeps the old one".into(),
+        Purpose::FileName(_) => "typing a name: Enter writes │ Esc writes nothing".into(),
+    }
+}
+
+/// The line being typed, in a box titled with what it is for; under it,
+/// why a line was refused, if it was.
+fn draw_prompt(
+    frame: &mut Frame,
+    rect: Rect,
+    app: &App,
+    prompt: &Prompt,
+    message: Option<&str>,
+    theme: &Theme,
+) {
+    let titles: Vec<String> = match prompt.purpose {
+        Purpose::Value(control) => {
+            let range = control.range().map_or(String::new(), |r| format!(", {r}"));
+            vec![format!("{}{range}", control.label()), control.label()]
+        }
+        Purpose::FileName(kind) => {
+            let what = match kind {
+                FileKind::Scenario => "save the scenario as",
+                FileKind::Results => "export the results as",
+                FileKind::TradeOff => "export the trade-off as",
+            };
+            let folder = app
+                .out_dir()
+                .map(|d| format!("{what} (in {})", d.display()));
+            folder.into_iter().chain([what.to_string()]).collect()
+        }
+    };
+    let titles: Vec<&str> = titles.iter().map(String::as_str).collect();
+    let inner = rect.width.saturating_sub(2).max(1) as usize;
+    // The end of a long line shows, where it is typed.
+    let text: String = {
+        let chars: Vec<char> = prompt.text.chars().collect();
+        let keep = inner.saturating_sub(2);
+        chars[chars.len().saturating_sub(keep)..].iter().collect()
+    };
+    let mut lines = vec![Line::from(vec![
+        Span::styled(text, theme.text()),
+        Span::styled("▏", theme.cursor()),
+    ])];
+    if let Some(m) = message {
+        lines.extend(
+            message_lines(m, inner)
+                .into_iter()
+                .map(|l| Line::styled(l, theme.warning())),
+        );
+    }
+    frame.render_widget(Clear, rect);
+    frame.render_widget(
+        Paragraph::new(lines).block(pane(&titles, rect.width, true, theme)),
+        rect,
+    );
 }
 
 #[cfg(test)]

@@ -13,7 +13,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 use super::axes::Scale;
-use super::frame::pane;
+use super::frame::{pane, with_mark};
 use super::raster::Raster;
 use crate::outputs;
 use crate::study::ActivationRule;
@@ -42,11 +42,24 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         format!("trade-off of {name}"),
         "trade-off".to_string(),
     ];
-    let block = pane(
-        &forms,
-        area.width,
-        app.focus() == crate::tui::app::Focus::Plot,
-        theme,
+    // Why a peak can fall as the fraction rises: it is taken over the
+    // solved samples, and a sample that misses its target leaves it.
+    let why = [
+        "each peak over the solved samples: a sample that misses its target leaves it",
+        "peaks over solved samples only (see targets missed)",
+        "peaks: solved samples only",
+    ]
+    .into_iter()
+    .find(|m| super::labels::width(m) + 4 <= area.width as usize)
+    .map(String::from);
+    let block = with_mark(
+        pane(
+            &forms,
+            area.width,
+            app.focus() == crate::tui::app::Focus::Plot,
+            theme,
+        ),
+        why,
     );
     let inner = block.inner(area);
     frame.render_widget(block, area);
@@ -76,13 +89,16 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let their_strips = theirs.map(|p| strips_of(p));
     // While comparing, a row that names the knees.
     let legend_rows = u16::from(app.comparison().is_some());
-    let rows = inner.height.saturating_sub(1 + legend_rows);
+    // Under the strips, the axis and its title.
+    let rows = inner.height.saturating_sub(2 + legend_rows);
     let n = strips.len() as u16;
     let strip = rows / n;
     // The strips share the rows: the first ones a row more where they do
     // not divide evenly.
     let heights: Vec<u16> = (0..n).map(|k| strip + u16::from(k < rows % n)).collect();
-    if strip < 2 || inner.width < 30 {
+    // Each strip: its label's row, then at least two rows of graph, the
+    // first and last labelled with its scale.
+    if strip < 3 || inner.width < 30 {
         frame.render_widget(
             Paragraph::new("(enlarge the terminal to see the trade-off)").style(theme.dim()),
             inner,
@@ -119,9 +135,11 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let mut raster = Raster::new(plot.width, strip, !theme.ascii);
     let mut y = plot.y;
     for (k, ((label, values, activation), &h)) in strips.iter().zip(&heights).enumerate() {
+        // The label's row above the graph: no label touches a curve.
+        let title_y = y;
         let rect = Rect {
-            y,
-            height: h,
+            y: y + 1,
+            height: h - 1,
             ..plot
         };
         y += h;
@@ -149,18 +167,11 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             );
         }
         draw_sweep(&mut raster, points, values, &scale, glyph, style, false);
-        // 1 × MIF, where the data leave its cells free, named at its right end.
-        if let Some(v) = reference.filter(|v| scale.min < *v && *v < scale.max) {
+        // 1 × MIF as a dashed line under the curves, named on the label's
+        // row (never among the curves).
+        let one_mif = reference.filter(|v| scale.min < *v && *v < scale.max);
+        if let Some(v) = one_mif {
             let row = raster.cell(0.0, scale.fraction(v)).1;
-            let label = theme.mif_label();
-            let n = label.chars().count() as u16;
-            let start = rect.width.saturating_sub(n + 1);
-            let free = (start..start + n).all(|c| raster.is_empty_cell(c, row));
-            if free {
-                for (c, ch) in (start..).zip(label.chars()) {
-                    raster.underlay_cell(c, row, ch, theme.axis());
-                }
-            }
             for c in 0..rect.width {
                 raster.underlay_cell(c, row, theme.dashed_horizontal(), theme.axis());
             }
@@ -197,14 +208,18 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         };
         // The longest label that fits with its reading (see `labels`).
         let forms: Vec<String> = label.iter().map(|l| format!("{l}{reading}")).collect();
-        let text = super::labels::fit(&forms, rect.width.saturating_sub(1) as usize);
-        buf.set_stringn(
-            rect.x + 1,
-            rect.y,
-            text,
-            rect.width.saturating_sub(1) as usize,
-            theme.bold(),
-        );
+        let room = inner.width.saturating_sub(1) as usize;
+        let text = super::labels::fit(&forms, room);
+        let used = super::labels::width(&text);
+        buf.set_stringn(inner.x + 1, title_y, &text, room, theme.bold());
+        if one_mif.is_some() {
+            let key = format!("{} {}", theme.dashed_horizontal(), theme.mif_label());
+            let n = super::labels::width(&key);
+            if used + 2 + n <= room {
+                let x = inner.x + inner.width - n as u16 - 1;
+                buf.set_string(x, title_y, key, theme.axis());
+            }
+        }
     }
     let axis = Rect {
         y: plot.y + heights.iter().sum::<u16>(),
@@ -239,6 +254,19 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         let (c, _) = raster.cell(f, 0.0);
         buf.set_string(axis.x + c, axis.y, theme.cursor_mark(), theme.cursor());
     }
+    // The axis' title: what the fraction is.
+    let forms = [
+        format!("{name}'s fraction: the share of the extra ATT it aims to take back (%)"),
+        "fraction of the extra ATT aimed at (%)".to_string(),
+        "fraction (%)".to_string(),
+    ];
+    let title = super::labels::fit(&forms, plot.width as usize);
+    let x = plot.x
+        + (plot
+            .width
+            .saturating_sub(super::labels::width(&title) as u16))
+            / 2;
+    buf.set_string(x, axis.y + 1, title, theme.axis());
 }
 
 /// A sweep's strips: each one's label, its values, and whether it is an

@@ -4,7 +4,7 @@ mod quitting;
 use crate::ligament::Ligament;
 
 fn app() -> App {
-    App::new(Scenario::embedded(), None)
+    App::new(Scenario::embedded())
 }
 
 /// Applies an action and does the work it asks for, as headless use does;
@@ -23,7 +23,7 @@ fn run(app: &mut App, effects: Vec<Effect>) -> bool {
         for effect in std::mem::take(&mut queue) {
             match effect {
                 Effect::Run(job) => queue.extend(app.receive(job.run())),
-                Effect::Write(kind) => queue.extend(app.receive(Finished::Wrote {
+                Effect::Write(kind, _) => queue.extend(app.receive(Finished::Wrote {
                     kind,
                     result: Written::NotHere,
                 })),
@@ -57,9 +57,9 @@ fn quits(effects: &[Effect]) -> bool {
 #[test]
 fn adjusting_a_control_re_solves() {
     let mut app = app();
-    let att = |a: &App| a.study.conditions[1].samples[10].equilibrium.unwrap().att;
+    let att = |a: &App| a.study().conditions[1].samples[10].equilibrium.unwrap().att;
     let before = att(&app);
-    app.focus = Focus::Controls;
+    app.view.focus = Focus::Controls;
     app.select_control(Control::Slope);
     act(&mut app, Action::IncreaseMore);
     assert_eq!(app.control_value(Control::Slope), "10.0°");
@@ -74,7 +74,7 @@ fn adjusting_a_control_re_solves() {
 fn compensation_steps_and_limits() {
     let mut app = app();
     act(&mut app, Action::SelectCondition(2));
-    app.focus = Focus::Controls;
+    app.view.focus = Focus::Controls;
     app.select_control(Control::Compensation);
     act(&mut app, Action::Increase);
     assert_eq!(app.control_value(Control::Compensation), "55 %");
@@ -94,11 +94,11 @@ fn compensation_steps_and_limits() {
 #[test]
 fn cutting_a_ligament_applies_to_every_condition() {
     let mut app = app();
-    app.focus = Focus::Controls;
+    app.view.focus = Focus::Controls;
     app.select_control(Control::Ligament(Ligament::Mcl));
     act(&mut app, Action::Increase);
     assert_eq!(app.control_value(Control::Ligament(Ligament::Mcl)), "cut");
-    for c in &app.study.conditions {
+    for c in &app.study().conditions {
         assert!(c.cut.contains(Ligament::Mcl));
         assert!(
             c.samples
@@ -124,7 +124,7 @@ fn a_deficient_knee_shows_its_own_cuts() {
 #[test]
 fn edits_ask_for_a_study_and_stale_results_are_dropped() {
     let mut app = app();
-    app.focus = Focus::Controls;
+    app.view.focus = Focus::Controls;
     app.select_control(Control::Slope);
     let mut asked = jobs(press(&mut app, Action::Increase));
     asked.extend(jobs(press(&mut app, Action::Increase)));
@@ -139,10 +139,11 @@ fn edits_ask_for_a_study_and_stale_results_are_dropped() {
     let newest = results.pop().unwrap();
     let older = results.pop().unwrap();
     assert!(app.receive(newest).is_empty());
-    let shown = app.study.clone();
+    let shown = app.study().clone();
     assert!(app.receive(older).is_empty());
     assert_eq!(
-        app.study, shown,
+        *app.study(),
+        shown,
         "an older study does not replace a newer one"
     );
     assert!(!app.solving());
@@ -151,7 +152,7 @@ fn edits_ask_for_a_study_and_stale_results_are_dropped() {
 #[test]
 fn escape_never_loses_edits() {
     let mut a = app();
-    a.focus = Focus::Controls;
+    a.view.focus = Focus::Controls;
     a.select_control(Control::Slope);
     act(&mut a, Action::Increase);
     for _ in 0..5 {
@@ -171,7 +172,7 @@ fn in_the_trade_off_left_and_right_change_the_compensation() {
     act(&mut a, Action::ToggleTradeOff);
     act(&mut a, Action::Increase);
     assert_eq!(a.control_value(Control::Compensation), "55 %");
-    match &a.tradeoff {
+    match &a.tradeoff() {
         TradeOffState::Ready { condition, .. } => assert_eq!(*condition, 2),
         other => panic!("{other:?}"),
     }
@@ -183,19 +184,16 @@ fn in_the_trade_off_left_and_right_change_the_compensation() {
 fn escape_closes_what_is_open_before_it_quits() {
     let mut a = app();
     act(&mut a, Action::ToggleHelp);
-    assert!(a.help);
+    assert!(a.help());
     assert!(
-        !act(&mut a, Action::Escape) && !a.help,
+        !act(&mut a, Action::Escape) && !a.help(),
         "Esc closes the help"
     );
     act(&mut a, Action::SelectCondition(8));
     assert!(a.message.is_some(), "no ninth condition: said so");
-    assert!(
-        !act(&mut a, Action::Escape) && a.message.is_none(),
-        "Esc closes the message"
-    );
-    // With nothing open, Esc says the next one quits, and the next does;
-    // any other key between them disarms it.
+    // With nothing open, Esc says the next one quits (the message shown
+    // goes, as with any key), and the next does; any other key between
+    // them disarms it.
     assert!(!act(&mut a, Action::Escape));
     assert!(
         a.message
@@ -211,11 +209,15 @@ fn escape_closes_what_is_open_before_it_quits() {
 fn escape_takes_the_focus_back_and_q_closes_the_help_and_the_picker() {
     let mut a = app();
     act(&mut a, Action::FocusNext);
-    assert_ne!(a.focus, Focus::Plot);
+    assert_ne!(a.focus(), Focus::Plot);
     assert!(!act(&mut a, Action::Escape));
-    assert_eq!(a.focus, Focus::Plot, "Esc gives the keys back to the plot");
+    assert_eq!(
+        a.focus(),
+        Focus::Plot,
+        "Esc gives the keys back to the plot"
+    );
     act(&mut a, Action::ToggleHelp);
-    assert!(!act(&mut a, Action::Quit) && !a.help, "q closes the help");
+    assert!(!act(&mut a, Action::Quit) && !a.help(), "q closes the help");
     act(&mut a, Action::OpenPicker);
     assert!(a.picker().is_some());
     assert!(
@@ -228,29 +230,30 @@ fn escape_takes_the_focus_back_and_q_closes_the_help_and_the_picker() {
 #[test]
 fn the_cursor_moves_whatever_has_focus() {
     let mut app = app();
-    assert_eq!(app.focus, Focus::Plot, "the plot has the keys at first");
+    assert_eq!(app.focus(), Focus::Plot, "the plot has the keys at first");
     assert_eq!(
-        app.cursor, 5,
+        app.cursor(),
+        5,
         "it opens where the torn ACL matters most (7% of the cycle)"
     );
-    app.cursor = 0;
+    app.view.cursor = 0;
     act(&mut app, Action::Increase);
-    assert_eq!(app.cursor, 1, "the first → moves the cursor");
-    app.focus = Focus::Controls;
+    assert_eq!(app.cursor(), 1, "the first → moves the cursor");
+    app.view.focus = Focus::Controls;
     act(&mut app, Action::CursorOn);
-    assert_eq!(app.cursor, 2);
+    assert_eq!(app.cursor(), 2);
     act(&mut app, Action::CursorOnMore);
-    assert_eq!(app.cursor, 12);
-    app.focus = Focus::Plot;
+    assert_eq!(app.cursor(), 12);
+    app.view.focus = Focus::Plot;
     act(&mut app, Action::Decrease);
     for _ in 0..3 {
         act(&mut app, Action::DecreaseMore);
     }
-    assert_eq!(app.cursor, 0);
+    assert_eq!(app.cursor(), 0);
     for _ in 0..10 {
         act(&mut app, Action::IncreaseMore);
     }
-    assert_eq!(app.cursor, 69);
+    assert_eq!(app.cursor(), 69);
 }
 
 #[test]
@@ -273,10 +276,10 @@ fn conditions_are_shown_and_hidden() {
 fn the_trade_off_is_computed_for_the_compensated_condition() {
     let mut app = app();
     let effects = app.update(Action::ToggleTradeOff);
-    assert!(app.tradeoff_open);
-    assert_eq!(app.tradeoff, TradeOffState::Computing { condition: 2 });
+    assert!(app.tradeoff_open());
+    assert_eq!(*app.tradeoff(), TradeOffState::Computing { condition: 2 });
     run(&mut app, effects);
-    match &app.tradeoff {
+    match &app.tradeoff() {
         TradeOffState::Ready {
             condition, points, ..
         } => {
@@ -304,7 +307,7 @@ fn pick(app: &mut App, name: &str) {
 }
 
 fn edited_slope(app: &mut App) {
-    app.focus = Focus::Controls;
+    app.view.focus = Focus::Controls;
     app.select_control(Control::Slope);
     act(app, Action::Increase);
     assert!(app.unsaved());
@@ -322,7 +325,11 @@ fn the_picker_opens_moves_and_closes() {
     act(&mut a, Action::Up);
     assert_eq!(a.picker(), Some(a.choices().len() - 1), "it wraps round");
     act(&mut a, Action::NextPlot);
-    assert_eq!(a.plot, PlotKind::Att, "other keys do nothing in the picker");
+    assert_eq!(
+        a.plot(),
+        PlotKind::Att,
+        "other keys do nothing in the picker"
+    );
     assert!(a.message().is_some_and(|m| m.contains("Enter opens")));
     assert!(
         !act(&mut a, Action::Escape),
@@ -401,7 +408,7 @@ fn edits_wait_while_a_scenario_opens() {
     act(&mut a, Action::OpenPicker);
     pick(&mut a, "substitute");
     let opening = jobs(a.update(Action::Choose));
-    a.focus = Focus::Controls;
+    a.view.focus = Focus::Controls;
     a.select_control(Control::Slope);
     assert!(jobs(a.update(Action::Increase)).is_empty());
     assert!(a.message().is_some_and(|m| m.contains("is opening")));
@@ -439,7 +446,8 @@ fn the_picker_sets_the_comparison_and_keeps_the_edits() {
     assert_eq!(c.name(), "paper-gastrocnemius");
     assert_eq!(
         a.comparison_title().as_deref(),
-        Some("comparing paper with paper-gastrocnemius")
+        Some("comparing paper, edited, with paper-gastrocnemius"),
+        "the edited knee is said to be edited"
     );
     assert_eq!(a.scenario().name, "paper");
     assert!(a.unsaved(), "comparing drops no edit");
@@ -451,7 +459,7 @@ fn the_picker_sets_the_comparison_and_keeps_the_edits() {
 fn edits_apply_to_the_edited_knee_only() {
     let mut a = comparing();
     let theirs = a.comparison().unwrap().study().clone();
-    a.focus = Focus::Controls;
+    a.view.focus = Focus::Controls;
     a.select_control(Control::Slope);
     let asked = jobs(a.update(Action::Increase));
     assert!(
@@ -481,7 +489,7 @@ fn results_go_to_their_own_knee_and_stale_ones_are_dropped() {
     let theirs = a.comparison().unwrap().study().clone();
     assert_ne!(ours, theirs);
     // An edit: generation 1 of the edited knee's studies.
-    a.focus = Focus::Controls;
+    a.view.focus = Focus::Controls;
     a.select_control(Control::Slope);
     let solve = jobs(a.update(Action::IncreaseMore)).remove(0);
     let Finished::Solved {
@@ -575,12 +583,13 @@ fn escape_leaves_compare_mode_before_it_quits() {
     act(&mut a, Action::TogglePresentation);
     act(&mut a, Action::ToggleTradeOff);
     act(&mut a, Action::SelectCondition(9));
-    for open in ["message", "trade-off", "presentation", "comparison"] {
+    assert!(a.message().is_some(), "no tenth condition: said so");
+    // The message goes with the first Esc, which closes the trade-off too.
+    for open in ["trade-off", "presentation", "comparison"] {
         assert!(!act(&mut a, Action::Escape), "Esc closed the {open}");
     }
-    assert!(!a.tradeoff_open && !a.presentation && a.comparison().is_none());
+    assert!(!a.tradeoff_open() && !a.presentation() && a.comparison().is_none());
     assert!(a.message().is_some_and(|m| m.contains("stopped comparing")));
-    assert!(!act(&mut a, Action::Escape), "Esc closes that message");
     assert!(!act(&mut a, Action::Escape), "Esc says the next one quits");
     assert!(
         act(&mut a, Action::Escape),
@@ -595,8 +604,17 @@ fn update_returns_the_effects_it_wants() {
         a.update(Action::CursorOn).is_empty(),
         "a move asks for nothing"
     );
-    let effects = a.update(Action::Export);
-    assert!(matches!(&effects[..], [Effect::Write(FileKind::Results)]));
+    // e asks for the name first, a free one offered; Enter takes it.
+    assert!(a.update(Action::Export).is_empty());
+    assert_eq!(
+        a.prompt().map(|p| p.text.as_str()),
+        Some("kneesim-results.csv")
+    );
+    let effects = a.update(Action::Choose);
+    assert!(
+        matches!(&effects[..], [Effect::Write(FileKind::Results, name)] if name == "kneesim-results.csv"),
+        "{effects:?}"
+    );
     let path = std::path::PathBuf::from("/somewhere/kneesim-results.csv");
     let _ = a.receive(Finished::Wrote {
         kind: FileKind::Results,
@@ -611,9 +629,13 @@ fn update_returns_the_effects_it_wants() {
         "written once per change"
     );
     assert!(a.message().is_some_and(|m| m.contains("already written")));
+    assert!(a.update(Action::Save).is_empty());
+    for c in "mine".chars() {
+        let _ = a.update(Action::Type(c));
+    }
     assert!(matches!(
-        &a.update(Action::Save)[..],
-        [Effect::Write(FileKind::Scenario)]
+        &a.update(Action::Choose)[..],
+        [Effect::Write(FileKind::Scenario, name)] if name == "mine.toml"
     ));
     assert!(quits(&a.update(Action::ForceQuit)));
 }
@@ -621,7 +643,7 @@ fn update_returns_the_effects_it_wants() {
 #[test]
 fn a_cut_is_written_into_the_document() {
     let mut a = app();
-    a.focus = Focus::Controls;
+    a.view.focus = Focus::Controls;
     a.select_control(Control::Ligament(Ligament::Mcl));
     act(&mut a, Action::Increase);
     assert!(a.extra_cuts().contains(Ligament::Mcl));
@@ -651,7 +673,8 @@ fn a_cut_is_written_into_the_document() {
 #[test]
 fn a_document_that_does_not_load_is_said() {
     let mut a = app();
-    a.doc
+    a.edited
+        .doc
         .set_number("activation.normal.width-pct", -5.0, None)
         .unwrap();
     assert!(!a.reload());

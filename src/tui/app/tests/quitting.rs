@@ -10,12 +10,12 @@ fn quitting() {
         "nothing to lose: quits at once"
     );
     let mut a = app();
-    a.focus = Focus::Controls;
+    a.view.focus = Focus::Controls;
     a.select_control(Control::Slope);
     act(&mut a, Action::Increase);
     // q closes the innermost of what is open: the controls' focus first.
     assert!(!quits(&a.update(Action::Quit)));
-    assert_eq!(a.focus, Focus::Plot);
+    assert_eq!(a.focus(), Focus::Plot);
     assert!(a.message().is_none());
     assert!(!quits(&a.update(Action::Quit)));
     assert!(a.message().is_some_and(|m| m.contains("unsaved")));
@@ -27,7 +27,7 @@ fn quitting() {
         act(&mut a, open);
         a.message = Some("a message".into());
         assert!(!quits(&a.update(Action::Quit)), "{open:?}: the view");
-        assert!(!a.tradeoff_open && !a.presentation, "{open:?}");
+        assert!(!a.tradeoff_open() && !a.presentation(), "{open:?}");
         assert!(a.message().is_none());
         assert!(quits(&a.update(Action::Quit)), "{open:?}");
     }
@@ -37,7 +37,7 @@ fn quitting() {
     assert!(a.message().is_some_and(|m| m.contains("Esc again quits")));
     assert!(quits(&a.update(Action::Quit)));
     let mut a = app();
-    a.focus = Focus::Controls;
+    a.view.focus = Focus::Controls;
     a.select_control(Control::Slope);
     act(&mut a, Action::Increase);
     assert!(

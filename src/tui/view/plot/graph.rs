@@ -210,6 +210,11 @@ pub fn merged_rug(
     app: &App,
     theme: &Theme,
 ) {
+    // Whose marks the row holds: every series' glyph, in its style.
+    let first = row.x.saturating_sub(series.len() as u16 + 1);
+    for (x, s) in (first..).zip(series) {
+        buf.set_string(x, row.y, s.glyph.to_string(), s.style);
+    }
     for s in series.iter().rev() {
         unsolved_marks(buf, row, s, raster, theme);
     }

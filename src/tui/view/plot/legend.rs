@@ -39,18 +39,63 @@ fn knee(name: &str, short: &str, theme: &Theme) -> Entry {
     }
 }
 
-fn entries(app: &App, series: &[Series], theme: &Theme) -> Vec<Entry> {
+/// For each series, the glyph of the curve drawn over most of it, if one is: a
+/// condition's series drawn after it (on top) within a hundredth of the plot's range at
+/// half or more of its drawn samples. There the one under cannot be seen,
+/// in colour or without, and the legend says so (`◆ acld (under ●)`).
+pub fn under(series: &[Series]) -> Vec<Option<char>> {
+    let (lo, hi) = series
+        .iter()
+        .flat_map(|s| s.values.iter().flatten().copied())
+        .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v), b.max(v)));
+    let tolerance = ((hi - lo) / 100.0).max(f64::EPSILON);
+    (0..series.len())
+        .map(|k| under_one(series, k, tolerance))
+        .collect()
+}
+
+/// [`under`] for `series[k]`, within `tolerance`.
+fn under_one(series: &[Series], k: usize, tolerance: f64) -> Option<char> {
+    let s = &series[k];
+    let drawn = s.values.iter().flatten().count();
+    // Conditions only: slack ligaments all lie at zero, which says nothing.
+    let condition = |kind: &SeriesKind| matches!(kind, SeriesKind::Condition(_));
+    if drawn == 0 || !condition(&s.kind) {
+        return None;
+    }
+    series[k + 1..]
+        .iter()
+        .filter(|t| condition(&t.kind) && t.values.len() == s.values.len())
+        .find(|t| {
+            let close = s
+                .values
+                .iter()
+                .zip(&t.values)
+                .filter(|(a, b)| matches!((a, b), (Some(a), Some(b)) if (a - b).abs() <= tolerance))
+                .count();
+            2 * close >= drawn
+        })
+        .map(|t| t.glyph)
+}
+
+fn entries(app: &App, series: &[Series], theme: &Theme, strips: bool) -> Vec<Entry> {
     let mut conditions = Vec::new();
     let mut extras = Vec::new();
     let mut compared = Vec::new();
-    let mut ordered: Vec<&Series> = series.iter().collect();
-    ordered.sort_by_key(|s| match s.kind {
+    // In strips each condition has its own graph: nothing lies under another.
+    let hidden: Vec<Option<char>> = if strips {
+        vec![None; series.len()]
+    } else {
+        under(series)
+    };
+    let mut ordered: Vec<(&Series, Option<char>)> = series.iter().zip(hidden).collect();
+    ordered.sort_by_key(|(s, _)| match s.kind {
         SeriesKind::Condition(i) => (0, i),
         SeriesKind::Ligament(l) => (0, l.index()),
         SeriesKind::Compared { condition, .. } => (1, condition),
         SeriesKind::Minimum(_) => (2, 0),
     });
-    for s in ordered {
+    for (s, under) in ordered {
         let marks = |long: bool| -> String {
             let marks: Vec<String> = [
                 (
@@ -70,10 +115,15 @@ fn entries(app: &App, series: &[Series], theme: &Theme) -> Vec<Entry> {
                 }
             })
             .collect();
-            if marks.is_empty() {
+            let marks = if marks.is_empty() {
                 String::new()
             } else {
                 format!(" ({})", marks.join(", "))
+            };
+            match under {
+                Some(g) if long => format!("{marks} (under {g})"),
+                Some(g) => format!("{marks} ={g}"),
+                None => marks,
             }
         };
         match s.kind {
@@ -132,10 +182,19 @@ fn entries(app: &App, series: &[Series], theme: &Theme) -> Vec<Entry> {
             conditions.push(Entry {
                 // Long while the conditions' marks shorten; short before
                 // the knees' names are.
+                // What the compared knee shows, then the key that changes it.
                 forms: if app.compare_all() {
-                    vec!["(b: selected only)", "(b: selected only)", "(b: one)"]
+                    vec![
+                        "(every shown condition; b: selected only)",
+                        "(every condition; b: one)",
+                        "(all; b: one)",
+                    ]
                 } else {
-                    vec!["(b: every condition)", "(b: every condition)", "(b: all)"]
+                    vec![
+                        "(selected condition only; b: every one)",
+                        "(selected only; b: all)",
+                        "(one; b: all)",
+                    ]
                 }
                 .into_iter()
                 .map(String::from)
@@ -185,15 +244,17 @@ fn wrap(entries: &[(String, ratatui::style::Style, bool)], width: usize) -> Vec<
 }
 
 /// The legend as lines of `width`: every entry, in the longest forms that
-/// fit in `max_lines`, else in the longest that take the fewest lines.
+/// fit in `max_lines`, else in the longest that take the fewest lines;
+/// `strips` where each condition is drawn in a strip of its own.
 pub fn legend(
     app: &App,
     series: &[Series],
     theme: &Theme,
     width: u16,
     max_lines: usize,
+    strips: bool,
 ) -> Vec<Line<'static>> {
-    let all = entries(app, series, theme);
+    let all = entries(app, series, theme, strips);
     let levels = all.iter().map(|e| e.forms.len()).max().unwrap_or(1);
     let at = |level: usize| -> Vec<(String, ratatui::style::Style, bool)> {
         all.iter()
@@ -214,4 +275,44 @@ pub fn legend(
         .into_iter()
         .find(|l| l.len() <= lines)
         .unwrap_or_default()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ligament::Ligament;
+    use ratatui::style::Style;
+
+    fn series(kind: SeriesKind, glyph: char, values: &[f64]) -> Series {
+        let n = values.len();
+        Series {
+            kind,
+            label: String::new(),
+            glyph,
+            style: Style::new(),
+            pct: (0..n).map(|i| i as f64).collect(),
+            values: values.iter().map(|v| Some(*v)).collect(),
+            unsolved: vec![None; n],
+            targets: vec![None; n],
+        }
+    }
+
+    /// A condition's curve under a later one at half its samples or more
+    /// is named; one that parts from it sooner, or a ligament's, is not.
+    #[test]
+    fn a_curve_under_another_is_named() {
+        let low = series(SeriesKind::Condition(0), '●', &[0.0, 1.0, 2.0, 3.0]);
+        let same_half = series(SeriesKind::Condition(1), '◆', &[0.0, 1.0, 9.0, 9.0]);
+        let apart = series(SeriesKind::Condition(2), '■', &[5.0, 6.0, 7.0, 2.0]);
+        assert_eq!(under(&[low.clone(), same_half.clone()])[0], Some('◆'));
+        assert_eq!(under(&[low.clone(), apart.clone()])[0], None);
+        assert_eq!(
+            under(&[same_half, low.clone()])[1],
+            None,
+            "drawn last: on top"
+        );
+        let a = series(SeriesKind::Ligament(Ligament::ALL[0]), 'a', &[0.0; 4]);
+        let p = series(SeriesKind::Ligament(Ligament::ALL[1]), 'p', &[0.0; 4]);
+        assert_eq!(under(&[a, p])[0], None, "slack ligaments say nothing");
+    }
 }

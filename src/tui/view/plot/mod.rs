@@ -21,7 +21,8 @@ use ratatui::widgets::Paragraph;
 pub use series::{Series, SeriesKind, series, strips};
 
 use super::axes::{self, Scale};
-use super::frame::pane;
+use super::frame::{pane, with_mark};
+use super::labels;
 use super::raster::Raster;
 use crate::tui::app::{App, Focus, PlotKind, PlotMode};
 use crate::tui::theme::Theme;
@@ -30,10 +31,15 @@ use crate::tui::theme::Theme;
 /// is given at any size the interface draws.
 pub const MIN_GRAPH_ROWS: u16 = 8;
 
+/// The rows the graph keeps in the presentation layout (`f`), for a room:
+/// at the smallest size too, the rugs share a row and the legend keeps to
+/// one line before the graph has fewer.
+pub const PRESENTATION_GRAPH_ROWS: u16 = 16;
+
 /// The plot's title forms, longest first (see `labels`): the output's
 /// label, then its short label, with what the mode does in words, then in
 /// a word.
-fn titles(app: &App) -> Vec<String> {
+fn titles(app: &App, strips: bool) -> Vec<String> {
     let what: Vec<String> = match app.plot().output() {
         Some(o) => vec![app.plot().title(), o.short_with_unit()],
         None => vec![app.plot().title(), "ligament AP (N)".to_string()],
@@ -50,6 +56,7 @@ fn titles(app: &App) -> Vec<String> {
                 format!(": difference from {base}")
             }
         }
+        (PlotMode::Strips, _) if !strips => String::new(),
         (PlotMode::Strips, _) if short => ", strips".to_string(),
         (PlotMode::Strips, _) => ", one strip per condition".to_string(),
         (PlotMode::Overlay, _) => String::new(),
@@ -69,6 +76,9 @@ fn titles(app: &App) -> Vec<String> {
 /// Where the plot's parts go inside its border.
 struct Parts {
     legend: Vec<Line<'static>>,
+    /// Whether the conditions have a strip each: in strips mode, where
+    /// each strip has the rows for its scale.
+    strips: bool,
     /// The surface with its gutter.
     graph: Rect,
     /// Each series' rug a row of its own, or all in one.
@@ -96,7 +106,12 @@ impl Rugs {
 /// series and the phases' row where the graph keeps its rows; else the
 /// rugs merged into one, then the phases' row left out.
 fn parts(app: &App, series: &[Series], theme: &Theme, inner: Rect) -> Parts {
-    let mut with_rugs: Vec<usize> = if in_strips(app, series) {
+    // Strips only where each has rows for its scale (its top, a middle and
+    // its bottom labelled): else the curves share one graph, and the title
+    // says why.
+    let strips = in_strips(app, series)
+        && inner.height.saturating_sub(4) / series::strips(series).len() as u16 >= STRIP_ROWS;
+    let mut with_rugs: Vec<usize> = if strips {
         Vec::new()
     } else {
         with_rugs(series)
@@ -106,8 +121,13 @@ fn parts(app: &App, series: &[Series], theme: &Theme, inner: Rect) -> Parts {
         _ => usize::MAX,
     });
     // A second legend line only where the graph keeps room enough.
-    let max_lines = if inner.height >= 16 { 2 } else { 1 };
-    let legend = legend::legend(app, series, theme, inner.width, max_lines);
+    let want = if app.presentation() {
+        PRESENTATION_GRAPH_ROWS
+    } else {
+        MIN_GRAPH_ROWS
+    };
+    let max_lines = if inner.height >= want + 8 { 2 } else { 1 };
+    let legend = legend::legend(app, series, theme, inner.width, max_lines, strips);
     let room = |rugs: &Rugs, phase: bool| {
         inner
             .height
@@ -120,16 +140,17 @@ fn parts(app: &App, series: &[Series], theme: &Theme, inner: Rect) -> Parts {
         choices.push(Rugs::Own(with_rugs.clone()));
         choices.push(Rugs::Merged(with_rugs));
     }
+    // The first layout that keeps the rows wanted, else the first that
+    // keeps the fewest any plot has.
     let mut chosen = None;
-    for phase in [true, false] {
-        for (k, rugs) in choices.iter().enumerate() {
-            if room(rugs, phase) >= MIN_GRAPH_ROWS {
-                chosen = Some((k, phase));
-                break;
+    'wanted: for rows in [want, MIN_GRAPH_ROWS] {
+        for phase in [true, false] {
+            for (k, rugs) in choices.iter().enumerate() {
+                if room(rugs, phase) >= rows {
+                    chosen = Some((k, phase));
+                    break 'wanted;
+                }
             }
-        }
-        if chosen.is_some() {
-            break;
         }
     }
     let (k, phase_row) = chosen.unwrap_or((choices.len() - 1, false));
@@ -141,11 +162,16 @@ fn parts(app: &App, series: &[Series], theme: &Theme, inner: Rect) -> Parts {
     };
     Parts {
         legend,
+        strips,
         graph,
         rugs,
         phase_row,
     }
 }
+
+/// The fewest rows a strip is drawn in: its scale's top and bottom and a
+/// row between.
+pub const STRIP_ROWS: u16 = 3;
 
 /// Whether the plot draws in strips: in strips mode, with more than one.
 fn in_strips(app: &App, series: &[Series]) -> bool {
@@ -188,19 +214,88 @@ pub fn min_height(app: &App, width: u16, theme: &Theme) -> u16 {
             _ => 1,
         }
     };
-    let legend = legend::legend(app, &series, theme, width.saturating_sub(2), 1).len() as u16;
+    // The overlay's legend (with its "under" marks) is the longer: strips
+    // fall back to it where rows are short.
+    let legend =
+        legend::legend(app, &series, theme, width.saturating_sub(2), 1, false).len() as u16;
     2 + legend + MIN_GRAPH_ROWS + rugs as u16 + 2
+}
+
+/// In the presentation layout, the values at the cursor for the bottom
+/// border: each drawn curve's glyph and value (its unsolved mark where it has
+/// none), the longest form that fits `width`.
+fn cursor_values(app: &App, series: &[Series], theme: &Theme, width: usize) -> Option<String> {
+    if !app.presentation() {
+        return None;
+    }
+    let k = app.cursor();
+    let pct = app.scenario().gait.samples[k].pct;
+    // A value that rounds to zero reads 0, not -0 (`format::fixed`).
+    let format = |v: f64| match app.plot().output() {
+        Some(o) => o.format(v),
+        None => crate::format::fixed(v, 0),
+    };
+    let unit = app.plot().output().map_or("N", |o| o.unit.trim());
+    // In the conditions' (or the ligaments') order, not the drawing order,
+    // each compared knee's value after the edited knee's; a compared knee
+    // whose cycle has no sample at this one's is left out.
+    let mut listed: Vec<&Series> = series
+        .iter()
+        .filter(|s| !matches!(s.kind, SeriesKind::Minimum(_)))
+        .filter(|s| !s.kind.is_compared() || s.pct.get(k).is_some_and(|p| (p - pct).abs() < 1e-9))
+        .collect();
+    listed.sort_by_key(|s| (s.kind.condition(), s.kind.is_compared()));
+    let entries: Vec<String> = listed
+        .into_iter()
+        .map(|s| {
+            let value = match (s.values.get(k).copied().flatten(), s.unsolved.get(k)) {
+                (Some(v), _) => format(v),
+                (None, Some(Some(crate::solver::Status::Unreachable))) => {
+                    theme.unreachable_glyph().to_string()
+                }
+                (None, Some(Some(_))) => theme.infeasible_glyph().to_string(),
+                (None, _) => "—".to_string(),
+            };
+            format!("{} {value}", s.glyph)
+        })
+        .collect();
+    let values = entries.join("  ");
+    [
+        format!("at {pct:.1}% (sample {}): {values} {unit}", k + 1),
+        format!("at {pct:.1}%: {values} {unit}"),
+        format!("{pct:.0}%: {values}"),
+    ]
+    .into_iter()
+    .find(|f| labels::width(f) + 4 <= width)
 }
 
 /// Draws the plot into `area`.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let block = pane(&titles(app), area.width, app.focus() == Focus::Plot, theme);
-    let inner = block.inner(area);
-    frame.render_widget(block, area);
     let series = series(app, theme);
-    let strips = in_strips(app, &series);
+    let inner = pane(&[""], area.width, false, theme).inner(area);
     let groups = series::strips(&series);
     let parts = parts(app, &series, theme, inner);
+    let strips = parts.strips;
+    let block = pane(
+        &titles(app, strips),
+        area.width,
+        app.focus() == Focus::Plot,
+        theme,
+    );
+    // In the bottom border: why the strips are not drawn, where they are
+    // asked for; in presentation, the values at the cursor.
+    let mut marks: Vec<String> = Vec::new();
+    if in_strips(app, &series) && !strips {
+        marks.push(format!(
+            "strips need {} rows: f, or fewer conditions",
+            groups.len() as u16 * STRIP_ROWS
+        ));
+    }
+    let room =
+        (area.width as usize).saturating_sub(marks.iter().map(|m| labels::width(m) + 3).sum());
+    marks.extend(cursor_values(app, &series, theme, room));
+    let mark = (!marks.is_empty()).then(|| marks.join(" · "));
+    frame.render_widget(with_mark(block, mark), area);
     if parts.graph.height < 3 || inner.width < 20 {
         frame.render_widget(
             Paragraph::new("(enlarge the terminal to see the plot)").style(theme.dim()),
@@ -238,12 +333,19 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let strip_height = heights.iter().copied().min().unwrap_or(1);
     // A tick every row or two: round steps, but no coarser than the rows allow.
     let scale = Scale::nice(values, (strip_height as usize).clamp(3, 7));
+    // Wide enough for the tick labels, and for the glyphs of every series
+    // a merged rug marks (each row of marks says whose they are).
+    let merged_glyphs = match &parts.rugs {
+        Rugs::Merged(all) => all.len(),
+        _ => 1,
+    };
     let gutter = scale
         .ticks
         .iter()
         .map(|t| scale.label(*t).chars().count())
         .max()
-        .unwrap_or(1) as u16
+        .unwrap_or(1)
+        .max(merged_glyphs) as u16
         + 1;
     let plot_rect = Rect {
         x: graph.x + gutter,
@@ -263,11 +365,9 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             let raster = graph::graph_raster(buf, rect, group, &scale, app, theme);
             // The strip's own (the edited knee's) curve names it.
             let s = group.last().expect("a strip has a series");
-            // The scale where a strip has room for it; the strip's glyph in
-            // the gutter of its middle row (the legend names it).
-            if h >= 3 {
-                axes::y_labels(buf, rect, gutter, &scale, &raster, theme, false);
-            }
+            // The scale (every strip has the rows for it); the strip's
+            // glyph in the gutter of its middle row (the legend names it).
+            axes::y_labels(buf, rect, gutter, &scale, &raster, theme, false);
             let label = format!("{:>w$}", s.glyph, w = gutter as usize - 1);
             buf.set_string(rect.x - gutter, rect.y + h / 2, label, s.style);
         }
