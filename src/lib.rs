@@ -21,6 +21,8 @@ pub mod activation;
 pub mod calibrate;
 pub mod checks;
 pub mod error;
+#[cfg(feature = "tui")]
+pub mod figure;
 pub mod fingerprint;
 pub mod format;
 pub mod gait;

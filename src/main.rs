@@ -29,6 +29,9 @@ enum Command {
     /// Draw the interface into a text buffer and print it, after an optional
     /// key sequence (headless).
     Render(cli::render::Args),
+    /// Draw an output over the gait cycle as a figure: SVG for a paper, PNG
+    /// for a slide, its provenance inside it.
+    Plot(cli::plot::Args),
     /// Solve one condition over the gait cycle and print every sample's results.
     Solve(cli::solve::Args),
     /// Run every condition of the study and print the peaks of every output.
@@ -59,6 +62,7 @@ fn main() -> ExitCode {
         None => cli::interactive::run(&args.interface),
         Some(Command::Tui(args)) => cli::interactive::run(&args),
         Some(Command::Render(args)) => cli::render::run(&args),
+        Some(Command::Plot(args)) => cli::plot::run(&args),
         Some(Command::Solve(args)) => cli::solve::run(&args),
         Some(Command::Study(args)) => cli::study::run(&args),
         Some(Command::Calibrate(args)) => cli::calibrate::run(&args),

@@ -7,6 +7,7 @@ pub mod calibrate;
 pub mod import;
 pub mod interactive;
 pub mod opensim;
+pub mod plot;
 pub mod progress;
 pub mod render;
 pub mod robustness;
