@@ -158,6 +158,12 @@ impl Output {
         }
     }
 
+    /// A value of this output's quantity in the catalogue's unit (N for a
+    /// force) in this output's own (body weights where it is in them).
+    pub fn from_catalogue_unit(&self, v: f64) -> f64 {
+        v / self.divisor
+    }
+
     /// A value with this output's precision, without its unit. A value that
     /// rounds to zero has no sign (`0`, never `-0`).
     pub fn format(&self, v: f64) -> String {

@@ -84,6 +84,20 @@ impl Provenance {
         self
     }
 
+    /// With a second knee drawn beside the first: its scenario, and its gait
+    /// data by the hash it was read with.
+    pub fn with_compared(self, other: &Scenario) -> Self {
+        let mut record = self.with_input("compared scenario", &other.source, other.text.as_bytes());
+        record.inputs.push((
+            "compared gait data".to_string(),
+            Source {
+                source: other.gait.file.clone(),
+                sha256: other.gait.sha256.clone(),
+            },
+        ));
+        record
+    }
+
     pub fn to_json(&self) -> Value {
         serde_json::to_value(self).expect("provenance always serialises")
     }

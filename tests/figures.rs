@@ -119,8 +119,9 @@ fn a_body_weight_column_is_in_body_weights() {
 }
 
 /// No figure of any built-in scenario draws a curve through a sample that
-/// did not solve: every piece of every curve runs over consecutive solved
-/// samples.
+/// did not solve: a sample's value is drawn only where it solved, every
+/// piece of a curve runs over consecutive drawn samples, and every sample
+/// that did not solve has its mark. The published figures' curves too.
 #[test]
 fn no_curve_runs_through_an_unsolved_sample() {
     let keys = [
@@ -129,25 +130,53 @@ fn no_curve_runs_through_an_unsolved_sample() {
         "tf_contact_n",
         "pf_contact_n",
     ];
+    let targets = figure::published::paper_targets();
     for b in BUILTINS {
         let scenario = Scenario::from_builtin(b);
         let study = scenario.run_study();
         let all: Vec<usize> = (0..scenario.conditions.len()).collect();
-        for key in keys {
-            let output = kneesim::outputs::find(key).unwrap();
-            let f = figure::cycle(&scenario, &study, output, &all, None);
-            for curve in &f.curves {
+        let mut figures: Vec<figure::Figure> = keys
+            .iter()
+            .map(|key| {
+                let output = kneesim::outputs::find(key).unwrap();
+                figure::cycle(&scenario, &study, output, &all, None)
+            })
+            .collect();
+        for f in &figure::published::FIGURES {
+            let series = f.series(&scenario, &[], kneesim::outputs::Units::Newtons);
+            let mut drawn = figure::series(&scenario, &study, &series, None);
+            drawn.published = figure::published::marks(&targets, &scenario, &series, &drawn.curves);
+            figures.push(drawn);
+        }
+        for f in &figures {
+            for (curve, series) in f.curves.iter().zip(0..) {
+                let samples = &study.conditions[condition_of(&scenario, curve)].samples;
+                for (k, s) in samples.iter().enumerate() {
+                    let solved = s.status == Status::Solved;
+                    assert!(solved || curve.values[k].is_none(), "{} {series}", b.name);
+                    assert_eq!(curve.marks[k].is_none(), solved, "{}", b.name);
+                }
                 for run in curve.runs() {
                     let at: Vec<usize> = run
                         .iter()
-                        .map(|(p, _)| curve.pct.iter().position(|q| q == p).unwrap())
+                        .map(|(p, _)| curve.x.iter().position(|q| q == p).unwrap())
                         .collect();
                     assert!(at.windows(2).all(|w| w[1] == w[0] + 1), "{}", b.name);
-                    assert!(at.iter().all(|&k| curve.status[k] == Status::Solved));
                 }
             }
         }
     }
+}
+
+/// The condition a curve of `scenario`'s is of, by its name's first word.
+fn condition_of(scenario: &Scenario, curve: &figure::Curve) -> usize {
+    let inner = curve
+        .name
+        .rsplit_once('(')
+        .map(|(_, c)| c.trim_end_matches(')'))
+        .filter(|c| scenario.condition_index(c).is_ok());
+    let name = inner.unwrap_or(&curve.name);
+    scenario.condition_index(name).unwrap()
 }
 
 #[test]
@@ -193,6 +222,57 @@ fn bad_input_is_refused_and_leaves_no_file() {
         ],
         "nothing to draw",
     );
+    refused(
+        &["--figure", "2", "--out", &svg],
+        "--figure \"2\": the published figures are 3 activation",
+    );
+    refused(
+        &[
+            "--figure",
+            "4",
+            "--condition",
+            "healthy",
+            "--condition",
+            "acld",
+            "--out",
+            &svg,
+        ],
+        "give one --condition",
+    );
+    refused(
+        &["--trade-off", "acld", "--out", &svg],
+        "not a compensated condition",
+    );
+    refused(
+        &["--trade-off", "comp50", "--output", "mcl_n", "--out", &svg],
+        "with --trade-off: one of hamstring_activation",
+    );
+    refused(
+        &["--sweep", "plateau.nothing=0:1:1", "--out", &svg],
+        "--sweep \"plateau.nothing=0:1:1\"",
+    );
+    refused(
+        &[
+            "--figure",
+            "5",
+            "--targets",
+            &out("missing.toml"),
+            "--out",
+            &svg,
+        ],
+        "missing.toml",
+    );
+    refused(
+        &[
+            "--tornado",
+            "acld.nothing",
+            "--samples",
+            "10",
+            "--out",
+            &svg,
+        ],
+        "not a peak the run follows; one of healthy.att_mm",
+    );
     // Nothing was left behind.
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
     // An existing file is kept unless --force.
@@ -203,13 +283,171 @@ fn bad_input_is_refused_and_leaves_no_file() {
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
+/// Each of the published study's Figures 3–9, redrawn for `paper`: its
+/// curves' colours where they are drawn, the published values' labels in
+/// the SVG, the targets it marks named in its provenance.
+#[test]
+fn the_published_figures_are_redrawn_with_the_published_values() {
+    let dir = tempfile::tempdir().unwrap();
+    // Each figure's curves' colours, and labels its published values have.
+    let okabe = [[0, 114, 178], [213, 94, 0], [0, 158, 115], [204, 121, 167]];
+    for (figure, curves, labels) in [
+        (
+            "3",
+            3,
+            vec![
+                "0 MIF from 8 to 73 %",
+                "minimum needed (healthy)",
+                "chosen (healthy)",
+            ],
+        ),
+        (
+            "4",
+            4,
+            vec!["450 N", "240 N", "48 N", "23 N", "medial capsule (healthy)"],
+        ),
+        ("5", 4, vec!["12 mm", "anterior tibial translation (mm)"]),
+        ("6", 4, vec!["hamstring activation (MIF)"]),
+        ("7", 4, vec!["4590 N"]),
+        ("8", 4, vec!["1410 N"]),
+        ("9", 4, vec!["0.71 MIF"]),
+    ] {
+        let svg = plot(dir.path(), &format!("{figure}.svg"), &["--figure", figure]);
+        let svg = String::from_utf8(svg).unwrap();
+        for label in labels {
+            assert!(svg.contains(label), "Figure {figure}: no {label:?}");
+        }
+        if figure != "6" {
+            assert!(
+                svg.contains("\npublished\n</text>"),
+                "Figure {figure}'s legend"
+            );
+        }
+        let meta: serde_json::Value = serde_json::from_str(&read_metadata(&svg).unwrap()).unwrap();
+        let inputs = meta["inputs"].to_string();
+        assert!(inputs.contains("paper-healthy.toml (built in)"), "{inputs}");
+        let png = plot(dir.path(), &format!("{figure}.png"), &["--figure", figure]);
+        let (_, pixels, ..) = read_png(&png).unwrap();
+        for (k, rgb) in okabe.iter().take(curves).enumerate() {
+            assert!(
+                has_colour(&pixels, *rgb) > 150,
+                "Figure {figure}: curve {k}"
+            );
+        }
+    }
+    let svg = String::from_utf8(plot(dir.path(), "5-again.svg", &["--figure", "att"])).unwrap();
+    let body = svg.split("</metadata>").nth(1).unwrap().to_string();
+    insta::with_settings!({ snapshot_path => "../snapshots", prepend_module_to_snapshot => false }, {
+        insta::assert_snapshot!("figure-5-att-svg", body);
+    });
+}
+
+/// The trade-off and a sweep as figures: drawn, their axes titled, each
+/// point of few marked, and a compared knee's trade-off beside.
+#[test]
+fn the_trade_off_and_a_sweep_are_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = plot(
+        dir.path(),
+        "t.svg",
+        &[
+            "--trade-off",
+            "comp100",
+            "--output",
+            "tf_contact_n",
+            "--compare",
+            "paper-gastrocnemius",
+        ],
+    );
+    let svg = String::from_utf8(svg).unwrap();
+    for word in [
+        "compensation of comp100 (% of the extra ATT)",
+        "peak tibiofemoral contact force (N)",
+        "comp100 (paper)",
+        "comp100 (paper-gastrocnemius)",
+    ] {
+        assert!(svg.contains(word), "{word}");
+    }
+    let png = plot(
+        dir.path(),
+        "s.png",
+        &[
+            "--sweep",
+            "plateau.slope-deg=4:12:2",
+            "--condition",
+            "healthy",
+            "--condition",
+            "acld",
+        ],
+    );
+    let (meta, pixels, ..) = read_png(&png).unwrap();
+    assert!(has_colour(&pixels, [0, 114, 178]) > 150);
+    assert!(has_colour(&pixels, [213, 94, 0]) > 150);
+    assert!(meta.unwrap().contains("--sweep"));
+    let svg = String::from_utf8(plot(
+        dir.path(),
+        "s.svg",
+        &[
+            "--sweep",
+            "plateau.slope-deg=4:12:2",
+            "--output",
+            "pf_contact_bw",
+        ],
+    ))
+    .unwrap();
+    assert!(svg.contains("peak patellofemoral contact force (BW)"));
+    assert!(svg.contains("plateau.slope-deg"));
+}
+
+/// A tornado: the parameters and ρ of `kneesim robustness`'s own tornado
+/// chart of that peak, for the same knees, in its order.
+#[test]
+fn a_tornado_draws_the_sensitivities_robustness_reports() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = ["--tornado", "acld.att_mm", "--samples", "40", "--seed", "3"];
+    let svg = String::from_utf8(plot(dir.path(), "t.svg", &args)).unwrap();
+    let report = kneesim(&["robustness", "--samples", "40", "--seed", "3"]);
+    assert!(report.status.success(), "{}", stderr(&report));
+    let report = String::from_utf8(report.stdout).unwrap();
+    let chart: Vec<&str> = report
+        .lines()
+        .skip_while(|l| !l.starts_with("anterior tibial translation (mm), acld (Spearman"))
+        .skip(1)
+        .take_while(|l| l.starts_with("  ") && !l.starts_with("  …"))
+        .collect();
+    assert_eq!(chart.len(), 8, "{report}");
+    // Each row's path and ρ in the SVG's text, each row lower than the
+    // one before (the y of its text element).
+    let y_of = |text: &str| {
+        let at = svg
+            .find(&format!("\n{text}\n"))
+            .unwrap_or_else(|| panic!("{text} not drawn"));
+        let open = svg[..at].rfind(" y=\"").unwrap() + 4;
+        let close = open + svg[open..].find('"').unwrap();
+        svg[open..close].parse::<f64>().unwrap()
+    };
+    let mut above = f64::NEG_INFINITY;
+    for row in chart {
+        let words: Vec<&str> = row.split_whitespace().collect();
+        let (path, rho) = (words[0], words[words.len() - 1]);
+        let y = y_of(path);
+        assert!(y > above, "{path} is not under the row before");
+        assert!((y_of(rho) - y).abs() < 2.0, "{path}'s ρ {rho} beside it");
+        above = y;
+    }
+    assert!(svg.contains("peak ATT (mm) of acld: 40 knees about paper"));
+    let meta = read_metadata(&svg).unwrap();
+    assert!(meta.contains("scenarios/claims/paper.toml"), "{meta}");
+}
+
 /// The figures shown in docs/figures.md are what the commands it names
 /// draw: each is drawn again and its pixels compared.
 #[test]
 fn the_guide_shows_the_figures_its_commands_draw() {
     let dir = tempfile::tempdir().unwrap();
     let page = std::fs::read_to_string("docs/figures.md").unwrap();
-    for (file, args) in [
+    let figure = |n: &'static str| vec!["--figure", n];
+    let drawn = [
         ("att-paper.png", vec![]),
         (
             "tf-compare.png",
@@ -224,7 +462,35 @@ fn the_guide_shows_the_figures_its_commands_draw() {
                 "comp100",
             ],
         ),
-    ] {
+        ("figure-3.png", figure("3")),
+        ("figure-4.png", figure("4")),
+        ("figure-5.png", figure("5")),
+        ("figure-6.png", figure("6")),
+        ("figure-7.png", figure("7")),
+        ("figure-8.png", figure("8")),
+        ("figure-9.png", figure("9")),
+        (
+            "tradeoff-comp100.png",
+            vec!["--trade-off", "comp100", "--output", "tf_contact_n"],
+        ),
+        (
+            "sweep-slope.png",
+            vec!["--sweep", "plateau.slope-deg=4:12:1"],
+        ),
+        (
+            "tornado-acld-att.png",
+            vec!["--tornado", "acld.att_mm", "--samples", "200"],
+        ),
+    ];
+    // Every image in docs/figures is one of these: none is left stale.
+    for entry in std::fs::read_dir("docs/figures").unwrap() {
+        let name = entry.unwrap().file_name().to_string_lossy().into_owned();
+        assert!(
+            drawn.iter().any(|(file, _)| *file == name),
+            "docs/figures/{name} is drawn by no command the tests know"
+        );
+    }
+    for (file, args) in drawn {
         assert!(
             page.contains(&format!("figures/{file}")),
             "{file} not shown"

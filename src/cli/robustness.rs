@@ -86,23 +86,7 @@ pub fn run(args: &Args) -> Outcome {
         return run_merge(merge);
     }
     let (scenario, provenance, mut inputs) = open_for_results(&args.scenario, &args.set)?;
-    let (claims, provenance) = match &args.claims {
-        Some(path) => {
-            inputs.push(path.clone());
-            let text = read(path, "the claims")?;
-            let claims = ClaimSet::load(path)?;
-            (
-                claims,
-                provenance.with_input("claims", &path.display().to_string(), &text),
-            )
-        }
-        None => {
-            let claims = ClaimSet::paper();
-            let source = claims.file.clone();
-            let text = robustness::claims::PAPER_TEXT.as_bytes();
-            (claims, provenance.with_input("claims", &source, text))
-        }
-    };
+    let (claims, provenance) = claims(args.claims.as_ref(), provenance, &mut inputs)?;
     args.out.check(&inputs)?;
     let shard = args.shard.unwrap_or(Shard::WHOLE);
     let knees = shard.knees(args.samples as usize);
@@ -119,13 +103,12 @@ pub fn run(args: &Args) -> Outcome {
             knees.len()
         )));
     }
-    let mut study = Robustness::new(scenario, claims, args.samples as usize, args.seed).map_err(
-        |e| match (&args.claims, e) {
-            (None, robustness::RobustnessError::Input(e)) => Failure::input(format!(
-                "{e}\n(the built-in claims are the published study's: give --claims FILE for a scenario with other conditions)"
-            )),
-            (_, e) => Failure::from(e),
-        },
+    let mut study = sampled(
+        scenario,
+        claims,
+        args.samples as usize,
+        args.seed,
+        args.claims.is_some(),
     )?;
     study.record_origin(&provenance.scenario.sha256, &provenance.edits);
     let done = AtomicUsize::new(0);
@@ -174,6 +157,49 @@ pub fn run(args: &Args) -> Outcome {
             report(study.plan(), &records, args.format, &args.out, &provenance)
         }
     }
+}
+
+/// The claims `--claims` names (an input of the run), or the published
+/// study's, built in; the provenance with them.
+pub fn claims(
+    path: Option<&PathBuf>,
+    provenance: Provenance,
+    inputs: &mut Vec<PathBuf>,
+) -> Result<(ClaimSet, Provenance), Failure> {
+    Ok(match path {
+        Some(path) => {
+            inputs.push(path.clone());
+            let text = read(path, "the claims")?;
+            let claims = ClaimSet::load(path)?;
+            (
+                claims,
+                provenance.with_input("claims", &path.display().to_string(), &text),
+            )
+        }
+        None => {
+            let claims = ClaimSet::paper();
+            let source = claims.file.clone();
+            let text = robustness::claims::PAPER_TEXT.as_bytes();
+            (claims, provenance.with_input("claims", &source, text))
+        }
+    })
+}
+
+/// The knees sampled about `scenario`; where the built-in claims do not
+/// fit its conditions, the error says to give `--claims`.
+pub fn sampled(
+    scenario: kneesim::scenario::Scenario,
+    claims: ClaimSet,
+    samples: usize,
+    seed: u64,
+    own_claims: bool,
+) -> Result<Robustness, Failure> {
+    Robustness::new(scenario, claims, samples, seed).map_err(|e| match (own_claims, e) {
+        (false, robustness::RobustnessError::Input(e)) => Failure::input(format!(
+            "{e}\n(the built-in claims are the published study's: give --claims FILE for a scenario with other conditions)"
+        )),
+        (_, e) => Failure::from(e),
+    })
 }
 
 /// A file's bytes, for its fingerprint.

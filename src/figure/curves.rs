@@ -1,6 +1,9 @@
-//! What a figure shows, in data: its curves (each condition's values where
-//! its samples solved, gaps where they did not), the phases and window, and
-//! the look and size it is drawn at; made from a study by [`cycle`].
+//! What a figure shows, in data: its curves (each a series of points, gaps
+//! where a point has no value, marks where a sample or point did not solve),
+//! the x axis, the phases and window, the published figures marked beside
+//! the model's, and the look and size it is drawn at. Made from a study by
+//! [`cycle`] and [`series`] (over the gait cycle), and by `figure::sweeps`
+//! (over a compensation fraction or a swept parameter).
 
 use crate::outputs::Output;
 use crate::scenario::Scenario;
@@ -11,52 +14,97 @@ use crate::study::{ActivationRule, StudyResult};
 /// `figure::png`.
 #[derive(Debug, Clone)]
 pub struct Figure {
+    /// The x axis: its title with its unit, and its range.
+    pub x_title: String,
+    pub x_range: (f64, f64),
     /// The y axis' title, with its unit: `anterior tibial translation (mm)`.
     pub y_title: String,
     /// A line at 1 × MIF on activation plots.
     pub reference: Option<f64>,
-    /// % of cycle at toe-off, where the gait data mark it.
+    /// % of cycle at toe-off, where the gait data mark it (cycle figures).
     pub toe_off_pct: Option<f64>,
     /// The compensation window of the first compensated condition shown.
     pub window_pct: Option<(f64, f64)>,
     pub curves: Vec<Curve>,
+    /// Published figures drawn beside the model's curves.
+    pub published: Vec<Published>,
+    /// What the marks under the curves mean, for the legend
+    /// (`! unreachable`), where they are not a cycle's samples'.
+    pub mark_note: Option<String>,
 }
 
-/// One condition's curve: its samples' values where they solved, and why not
-/// where they did not.
+/// One curve: its points' values where they have one, and a mark under
+/// the axis where a point did not solve.
 #[derive(Debug, Clone)]
 pub struct Curve {
     /// `comp50`; with a second knee, each knee's named: `comp50 (paper)`,
     /// `comp50 (paper-gastrocnemius)`.
     pub name: String,
-    /// Which look it takes (colour, mark, line style), by the condition's
-    /// place in the first scenario: the same condition of two knees looks
-    /// alike.
+    /// Which look it takes (colour, mark, line style): by the condition's
+    /// place in the first scenario, so that the same condition of two knees
+    /// looks alike.
     pub look: usize,
     /// A second knee's curve: drawn thinner, its marks hollow.
     pub compared: bool,
-    pub pct: Vec<f64>,
+    pub x: Vec<f64>,
+    /// The value drawn at each point; `None` is a gap.
     pub values: Vec<Option<f64>>,
-    pub status: Vec<Status>,
+    /// A point's mark under the axis: `!` unreachable, `×` infeasible.
+    pub marks: Vec<Option<char>>,
+}
+
+/// A published figure, drawn in its curve's colour with a mark of its own
+/// (a diamond), labelled with its value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Published {
+    /// The curve it belongs to (its index in [`Figure::curves`]).
+    pub curve: usize,
+    /// Its value as the label gives it (`12 mm`).
+    pub label: String,
+    pub kind: PublishedKind,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PublishedKind {
+    /// A value at a point of the cycle (a peak with its timing).
+    Point { x: f64, y: f64 },
+    /// A peak whose timing is not published: a dotted level over the
+    /// window it is the peak of.
+    Level { y: f64, window: (f64, f64) },
+    /// Bounds the curve keeps on a window (`none needed 8–73 %`).
+    Range {
+        min: f64,
+        max: f64,
+        window: (f64, f64),
+    },
 }
 
 impl Curve {
-    /// The runs of consecutive solved samples: the pieces the curve is drawn
-    /// in (a sample that did not solve is a gap).
+    /// The runs of consecutive points with a value: the pieces the curve is
+    /// drawn in (a point without one is a gap).
     pub fn runs(&self) -> Vec<Vec<(f64, f64)>> {
         let mut runs = Vec::new();
         let mut run = Vec::new();
-        for (k, v) in self.values.iter().enumerate() {
+        for (x, v) in self.x.iter().zip(&self.values) {
             match v {
-                Some(v) if self.status[k] == Status::Solved => run.push((self.pct[k], *v)),
-                _ if !run.is_empty() => runs.push(std::mem::take(&mut run)),
-                _ => {}
+                Some(v) => run.push((*x, *v)),
+                None if !run.is_empty() => runs.push(std::mem::take(&mut run)),
+                None => {}
             }
         }
         if !run.is_empty() {
             runs.push(run);
         }
         runs
+    }
+}
+
+/// A sample's mark where it did not solve.
+pub fn status_mark(status: Status) -> Option<char> {
+    match status {
+        Status::Solved => None,
+        Status::Unreachable => Some('!'),
+        Status::Infeasible => Some('×'),
     }
 }
 
@@ -88,6 +136,15 @@ impl Default for Style {
     }
 }
 
+/// One curve of a cycle figure: an output of a condition (its index).
+#[derive(Debug, Clone)]
+pub struct Series {
+    pub condition: usize,
+    pub output: Output,
+    /// Its name in the legend; `None` names it after its condition.
+    pub name: Option<String>,
+}
+
 /// `output` over the cycle for `conditions` of `scenario` (indices), and,
 /// where given, the same-named conditions of a second knee.
 pub fn cycle(
@@ -97,53 +154,120 @@ pub fn cycle(
     conditions: &[usize],
     compared: Option<(&Scenario, &StudyResult)>,
 ) -> Figure {
+    let series: Vec<Series> = conditions
+        .iter()
+        .map(|&condition| Series {
+            condition,
+            output: output.clone(),
+            name: None,
+        })
+        .collect();
+    let mut figure = self::series(scenario, study, &series, compared);
+    figure.y_title = output.label_with_unit();
+    figure
+}
+
+/// Curves over the cycle, each an output of a condition, in the y title of
+/// the first (a figure of several outputs names its own); a second knee's
+/// curves of the same-named conditions after them. Each curve's look is its
+/// condition's place in the first scenario where every curve is one output
+/// of a condition, else its place in `series`.
+pub fn series(
+    scenario: &Scenario,
+    study: &StudyResult,
+    series: &[Series],
+    compared: Option<(&Scenario, &StudyResult)>,
+) -> Figure {
+    let by_name = |i: usize| {
+        let (other, _) = compared?;
+        let name = &scenario.conditions[i].name;
+        other.conditions.iter().position(|c| &c.name == name)
+    };
+    paired(
+        scenario,
+        study,
+        series,
+        compared.map(|(s, r)| (s, r, &by_name as _)),
+    )
+}
+
+/// A second knee's condition drawn with the first knee's condition `i`,
+/// if it has one.
+pub type Pairing<'a> = &'a dyn Fn(usize) -> Option<usize>;
+
+/// As [`series`], the second knee's curves paired with the first's by
+/// `pairing` (the interface pairs an edited condition with the one it was
+/// edited from), and only where it gives one.
+pub fn paired(
+    scenario: &Scenario,
+    study: &StudyResult,
+    series: &[Series],
+    compared: Option<(&Scenario, &StudyResult, Pairing<'_>)>,
+) -> Figure {
     let two_knees = compared.is_some();
-    let curve = |s: &Scenario, r: &StudyResult, i: usize, compared: bool| {
+    let by_condition = series
+        .windows(2)
+        .all(|w| w[0].output.key == w[1].output.key);
+    let curve = |s: &Scenario, r: &StudyResult, k: usize, i: usize, compared: bool| {
+        let one = &series[k];
         let samples = &r.conditions[i].samples;
+        let own = one
+            .name
+            .clone()
+            .unwrap_or_else(|| s.conditions[i].name.clone());
         Curve {
             // Two knees: each curve says whose it is.
             name: if two_knees {
-                format!("{} ({})", s.conditions[i].name, s.name)
+                format!("{own} ({})", s.name)
             } else {
-                s.conditions[i].name.clone()
+                own
             },
-            // The condition's place in the first scenario: a condition looks
-            // the same in every figure of it, and in both knees.
-            look: scenario
-                .conditions
-                .iter()
-                .position(|c| c.name == s.conditions[i].name)
-                .unwrap_or(i),
+            // The same look as the first knee's curve it is drawn with.
+            look: if by_condition { one.condition } else { k },
             compared,
-            pct: samples.iter().map(|x| x.pct).collect(),
-            values: samples.iter().map(|x| output.value(x)).collect(),
-            status: samples.iter().map(|x| x.status).collect(),
+            x: samples.iter().map(|x| x.pct).collect(),
+            // Drawn only where the sample solved: an unreachable sample's
+            // values are its lowest-ATT solution, not the condition's.
+            values: samples
+                .iter()
+                .map(|x| {
+                    (x.status == Status::Solved)
+                        .then(|| one.output.value(x))
+                        .flatten()
+                })
+                .collect(),
+            marks: samples.iter().map(|x| status_mark(x.status)).collect(),
         }
     };
-    let mut curves: Vec<Curve> = conditions
+    let mut curves: Vec<Curve> = series
         .iter()
-        .map(|&i| curve(scenario, study, i, false))
+        .enumerate()
+        .map(|(k, s)| curve(scenario, study, k, s.condition, false))
         .collect();
-    if let Some((other, results)) = compared {
-        for &i in conditions {
-            let name = &scenario.conditions[i].name;
-            if let Some(j) = other.conditions.iter().position(|c| &c.name == name) {
-                curves.push(curve(other, results, j, true));
+    if let Some((other, results, pairing)) = compared {
+        for (k, s) in series.iter().enumerate() {
+            if let Some(j) = pairing(s.condition) {
+                curves.push(curve(other, results, k, j, true));
             }
         }
     }
-    let window_pct = conditions
+    let window_pct = series
         .iter()
-        .find_map(|&i| match &scenario.conditions[i].rule {
+        .find_map(|s| match &scenario.conditions[s.condition].rule {
             ActivationRule::Compensate(c) => Some(c.window_pct),
             _ => None,
         });
+    let first = series.first().map(|s| &s.output);
     Figure {
-        y_title: output.label_with_unit(),
-        reference: (output.unit == "MIF").then_some(1.0),
+        x_title: "gait cycle (%)".into(),
+        x_range: (0.0, 100.0),
+        y_title: first.map(Output::label_with_unit).unwrap_or_default(),
+        reference: first.and_then(|o| (o.unit == "MIF").then_some(1.0)),
         toe_off_pct: scenario.gait.toe_off_pct,
         window_pct,
         curves,
+        published: Vec::new(),
+        mark_note: None,
     }
 }
 
@@ -152,7 +276,7 @@ pub fn cycle(
 pub enum FigureError {
     #[error("cannot draw the figure: {0}")]
     Draw(String),
-    #[error("nothing to draw: no condition shown has a solved sample of this output")]
+    #[error("nothing to draw: no curve shown has a solved point of this output")]
     Empty,
     #[error("the figure is too small for its text and legend")]
     TooSmall,
@@ -162,18 +286,17 @@ pub enum FigureError {
 mod tests {
     use super::*;
 
-    /// A curve breaks at every sample that did not solve: no piece of it
-    /// joins two solved samples across one that did not.
+    /// A curve breaks at every point without a value: no piece of it joins
+    /// two points across one that has none.
     #[test]
-    fn a_curve_breaks_where_a_sample_did_not_solve() {
-        use Status::*;
+    fn a_curve_breaks_where_a_point_has_no_value() {
         let c = Curve {
             name: "x".into(),
             look: 0,
             compared: false,
-            pct: vec![0.0, 1.0, 2.0, 3.0, 4.0],
+            x: vec![0.0, 1.0, 2.0, 3.0, 4.0],
             values: vec![Some(1.0), Some(2.0), None, Some(4.0), Some(5.0)],
-            status: vec![Solved, Solved, Unreachable, Solved, Solved],
+            marks: vec![None, None, Some('!'), None, None],
         };
         assert_eq!(
             c.runs(),
@@ -190,6 +313,12 @@ mod tests {
         assert_eq!(f.curves.len(), 4);
         assert_eq!(f.window_pct, Some((7.0, 60.0)));
         assert!(f.reference.is_none());
+        // An unsolved sample has no value drawn and its mark.
+        for c in &f.curves {
+            for (v, m) in c.values.iter().zip(&c.marks) {
+                assert!(m.is_none() || v.is_none());
+            }
+        }
         let ham = crate::outputs::find("hamstring_activation").unwrap();
         assert_eq!(
             cycle(&scenario, &study, ham, &[0], None).reference,

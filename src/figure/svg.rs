@@ -11,15 +11,14 @@ use std::sync::Once;
 use plotters::prelude::*;
 use plotters::style::{FontStyle, register_font};
 
-use super::curves::{Figure, FigureError, Style};
-use crate::solver::Status;
+use super::curves::{Figure, FigureError, PublishedKind, Style};
 
 /// The family every text of a figure is set in (embedded: `raster`).
 pub const FONT: &str = "Noto Sans";
 
 /// Okabe & Ito (2008), "Color Universal Design": blue, vermillion, bluish
 /// green, reddish purple, orange, sky blue.
-const COLOURS: [RGBColor; 6] = [
+pub(super) const COLOURS: [RGBColor; 6] = [
     RGBColor(0, 114, 178),
     RGBColor(213, 94, 0),
     RGBColor(0, 158, 115),
@@ -34,7 +33,10 @@ const DASHES: [Option<(u32, u32)>; 4] = [None, Some((8, 4)), Some((2, 3)), Some(
 /// A mark every this many samples along a curve (each look offset).
 const MARK_EVERY: usize = 7;
 
-fn register() {
+/// A curve of at most this many points has a mark at every point.
+const FEW_POINTS: usize = 25;
+
+pub(super) fn register() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         // The bytes are a valid font (the crate's own test reads them).
@@ -42,7 +44,7 @@ fn register() {
     });
 }
 
-fn draw_error(e: impl std::fmt::Display) -> FigureError {
+pub(super) fn draw_error(e: impl std::fmt::Display) -> FigureError {
     FigureError::Draw(e.to_string())
 }
 
@@ -51,10 +53,22 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
     register();
     // Each curve's pieces, found once.
     let runs: Vec<Vec<Vec<(f64, f64)>>> = figure.curves.iter().map(|c| c.runs()).collect();
-    let values = || runs.iter().flatten().flatten().map(|(_, v)| *v);
-    if values().next().is_none() {
+    if runs.iter().flatten().next().is_none() {
         return Err(FigureError::Empty);
     }
+    // The published figures count in the bounds: each is drawn.
+    let published = figure.published.iter().flat_map(|p| match p.kind {
+        PublishedKind::Point { y, .. } | PublishedKind::Level { y, .. } => vec![y],
+        PublishedKind::Range { min, max, .. } => vec![min, max],
+    });
+    let published: Vec<f64> = published.collect();
+    let values = || {
+        runs.iter()
+            .flatten()
+            .flatten()
+            .map(|(_, v)| *v)
+            .chain(published.iter().copied())
+    };
     // Bounds that hold 0, the reference and every value; a range too small
     // to read (all zeros) is widened to one unit about it.
     let mut lo = values().chain([0.0]).fold(f64::INFINITY, f64::min);
@@ -71,7 +85,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
     let marked = figure
         .curves
         .iter()
-        .filter(|c| c.status.iter().any(|s| *s != Status::Solved))
+        .filter(|c| c.marks.iter().any(Option::is_some))
         .count();
 
     let (ink, ground) = if style.dark {
@@ -90,13 +104,13 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
         // The legend in rows of its own above the plot: it hides no curve.
         // Each entry is its line and mark (32 px) and its name, laid out
         // left to right and wrapped, measured in the figure's own font.
-        let entries: Vec<String> = figure
+        let mut entries: Vec<String> = figure
             .curves
             .iter()
             .zip(&runs)
             .map(|(c, pieces)| {
-                if !c.status.contains(&Status::Solved) {
-                    format!("{} (no sample solved)", c.name)
+                if c.marks.iter().all(Option::is_some) {
+                    format!("{} (nothing solved)", c.name)
                 } else if pieces.is_empty() {
                     format!("{} (no value of this output)", c.name)
                 } else {
@@ -104,6 +118,14 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                 }
             })
             .collect();
+        // After the curves: the published figures' mark, and what the
+        // marks under the curves mean where a figure says.
+        if !figure.published.is_empty() {
+            entries.push("published".to_string());
+        }
+        if let Some(note) = &figure.mark_note {
+            entries.push(note.clone());
+        }
         let label = text(style.font * 0.9);
         let gap = (style.font * 1.2) as i32;
         let left = (style.font * 0.8) as i32;
@@ -111,7 +133,9 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
         let (mut x, mut row) = (left, 0usize);
         for name in &entries {
             let (w, _) = root.estimate_text_size(name, &label).map_err(draw_error)?;
-            let width = 32 + w as i32;
+            // ab_glyph's estimate runs about a tenth short of the text
+            // as drawn: room for it.
+            let width = 32 + (w as f64 * 1.12).ceil() as i32;
             if x > left && x + width > style.width as i32 - left {
                 x = left;
                 row += 1;
@@ -145,11 +169,23 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
         let (legend_area, area) = root.split_vertically(legend_height as u32);
         // The y labels as many decimals as their step needs, and room for
         // the widest beside the axis' title.
-        let step = (y1 - y0) / 8.0;
-        let decimals = (-step.log10()).ceil().clamp(0.0, 6.0) as usize;
+        let decimals = |step: f64| (-step.log10()).ceil().clamp(0.0, 6.0) as usize;
+        let (x_lo, x_hi) = figure.x_range;
+        let x_decimals = decimals((x_hi - x_lo) / 10.0);
+        let y_decimals = decimals((y1 - y0) / 8.0);
         // A label that rounds to zero reads 0, not -0.
-        let y_label = move |v: &f64| crate::format::fixed(*v, decimals);
-        let widest = [y0, y1, (y0 + y1) / 2.0]
+        // No value is named beside the rows of marks or the band of names:
+        // only the data's range has a scale.
+        let (shown_lo, shown_hi) = (lo - pad * 1.01, hi + pad * 1.01);
+        let y_label = move |v: &f64| {
+            if *v < shown_lo || *v > shown_hi {
+                String::new()
+            } else {
+                crate::format::fixed(*v, y_decimals)
+            }
+        };
+        let x_label = move |v: &f64| crate::format::fixed(*v, x_decimals);
+        let widest = [lo, hi, (lo + hi) / 2.0]
             .iter()
             .map(|v| y_label(v).chars().count())
             .max()
@@ -158,7 +194,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
             .margin(style.font * 0.8)
             .x_label_area_size(style.font * 3.2)
             .y_label_area_size(style.font * (2.4 + 0.62 * widest))
-            .build_cartesian_2d(0f64..100f64, y0..y1)
+            .build_cartesian_2d(x_lo..x_hi, y0..y1)
             .map_err(draw_error)?;
         // Shading first, under everything: the swing phase, the window.
         let shade = |x0: f64, x1: f64, colour: RGBColor, alpha: f64| {
@@ -166,7 +202,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
         };
         if let Some(t) = figure.toe_off_pct {
             chart
-                .draw_series([shade(t, 100.0, RGBColor(128, 128, 128), 0.2)])
+                .draw_series([shade(t, x_hi, RGBColor(128, 128, 128), 0.2)])
                 .map_err(draw_error)?;
         }
         if let Some((a, b)) = figure.window_pct {
@@ -180,12 +216,12 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
             .disable_y_mesh()
             .x_labels(11)
             .y_labels(8)
-            .x_label_formatter(&|x| format!("{x:.0}"))
+            .x_label_formatter(&x_label)
             .y_label_formatter(&y_label)
             .axis_style(ink)
             .label_style(text(style.font))
             .axis_desc_style(text(style.font))
-            .x_desc("gait cycle (%)")
+            .x_desc(figure.x_title.as_str())
             .y_desc(figure.y_title.as_str())
             .draw()
             .map_err(draw_error)?;
@@ -197,7 +233,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
         let mut names: Vec<(f64, f64, &str)> = Vec::new();
         if let Some(t) = figure.toe_off_pct {
             names.push((t / 2.0, top, "stance"));
-            names.push(((t + 100.0) / 2.0, top, "swing"));
+            names.push(((t + x_hi) / 2.0, top, "swing"));
         }
         if let Some((a, b)) = figure.window_pct {
             names.push(((a + b) / 2.0, second, "compensation window"));
@@ -215,7 +251,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
             let grey = ink.mix(0.6);
             chart
                 .draw_series(DashedLineSeries::new(
-                    [(0.0, r), (100.0, r)],
+                    [(x_lo, r), (x_hi, r)],
                     4,
                     4,
                     grey.stroke_width(1),
@@ -226,7 +262,11 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                 plotters::style::text_anchor::VPos::Bottom,
             );
             chart
-                .draw_series([Text::new("1 × MIF", (99.0, r), small.clone().pos(anchor))])
+                .draw_series([Text::new(
+                    "1 × MIF",
+                    (x_hi - (x_hi - x_lo) * 0.01, r),
+                    small.clone().pos(anchor),
+                )])
                 .map_err(draw_error)?;
         }
         let mut row = 0;
@@ -236,6 +276,12 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
             let line = colour.stroke_width(width);
             let dash = DASHES[curve.look % DASHES.len()];
             let (look, hollow) = (curve.look, curve.compared);
+            // A curve of few points (a trade-off, a sweep) marks each.
+            let every = if curve.x.len() <= FEW_POINTS {
+                1
+            } else {
+                MARK_EVERY
+            };
             for run in pieces {
                 match dash {
                     None => chart.draw_series(LineSeries::new(run.clone(), line)),
@@ -248,7 +294,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                 let marks: Vec<(f64, f64)> = run
                     .iter()
                     .enumerate()
-                    .filter(|(k, _)| run.len() == 1 || (k + 2 * look) % MARK_EVERY == 0)
+                    .filter(|(k, _)| every == 1 || run.len() == 1 || (k + 2 * look) % every == 0)
                     .map(|(_, p)| *p)
                     .collect();
                 chart
@@ -260,22 +306,19 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                     .map_err(draw_error)?;
             }
             // The samples that did not solve, in a row of the curve's own.
-            let unsolved: Vec<(f64, &str)> = curve
-                .pct
+            let unsolved: Vec<(f64, char)> = curve
+                .x
                 .iter()
-                .zip(&curve.status)
-                .filter_map(|(p, s)| match s {
-                    Status::Solved => None,
-                    Status::Unreachable => Some((*p, "!")),
-                    Status::Infeasible => Some((*p, "×")),
-                })
+                .zip(&curve.marks)
+                .filter_map(|(x, m)| m.map(|m| (*x, m)))
                 .collect();
             if !unsolved.is_empty() {
                 let y = lo - pad - mark_row * (row as f64 + 0.5);
                 row += 1;
                 // Whose row: the curve's mark at its start.
                 chart
-                    .draw_series([EmptyElement::at((0.8, y)) + mark(look, hollow, colour, (0, 0))])
+                    .draw_series([EmptyElement::at((x_lo + (x_hi - x_lo) * 0.008, y))
+                        + mark(look, hollow, colour, (0, 0))])
                     .map_err(draw_error)?;
                 let centre = plotters::style::text_anchor::Pos::new(
                     plotters::style::text_anchor::HPos::Center,
@@ -292,6 +335,77 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                     )
                     .map_err(draw_error)?;
             }
+        }
+        // The published figures, each in its curve's colour with an ink
+        // outline: a diamond at a value with its timing, a dotted level over
+        // the window of a peak whose timing is not given, a band for bounds;
+        // each labelled with its value.
+        let plot_width = style.width as f64 - style.font * (2.4 + 0.62 * widest + 1.6);
+        let x_per_px = (x_hi - x_lo) / plot_width.max(1.0);
+        let beside = plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Left,
+            plotters::style::text_anchor::VPos::Bottom,
+        );
+        for p in &figure.published {
+            let look = figure.curves.get(p.curve).map_or(0, |c| c.look);
+            let colour = COLOURS[look % COLOURS.len()];
+            let (at, anchor) = match p.kind {
+                PublishedKind::Point { x, y } => ((x + 6.0 * x_per_px, y + 4.0 * per_px), beside),
+                PublishedKind::Level { y, window: (a, b) } => {
+                    chart
+                        .draw_series(DashedLineSeries::new(
+                            [(a, y), (b, y)],
+                            3,
+                            3,
+                            colour.stroke_width(2),
+                        ))
+                        .map_err(draw_error)?;
+                    // Its label above the line's end, inside the plot.
+                    let before = plotters::style::text_anchor::Pos::new(
+                        plotters::style::text_anchor::HPos::Right,
+                        plotters::style::text_anchor::VPos::Bottom,
+                    );
+                    ((b - 8.0 * x_per_px, y + 3.0 * per_px), before)
+                }
+                PublishedKind::Range {
+                    min,
+                    max,
+                    window: (a, b),
+                } => {
+                    // Bounds that are one value are a band 4 px high.
+                    let half = (2.0 * per_px - (max - min) / 2.0).max(0.0);
+                    chart
+                        .draw_series([Rectangle::new(
+                            [(a, min - half), (b, max + half)],
+                            colour.mix(0.45).filled(),
+                        )])
+                        .map_err(draw_error)?;
+                    // Its label under the band's start, clear of the
+                    // curves it bounds.
+                    let under = plotters::style::text_anchor::Pos::new(
+                        plotters::style::text_anchor::HPos::Left,
+                        plotters::style::text_anchor::VPos::Top,
+                    );
+                    ((a, min - half - 3.0 * per_px), under)
+                }
+            };
+            let (x, y) = match p.kind {
+                PublishedKind::Point { x, y } => (x, y),
+                PublishedKind::Level { y, window } => (window.1, y),
+                PublishedKind::Range { window, .. } => (window.0, f64::NAN),
+            };
+            if y.is_finite() {
+                let (fill, outline) = diamond(colour, ink);
+                chart
+                    .draw_series([EmptyElement::at((x, y)) + fill + outline])
+                    .map_err(draw_error)?;
+            }
+            let ts = TextStyle::from((FONT, style.font * 0.8 * 1.24).into_font())
+                .color(&ink)
+                .pos(anchor);
+            chart
+                .draw_series([Text::new(p.label.clone(), at, ts)])
+                .map_err(draw_error)?;
         }
         // The legend: each curve's line (its dashes), its mark, its name.
         let top = (style.font * 1.1) as i32;
@@ -327,9 +441,50 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                 .draw(&Text::new(name, (left + 32, y), label.clone().pos(anchor)))
                 .map_err(draw_error)?;
         }
+        // Then the published figures' diamond (in ink) and the marks' note.
+        let text_at = |k: usize| {
+            let (left, row) = placed[k];
+            (left, top + row_height * row as i32)
+        };
+        let left_centre = plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Left,
+            plotters::style::text_anchor::VPos::Center,
+        );
+        let firsts = figure.curves.len();
+        for (k, entry) in entries.iter().enumerate().skip(firsts) {
+            let (left, y) = text_at(k);
+            if k == firsts && !figure.published.is_empty() {
+                let (fill, outline) = diamond(ink, ink);
+                legend_area
+                    .draw(&(EmptyElement::at((left + 13, y)) + fill + outline))
+                    .map_err(draw_error)?;
+            }
+            legend_area
+                .draw(&Text::new(
+                    entry.clone(),
+                    (left + 32, y),
+                    label.clone().pos(left_centre),
+                ))
+                .map_err(draw_error)?;
+        }
         root.present().map_err(draw_error)?;
     }
     Ok(with_metadata(out, metadata))
+}
+
+/// A point in pixels about an element's anchor.
+type Pixel = (i32, i32);
+
+/// A published figure's mark: a diamond in `fill`, outlined in `ink`
+/// (pixels about its point, to add to an `EmptyElement`).
+fn diamond(fill: RGBColor, ink: RGBColor) -> (Polygon<Pixel>, PathElement<Pixel>) {
+    let corners = vec![(0, -5), (5, 0), (0, 5), (-5, 0)];
+    let mut outline = corners.clone();
+    outline.push(corners[0]);
+    (
+        Polygon::new(corners, fill.filled()),
+        PathElement::new(outline, ink.stroke_width(1)),
+    )
 }
 
 /// A look's mark at `at` (relative pixels): circle, triangle, square, cross;
@@ -354,7 +509,7 @@ fn mark<DB: DrawingBackend>(
 }
 
 /// The SVG with its provenance in a `<metadata>` element, first inside it.
-fn with_metadata(svg: String, metadata: &str) -> String {
+pub(super) fn with_metadata(svg: String, metadata: &str) -> String {
     let escaped = metadata
         .replace('&', "&amp;")
         .replace('<', "&lt;")

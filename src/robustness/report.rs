@@ -253,6 +253,13 @@ pub fn analyse(plan: &Plan, records: &[KneeRecord]) -> Analysis {
 
 /// `(parameter, ρ)` for every defined ρ, largest magnitude first (ties in
 /// the parameters' order).
+impl Sensitivity {
+    /// Each parameter's index and ρ where defined, the largest |ρ| first.
+    pub fn ranked(&self) -> Vec<(usize, f64)> {
+        ranked(&self.rho)
+    }
+}
+
 fn ranked(rho: &[Option<f64>]) -> Vec<(usize, f64)> {
     let mut out: Vec<(usize, f64)> = rho
         .iter()
