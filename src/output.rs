@@ -245,15 +245,23 @@ fn temporary() -> tempfile::Builder<'static, 'static> {
 /// A path in `dir` named `stem.ext`, or `stem-2.ext`, … if that exists, for
 /// files written under a name of their own (the interface's export and save).
 pub fn fresh_path(dir: &Path, stem: &str, ext: &str) -> PathBuf {
+    dir.join(format!("{}.{ext}", fresh_stem(dir, stem, &[ext])))
+}
+
+/// `stem`, or `stem-2`, … : the first that no file in `dir` has with any of
+/// `exts` (a figure written as `.svg` and `.png` needs both free).
+pub fn fresh_stem(dir: &Path, stem: &str, exts: &[&str]) -> String {
     // A name is taken by any entry, a dangling link too.
-    let free = |p: &Path| p.symlink_metadata().is_err();
-    let first = dir.join(format!("{stem}.{ext}"));
-    if free(&first) {
-        return first;
-    }
-    (2..)
-        .map(|n| dir.join(format!("{stem}-{n}.{ext}")))
-        .find(|p| free(p))
+    let free = |s: &str| {
+        exts.iter()
+            .all(|e| dir.join(format!("{s}.{e}")).symlink_metadata().is_err())
+    };
+    (1..)
+        .map(|n| match n {
+            1 => stem.to_string(),
+            n => format!("{stem}-{n}"),
+        })
+        .find(|s| free(s))
         .expect("some numbered name is free")
 }
 

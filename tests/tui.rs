@@ -162,6 +162,8 @@ mod prompt;
 /// `kneesim render --color`.
 #[path = "tui/colour.rs"]
 mod colour;
+#[path = "tui/figure.rs"]
+mod figure;
 
 /// Every plot with the four conditions on it, at 80×24 and 160×48, without
 /// colour and with it; each condition's glyph stands in its legend entry.
@@ -432,7 +434,7 @@ fn help_overlay() {
     let mut a = app();
     keys(&mut a, "?");
     snapshot!("help-80x24", frame(&mut a, 80, 24, PLAIN));
-    keys(&mut a, &"<Down>".repeat(40));
+    keys(&mut a, &"<Down>".repeat(45));
     let text = frame(&mut a, 80, 24, PLAIN);
     assert!(
         text.contains("toe-off"),

@@ -114,6 +114,16 @@ fn provenance(app: &App) -> Provenance {
     )
 }
 
+/// The provenance of a figure of the interface's: its own, and the
+/// compared knee's scenario and gait data where one is compared.
+pub fn figure_provenance(app: &App) -> Provenance {
+    let record = provenance(app);
+    match app.comparison() {
+        Some(other) => record.with_compared(other.scenario()),
+        None => record,
+    }
+}
+
 fn written(e: crate::output::OutputError) -> io::Error {
     io::Error::other(e.to_string())
 }

@@ -242,6 +242,11 @@ pub const BINDINGS: &[Binding] = &[
         help: "save the edited parameters (scenario TOML), asks the name",
     },
     Binding {
+        keys: &[Char('w')],
+        action: Action::WriteFigure,
+        help: "write the plot as a figure (SVG and PNG), asks the name",
+    },
+    Binding {
         keys: &[Char('O')],
         action: Action::OpenPicker,
         help: "open another scenario (the scenario picker)",

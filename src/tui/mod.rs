@@ -8,6 +8,7 @@
 pub mod ansi;
 pub mod app;
 mod event;
+mod figure;
 mod files;
 pub mod keymap;
 pub mod theme;
@@ -277,6 +278,7 @@ fn write(app: &App, kind: FileKind, path: &Path) -> Written {
         FileKind::Results => files::export(app, path),
         FileKind::Scenario => files::save(app, path),
         FileKind::TradeOff => files::export_tradeoff(app, path),
+        FileKind::Figure => figure::write(app, path),
     };
     match written {
         Ok(path) => Written::To(path),

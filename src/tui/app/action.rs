@@ -51,6 +51,8 @@ pub enum Action {
     Redo,
     Export,
     Save,
+    /// Write the plot on screen as a figure (SVG and PNG).
+    WriteFigure,
     /// Open the scenario picker.
     OpenPicker,
     /// In the picker: open the scenario picked, to explore and edit.

@@ -38,6 +38,8 @@ pub enum FileKind {
     Scenario,
     /// The open trade-off's points (`e` while it shows).
     TradeOff,
+    /// The plot on screen as a figure, SVG and PNG (`w`).
+    Figure,
 }
 
 impl FileKind {
@@ -46,6 +48,7 @@ impl FileKind {
             FileKind::Results => "results",
             FileKind::Scenario => "scenario",
             FileKind::TradeOff => "trade-off",
+            FileKind::Figure => "figure",
         }
     }
 
@@ -55,6 +58,7 @@ impl FileKind {
             FileKind::Results => ("kneesim-results", "csv"),
             FileKind::Scenario => ("kneesim-edited", "toml"),
             FileKind::TradeOff => ("kneesim-tradeoff", "csv"),
+            FileKind::Figure => ("kneesim-figure", "svg"),
         }
     }
 }

@@ -184,6 +184,18 @@ impl App {
                 }
                 return;
             }
+            // A figure is of the plot as it is now (what shows, not only the
+            // values): asked each time.
+            FileKind::Figure => {
+                if self.tradeoff_open()
+                    && !matches!(self.edited.tradeoff, super::TradeOffState::Ready { .. })
+                {
+                    self.message = Some("the trade-off is not computed yet: w waits for it".into());
+                } else {
+                    self.ask_file_name(kind);
+                }
+                return;
+            }
         };
         if let Some((values, path)) = last
             && self.same(values, &self.values())
@@ -203,7 +215,7 @@ impl App {
         let values = self.values();
         match kind {
             FileKind::Results => self.edits.exported = Some((values, path)),
-            FileKind::TradeOff => {}
+            FileKind::TradeOff | FileKind::Figure => {}
             FileKind::Scenario => {
                 self.edits.saved = values.clone();
                 self.edits.saved_file = Some((values, path));

@@ -47,18 +47,29 @@ impl App {
         }
     }
 
-    /// `s`, `e`: asks for the name to write under, with a free name as the
-    /// default.
+    /// `s`, `e`, `w`: asks for the name to write under, with a free name
+    /// as the default (a figure's named after what it shows, free as its
+    /// SVG and as its PNG).
     pub(super) fn ask_file_name(&mut self, kind: FileKind) {
         let (stem, ext) = kind.default_name();
-        let name = match &self.out_dir {
-            Some(dir) => crate::output::fresh_path(dir, stem, ext)
-                .file_name()
-                .map_or(format!("{stem}.{ext}"), |n| {
-                    n.to_string_lossy().into_owned()
-                }),
-            None => format!("{stem}.{ext}"),
+        let stem = match kind {
+            FileKind::Figure if self.tradeoff_open() => {
+                format!("kneesim-tradeoff-{}", self.plot().key())
+            }
+            FileKind::Figure => format!("kneesim-{}", self.plot().key()),
+            _ => stem.to_string(),
         };
+        // A figure's name is free as its SVG and as its PNG.
+        let exts: &[&str] = if kind == FileKind::Figure {
+            &[ext, "png"]
+        } else {
+            &[ext]
+        };
+        let stem = match &self.out_dir {
+            Some(dir) => crate::output::fresh_stem(dir, &stem, exts),
+            None => stem,
+        };
+        let name = format!("{stem}.{ext}");
         self.layers.open(Layer::Prompt(Prompt {
             purpose: Purpose::FileName(kind),
             text: name,
@@ -178,11 +189,18 @@ impl App {
         } else {
             format!("{text}.{ext}")
         };
+        // A figure is written as its SVG and its PNG: neither may exist.
+        let mut names = vec![name.clone()];
+        if kind == FileKind::Figure {
+            names.push(Path::new(&name).with_extension("png").display().to_string());
+        }
         if let Some(dir) = &self.out_dir
-            && dir.join(&name).symlink_metadata().is_ok()
+            && let Some(taken) = names
+                .iter()
+                .find(|n| dir.join(n).symlink_metadata().is_ok())
         {
             self.message = Some(format!(
-                "{name} exists: kneesim writes no file over another; type another name"
+                "{taken} exists: kneesim writes no file over another; type another name"
             ));
             return false;
         }

@@ -77,13 +77,21 @@ impl App {
             Finished::Wrote { kind, result } => {
                 self.message = Some(match result {
                     Written::To(path) => {
-                        let text = format!("{} written to {}", kind.what(), path.display());
+                        let mut text = format!("{} written to {}", kind.what(), path.display());
+                        // A figure is two files: the SVG named, and its PNG.
+                        if kind == FileKind::Figure {
+                            text.push_str(&format!(
+                                " and {}",
+                                path.with_extension("png").display()
+                            ));
+                        }
                         self.written(kind, path);
                         text
                     }
                     Written::Failed(e) => match kind {
                         FileKind::Results | FileKind::TradeOff => format!("export failed: {e}"),
                         FileKind::Scenario => format!("save failed: {e}"),
+                        FileKind::Figure => format!("figure not written: {e}"),
                     },
                     Written::NotHere => {
                         "export and save write files only in the interactive interface".into()

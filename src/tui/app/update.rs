@@ -153,6 +153,7 @@ impl App {
             Action::Export if self.tradeoff_open() => self.ask_write(FileKind::TradeOff),
             Action::Export => self.ask_write(FileKind::Results),
             Action::Save => self.ask_write(FileKind::Scenario),
+            Action::WriteFigure => self.ask_write(FileKind::Figure),
             Action::CompareScope => self.toggle_compare_scope(),
             Action::OpenPicker => self.open_picker(),
             Action::Choose => self.enter(),

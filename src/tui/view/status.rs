@@ -225,6 +225,7 @@ fn draw_prompt(
                 FileKind::Scenario => "save the scenario as",
                 FileKind::Results => "export the results as",
                 FileKind::TradeOff => "export the trade-off as",
+                FileKind::Figure => "write the figure (SVG and PNG) as",
             };
             let folder = app
                 .out_dir()
