@@ -66,6 +66,126 @@ fn has_colour(pixels: &[u8], rgb: [u8; 3]) -> usize {
         .count()
 }
 
+/// Where the SVG draws lines in `stroke` (a curve's colour, `#0072B2`):
+/// its polylines, each its vertices in SVG pixels.
+fn polylines(svg: &str, stroke: &str) -> Vec<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    for line in svg.split("<polyline").skip(1) {
+        let tag = &line[..line.find("/>").unwrap_or(line.len())];
+        if !tag.contains(&format!("stroke=\"{stroke}\"")) {
+            continue;
+        }
+        let Some(at) = tag.find("points=\"") else {
+            continue;
+        };
+        let points = &tag[at + 8..];
+        let points = &points[..points.find('"').unwrap()];
+        out.push(
+            points
+                .split_whitespace()
+                .filter_map(|pair| pair.split_once(','))
+                .map(|(x, y)| (x.parse().unwrap(), y.parse().unwrap()))
+                .collect(),
+        );
+    }
+    out
+}
+
+/// How far a point is from a polyline's nearest segment.
+fn distance(p: (f64, f64), line: &[(f64, f64)]) -> f64 {
+    let to_segment = |a: (f64, f64), b: (f64, f64)| {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let length = dx * dx + dy * dy;
+        let t = if length == 0.0 {
+            0.0
+        } else {
+            (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / length).clamp(0.0, 1.0)
+        };
+        (p.0 - a.0 - t * dx).hypot(p.1 - a.1 - t * dy)
+    };
+    match line {
+        [only] => to_segment(*only, *only),
+        _ => line
+            .windows(2)
+            .map(|w| to_segment(w[0], w[1]))
+            .fold(f64::INFINITY, f64::min),
+    }
+}
+
+/// The share of a curve's vertices (SVG pixels) at which the PNG, drawn at
+/// `scale`, has the curve's colour within two SVG pixels: the colour is
+/// where its curve is.
+fn colour_on_curve(
+    pixels: &[u8],
+    width: u32,
+    scale: f64,
+    points: &[(f64, f64)],
+    rgb: [u8; 3],
+) -> f64 {
+    let height = pixels.len() as i64 / 4 / width as i64;
+    let at = |x: i64, y: i64| {
+        if x < 0 || y < 0 || x >= width as i64 || y >= height {
+            return false;
+        }
+        let i = ((y * width as i64 + x) * 4) as usize;
+        (0..3).all(|c| pixels[i + c].abs_diff(rgb[c]) <= 40)
+    };
+    let reach = (2.0 * scale) as i64;
+    let found = points
+        .iter()
+        .filter(|(x, y)| {
+            let (cx, cy) = ((x * scale) as i64, (y * scale) as i64);
+            (-reach..=reach).any(|dx| (-reach..=reach).any(|dy| at(cx + dx, cy + dy)))
+        })
+        .count();
+    found as f64 / points.len().max(1) as f64
+}
+
+/// Each condition's colour is where the SVG draws its curve, in the PNG
+/// drawn from that SVG: the raster follows the vector, curve by curve.
+#[test]
+fn each_colour_is_where_its_curve_is() {
+    let dir = tempfile::tempdir().unwrap();
+    for args in [vec![], vec!["--figure", "4"]] {
+        let mut svg_args = args.clone();
+        svg_args.push("--force");
+        let svg = String::from_utf8(plot(dir.path(), "c.svg", &svg_args)).unwrap();
+        let png = plot(dir.path(), "c.png", &svg_args);
+        let (_, pixels, width, _) = read_png(&png).unwrap();
+        // In the order they are drawn: a curve drawn later covers an
+        // earlier one where they meet (in swing, all four).
+        let curves = [
+            ("#0072B2", [0, 114, 178]),
+            ("#D55E00", [213, 94, 0]),
+            ("#009E73", [0, 158, 115]),
+            ("#CC79A7", [204, 121, 167]),
+        ];
+        let drawn: Vec<Vec<Vec<(f64, f64)>>> =
+            curves.iter().map(|(s, _)| polylines(&svg, s)).collect();
+        for (k, (stroke, rgb)) in curves.iter().enumerate() {
+            // Its vertices that no later curve's line passes within 5 px of
+            // (a mark is about 4 px about its point).
+            let clear: Vec<(f64, f64)> = drawn[k]
+                .iter()
+                .flatten()
+                .copied()
+                .filter(|p| {
+                    drawn[k + 1..]
+                        .iter()
+                        .flatten()
+                        .all(|line| distance(*p, line) > 5.0)
+                })
+                .collect();
+            assert!(
+                clear.len() > 10,
+                "{args:?}: {stroke} drawn clear of the others"
+            );
+            let share = colour_on_curve(&pixels, width, 2.0, &clear, *rgb);
+            assert!(share > 0.9, "{args:?}: {stroke} at {share:.2} of its curve");
+        }
+    }
+}
+
 #[test]
 fn the_png_is_drawn_with_every_condition_and_its_provenance() {
     let dir = tempfile::tempdir().unwrap();
@@ -135,22 +255,24 @@ fn no_curve_runs_through_an_unsolved_sample() {
         let scenario = Scenario::from_builtin(b);
         let study = scenario.run_study();
         let all: Vec<usize> = (0..scenario.conditions.len()).collect();
-        let mut figures: Vec<figure::Figure> = keys
+        // Each figure, with the condition of each of its curves.
+        let mut figures: Vec<(figure::Figure, Vec<usize>)> = keys
             .iter()
             .map(|key| {
                 let output = kneesim::outputs::find(key).unwrap();
-                figure::cycle(&scenario, &study, output, &all, None)
+                let f = figure::cycle(&scenario, &study, output, &all, None);
+                (f, all.clone())
             })
             .collect();
         for f in &figure::published::FIGURES {
             let series = f.series(&scenario, &[], kneesim::outputs::Units::Newtons);
             let mut drawn = figure::series(&scenario, &study, &series, None);
             drawn.published = figure::published::marks(&targets, &scenario, &series, &drawn.curves);
-            figures.push(drawn);
+            figures.push((drawn, series.iter().map(|s| s.condition).collect()));
         }
-        for f in &figures {
+        for (f, conditions) in &figures {
             for (curve, series) in f.curves.iter().zip(0..) {
-                let samples = &study.conditions[condition_of(&scenario, curve)].samples;
+                let samples = &study.conditions[conditions[series]].samples;
                 for (k, s) in samples.iter().enumerate() {
                     let solved = s.status == Status::Solved;
                     assert!(solved || curve.values[k].is_none(), "{} {series}", b.name);
@@ -166,17 +288,6 @@ fn no_curve_runs_through_an_unsolved_sample() {
             }
         }
     }
-}
-
-/// The condition a curve of `scenario`'s is of, by its name's first word.
-fn condition_of(scenario: &Scenario, curve: &figure::Curve) -> usize {
-    let inner = curve
-        .name
-        .rsplit_once('(')
-        .map(|(_, c)| c.trim_end_matches(')'))
-        .filter(|c| scenario.condition_index(c).is_ok());
-    let name = inner.unwrap_or(&curve.name);
-    scenario.condition_index(name).unwrap()
 }
 
 #[test]
@@ -247,6 +358,22 @@ fn bad_input_is_refused_and_leaves_no_file() {
         &["--trade-off", "comp50", "--output", "mcl_n", "--out", &svg],
         "with --trade-off: one of hamstring_activation",
     );
+    // ATT is not a cost: asked for by name, it is refused, not replaced.
+    refused(
+        &["--trade-off", "comp50", "--output", "att_mm", "--out", &svg],
+        "--output \"att_mm\" with --trade-off",
+    );
+    refused(
+        &[
+            "--tornado",
+            "acld.att_mm",
+            "--output",
+            "pf_contact_n",
+            "--out",
+            &svg,
+        ],
+        "cannot be used with",
+    );
     refused(
         &["--sweep", "plateau.nothing=0:1:1", "--out", &svg],
         "--sweep \"plateau.nothing=0:1:1\"",
@@ -301,10 +428,19 @@ fn the_published_figures_are_redrawn_with_the_published_values() {
                 "chosen (healthy)",
             ],
         ),
+        // The ACL bundles' AP forces are negative in the model: their
+        // published magnitudes are drawn on that side.
         (
             "4",
             4,
-            vec!["450 N", "240 N", "48 N", "23 N", "medial capsule (healthy)"],
+            vec![
+                "-450 N",
+                "-240 N",
+                "48 N",
+                "23 N",
+                "medial capsule",
+                "ligament force of healthy (N)",
+            ],
         ),
         ("5", 4, vec!["12 mm", "anterior tibial translation (mm)"]),
         ("6", 4, vec!["hamstring activation (MIF)"]),
@@ -315,7 +451,10 @@ fn the_published_figures_are_redrawn_with_the_published_values() {
         let svg = plot(dir.path(), &format!("{figure}.svg"), &["--figure", figure]);
         let svg = String::from_utf8(svg).unwrap();
         for label in labels {
-            assert!(svg.contains(label), "Figure {figure}: no {label:?}");
+            assert!(
+                svg.contains(&format!("\n{label}\n")),
+                "Figure {figure}: no {label:?}"
+            );
         }
         if figure != "6" {
             assert!(
@@ -340,6 +479,39 @@ fn the_published_figures_are_redrawn_with_the_published_values() {
     insta::with_settings!({ snapshot_path => "../snapshots", prepend_module_to_snapshot => false }, {
         insta::assert_snapshot!("figure-5-att-svg", body);
     });
+}
+
+/// The published values of a condition the scenario does not have are
+/// not marked, and the run says so once, where the targets name it.
+#[test]
+fn targets_of_a_missing_condition_are_said_and_not_marked() {
+    let dir = tempfile::tempdir().unwrap();
+    let renamed = Scenario::embedded()
+        .text
+        .replace("name = \"healthy\"", "name = \"intact\"")
+        .replace("healthy = \"healthy\"", "healthy = \"intact\"");
+    let file = dir.path().join("intact.toml");
+    std::fs::write(&file, renamed).unwrap();
+    let out = dir.path().join("f.svg");
+    let o = kneesim(&[
+        "plot",
+        "--figure",
+        "5",
+        "--scenario",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let said = stderr(&o);
+    assert_eq!(said.matches("warning:").count(), 1, "{said}");
+    assert!(
+        said.contains("paper-healthy.toml (built in):31:13: 11 target(s) of condition healthy"),
+        "{said}"
+    );
+    assert!(said.contains("0 published values marked"), "{said}");
+    let svg = std::fs::read_to_string(out).unwrap();
+    assert!(!svg.contains("\npublished\n"));
 }
 
 /// The trade-off and a sweep as figures: drawn, their axes titled, each
@@ -397,6 +569,23 @@ fn the_trade_off_and_a_sweep_are_figures() {
     .unwrap();
     assert!(svg.contains("peak patellofemoral contact force (BW)"));
     assert!(svg.contains("plateau.slope-deg"));
+    // Each point's mark under the axis where its peak is over fewer samples
+    // (comp50 and comp100 have unreachable ones at every slope here), and
+    // the legend says what the marks mean; a drawn curve is not called
+    // unsolved.
+    assert!(svg.matches("\n!\n").count() >= 2 * 5, "{svg}");
+    assert!(svg.contains("\n! × under a point: some samples unreachable, infeasible\n"));
+    assert!(!svg.contains("nothing solved"));
+    // The trade-off marks each fraction whose window has unreachable
+    // targets: as many as the trade-off's CSV counts.
+    let trade = String::from_utf8(plot(dir.path(), "t2.svg", &["--trade-off", "comp100"])).unwrap();
+    let paper = Scenario::embedded();
+    let comp100 = paper.condition_index("comp100").unwrap();
+    let points = kneesim::tradeoff::trade_off(&paper, comp100).unwrap();
+    let unreachable = points.iter().filter(|p| p.unreachable > 0).count();
+    assert!(unreachable > 0);
+    assert_eq!(trade.matches("\n!\n").count(), unreachable);
+    assert!(trade.contains("\n! some targets of the window unreachable\n"));
 }
 
 /// A tornado: the parameters and ρ of `kneesim robustness`'s own tornado

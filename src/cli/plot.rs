@@ -26,12 +26,12 @@ pub struct Args {
     /// names): a TOML file, or a built-in scenario's name.
     #[arg(long, value_name = "FILE|NAME")]
     pub compare: Option<String>,
-    /// The output drawn: a column of `kneesim solve` (att_mm,
+    /// The output drawn: a column of `kneesim solve` (att_mm, the default,
     /// hamstring_activation, quadriceps_activation, tf_contact_n,
-    /// pf_contact_n, …); with --trade-off, one of its costs or
-    /// att_taken_back_pct.
-    #[arg(long, value_name = "KEY", default_value = "att_mm")]
-    pub output: String,
+    /// pf_contact_n, …); with --trade-off, one of its costs
+    /// (hamstring_activation, the default, …) or att_taken_back_pct.
+    #[arg(long, value_name = "KEY")]
+    pub output: Option<String>,
     /// A condition to draw (again for more); default: every one.
     #[arg(long, value_name = "NAME", conflicts_with = "trade_off")]
     pub condition: Vec<String>,
@@ -55,7 +55,7 @@ pub struct Args {
     /// A tornado of a robustness run: Spearman's ρ of one peak
     /// (CONDITION.OUTPUT, such as acld.att_mm) with each parameter, over
     /// knees sampled as `kneesim robustness` samples them.
-    #[arg(long, value_name = "CONDITION.OUTPUT", conflicts_with_all = ["compare", "figure", "trade_off", "condition"])]
+    #[arg(long, value_name = "CONDITION.OUTPUT", conflicts_with_all = ["compare", "figure", "trade_off", "condition", "output", "unit"])]
     pub tornado: Option<String>,
     /// With --tornado: how many knees (as `kneesim robustness --samples`).
     #[arg(long, value_name = "N", default_value_t = kneesim::robustness::DEFAULT_SAMPLES as u64, value_parser = clap::value_parser!(u64).range(10..=100_000), requires = "tornado")]
@@ -315,7 +315,7 @@ fn check_destination(args: &Args, kind: Kind) -> Result<(), Failure> {
 /// The units of `--unit`: a `…_bw` column is in body weights, --unit bw or
 /// not.
 fn units(args: &Args, scenario: &Scenario) -> Result<kneesim::outputs::Units, Failure> {
-    if args.output.ends_with("_bw") {
+    if args.output.as_deref().is_some_and(|o| o.ends_with("_bw")) {
         UnitArgs {
             unit: super::units::ForceUnit::Bw,
         }
@@ -327,14 +327,15 @@ fn units(args: &Args, scenario: &Scenario) -> Result<kneesim::outputs::Units, Fa
 
 /// `--output`, a column of the catalogue in the units asked.
 fn output(args: &Args, scenario: &Scenario) -> Result<outputs::Output, Failure> {
-    outputs::find_in(&args.output, units(args, scenario)?).ok_or_else(|| {
+    let key = args.output.as_deref().unwrap_or("att_mm");
+    outputs::find_in(key, units(args, scenario)?).ok_or_else(|| {
         let some: Vec<String> = outputs::headlines(6)
             .iter()
             .map(|o| o.key.clone())
             .collect();
         Failure::input(format!(
             "--output {:?}: no such output; try one of {} (every column of `kneesim solve`)",
-            args.output,
+            key,
             some.join(", ")
         ))
     })
@@ -369,23 +370,18 @@ fn compensated(scenario: &Scenario, name: &str) -> Result<usize, Failure> {
 
 /// `--output` of a trade-off: one of its costs, or the ATT taken back.
 fn trade_off_output(args: &Args, scenario: &Scenario) -> Result<TradeOffOutput, Failure> {
+    // A trade-off's default is its first cost, the peak hamstring activation.
+    let key = args.output.as_deref().unwrap_or(COSTS[0]);
     let refused = || {
         Failure::input(format!(
-            "--output {:?} with --trade-off: one of {}, {} (what compensation costs and buys)",
-            args.output,
+            "--output {key:?} with --trade-off: one of {}, {} (what compensation costs and buys)",
             COSTS.join(", "),
             sweeps::ATT_TAKEN_BACK
         ))
     };
-    if args.output == sweeps::ATT_TAKEN_BACK {
+    if key == sweeps::ATT_TAKEN_BACK {
         return Ok(TradeOffOutput::AttTakenBack);
     }
-    // The default output, ATT, is not a cost: the trade-off's first is.
-    let key = if args.output == "att_mm" {
-        COSTS[0]
-    } else {
-        &args.output
-    };
     let output = outputs::find_in(key, units(args, scenario)?).ok_or_else(refused)?;
     TradeOffOutput::new(&output).ok_or_else(refused)
 }
@@ -425,6 +421,30 @@ fn published_figure(
         None => (figure::published::paper_targets(), None),
     };
     targets.resolve_units(scenario.body_weight_n(), &scenario.source)?;
+    // The targets of a condition the scenario does not have are not
+    // marked: said once for each such condition, at its first target.
+    let mut missing: Vec<(&str, usize, &kneesim::error::Location)> = Vec::new();
+    for t in &targets.targets {
+        if scenario.condition_index(&t.condition).is_ok() {
+            continue;
+        }
+        match missing.iter_mut().find(|(c, ..)| *c == t.condition) {
+            Some((_, count, _)) => *count += 1,
+            None => missing.push((&t.condition, 1, &t.condition_location)),
+        }
+    }
+    for (condition, count, first) in missing {
+        say(&format!(
+            "warning: {first}: {count} target(s) of condition {condition}, which {} does not have ({}): not marked",
+            scenario.name,
+            scenario
+                .conditions
+                .iter()
+                .map(|c| c.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
     let series = published.series(scenario, conditions, units(args, scenario)?);
     Ok((
         Plan::Published {
@@ -479,8 +499,13 @@ impl Plan {
                 conditions.iter().map(name).collect()
             }
             Plan::Published { series, .. } => {
-                let mut names: Vec<String> = series.iter().map(|s| name(&s.condition)).collect();
-                names.dedup();
+                let mut names: Vec<String> = Vec::new();
+                for s in series {
+                    let n = name(&s.condition);
+                    if !names.contains(&n) {
+                        names.push(n);
+                    }
+                }
                 names
             }
             Plan::TradeOff { condition, .. } => vec![name(condition)],
@@ -538,7 +563,7 @@ impl Plan {
                     &series,
                     other.as_ref().map(|(s, r)| (*s, r)),
                 );
-                if let Some(title) = published.y_title(&series) {
+                if let Some(title) = published.y_title(scenario, &series) {
                     figure.y_title = title;
                 }
                 figure.published =
@@ -641,6 +666,12 @@ fn tornado(
         .sensitivity(condition, output)
         .ok_or_else(refused)?;
     let ranked = sensitivity.ranked();
+    if ranked.is_empty() {
+        return Err(Failure::input(format!(
+            "--tornado {peak}: the peak does not vary over the {} knees (or no knee has it): no sensitivity to draw",
+            analysis.studied
+        )));
+    }
     let shown = kneesim::robustness::report::TORNADO_ROWS;
     let label = outputs::find(output).map_or(output.to_string(), |o| o.short_with_unit());
     let title = format!(

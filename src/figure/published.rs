@@ -138,12 +138,11 @@ impl PublishedFigure {
             }
             Content::Outputs(keys) => {
                 let condition = chosen.first().copied().unwrap_or(0);
-                let knee = &scenario.conditions[condition].name;
                 keys.iter()
                     .map(|(key, name)| Series {
                         condition,
                         output: output(key),
-                        name: Some(format!("{name} ({knee})")),
+                        name: Some(name.to_string()),
                     })
                     .collect()
             }
@@ -179,12 +178,21 @@ impl PublishedFigure {
         }
     }
 
-    /// The y axis' title: its own, with the unit of its curves.
-    pub fn y_title(&self, series: &[Series]) -> Option<String> {
-        let unit = series.first()?.output.unit;
+    /// The y axis' title: its own, with the condition where its curves
+    /// are one condition's outputs (`ligament force of healthy`), and with
+    /// their unit.
+    pub fn y_title(&self, scenario: &Scenario, series: &[Series]) -> Option<String> {
+        let first = series.first()?;
+        let unit = first.output.unit;
         self.y_title.map(|t| {
+            let t = match self.content {
+                Content::Outputs(_) => {
+                    format!("{t} of {}", scenario.conditions[first.condition].name)
+                }
+                _ => t.to_string(),
+            };
             if t.ends_with(')') || unit.is_empty() {
-                t.to_string()
+                t
             } else {
                 format!("{t} ({unit})")
             }
@@ -211,7 +219,7 @@ pub fn marks(
 ) -> Vec<Published> {
     let mut marks = Vec::new();
     for (k, s) in series.iter().enumerate() {
-        let sign = curves.get(k).map_or(1.0, peak_sign);
+        let sign = |window: (f64, f64)| curves.get(k).map_or(1.0, |c| peak_sign(c, window));
         let condition = &scenario.conditions[s.condition].name;
         let of_curve: Vec<_> = targets
             .targets
@@ -223,16 +231,19 @@ pub fn marks(
             (outputs::BODY_WEIGHTS, Some(bw)) => v * per_unit / bw,
             _ => v * per_unit,
         };
-        let timing = of_curve.iter().find_map(|t| match t.kind {
-            TargetKind::PeakPct { value, .. } => Some(value),
-            _ => None,
-        });
+        // A peak's timing is a `peak-pct` of the same window.
+        let timing = |of: (f64, f64)| {
+            of_curve.iter().find_map(|t| match t.kind {
+                TargetKind::PeakPct { value, window, .. } if window == of => Some(value),
+                _ => None,
+            })
+        };
         for t in &of_curve {
             let label = |v: f64| short(&s.output, v);
             let (label, kind) = match t.kind {
                 TargetKind::Peak { value, window, .. } => {
-                    let y = sign * shown(value, t.per_unit).abs();
-                    let kind = match timing {
+                    let y = sign(window) * shown(value, t.per_unit).abs();
+                    let kind = match timing(window) {
                         Some(x) => PublishedKind::Point { x, y },
                         None => PublishedKind::Level { y, window },
                     };
@@ -267,13 +278,16 @@ pub fn marks(
     marks
 }
 
-/// The sign of a curve's peak (its largest magnitude); + where it has none.
-fn peak_sign(curve: &Curve) -> f64 {
+/// The sign of a curve's peak (its largest magnitude) over a window of the
+/// cycle; + where it has none.
+fn peak_sign(curve: &Curve, (from, to): (f64, f64)) -> f64 {
     let peak = curve
-        .values
+        .x
         .iter()
-        .flatten()
-        .fold(0.0f64, |p, &v| if v.abs() > p.abs() { v } else { p });
+        .zip(&curve.values)
+        .filter(|(x, _)| (from..=to).contains(*x))
+        .filter_map(|(_, v)| *v)
+        .fold(0.0f64, |p, v| if v.abs() > p.abs() { v } else { p });
     if peak < 0.0 { -1.0 } else { 1.0 }
 }
 
@@ -370,5 +384,39 @@ mod tests {
             panic!("{tf:?}")
         };
         assert!((y - 4590.0 / scenario.body_weight_n().unwrap()).abs() < 1e-9);
+    }
+
+    /// Two peaks of one output over two windows each keep their own
+    /// timing: the in-vivo targets' TF peaks (0–30 % and 30–60 %), only the
+    /// second of which has a published timing.
+    #[test]
+    fn a_peak_takes_the_timing_of_its_own_window() {
+        let scenario = Scenario::embedded();
+        let mut targets = TargetSet::load(std::path::Path::new(
+            "scenarios/targets/in-vivo-walking.toml",
+        ))
+        .unwrap();
+        targets
+            .resolve_units(scenario.body_weight_n(), &scenario.source)
+            .unwrap();
+        let series = find("tf").unwrap().series(&scenario, &[0], Units::Newtons);
+        let tf = marks(&targets, &scenario, &series, &[]);
+        let points: Vec<_> = tf
+            .iter()
+            .filter_map(|m| match m.kind {
+                PublishedKind::Point { x, .. } => Some(x),
+                _ => None,
+            })
+            .collect();
+        let levels: Vec<_> = tf
+            .iter()
+            .filter_map(|m| match m.kind {
+                PublishedKind::Level { window, .. } => Some(window),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(points.len(), 1, "{tf:?}");
+        assert!((30.0..=60.0).contains(&points[0]), "{tf:?}");
+        assert_eq!(levels, vec![(0.0, 30.0)], "{tf:?}");
     }
 }

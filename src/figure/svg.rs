@@ -109,12 +109,14 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
             .iter()
             .zip(&runs)
             .map(|(c, pieces)| {
-                if c.marks.iter().all(Option::is_some) {
-                    format!("{} (nothing solved)", c.name)
-                } else if pieces.is_empty() {
-                    format!("{} (no value of this output)", c.name)
-                } else {
+                // A curve with nothing to draw says why: nothing solved,
+                // or no value of this output where something did.
+                if !pieces.is_empty() {
                     c.name.clone()
+                } else if c.marks.iter().all(Option::is_some) {
+                    format!("{} (nothing solved)", c.name)
+                } else {
+                    format!("{} (no value of this output)", c.name)
                 }
             })
             .collect();
@@ -184,7 +186,14 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                 crate::format::fixed(*v, y_decimals)
             }
         };
-        let x_label = move |v: &f64| crate::format::fixed(*v, x_decimals);
+        // A whole number reads as one (a sweep's 4, 5, 6, not 4.0, 5.0).
+        let x_label = move |v: &f64| {
+            if (v - v.round()).abs() < 1e-9 {
+                crate::format::fixed(*v, 0)
+            } else {
+                crate::format::fixed(*v, x_decimals)
+            }
+        };
         let widest = [lo, hi, (lo + hi) / 2.0]
             .iter()
             .map(|v| y_label(v).chars().count())
@@ -317,8 +326,10 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                 row += 1;
                 // Whose row: the curve's mark at its start.
                 chart
-                    .draw_series([EmptyElement::at((x_lo + (x_hi - x_lo) * 0.008, y))
-                        + mark(look, hollow, colour, (0, 0))])
+                    // In the gutter left of the axis, clear of a mark at
+                    // the first point.
+                    .draw_series([EmptyElement::at((x_lo, y))
+                        + mark(look, hollow, colour, (-(style.font * 0.7) as i32, 0))])
                     .map_err(draw_error)?;
                 let centre = plotters::style::text_anchor::Pos::new(
                     plotters::style::text_anchor::HPos::Center,

@@ -74,27 +74,21 @@ pub fn svg(tornado: &Tornado, style: &Style, metadata: &str) -> Result<String, F
             .map_err(draw_error)?;
         }
         let x_title = "Spearman's ρ";
-        let names: Vec<String> = tornado.bars.iter().map(|(p, _)| p.clone()).collect();
         let mut chart = ChartBuilder::on(&area)
             .margin(style.font * 0.8)
             .x_label_area_size(style.font * 3.2)
             .y_label_area_size(label_px)
-            // An integer range holds its end: rows segments are 0 to rows − 1.
-            .build_cartesian_2d(-1.25f64..1.25f64, (0..rows - 1).into_segmented())
+            .build_cartesian_2d(-1.25f64..1.25f64, 0f64..rows as f64)
             .map_err(draw_error)?;
-        // Row 0 at the top: the largest |ρ| first.
-        let row = move |i: usize| rows - 1 - i;
+        // Row 0 at the top, the largest |ρ| first; row i spans [top − 1, top].
+        let top = move |i: usize| (rows - i) as f64;
         chart
             .configure_mesh()
             .disable_x_mesh()
             .disable_y_mesh()
             .x_labels(11)
-            .y_labels(rows)
+            .y_labels(0)
             .x_label_formatter(&|x| crate::format::fixed(*x, 1))
-            .y_label_formatter(&|v| match v {
-                SegmentValue::CenterOf(i) if *i < rows => names[row(*i)].clone(),
-                _ => String::new(),
-            })
             .axis_style(ink)
             .label_style(text(style.font * 0.9))
             .axis_desc_style(text(style.font))
@@ -102,18 +96,21 @@ pub fn svg(tornado: &Tornado, style: &Style, metadata: &str) -> Result<String, F
             .draw()
             .map_err(draw_error)?;
         let gap = (style.font * 0.25) as u32;
-        for (i, (_, r)) in tornado.bars.iter().enumerate() {
+        for (i, (path, r)) in tornado.bars.iter().enumerate() {
             let colour = if *r < 0.0 { COLOURS[1] } else { COLOURS[0] };
-            let at = row(i);
-            let mut bar = Rectangle::new(
-                [
-                    (0.0, SegmentValue::Exact(at)),
-                    (*r, SegmentValue::Exact(at + 1)),
-                ],
-                colour.filled(),
-            );
+            let centre = top(i) - 0.5;
+            let mut bar = Rectangle::new([(0.0, top(i) - 1.0), (*r, top(i))], colour.filled());
             bar.set_margin(gap, gap, 0, 0);
             chart.draw_series([bar]).map_err(draw_error)?;
+            // The parameter's path beside the axis, in the gutter left of it.
+            chart
+                .draw_series([EmptyElement::at((-1.25, centre))
+                    + Text::new(
+                        path.clone(),
+                        (-(style.font * 0.6) as i32, 0),
+                        text(style.font * 0.9).pos(Pos::new(HPos::Right, VPos::Center)),
+                    )])
+                .map_err(draw_error)?;
             let (x, h) = if *r < 0.0 {
                 (r - 0.03, HPos::Right)
             } else {
@@ -122,7 +119,7 @@ pub fn svg(tornado: &Tornado, style: &Style, metadata: &str) -> Result<String, F
             chart
                 .draw_series([Text::new(
                     format!("{r:+.2}"),
-                    (x, SegmentValue::CenterOf(at)),
+                    (x, centre),
                     text(style.font * 0.85).pos(Pos::new(h, VPos::Center)),
                 )])
                 .map_err(draw_error)?;
@@ -130,14 +127,49 @@ pub fn svg(tornado: &Tornado, style: &Style, metadata: &str) -> Result<String, F
         // The axis the bars grow from.
         chart
             .draw_series(LineSeries::new(
-                [
-                    (0.0, SegmentValue::Exact(0)),
-                    (0.0, SegmentValue::Exact(rows)),
-                ],
+                [(0.0, 0.0), (0.0, rows as f64)],
                 ink.stroke_width(1),
             ))
             .map_err(draw_error)?;
         root.present().map_err(draw_error)?;
     }
     Ok(with_metadata(out, metadata))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One bar is drawn as a bar (a range of one row is not a point), its
+    /// path and ρ beside it; none is nothing to draw.
+    #[test]
+    fn one_bar_is_a_bar() {
+        let one = Tornado {
+            title: "peak".into(),
+            bars: vec![("plateau.slope-deg".into(), 0.5)],
+            more: None,
+        };
+        let svg = svg(&one, &Style::default(), "{}").unwrap();
+        assert!(svg.contains("\nplateau.slope-deg\n") && svg.contains("\n+0.50\n"));
+        let bar = svg
+            .split("<rect")
+            .find(|r| r.contains("fill=\"#0072B2\""))
+            .expect("a blue bar");
+        let height: f64 = bar
+            .split("height=\"")
+            .nth(1)
+            .and_then(|h| h.split('"').next())
+            .and_then(|h| h.parse().ok())
+            .unwrap();
+        assert!(height > 100.0, "{bar}");
+        let none = Tornado {
+            bars: Vec::new(),
+            ..one
+        };
+        assert!(matches!(svg_of(&none), Err(FigureError::Empty)));
+    }
+
+    fn svg_of(t: &Tornado) -> Result<String, FigureError> {
+        svg(t, &Style::default(), "{}")
+    }
 }

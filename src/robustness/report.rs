@@ -251,8 +251,6 @@ pub fn analyse(plan: &Plan, records: &[KneeRecord]) -> Analysis {
     }
 }
 
-/// `(parameter, ρ)` for every defined ρ, largest magnitude first (ties in
-/// the parameters' order).
 impl Sensitivity {
     /// Each parameter's index and ρ where defined, the largest |ρ| first.
     pub fn ranked(&self) -> Vec<(usize, f64)> {
@@ -260,6 +258,8 @@ impl Sensitivity {
     }
 }
 
+/// `(parameter, ρ)` for every defined ρ, largest magnitude first (ties in
+/// the parameters' order).
 fn ranked(rho: &[Option<f64>]) -> Vec<(usize, f64)> {
     let mut out: Vec<(usize, f64)> = rho
         .iter()

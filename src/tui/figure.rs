@@ -27,8 +27,17 @@ pub fn write(app: &App, path: &Path) -> io::Result<PathBuf> {
         on_screen(app).ok_or_else(|| io::Error::other("the plot has nothing drawn yet"))?;
     let metadata = serde_json::to_string_pretty(&files::figure_provenance(app).to_json())
         .map_err(io::Error::other)?;
-    let style = Style::default();
-    let svg = figure::svg(&figure, &style, &metadata).map_err(io::Error::other)?;
+    // The journal figure's size, taller where its legend needs the room (a
+    // comparison of many curves): the interface has no --size to give.
+    let mut style = Style::default();
+    let svg = loop {
+        match figure::svg(&figure, &style, &metadata) {
+            Err(figure::FigureError::TooSmall) if style.height < 3 * Style::default().height => {
+                style.height += Style::default().height / 2;
+            }
+            drawn => break drawn.map_err(io::Error::other)?,
+        }
+    };
     let png = figure::png(&svg, &style, &metadata).map_err(io::Error::other)?;
     let written = |e: crate::output::OutputError| io::Error::other(e.to_string());
     Destination::new(path, false)

@@ -134,4 +134,15 @@ fn the_trade_off_and_the_ligaments_are_figures_too() {
     let (svg, _) = figure(&mut b, dir.path());
     assert!(svg.contains("ligament AP force of healthy (N)"));
     assert!(svg.contains("\naACL AP\n"));
+    // Compared, fourteen curves: the figure is drawn taller for its legend
+    // rather than refused.
+    let mut c = app()
+        .with_plot(PlotKind::Ligaments)
+        .with_comparison(Scenario::open("paper-gastrocnemius").unwrap());
+    let (svg, _) = figure(&mut c, dir.path());
+    assert!(svg.contains("\naACL AP (paper-gastrocnemius)\n"), "{svg}");
+    assert!(
+        !svg.contains("height=\"340\""),
+        "taller than the journal figure"
+    );
 }
