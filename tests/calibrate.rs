@@ -484,3 +484,141 @@ fn recorded_fit(text: &str) -> (f64, String) {
         .to_string();
     (cost, met)
 }
+
+/// `--keep-fits DIR`: every distinct fit the starts found is written as a
+/// scenario whose header gives its cost and the targets it meets; each,
+/// studied again against the same targets, gives its header's figures; the
+/// first is the fit written to `--out`; `--keep-within` keeps the fits near
+/// the best; a folder that cannot be one is refused before the fit.
+#[test]
+fn every_fit_kept_gives_its_headers_figures_again() {
+    let dir = temp_dir("keep");
+    let scenario = small_scenario(&dir);
+    // Short searches from several starts: they end in distinct fits.
+    let calibrate_small_with = |scenario: &Path, out: &Path, seed: &str, more: &[&str]| {
+        let mut args = vec![
+            "calibrate",
+            "--scenario",
+            scenario.to_str().unwrap(),
+            "--targets",
+            "scenarios/targets/paper-healthy.toml",
+            "--out",
+            out.to_str().unwrap(),
+            "--seed",
+            seed,
+            "--starts",
+            "4",
+            "--iterations",
+            "4",
+        ];
+        args.extend(more);
+        kneesim(&args)
+    };
+    let fits = dir.join("fits");
+    let out = dir.join("fit.toml");
+    let o = calibrate_small_with(
+        &scenario,
+        &out,
+        "2",
+        &["--keep-fits", fits.to_str().unwrap()],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let said = stderr(&o);
+    // "kept N of N distinct fits in …": every one, and more than one here.
+    let counted: Vec<usize> = said
+        .split("kept ")
+        .nth(1)
+        .unwrap()
+        .split_whitespace()
+        .filter_map(|w| w.parse().ok())
+        .take(2)
+        .collect();
+    assert_eq!(counted[0], counted[1], "{said}");
+    assert!(counted[0] > 1, "{said}");
+    let mut kept: Vec<PathBuf> = std::fs::read_dir(&fits)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    kept.sort();
+    assert!(!kept.is_empty());
+    let targets = TargetSet::load(&root().join("scenarios/targets/paper-healthy.toml")).unwrap();
+    for (k, file) in kept.iter().enumerate() {
+        let text = std::fs::read_to_string(file).unwrap();
+        let header = text.lines().next().unwrap();
+        assert!(
+            header.starts_with(&format!("# Kept fit {} of {}", k + 1, kept.len())),
+            "{header}"
+        );
+        let cost: f64 = header
+            .split("cost ")
+            .nth(1)
+            .and_then(|c| c.split([' ', ',']).next())
+            .unwrap()
+            .parse()
+            .unwrap();
+        let met: usize = header
+            .split(", ")
+            .find(|p| p.ends_with("targets met"))
+            .and_then(|p| p.split(' ').next())
+            .unwrap()
+            .parse()
+            .unwrap();
+        let knee = Scenario::load(file).unwrap();
+        assert_eq!(knee.name, format!("substitute-fit-{}", k + 1));
+        let again = Calibration::new(knee, targets.clone()).unwrap();
+        let evaluation = again.evaluate(&again.initial_values()).unwrap();
+        assert!(
+            (evaluation.cost - cost).abs() <= 1e-5,
+            "{header}: {}",
+            evaluation.cost
+        );
+        let tolerance = targets.tolerance;
+        let met_again = evaluation
+            .results
+            .iter()
+            .filter(|r| r.error.abs() <= tolerance + 1e-12)
+            .count();
+        assert_eq!(met_again, met, "{header}");
+    }
+    // The best kept fit is the fit written to --out (but for its name and
+    // the line saying which fit it is).
+    let body = |t: &str| {
+        t.lines()
+            .filter(|l| !l.starts_with("# Kept fit") && !l.starts_with("name = "))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    assert_eq!(
+        body(&std::fs::read_to_string(&kept[0]).unwrap()),
+        body(&std::fs::read_to_string(&out).unwrap())
+    );
+    // Within 0 % of the best: the best alone.
+    let near = dir.join("near");
+    let o = calibrate_small_with(
+        &scenario,
+        &dir.join("fit2.toml"),
+        "2",
+        &["--keep-fits", near.to_str().unwrap(), "--keep-within", "0"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read_dir(&near).unwrap().count(), 1);
+    // A file where the folder would be: refused, nothing written.
+    let o = calibrate_small_with(
+        &scenario,
+        &dir.join("fit3.toml"),
+        "2",
+        &["--keep-fits", out.to_str().unwrap()],
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("not a folder"), "{}", stderr(&o));
+    assert!(!dir.join("fit3.toml").exists());
+    // Kept fits already there are kept, and nothing is written.
+    let o = calibrate_small_with(
+        &scenario,
+        &dir.join("fit4.toml"),
+        "2",
+        &["--keep-fits", fits.to_str().unwrap()],
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(!dir.join("fit4.toml").exists());
+}

@@ -27,6 +27,8 @@ pub struct Basin {
     /// From the best fit's point (0 for the best basin), as [`SAME_BASIN`]
     /// measures it.
     pub distance: f64,
+    /// The basin's best point: the free parameters' values, unrounded.
+    pub point: Vec<f64>,
 }
 
 /// The root mean square of `a − b` as fractions of the bounds.
@@ -83,6 +85,7 @@ pub fn basins(calibration: &Calibration, result: &SearchResult) -> Vec<Basin> {
                 cost: result.starts[best].cost,
                 met,
                 distance: distance(point, best_point, &bounds),
+                point: point.clone(),
             }
         })
         .collect()

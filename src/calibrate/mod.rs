@@ -16,7 +16,7 @@ pub mod targets;
 pub use crate::scenario::FreeParameter;
 pub use basins::{Basin, NEAR_BEST, SAME_BASIN, basin_table, basins, distance, near_best};
 pub use calibration::{Calibration, CalibrationError, CommentFn, Evaluation, REJECTED_COST};
-pub use provenance::{Basins, Provenance, default_output};
+pub use provenance::{Basins, Kept, Provenance, default_output};
 pub use search::{Progress, SearchOptions, SearchResult, StartDesign, StartResult, minimise};
 pub use table::{fit_table, parameter_table};
 pub use targets::{Penalties, Target, TargetKind, TargetResult, TargetSet};

@@ -104,11 +104,7 @@ impl Provenance {
             format!(
                 "Fit: cost {:.5} (started at {start_cost:.5}), {} of {} targets met, {evaluations} evaluations.",
                 evaluation.cost,
-                evaluation
-                    .results
-                    .iter()
-                    .filter(|r| r.error.abs() <= targets.tolerance + 1e-12)
-                    .count(),
+                met(calibration, evaluation),
                 targets.targets.len()
             ),
             format!(
@@ -123,6 +119,76 @@ impl Provenance {
         ]);
         Ok(doc)
     }
+}
+
+/// A distinct fit kept beside the best (`--keep-fits`): its rank among the
+/// fits, how many there are, and how it compares with the best.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kept<'a> {
+    /// From 1 (the best fit).
+    pub rank: usize,
+    pub of: usize,
+    pub basin: &'a super::basins::Basin,
+    pub best_cost: f64,
+}
+
+impl Provenance {
+    /// A kept fit's scenario: as [`Provenance::fitted_scenario`] writes the
+    /// best, named `NAME-fit-K`, its header saying which fit it is, its
+    /// cost against the best's, the targets it meets and its distance from
+    /// the best fit.
+    pub fn kept_scenario(
+        &self,
+        calibration: &Calibration,
+        evaluation: &Evaluation,
+        start_cost: f64,
+        evaluations: usize,
+        basins: &Basins,
+        kept: Kept<'_>,
+    ) -> Result<ScenarioDocument, String> {
+        let mut doc =
+            self.fitted_scenario(calibration, evaluation, start_cost, evaluations, basins)?;
+        let name = self
+            .name
+            .clone()
+            .unwrap_or_else(|| calibration.scenario().name.clone());
+        doc.set_string("scenario.name", &format!("{name}-fit-{}", kept.rank))
+            .map_err(|e| e.to_string())?;
+        let starts: Vec<String> = kept.basin.starts.iter().map(usize::to_string).collect();
+        let above = if kept.best_cost != 0.0 {
+            format!(
+                " ({:+.1}% of the best's {:.5})",
+                (evaluation.cost / kept.best_cost - 1.0) * 100.0,
+                kept.best_cost
+            )
+        } else {
+            String::new()
+        };
+        doc.prepend_comment(&[
+            format!(
+                "Kept fit {} of {} (--keep-fits): cost {:.5}{above}, {} of {} targets met, distance {:.4} from the best fit, reached by start{} {}.",
+                kept.rank,
+                kept.of,
+                evaluation.cost,
+                met(calibration, evaluation),
+                calibration.targets.targets.len(),
+                kept.basin.distance,
+                if starts.len() == 1 { "" } else { "s" },
+                starts.join(", ")
+            ),
+        ]);
+        Ok(doc)
+    }
+}
+
+/// The targets an evaluation meets.
+fn met(calibration: &Calibration, evaluation: &Evaluation) -> usize {
+    let tolerance = calibration.targets.tolerance;
+    evaluation
+        .results
+        .iter()
+        .filter(|r| r.error.abs() <= tolerance + 1e-12)
+        .count()
 }
 
 /// What a fitted file records of the search's basins.

@@ -55,6 +55,26 @@ pub struct Args {
     /// with what it was fitted to.
     #[arg(long, value_name = "TEXT")]
     pub description: Option<String>,
+    /// Also write each distinct fit the starts found (the basin table's
+    /// rows) into this folder, as NAME-fit-K.toml, its header giving its
+    /// cost, the targets it meets and its distance from the best fit (the
+    /// folder is made if it is not there; an existing file is kept unless
+    /// --force).
+    #[arg(long, value_name = "DIR")]
+    pub keep_fits: Option<PathBuf>,
+    /// With --keep-fits: only the fits whose cost is within this many per
+    /// cent of the best's.
+    #[arg(long, value_name = "PCT", requires = "keep_fits", value_parser = parse_percent)]
+    pub keep_within: Option<f64>,
+}
+
+fn parse_percent(s: &str) -> Result<f64, String> {
+    match s.trim().trim_end_matches('%').parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err(format!(
+            "expected a percentage of 0 or more, such as 5, found {s:?}"
+        )),
+    }
 }
 
 /// The command line's names of [`StartDesign`].
@@ -96,9 +116,26 @@ pub fn run(args: &Args) -> Outcome {
             &scenario.name,
         ),
     };
-    // Before the fit: the output can be written, and replaces no input.
+    // Before the fit: the output can be written, and replaces no input; the
+    // folder for the kept fits is one, or can be made.
     let destination = Destination::new(&out, args.force);
     destination.check(&inputs)?;
+    if let Some(dir) = &args.keep_fits {
+        let parent = dir.parent().filter(|p| !p.as_os_str().is_empty());
+        if dir.exists() && !dir.is_dir() {
+            return Err(Failure::input(format!(
+                "--keep-fits {}: not a folder",
+                dir.display()
+            )));
+        }
+        if !dir.exists() && parent.is_some_and(|p| !p.is_dir()) {
+            return Err(Failure::input(format!(
+                "--keep-fits {}: no folder {} to make it in",
+                dir.display(),
+                parent.map_or(String::new(), |p| p.display().to_string())
+            )));
+        }
+    }
     let calibration = Calibration::new(scenario, targets)?;
     let options = SearchOptions {
         starts: provenance.starts,
@@ -161,8 +198,36 @@ pub fn run(args: &Args) -> Outcome {
             &recorded,
         )
         .map_err(Failure::work)?;
+    // The kept fits' files are checked before any file is written.
+    let kept = match &args.keep_fits {
+        Some(dir) => Some(kept_fits(
+            args,
+            dir,
+            &inputs,
+            (&provenance, &calibration),
+            (&basins, &recorded),
+            (start.cost, result.evaluations),
+        )?),
+        None => None,
+    };
     // The fitted file first: a reader that stops early loses no work.
     emit(Some(&destination), |w| write!(w, "{doc}"))?;
+    if let (Some(dir), Some(files)) = (&args.keep_fits, kept) {
+        for (_, destination, doc) in &files {
+            emit(Some(destination), |w| write!(w, "{doc}"))?;
+        }
+        let kept: Vec<String> = files
+            .iter()
+            .map(|(p, ..)| p.display().to_string())
+            .collect();
+        say(&format!(
+            "kept {} of {} distinct fits in {}: {}",
+            kept.len(),
+            basins.len(),
+            dir.display(),
+            kept.join(", ")
+        ));
+    }
     emit(None, |w| {
         writeln!(
             w,
@@ -188,4 +253,68 @@ pub fn run(args: &Args) -> Outcome {
         say(&summary_line(&fitted_knee, c));
     }
     Ok(())
+}
+
+/// A kept fit's file, where it goes and what it holds.
+type KeptFile = (PathBuf, Destination, kneesim::scenario::ScenarioDocument);
+
+/// `--keep-fits DIR`: each distinct fit (within `--keep-within` of the best
+/// cost) as a scenario, its destination checked (the folder made).
+fn kept_fits(
+    args: &Args,
+    dir: &std::path::Path,
+    inputs: &[PathBuf],
+    (provenance, calibration): (&Provenance, &Calibration),
+    (basins, recorded): (&[calibrate::Basin], &Basins),
+    (start_cost, evaluations): (f64, usize),
+) -> Result<Vec<KeptFile>, Failure> {
+    let best = basins.first().map_or(0.0, |b| b.cost);
+    let within = |b: &&calibrate::Basin| match args.keep_within {
+        Some(pct) => b.cost <= best + best.abs() * pct / 100.0,
+        None => true,
+    };
+    let name = args
+        .name
+        .clone()
+        .unwrap_or_else(|| calibration.scenario().name.clone());
+    let mut files = Vec::new();
+    for (k, basin) in basins.iter().enumerate().filter(|(_, b)| within(b)) {
+        let rank = k + 1;
+        let values = calibration.rounded(&basin.point);
+        let Some(evaluation) = calibration.evaluate(&values) else {
+            say(&format!(
+                "warning: --keep-fits: fit {rank} is rejected by the scenario once rounded: not kept"
+            ));
+            continue;
+        };
+        let kept = calibrate::Kept {
+            rank,
+            of: basins.len(),
+            basin,
+            best_cost: best,
+        };
+        let doc = provenance
+            .kept_scenario(
+                calibration,
+                &evaluation,
+                start_cost,
+                evaluations,
+                recorded,
+                kept,
+            )
+            .map_err(Failure::work)?;
+        let path = dir.join(format!("{name}-fit-{rank}.toml"));
+        let destination = Destination::new(&path, args.force);
+        files.push((path, destination, doc));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| {
+        Failure::input(format!(
+            "--keep-fits {}: cannot make the folder: {e}",
+            dir.display()
+        ))
+    })?;
+    for (_, destination, _) in &files {
+        destination.check(inputs)?;
+    }
+    Ok(files)
 }
