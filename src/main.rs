@@ -29,7 +29,8 @@ enum Command {
     /// Draw the interface into a text buffer and print it, after an optional
     /// key sequence (headless).
     Render(cli::render::Args),
-    /// Draw an output over the gait cycle as a figure: SVG for a paper, PNG
+    /// Draw a figure: an output over the gait cycle, a published figure
+    /// redrawn, the trade-off, a sweep or a tornado; SVG for a paper, PNG
     /// for a slide, its provenance inside it.
     Plot(cli::plot::Args),
     /// Solve one condition over the gait cycle and print every sample's results.
