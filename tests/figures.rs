@@ -514,6 +514,57 @@ fn targets_of_a_missing_condition_are_said_and_not_marked() {
     assert!(!svg.contains("\npublished\n"));
 }
 
+/// A saved edit (`comp70`, edited from `comp50`) compared with the file it
+/// was made from: its curve drawn with `comp50`'s, as the interface pairs
+/// them, and no warning that the second knee lacks it.
+#[test]
+fn a_saved_edit_is_drawn_with_the_condition_it_was_edited_from() {
+    let dir = tempfile::tempdir().unwrap();
+    let edited = Scenario::embedded()
+        .text
+        .replace(
+            "name = \"comp50\"\n",
+            "name = \"comp70\"\nedited-from = \"comp50\"\n",
+        )
+        .replace("fraction = 0.5,", "fraction = 0.7,")
+        .replace(
+            "gait = \"gait/winter-normal.csv\"",
+            &format!(
+                "gait = {:?}",
+                std::fs::canonicalize("scenarios/gait/winter-normal.csv")
+                    .unwrap()
+                    .display()
+                    .to_string()
+            ),
+        );
+    assert!(edited.contains("comp70"));
+    let file = dir.path().join("edited.toml");
+    std::fs::write(&file, edited).unwrap();
+    let out = dir.path().join("e.svg");
+    let o = kneesim(&[
+        "plot",
+        "--scenario",
+        file.to_str().unwrap(),
+        "--compare",
+        "paper",
+        "--condition",
+        "comp70",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("has no condition"), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(out).unwrap();
+    assert!(
+        svg.contains("\ncomp70 (paper)\n"),
+        "the edited knee keeps its scenario's name"
+    );
+    assert!(
+        svg.contains("\ncomp50 (paper)\n"),
+        "the original, paired with it"
+    );
+}
+
 /// The trade-off and a sweep as figures: drawn, their axes titled, each
 /// point of few marked, and a compared knee's trade-off beside.
 #[test]

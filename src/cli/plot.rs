@@ -22,8 +22,9 @@ pub struct Args {
     pub scenario: ScenarioArg,
     #[command(flatten)]
     pub set: SetArgs,
-    /// A second knee drawn beside the first (the conditions of the same
-    /// names): a TOML file, or a built-in scenario's name.
+    /// A second knee drawn beside the first (each condition with the one of
+    /// its name, or the one it was edited from): a TOML file, or a built-in
+    /// scenario's name.
     #[arg(long, value_name = "FILE|NAME")]
     pub compare: Option<String>,
     /// The output drawn: a column of `kneesim solve` (att_mm, the default,
@@ -225,7 +226,11 @@ pub fn run(args: &Args) -> Outcome {
     };
     if let Some(other) = &compared {
         for name in what.condition_names(&scenario) {
-            if !other.conditions.iter().any(|c| c.name == name) {
+            let ours = scenario.condition(&name);
+            if ours
+                .and_then(|c| c.counterpart_in(&other.conditions))
+                .is_none()
+            {
                 say(&format!(
                     "warning: --compare: {} has no condition {name}: only {}'s is drawn",
                     other.name, scenario.name

@@ -169,7 +169,8 @@ pub fn cycle(
 
 /// Curves over the cycle, each an output of a condition, in the y title of
 /// the first (a figure of several outputs names its own); a second knee's
-/// curves of the same-named conditions after them. Each curve's look is its
+/// curves of the paired conditions after them (the same name, else the
+/// condition it was edited from: `Condition::counterpart_in`). Each curve's look is its
 /// condition's place in the first scenario where every curve is one output
 /// of a condition, else its place in `series`.
 pub fn series(
@@ -178,10 +179,10 @@ pub fn series(
     series: &[Series],
     compared: Option<(&Scenario, &StudyResult)>,
 ) -> Figure {
+    // As the interface pairs them: by name, else by `edited-from`.
     let by_name = |i: usize| {
         let (other, _) = compared?;
-        let name = &scenario.conditions[i].name;
-        other.conditions.iter().position(|c| &c.name == name)
+        scenario.conditions[i].counterpart_in(&other.conditions)
     };
     paired(
         scenario,

@@ -52,6 +52,32 @@ pub struct Condition {
     pub edited_from: Option<String>,
 }
 
+impl Condition {
+    /// The condition of `conditions` (another knee's) this one is compared
+    /// with: the one of its name, else the one it was edited from, else one
+    /// edited from the same condition, else one edited from it
+    /// (`edited-from` names the first scenario's condition through later
+    /// saves); the first in the file where several.
+    pub fn counterpart_in(&self, conditions: &[Condition]) -> Option<usize> {
+        let named = |n: &str| conditions.iter().position(|o| o.name == n);
+        let origin = self.edited_from.as_deref();
+        named(&self.name)
+            .or_else(|| origin.and_then(named))
+            .or_else(|| {
+                origin.and_then(|n| {
+                    conditions
+                        .iter()
+                        .position(|o| o.edited_from.as_deref() == Some(n))
+                })
+            })
+            .or_else(|| {
+                conditions
+                    .iter()
+                    .position(|o| o.edited_from.as_deref() == Some(self.name.as_str()))
+            })
+    }
+}
+
 /// One condition's results over the cycle.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ConditionResult {

@@ -121,27 +121,9 @@ impl Session {
         compensation(&self.scenario, i)
     }
 
-    /// Its condition to compare with `c`: the one of the same name, else the
-    /// one `c` was edited from, else one edited from the same condition,
-    /// else one edited from `c` (`edited-from` names the first scenario's
-    /// condition through later saves); the first in the file where several.
+    /// Its condition to compare with `c` (`Condition::counterpart_in`).
     pub fn counterpart(&self, c: &Condition) -> Option<usize> {
-        let conditions = &self.scenario.conditions;
-        let origin = c.edited_from.as_deref();
-        self.condition_named(&c.name)
-            .or_else(|| origin.and_then(|n| self.condition_named(n)))
-            .or_else(|| {
-                origin.and_then(|n| {
-                    conditions
-                        .iter()
-                        .position(|o| o.edited_from.as_deref() == Some(n))
-                })
-            })
-            .or_else(|| {
-                conditions
-                    .iter()
-                    .position(|o| o.edited_from.as_deref() == Some(c.name.as_str()))
-            })
+        c.counterpart_in(&self.scenario.conditions)
     }
 
     /// The compensated condition a compared knee's trade-off is for: the
