@@ -481,6 +481,20 @@ fn the_published_figures_are_redrawn_with_the_published_values() {
     });
 }
 
+/// `kneesim plot --scenario FILE ARGS` of a scenario's `text` written in
+/// `dir`: the run, and the SVG it wrote (empty where none).
+fn plot_scenario(dir: &Path, text: &str, args: &[&str]) -> (std::process::Output, String) {
+    let file = dir.join("knee.toml");
+    std::fs::write(&file, text).unwrap();
+    let out = dir.join("knee.svg");
+    let mut all = vec!["plot", "--scenario", file.to_str().unwrap()];
+    all.extend_from_slice(args);
+    all.extend(["--out", out.to_str().unwrap(), "--force"]);
+    let o = kneesim(&all);
+    let svg = std::fs::read_to_string(&out).unwrap_or_default();
+    (o, svg)
+}
+
 /// The published values of a condition the scenario does not have are
 /// not marked, and the run says so once, where the targets name it.
 #[test]
@@ -490,18 +504,7 @@ fn targets_of_a_missing_condition_are_said_and_not_marked() {
         .text
         .replace("name = \"healthy\"", "name = \"intact\"")
         .replace("healthy = \"healthy\"", "healthy = \"intact\"");
-    let file = dir.path().join("intact.toml");
-    std::fs::write(&file, renamed).unwrap();
-    let out = dir.path().join("f.svg");
-    let o = kneesim(&[
-        "plot",
-        "--figure",
-        "5",
-        "--scenario",
-        file.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (o, svg) = plot_scenario(dir.path(), &renamed, &["--figure", "5"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let said = stderr(&o);
     assert_eq!(said.matches("warning:").count(), 1, "{said}");
@@ -510,7 +513,6 @@ fn targets_of_a_missing_condition_are_said_and_not_marked() {
         "{said}"
     );
     assert!(said.contains("0 published values marked"), "{said}");
-    let svg = std::fs::read_to_string(out).unwrap();
     assert!(!svg.contains("\npublished\n"));
 }
 
@@ -526,35 +528,15 @@ fn a_saved_edit_is_drawn_with_the_condition_it_was_edited_from() {
             "name = \"comp50\"\n",
             "name = \"comp70\"\nedited-from = \"comp50\"\n",
         )
-        .replace("fraction = 0.5,", "fraction = 0.7,")
-        .replace(
-            "gait = \"gait/winter-normal.csv\"",
-            &format!(
-                "gait = {:?}",
-                std::fs::canonicalize("scenarios/gait/winter-normal.csv")
-                    .unwrap()
-                    .display()
-                    .to_string()
-            ),
-        );
+        .replace("fraction = 0.5,", "fraction = 0.7,");
     assert!(edited.contains("comp70"));
-    let file = dir.path().join("edited.toml");
-    std::fs::write(&file, edited).unwrap();
-    let out = dir.path().join("e.svg");
-    let o = kneesim(&[
-        "plot",
-        "--scenario",
-        file.to_str().unwrap(),
-        "--compare",
-        "paper",
-        "--condition",
-        "comp70",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (o, svg) = plot_scenario(
+        dir.path(),
+        &edited,
+        &["--compare", "paper", "--condition", "comp70"],
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(!stderr(&o).contains("has no condition"), "{}", stderr(&o));
-    let svg = std::fs::read_to_string(out).unwrap();
     assert!(
         svg.contains("\ncomp70 (paper)\n"),
         "the edited knee keeps its scenario's name"
