@@ -9,6 +9,7 @@
 use std::sync::Once;
 
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{FontStyle, register_font};
 
 use super::curves::{Figure, FigureError, PublishedKind, Style};
@@ -42,6 +43,25 @@ pub(super) fn register() {
         // The bytes are a valid font (the crate's own test reads them).
         let _ = register_font(FONT, FontStyle::Normal, notosans::REGULAR_TTF);
     });
+}
+
+/// The ink and the ground of a figure: dark on white for print, light on
+/// a dark ground for slides.
+pub(super) fn ink_and_ground(style: &Style) -> (RGBColor, RGBColor) {
+    if style.dark {
+        (RGBColor(230, 230, 230), RGBColor(22, 22, 30))
+    } else {
+        (RGBColor(20, 20, 20), WHITE)
+    }
+}
+
+/// Text of `size` pixels in `colour`, in the figure's font: plotters draws
+/// text at 1/1.24 of the size asked, so it is asked for that much more.
+pub(super) fn text_in(size: f64, colour: RGBColor) -> TextStyle<'static> {
+    TextStyle {
+        color: colour.to_backend_color(),
+        ..TextStyle::from((FONT, size * 1.24).into_font())
+    }
 }
 
 pub(super) fn draw_error(e: impl std::fmt::Display) -> FigureError {
@@ -88,14 +108,8 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
         .filter(|c| c.marks.iter().any(Option::is_some))
         .count();
 
-    let (ink, ground) = if style.dark {
-        (RGBColor(230, 230, 230), RGBColor(22, 22, 30))
-    } else {
-        (RGBColor(20, 20, 20), WHITE)
-    };
-    // plotters draws text at 1/1.24 of the size asked: asked so that it
-    // is drawn at the size given.
-    let text = |size: f64| TextStyle::from((FONT, size * 1.24).into_font()).color(&ink);
+    let (ink, ground) = ink_and_ground(style);
+    let text = |size: f64| text_in(size, ink);
     let mut out = String::new();
     {
         let root =
@@ -248,10 +262,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
             names.push(((a + b) / 2.0, second, "compensation window"));
         }
         for (x, y, name) in names {
-            let style = small.clone().pos(plotters::style::text_anchor::Pos::new(
-                plotters::style::text_anchor::HPos::Center,
-                plotters::style::text_anchor::VPos::Top,
-            ));
+            let style = small.clone().pos(Pos::new(HPos::Center, VPos::Top));
             chart
                 .draw_series([Text::new(name, (x, y), style)])
                 .map_err(draw_error)?;
@@ -266,10 +277,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                     grey.stroke_width(1),
                 ))
                 .map_err(draw_error)?;
-            let anchor = plotters::style::text_anchor::Pos::new(
-                plotters::style::text_anchor::HPos::Right,
-                plotters::style::text_anchor::VPos::Bottom,
-            );
+            let anchor = Pos::new(HPos::Right, VPos::Bottom);
             chart
                 .draw_series([Text::new(
                     "1 × MIF",
@@ -331,13 +339,8 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                     .draw_series([EmptyElement::at((x_lo, y))
                         + mark(look, hollow, colour, (-(style.font * 0.7) as i32, 0))])
                     .map_err(draw_error)?;
-                let centre = plotters::style::text_anchor::Pos::new(
-                    plotters::style::text_anchor::HPos::Center,
-                    plotters::style::text_anchor::VPos::Center,
-                );
-                let ts = TextStyle::from((FONT, style.font * 0.8 * 1.24).into_font())
-                    .color(&colour)
-                    .pos(centre);
+                let centre = Pos::new(HPos::Center, VPos::Center);
+                let ts = text_in(style.font * 0.8, colour).pos(centre);
                 chart
                     .draw_series(
                         unsolved
@@ -353,10 +356,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
         // each labelled with its value.
         let plot_width = style.width as f64 - style.font * (2.4 + 0.62 * widest + 1.6);
         let x_per_px = (x_hi - x_lo) / plot_width.max(1.0);
-        let beside = plotters::style::text_anchor::Pos::new(
-            plotters::style::text_anchor::HPos::Left,
-            plotters::style::text_anchor::VPos::Bottom,
-        );
+        let beside = Pos::new(HPos::Left, VPos::Bottom);
         for p in &figure.published {
             let look = figure.curves.get(p.curve).map_or(0, |c| c.look);
             let colour = COLOURS[look % COLOURS.len()];
@@ -372,10 +372,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                         ))
                         .map_err(draw_error)?;
                     // Its label above the line's end, inside the plot.
-                    let before = plotters::style::text_anchor::Pos::new(
-                        plotters::style::text_anchor::HPos::Right,
-                        plotters::style::text_anchor::VPos::Bottom,
-                    );
+                    let before = Pos::new(HPos::Right, VPos::Bottom);
                     ((b - 8.0 * x_per_px, y + 3.0 * per_px), before)
                 }
                 PublishedKind::Range {
@@ -393,10 +390,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                         .map_err(draw_error)?;
                     // Its label under the band's start, clear of the
                     // curves it bounds.
-                    let under = plotters::style::text_anchor::Pos::new(
-                        plotters::style::text_anchor::HPos::Left,
-                        plotters::style::text_anchor::VPos::Top,
-                    );
+                    let under = Pos::new(HPos::Left, VPos::Top);
                     ((a, min - half - 3.0 * per_px), under)
                 }
             };
@@ -411,9 +405,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                     .draw_series([EmptyElement::at((x, y)) + fill + outline])
                     .map_err(draw_error)?;
             }
-            let ts = TextStyle::from((FONT, style.font * 0.8 * 1.24).into_font())
-                .color(&ink)
-                .pos(anchor);
+            let ts = text_in(style.font * 0.8, ink).pos(anchor);
             chart
                 .draw_series([Text::new(p.label.clone(), at, ts)])
                 .map_err(draw_error)?;
@@ -444,10 +436,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
                 )
                 .map_err(draw_error)?;
             let name = entries[k].clone();
-            let anchor = plotters::style::text_anchor::Pos::new(
-                plotters::style::text_anchor::HPos::Left,
-                plotters::style::text_anchor::VPos::Center,
-            );
+            let anchor = Pos::new(HPos::Left, VPos::Center);
             legend_area
                 .draw(&Text::new(name, (left + 32, y), label.clone().pos(anchor)))
                 .map_err(draw_error)?;
@@ -457,10 +446,7 @@ pub fn svg(figure: &Figure, style: &Style, metadata: &str) -> Result<String, Fig
             let (left, row) = placed[k];
             (left, top + row_height * row as i32)
         };
-        let left_centre = plotters::style::text_anchor::Pos::new(
-            plotters::style::text_anchor::HPos::Left,
-            plotters::style::text_anchor::VPos::Center,
-        );
+        let left_centre = Pos::new(HPos::Left, VPos::Center);
         let firsts = figure.curves.len();
         for (k, entry) in entries.iter().enumerate().skip(firsts) {
             let (left, y) = text_at(k);

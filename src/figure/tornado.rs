@@ -9,7 +9,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::curves::{FigureError, Style};
-use super::svg::{COLOURS, FONT, draw_error, register, with_metadata};
+use super::svg::{COLOURS, draw_error, ink_and_ground, register, text_in, with_metadata};
 
 /// What a tornado shows.
 #[derive(Debug, Clone, PartialEq)]
@@ -28,13 +28,8 @@ pub fn svg(tornado: &Tornado, style: &Style, metadata: &str) -> Result<String, F
     if tornado.bars.is_empty() {
         return Err(FigureError::Empty);
     }
-    let (ink, ground) = if style.dark {
-        (RGBColor(230, 230, 230), RGBColor(22, 22, 30))
-    } else {
-        (RGBColor(20, 20, 20), WHITE)
-    };
-    // plotters draws text at 1/1.24 of the size asked (see `svg`).
-    let text = |size: f64| TextStyle::from((FONT, size * 1.24).into_font()).color(&ink);
+    let (ink, ground) = ink_and_ground(style);
+    let text = |size: f64| text_in(size, ink);
     let rows = tornado.bars.len();
     let widest = tornado
         .bars
