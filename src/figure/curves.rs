@@ -141,7 +141,10 @@ impl Default for Style {
 pub struct Series {
     pub condition: usize,
     pub output: Output,
-    /// Its name in the legend; `None` names it after its condition.
+    /// Its name in the legend; `None` names it after its condition. Where
+    /// every curve is one output of a condition, the second knee's curve is
+    /// named after its own condition (it may be another: `comp50` drawn
+    /// with an edited `comp70`).
     pub name: Option<String>,
 }
 
@@ -212,10 +215,10 @@ pub fn paired(
     let curve = |s: &Scenario, r: &StudyResult, k: usize, i: usize, compared: bool| {
         let one = &series[k];
         let samples = &r.conditions[i].samples;
-        let own = one
-            .name
-            .clone()
-            .unwrap_or_else(|| s.conditions[i].name.clone());
+        let own = match &one.name {
+            Some(name) if !(compared && by_condition) => name.clone(),
+            _ => s.conditions[i].name.clone(),
+        };
         Curve {
             // Two knees: each curve says whose it is.
             name: if two_knees {

@@ -102,24 +102,6 @@ pub fn on_screen(app: &App) -> Option<Figure> {
     if app.plot() == PlotKind::Ligaments {
         figure.y_title = format!("ligament AP force of {} (N)", names[app.condition()]);
     }
-    // The compared knee's curves are named by its own conditions.
-    if let Some(other) = compared {
-        let firsts = series.len();
-        for curve in figure.curves.iter_mut().skip(firsts) {
-            if let Some(open) = curve.name.rfind(" (") {
-                let shown = &curve.name[..open];
-                let own = series
-                    .iter()
-                    .find(|s| s.name.as_deref() == Some(shown))
-                    .and_then(|s| pairing(s.condition))
-                    .filter(|_| app.plot() != PlotKind::Ligaments)
-                    .map(|j| other.scenario().conditions[j].name.clone());
-                if let Some(own) = own {
-                    curve.name = format!("{own} ({})", other.scenario().name);
-                }
-            }
-        }
-    }
     Some(figure)
 }
 

@@ -100,6 +100,20 @@ fn a_compared_knee_and_the_hidden_conditions_are_as_shown() {
     assert!(svg.contains("\nacld (paper-gastrocnemius)\n"));
     let meta = read_metadata(&svg).unwrap();
     assert!(meta.contains("compared scenario"), "{meta}");
+    // An edited condition drawn with its original: each named as it is
+    // (the edited knee's comp55, the compared knee's own comp50).
+    let mut e = app()
+        .with_comparison(Scenario::open("paper").unwrap())
+        .with_focus(Focus::Controls);
+    e.select_control(Control::Compensation);
+    keys(&mut e, "<Right>");
+    keys(&mut e, "<Tab>b");
+    let (svg, _) = figure(&mut e, dir.path());
+    assert!(svg.contains("\ncomp55 (paper)\n"), "the edited one");
+    assert!(
+        svg.contains("\ncomp50 (paper)\n"),
+        "its original, by its own name"
+    );
     // A condition hidden from the plot is not in the figure.
     let mut b = app();
     keys(&mut b, "2c");
