@@ -244,7 +244,7 @@ pub fn run(args: &Args) -> Outcome {
     }
     let destination = Destination::new(&args.out, args.force);
     destination.check(&inputs)?;
-    let (drawn, shows) = what.draw(args, scenario.clone(), compared.as_ref())?;
+    let (drawn, shows) = what.draw(args, &scenario, compared.as_ref())?;
     let metadata = serde_json::to_string_pretty(&record.to_json())
         .map_err(|e| Failure::work(format!("cannot record the provenance: {e}")))?;
     let svg = match &drawn {
@@ -522,13 +522,9 @@ impl Plan {
     fn draw(
         self,
         args: &Args,
-        owned: Scenario,
+        scenario: &Scenario,
         compared: Option<&Scenario>,
     ) -> Result<(Drawn, String), Failure> {
-        if let Plan::Tornado { peak, claims } = self {
-            return tornado(args, owned, claims, &peak);
-        }
-        let scenario = &owned;
         let names = |conditions: &[usize]| {
             conditions
                 .iter()
@@ -606,7 +602,8 @@ impl Plan {
                 let shows = format!("the trade-off of {name}, {}", figure.y_title);
                 Ok((Drawn::Figure(figure), shows))
             }
-            Plan::Tornado { .. } => unreachable!("drawn above"),
+            // The knees are sampled about their own copy of the scenario.
+            Plan::Tornado { peak, claims } => tornado(args, scenario.clone(), claims, &peak),
             Plan::Sweep {
                 axis,
                 output,
