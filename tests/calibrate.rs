@@ -137,6 +137,18 @@ fn calibrate_small(scenario: &Path, out: &Path, seed: &str) -> Output {
 }
 
 fn calibrate_small_with(scenario: &Path, out: &Path, seed: &str, more: &[&str]) -> Output {
+    calibrate_search(scenario, out, seed, ("3", "25"), more)
+}
+
+/// `kneesim calibrate` of `scenario` to the published targets with this
+/// many starts and iterations.
+fn calibrate_search(
+    scenario: &Path,
+    out: &Path,
+    seed: &str,
+    (starts, iterations): (&str, &str),
+    more: &[&str],
+) -> Output {
     let mut args = vec![
         "calibrate",
         "--scenario",
@@ -148,9 +160,9 @@ fn calibrate_small_with(scenario: &Path, out: &Path, seed: &str, more: &[&str]) 
         "--seed",
         seed,
         "--starts",
-        "3",
+        starts,
         "--iterations",
-        "25",
+        iterations,
     ];
     args.extend(more);
     kneesim(&args)
@@ -496,23 +508,7 @@ fn every_fit_kept_gives_its_headers_figures_again() {
     let scenario = small_scenario(&dir);
     // Short searches from several starts: they end in distinct fits.
     let calibrate_small_with = |scenario: &Path, out: &Path, seed: &str, more: &[&str]| {
-        let mut args = vec![
-            "calibrate",
-            "--scenario",
-            scenario.to_str().unwrap(),
-            "--targets",
-            "scenarios/targets/paper-healthy.toml",
-            "--out",
-            out.to_str().unwrap(),
-            "--seed",
-            seed,
-            "--starts",
-            "4",
-            "--iterations",
-            "4",
-        ];
-        args.extend(more);
-        kneesim(&args)
+        calibrate_search(scenario, out, seed, ("4", "4"), more)
     };
     let fits = dir.join("fits");
     let out = dir.join("fit.toml");

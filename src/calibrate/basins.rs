@@ -68,18 +68,14 @@ pub fn basins(calibration: &Calibration, result: &SearchResult) -> Vec<Basin> {
         }
     }
     let best_point = &result.best;
-    let tolerance = calibration.targets.tolerance;
     groups
         .into_iter()
         .map(|(best, mut starts)| {
             starts.sort_unstable();
             let point = &result.starts[best].best;
-            let met = calibration.evaluate(point).map(|e| {
-                e.results
-                    .iter()
-                    .filter(|r| r.error.abs() <= tolerance + 1e-12)
-                    .count()
-            });
+            let met = calibration
+                .evaluate(point)
+                .map(|e| calibration.targets_met(&e));
             Basin {
                 starts: starts.iter().map(|s| s + 1).collect(),
                 cost: result.starts[best].cost,

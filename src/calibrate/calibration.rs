@@ -52,6 +52,15 @@ pub struct Evaluation {
 }
 
 impl Calibration {
+    /// How many of the targets an evaluation meets ([`TargetSet::met`]).
+    pub fn targets_met(&self, evaluation: &Evaluation) -> usize {
+        evaluation
+            .results
+            .iter()
+            .filter(|r| self.targets.met(r))
+            .count()
+    }
+
     pub fn new(base: Scenario, mut targets: TargetSet) -> Result<Self, CalibrationError> {
         if base.calibration.is_empty() {
             return Err(CalibrationError::NoFreeParameters(base.source.clone()));

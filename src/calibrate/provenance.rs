@@ -104,7 +104,7 @@ impl Provenance {
             format!(
                 "Fit: cost {:.5} (started at {start_cost:.5}), {} of {} targets met, {evaluations} evaluations.",
                 evaluation.cost,
-                met(calibration, evaluation),
+                calibration.targets_met(evaluation),
                 targets.targets.len()
             ),
             format!(
@@ -170,7 +170,7 @@ impl Provenance {
                 kept.rank,
                 kept.of,
                 evaluation.cost,
-                met(calibration, evaluation),
+                calibration.targets_met(evaluation),
                 calibration.targets.targets.len(),
                 kept.basin.distance,
                 if starts.len() == 1 { "" } else { "s" },
@@ -179,16 +179,6 @@ impl Provenance {
         ]);
         Ok(doc)
     }
-}
-
-/// The targets an evaluation meets.
-fn met(calibration: &Calibration, evaluation: &Evaluation) -> usize {
-    let tolerance = calibration.targets.tolerance;
-    evaluation
-        .results
-        .iter()
-        .filter(|r| r.error.abs() <= tolerance + 1e-12)
-        .count()
 }
 
 /// What a fitted file records of the search's basins.

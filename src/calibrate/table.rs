@@ -57,7 +57,7 @@ pub fn fit_table(calibration: &Calibration, evaluation: &Evaluation) -> String {
             published,
             fitted,
             format!("{:+.1}%", r.error * 100.0),
-            if r.error.abs() <= tolerance + 1e-12 {
+            if calibration.targets.met(r) {
                 "yes".to_string()
             } else {
                 "no".to_string()
@@ -72,13 +72,7 @@ pub fn fit_table(calibration: &Calibration, evaluation: &Evaluation) -> String {
         evaluation.unreachable_fraction * 100.0,
         short_cost(evaluation.cost)
     );
-    let met = calibration
-        .targets
-        .targets
-        .iter()
-        .zip(&evaluation.results)
-        .filter(|(_, r)| r.error.abs() <= tolerance + 1e-12)
-        .count();
+    let met = calibration.targets_met(evaluation);
     let _ = writeln!(
         out,
         "{met} of {} targets met within {}%",

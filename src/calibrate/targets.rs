@@ -120,6 +120,15 @@ pub struct TargetResult {
 /// The error counted for a target the model cannot evaluate (no solved sample).
 pub const UNDEFINED_ERROR: f64 = 1.0;
 
+impl TargetSet {
+    /// Whether a target's result meets it: within the set's tolerance (and
+    /// a round-off's 1e-12 above it, so that an error printed at the
+    /// tolerance counts as met).
+    pub fn met(&self, result: &TargetResult) -> bool {
+        result.error.abs() <= self.tolerance + 1e-12
+    }
+}
+
 impl Target {
     /// The published figure, as shown in a fit table.
     pub fn published(&self) -> String {
