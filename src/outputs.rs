@@ -158,6 +158,12 @@ impl Output {
         }
     }
 
+    /// Whether this is the catalogue's output `key` (`tf_contact_n`), in N
+    /// or in body weights (`tf_contact_bw`).
+    pub fn is(&self, key: &str) -> bool {
+        self.key == key || (self.unit == BODY_WEIGHTS && self.key == body_weight_key(key))
+    }
+
     /// A value of this output's quantity in the catalogue's unit (N for a
     /// force) in this output's own (body weights where it is in them).
     pub fn from_catalogue_unit(&self, v: f64) -> f64 {
@@ -470,6 +476,15 @@ fn build() -> Vec<Output> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_output_is_its_catalogue_key_in_either_unit() {
+        let tf = find("tf_contact_n").unwrap();
+        let in_bw = find_in("tf_contact_n", Units::BodyWeights(700.0)).unwrap();
+        assert!(tf.is("tf_contact_n") && in_bw.is("tf_contact_n"));
+        assert!(!in_bw.is("pf_contact_n") && !tf.is("tf_contact_bw_x"));
+        assert!(find("att_mm").unwrap().is("att_mm"));
+    }
 
     #[test]
     fn keys_labels_and_short_labels_are_unique() {

@@ -224,7 +224,7 @@ pub fn marks(
         let of_curve: Vec<_> = targets
             .targets
             .iter()
-            .filter(|t| &t.condition == condition && same_output(&t.output, &s.output))
+            .filter(|t| &t.condition == condition && s.output.is(&t.output))
             .collect();
         // A target's value in the curve's unit, its own N per unit applied.
         let shown = |v: f64, per_unit: f64| match (s.output.unit, scenario.body_weight_n()) {
@@ -306,13 +306,6 @@ fn short(output: &Output, v: f64) -> String {
         "°" | "%" => format!("{number}{}", output.unit),
         unit => format!("{number} {unit}"),
     }
-}
-
-/// Whether a target's output column is the curve's output (in N or in
-/// body weights).
-fn same_output(key: &str, output: &Output) -> bool {
-    key == output.key
-        || outputs::find(key).is_some_and(|o| o.in_units(Units::BodyWeights(1.0)).key == output.key)
 }
 
 #[cfg(test)]

@@ -37,11 +37,7 @@ impl TradeOffOutput {
         }
         COSTS
             .iter()
-            .position(|k| {
-                crate::outputs::find(k).is_some_and(|o| {
-                    o.key == output.key || o.in_units(output_units(output)).key == output.key
-                })
-            })
+            .position(|k| output.is(k))
             .map(|i| Self::Cost(i, output.clone()))
     }
 
@@ -57,16 +53,6 @@ impl TradeOffOutput {
             Self::Cost(i, o) => p.peaks[*i].map(|k| o.from_catalogue_unit(k.value)),
             Self::AttTakenBack => p.att_reduction_pct,
         }
-    }
-}
-
-/// The units an output is in, for finding the same output in them.
-fn output_units(output: &Output) -> crate::outputs::Units {
-    match output.unit {
-        crate::outputs::BODY_WEIGHTS => {
-            crate::outputs::Units::BodyWeights(1.0 / output.from_catalogue_unit(1.0))
-        }
-        _ => crate::outputs::Units::Newtons,
     }
 }
 
