@@ -4,6 +4,7 @@
 //! line when a reader stops early (`| head`). One module per command.
 
 pub mod calibrate;
+pub mod cohort;
 pub mod import;
 pub mod interactive;
 pub mod opensim;

@@ -26,6 +26,12 @@ pub struct Args {
     pub command: Option<Command>,
     #[command(flatten)]
     pub scenario: ScenarioArg,
+    /// Study these knees instead of sampled ones: scenario files (or built-in
+    /// scenarios' names), each labelled by its file name, or a manifest TOML
+    /// that lists them with labels ([cohort] name = "…", then [[knee]] label
+    /// = "…", scenario = "FILE" for each).
+    #[arg(long, value_name = "FILE", num_args = 1.., conflicts_with_all = ["scenario", "samples", "seed"])]
+    pub knees: Vec<String>,
     #[command(flatten)]
     pub set: SetArgs,
     /// How many knees to sample (a Latin hypercube in the bounds).
@@ -85,11 +91,24 @@ pub fn run(args: &Args) -> Outcome {
     if let Some(Command::Merge(merge)) = &args.command {
         return run_merge(merge);
     }
-    let (scenario, provenance, mut inputs) = open_for_results(&args.scenario, &args.set)?;
-    let (claims, provenance) = claims(args.claims.as_ref(), provenance, &mut inputs)?;
-    args.out.check(&inputs)?;
+    let (study, provenance) = if args.knees.is_empty() {
+        let (scenario, provenance, mut inputs) = open_for_results(&args.scenario, &args.set)?;
+        let (claims, provenance) = claims(args.claims.as_ref(), provenance, &mut inputs)?;
+        args.out.check(&inputs)?;
+        let mut study = sampled(
+            scenario,
+            claims,
+            args.samples as usize,
+            args.seed,
+            args.claims.is_some(),
+        )?;
+        study.record_origin(&provenance.scenario.sha256, &provenance.edits);
+        (study, provenance)
+    } else {
+        named(args)?
+    };
     let shard = args.shard.unwrap_or(Shard::WHOLE);
-    let knees = shard.knees(args.samples as usize);
+    let knees = shard.knees(study.plan().samples);
     if knees.len() as u64 > args.max_knees {
         return Err(Failure::input(format!(
             "{} knees to study in this run, more than the {} allowed (a study each{}); give --max-knees {}, or split the run with --shard K/N",
@@ -103,14 +122,6 @@ pub fn run(args: &Args) -> Outcome {
             knees.len()
         )));
     }
-    let mut study = sampled(
-        scenario,
-        claims,
-        args.samples as usize,
-        args.seed,
-        args.claims.is_some(),
-    )?;
-    study.record_origin(&provenance.scenario.sha256, &provenance.edits);
     let done = AtomicUsize::new(0);
     let total = knees.len();
     match args.shard {
@@ -157,6 +168,30 @@ pub fn run(args: &Args) -> Outcome {
             report(study.plan(), &records, args.format, &args.out, &provenance)
         }
     }
+}
+
+/// The study of the knees `--knees` names, and its provenance (every knee's
+/// file and gait data).
+fn named(args: &Args) -> Result<(Robustness, Provenance), Failure> {
+    let cohort = super::cohort::read(&args.knees, &args.set)?;
+    let mut inputs = cohort.files.clone();
+    let (claims, provenance) = claims(args.claims.as_ref(), cohort.provenance, &mut inputs)?;
+    args.out.check(&inputs)?;
+    let edits = provenance.edits.clone();
+    let mut study = Robustness::named(
+        (&cohort.name, &cohort.source, &cohort.sha256),
+        cohort.knees,
+        claims,
+    )
+    .map_err(|e| match (args.claims.is_some(), e) {
+        (false, e @ robustness::RobustnessError::Knee { .. }) => Failure::input(format!(
+            "{e}\n(the built-in claims are the published study's: give --claims FILE for knees with other conditions)"
+        )),
+        (_, e) => Failure::from(e),
+    })?;
+    let sha256 = study.plan().scenario_sha256.clone();
+    study.record_origin(&sha256, &edits);
+    Ok((study, provenance))
 }
 
 /// The claims `--claims` names (an input of the run), or the published
@@ -236,6 +271,16 @@ fn run_merge(args: &MergeArgs) -> Outcome {
     for (file, text) in &texts {
         provenance = provenance.with_input("shard", file, text.as_bytes());
     }
+    // Named knees: each knee's file, by the hash its shard recorded.
+    for knee in &plan.knees {
+        provenance.inputs.push((
+            format!("knee {}", knee.label),
+            Source {
+                source: knee.file.clone(),
+                sha256: knee.sha256.clone(),
+            },
+        ));
+    }
     report(&plan, &records, args.format, &args.out, &provenance)
 }
 
@@ -247,10 +292,23 @@ fn report(
     provenance: &Provenance,
 ) -> Outcome {
     let analysis = robustness::analyse(plan, records);
+    let named = plan.is_named();
     match format {
         Format::Table => out.text(provenance, |w| {
-            write!(w, "{}", robustness::report::table(&analysis))
+            let text = if named {
+                robustness::cohort_report::table(&analysis)
+            } else {
+                robustness::report::table(&analysis)
+            };
+            write!(w, "{text}")
         }),
-        Format::Json => out.json(provenance, robustness::report::to_json(&analysis)),
+        Format::Json => out.json(
+            provenance,
+            if named {
+                robustness::cohort_report::to_json(&analysis)
+            } else {
+                robustness::report::to_json(&analysis)
+            },
+        ),
     }
 }

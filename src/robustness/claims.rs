@@ -247,6 +247,20 @@ impl ClaimSet {
         scenario: &Scenario,
         document: &mut ScenarioDocument,
     ) -> Vec<ClaimOutcome> {
+        self.evaluate_with_margins(study, scenario, document)
+            .into_iter()
+            .map(|(outcome, _)| outcome)
+            .collect()
+    }
+
+    /// Every claim's outcome and margin
+    /// ([`Expression::evaluate_with_margin`]) on one knee's study.
+    pub fn evaluate_with_margins(
+        &self,
+        study: &StudyResult,
+        scenario: &Scenario,
+        document: &mut ScenarioDocument,
+    ) -> Vec<(ClaimOutcome, Option<f64>)> {
         let mut facts = StudyFacts {
             study,
             scenario,
@@ -255,7 +269,10 @@ impl ClaimSet {
         };
         self.claims
             .iter()
-            .map(|c| c.expression.evaluate(&mut facts, self.tolerance))
+            .map(|c| {
+                c.expression
+                    .evaluate_with_margin(&mut facts, self.tolerance)
+            })
             .collect()
     }
 }

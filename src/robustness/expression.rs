@@ -207,6 +207,20 @@ impl Op {
     }
 }
 
+impl Op {
+    /// How far `a op b` is from changing: the difference that holds,
+    /// relative to the larger magnitude (0 where both are 0).
+    fn margin(self, a: f64, b: f64) -> f64 {
+        let gap = match self {
+            Self::Gt | Self::Ge => a - b,
+            Self::Lt | Self::Le => b - a,
+            Self::Eq => -(a - b).abs(),
+        };
+        let scale = a.abs().max(b.abs());
+        if scale == 0.0 { 0.0 } else { gap / scale }
+    }
+}
+
 /// A chain `t0 op0 t1 op1 t2 …`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Comparison {
@@ -255,14 +269,28 @@ impl Expression {
     /// decides; undefined where a term is, for the first undefined term's
     /// reason.
     pub fn evaluate(&self, facts: &mut dyn Facts, tolerance: Tolerance) -> ClaimOutcome {
+        self.evaluate_with_margin(facts, tolerance).0
+    }
+
+    /// [`Expression::evaluate`], with the claim's margin where it is defined:
+    /// the smallest over its comparisons of the difference that holds
+    /// (`a − b` for `>` and `>=`, `b − a` for `<` and `<=`, `−|a − b|` for
+    /// `=`) relative to the larger magnitude of the two (0 where both are 0):
+    /// how far the claim is from changing its outcome, as a fraction.
+    pub fn evaluate_with_margin(
+        &self,
+        facts: &mut dyn Facts,
+        tolerance: Tolerance,
+    ) -> (ClaimOutcome, Option<f64>) {
         let mut verdicts = Vec::new();
+        let mut margin = f64::INFINITY;
         for c in &self.comparisons {
             let mut values = Vec::with_capacity(c.terms.len());
             for t in &c.terms {
                 if let Some(condition) = t.term.condition()
                     && let Err(why) = facts.to_compensate(condition)
                 {
-                    return ClaimOutcome::Undefined(why);
+                    return (ClaimOutcome::Undefined(why), None);
                 }
                 let value = match &t.term {
                     Term::Number(v) => Ok(*v),
@@ -281,8 +309,11 @@ impl Expression {
                 };
                 match value {
                     Ok(v) => values.push(v),
-                    Err(why) => return ClaimOutcome::Undefined(why),
+                    Err(why) => return (ClaimOutcome::Undefined(why), None),
                 }
+            }
+            for (op, pair) in c.ops.iter().zip(values.windows(2)) {
+                margin = margin.min(op.margin(pair[0], pair[1]));
             }
             verdicts.extend(
                 c.ops
@@ -291,13 +322,14 @@ impl Expression {
                     .map(|(op, pair)| op.compare(pair[0], pair[1], tolerance)),
             );
         }
-        if verdicts.contains(&Verdict::Fails) {
+        let outcome = if verdicts.contains(&Verdict::Fails) {
             ClaimOutcome::Fails
         } else if verdicts.contains(&Verdict::Tie) {
             ClaimOutcome::Tie
         } else {
             ClaimOutcome::Holds
-        }
+        };
+        (outcome, margin.is_finite().then_some(margin))
     }
 }
 

@@ -6,9 +6,12 @@
 //! the report gives the spread of the headline peaks, each claim's fraction
 //! of knees and each peak's sensitivity to each parameter (`stats`,
 //! `report`). A run can be cut into shards for many machines and merged back
-//! (`shard`).
+//! (`shard`). Named knees — a cohort of scenario files — are studied the
+//! same way, each knee its own scenario (`cohort`).
 
 pub mod claims;
+pub mod cohort;
+pub mod cohort_report;
 pub mod expression;
 pub mod record;
 pub mod report;
@@ -19,7 +22,7 @@ pub mod stats;
 
 pub use claims::{Claim, ClaimSet};
 pub use expression::{ClaimOutcome, Undefined};
-pub use record::{KneeRecord, KneeResult, KneeStudy, Plan};
+pub use record::{KneeFile, KneeRecord, KneeResult, KneeStudy, Plan};
 pub use report::{Analysis, analyse};
-pub use run::{DEFAULT_SAMPLES, Robustness, RobustnessError};
+pub use run::{DEFAULT_SAMPLES, NamedKnee, Robustness, RobustnessError};
 pub use shard::{MergeError, Shard, ShardFile};

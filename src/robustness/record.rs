@@ -61,8 +61,24 @@ pub struct Plan {
     pub claims: Vec<ClaimText>,
     pub tolerance: Tolerance,
     pub min_excess_att_mm: f64,
-    /// The scenario's own study.
+    /// The scenario's own study; for named knees, the first knee's.
     pub reference: KneeStudy,
+    /// Named knees (`--knees`), in order: then `samples` is their number, the
+    /// parameters are the values in which their scenarios differ and the
+    /// seed is unused. Empty for sampled knees.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub knees: Vec<KneeFile>,
+}
+
+/// One named knee: its label, the file it was read from (and its SHA-256),
+/// its gait data, and its values of the plan's parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct KneeFile {
+    pub label: String,
+    pub file: String,
+    pub sha256: String,
+    pub gait: String,
+    pub values: Vec<f64>,
 }
 
 /// One condition of one knee.
@@ -88,6 +104,13 @@ pub struct KneeStudy {
     pub conditions: Vec<ConditionRecord>,
     /// In the plan's order of claims.
     pub claims: Vec<ClaimOutcome>,
+    /// Each claim's margin (in the plan's order of claims): the smallest of
+    /// its comparisons' differences relative to the larger value, positive
+    /// where the comparison holds (docs/model.md §11.2); `None` where the
+    /// claim is not defined. Records written before margins were kept have
+    /// none.
+    #[serde(default)]
+    pub margins: Vec<Option<f64>>,
 }
 
 /// A knee's outcome: its study, or why the scenario refused its values.
@@ -136,14 +159,24 @@ impl KneeStudy {
                     .collect(),
             })
             .collect();
+        let (claims, margins) = claims
+            .evaluate_with_margins(study, scenario, document)
+            .into_iter()
+            .unzip();
         Self {
             conditions,
-            claims: claims.evaluate(study, scenario, document),
+            claims,
+            margins,
         }
     }
 }
 
 impl Plan {
+    /// Whether its knees are named (`--knees`) rather than sampled.
+    pub fn is_named(&self) -> bool {
+        !self.knees.is_empty()
+    }
+
     /// The plan of a run on `scenario` (its study already solved as
     /// `reference`).
     pub fn new(
@@ -184,6 +217,7 @@ impl Plan {
             tolerance: claims.tolerance,
             min_excess_att_mm: claims.min_excess_att_mm,
             reference,
+            knees: Vec::new(),
         }
     }
 }

@@ -21,6 +21,16 @@ use crate::outputs::{self, Output};
 pub const TORNADO_ROWS: usize = 8;
 /// How many parameters are named as deciding a claim.
 pub const DECIDERS: usize = 3;
+/// The fewest named knees over which rank correlations are reported: over
+/// fewer, Spearman's ρ takes too few distinct values (over 3 knees only ±0.5
+/// and ±1) to tell one parameter from another.
+pub const MIN_RANKED_KNEES: usize = 10;
+
+/// Whether the report ranks the parameters by ρ: always for sampled knees,
+/// for named knees where there are at least [`MIN_RANKED_KNEES`].
+pub fn ranks_told(a: &Analysis) -> bool {
+    !a.plan.is_named() || a.studied >= MIN_RANKED_KNEES
+}
 
 /// The spread of one peak over the knees that have it.
 #[derive(Debug, Clone, PartialEq)]
@@ -105,6 +115,18 @@ pub struct Analysis {
     /// the knees whose excess ATT reaches the plan's `min_excess_att_mm`,
     /// which claims compare it for.
     pub to_compensate: Vec<(usize, usize)>,
+    /// For named knees, every studied knee's claims (empty for sampled knees).
+    pub knees: Vec<KneeClaims>,
+}
+
+/// One named knee's claims (each one's outcome and margin, in the plan's
+/// order of claims) and its peaks (per condition, per followed output).
+#[derive(Debug, Clone, PartialEq)]
+pub struct KneeClaims {
+    pub knee: usize,
+    pub outcomes: Vec<ClaimOutcome>,
+    pub margins: Vec<Option<f64>>,
+    pub peaks: Vec<Vec<Option<f64>>>,
 }
 
 /// Analyses the knees' records (every knee of the plan, in order).
@@ -238,9 +260,26 @@ pub fn analyse(plan: &Plan, records: &[KneeRecord]) -> Analysis {
         })
         .collect();
 
+    let knees = if plan.is_named() {
+        studied
+            .iter()
+            .map(|(r, s)| KneeClaims {
+                knee: r.knee,
+                outcomes: s.claims.clone(),
+                margins: (0..s.claims.len())
+                    .map(|c| s.margins.get(c).copied().flatten())
+                    .collect(),
+                peaks: s.conditions.iter().map(|c| c.peaks.clone()).collect(),
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+
     Analysis {
         plan: plan.clone(),
         to_compensate,
+        knees,
         studied: studied.len(),
         rejected: records.len() - studied.len(),
         first_rejection,
@@ -371,37 +410,49 @@ pub fn table(a: &Analysis) -> String {
     if let Some((knee, why)) = &a.first_rejection {
         let _ = writeln!(out, "  the first rejected, knee {knee}: {why}");
     }
-
     out.push_str("\nPeaks over the knees: median, 5–95% range, and the scenario's own peak with the % of knees below it\n\n");
-    let mut rows = vec![
-        [
-            "peak",
-            "condition",
-            "knees",
-            "median",
-            "5%",
-            "95%",
-            "scenario",
-            "below it",
-        ]
+    out += &peaks_section(a, true);
+    out += &claims_section(a, true);
+    out += &sensitivity_section(a, "parameter");
+    out += &failures_section(a);
+    out
+}
+
+/// Each peak's spread over the knees (with the scenario's own peak and the
+/// knees below it, where `with_scenario`).
+pub fn peaks_section(a: &Analysis, with_scenario: bool) -> String {
+    let plan = &a.plan;
+    let mut head = ["peak", "condition", "knees", "median", "5%", "95%"]
         .map(String::from)
-        .to_vec(),
-    ];
+        .to_vec();
+    if with_scenario {
+        head.extend(["scenario", "below it"].map(String::from));
+    }
+    let mut rows = vec![head];
     for s in &a.spreads {
         let output = a.output(s.output);
-        rows.push(vec![
+        let mut row = vec![
             output.short_with_unit(),
             plan.conditions[s.condition].clone(),
             s.knees.to_string(),
             value(output, s.median),
             value(output, s.p5),
             value(output, s.p95),
-            value(output, s.scenario),
-            s.percentile.map_or("—".to_string(), |p| format!("{p:.0}%")),
-        ]);
+        ];
+        if with_scenario {
+            row.push(value(output, s.scenario));
+            row.push(s.percentile.map_or("—".to_string(), |p| format!("{p:.0}%")));
+        }
+        rows.push(row);
     }
-    out += &aligned_with(&rows, 2);
+    aligned_with(&rows, 2)
+}
 
+/// Each claim's tally over the knees (with the scenario's own outcome, where
+/// `with_scenario`), its sentence, and the parameters that decide it most.
+pub fn claims_section(a: &Analysis, with_scenario: bool) -> String {
+    let plan = &a.plan;
+    let mut out = String::new();
     let tol = plan.tolerance;
     let _ = writeln!(
         out,
@@ -431,11 +482,13 @@ pub fn table(a: &Analysis) -> String {
             "ties",
             "not defined (why)",
             "fraction",
-            "scenario",
         ]
         .map(String::from)
         .to_vec(),
     ];
+    if with_scenario {
+        rows[0].push("scenario".to_string());
+    }
     for (c, t) in plan.claims.iter().zip(&a.claims) {
         let why: Vec<String> = t
             .undefined
@@ -443,7 +496,7 @@ pub fn table(a: &Analysis) -> String {
             .filter(|(_, n)| *n > 0)
             .map(|(w, n)| format!("{n} {}", w.describe()))
             .collect();
-        rows.push(vec![
+        let mut row = vec![
             c.name.clone(),
             t.holds.to_string(),
             t.fails.to_string(),
@@ -455,17 +508,20 @@ pub fn table(a: &Analysis) -> String {
             },
             t.fraction()
                 .map_or("—".to_string(), |f| format!("{:.1}%", 100.0 * f)),
-            match t.scenario {
+        ];
+        if with_scenario {
+            row.push(match t.scenario {
                 ClaimOutcome::Undefined(_) => "undefined".to_string(),
                 o => o.describe(),
-            },
-        ]);
+            });
+        }
+        rows.push(row);
     }
     out += &aligned_with(&rows, 1);
     out.push('\n');
     for (c, t) in plan.claims.iter().zip(&a.claims) {
         let _ = writeln!(out, "{}: {}\n  {}", c.name, c.sentence, c.holds);
-        if !t.deciders.is_empty() {
+        if !t.deciders.is_empty() && ranks_told(a) {
             let named: Vec<String> = t
                 .deciders
                 .iter()
@@ -475,14 +531,30 @@ pub fn table(a: &Analysis) -> String {
         }
     }
 
-    out.push_str(
-        "\nSensitivity: Spearman's rank correlation ρ of each peak with each parameter over the knees\n(−1 to +1; the largest |ρ| first)\n",
+    out
+}
+
+/// The tornado chart of every peak's sensitivity to each parameter (what the
+/// parameters are called in the heading: `parameter`, or for named knees the
+/// values in which they differ).
+pub fn sensitivity_section(a: &Analysis, what: &str) -> String {
+    let mut out = String::new();
+    let _ = write!(
+        out,
+        "\nSensitivity: Spearman's rank correlation ρ of each peak with each {what} over the knees\n(−1 to +1; the largest |ρ| first)\n"
     );
     for s in &a.sensitivities {
         out.push('\n');
         out += &a.tornado(s);
     }
 
+    out
+}
+
+/// The samples that do not solve, per condition.
+pub fn failures_section(a: &Analysis) -> String {
+    let plan = &a.plan;
+    let mut out = String::new();
     out.push_str("\nSamples that do not solve, over all studied knees\n\n");
     let mut rows = vec![
         [

@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use rayon::prelude::*;
 
 use super::claims::ClaimSet;
-use super::record::{KneeRecord, KneeResult, KneeStudy, Plan};
+use super::record::{KneeFile, KneeRecord, KneeResult, KneeStudy, Plan};
 use super::sampling::LatinHypercube;
 use crate::error::InputError;
 use crate::scenario::{Scenario, ScenarioDocument};
@@ -34,16 +34,46 @@ pub enum RobustnessError {
     NoSamples,
     #[error("{0}")]
     Input(#[from] InputError),
+    #[error("a cohort needs at least one knee")]
+    NoKnees,
+    /// A named knee whose scenario does not fit the claims or the first knee.
+    #[error("knee {label:?} ({file}): {message}")]
+    Knee {
+        label: String,
+        file: String,
+        message: String,
+    },
 }
 
-/// A robustness study: the scenario, the claims and the sampled knees.
-pub struct Robustness {
-    plan: Plan,
+/// A knee of a cohort: its label, where it was read from, and its scenario
+/// (as edited for the run).
+pub struct NamedKnee {
+    pub label: String,
+    pub file: String,
+    /// The SHA-256 of the file's text as read.
+    pub sha256: String,
+    pub scenario: Scenario,
+}
+
+/// Knees drawn within the bounds of one scenario, each written into its text.
+struct Sampled {
     base: Scenario,
     document: ScenarioDocument,
+    points: LatinHypercube,
+}
+
+/// The knees a study is made of.
+enum Knees {
+    Sampled(Box<Sampled>),
+    /// Each its own scenario.
+    Named(Vec<Scenario>),
+}
+
+/// A robustness study: the claims and the knees, sampled or named.
+pub struct Robustness {
+    plan: Plan,
     claims: ClaimSet,
-    /// The sampled knees, each drawn when it is studied.
-    knees: LatinHypercube,
+    knees: Knees,
 }
 
 impl Robustness {
@@ -70,10 +100,91 @@ impl Robustness {
         let reference = KneeStudy::of(&scenario.run_study(), &scenario, &claims, &mut document);
         Ok(Self {
             plan: Plan::new(&scenario, &claims, samples, seed, reference),
-            base: scenario,
-            document,
             claims,
-            knees,
+            knees: Knees::Sampled(Box::new(Sampled {
+                base: scenario,
+                document,
+                points: knees,
+            })),
+        })
+    }
+
+    /// The claims over named knees (`cohort` names the run: its name, where
+    /// it was read from and that text's SHA-256). Every knee must have the
+    /// first knee's conditions, in its order, and fit the claims; the first
+    /// knee's study is the plan's reference.
+    pub fn named(
+        cohort: (&str, &str, &str),
+        knees: Vec<NamedKnee>,
+        claims: ClaimSet,
+    ) -> Result<Self, RobustnessError> {
+        let first = knees.first().ok_or(RobustnessError::NoKnees)?;
+        let names = |s: &Scenario| -> Vec<(String, bool)> {
+            s.conditions
+                .iter()
+                .map(|c| {
+                    let compensated = matches!(c.rule, crate::study::ActivationRule::Compensate(_));
+                    (c.name.clone(), compensated)
+                })
+                .collect()
+        };
+        let expected = names(&first.scenario);
+        let listed = |n: &[(String, bool)]| {
+            n.iter()
+                .map(|(c, _)| c.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        for k in &knees {
+            let fault = |message: String| RobustnessError::Knee {
+                label: k.label.clone(),
+                file: k.file.clone(),
+                message,
+            };
+            let own = names(&k.scenario);
+            if own != expected {
+                return Err(fault(format!(
+                    "its conditions are {}, the first knee's ({:?}) {}: a cohort's knees are compared condition by condition, each compensated in both or in neither",
+                    listed(&own),
+                    first.label,
+                    listed(&expected)
+                )));
+            }
+            claims
+                .check(&k.scenario)
+                .map_err(|e| fault(e.to_string()))?;
+        }
+        let texts: Vec<&str> = knees.iter().map(|k| k.scenario.text.as_str()).collect();
+        let (parameters, values) = super::cohort::differing(&texts);
+        let mut document = first.scenario.document();
+        let reference = KneeStudy::of(
+            &first.scenario.run_study(),
+            &first.scenario,
+            &claims,
+            &mut document,
+        );
+        let mut plan = Plan::new(&first.scenario, &claims, knees.len(), 0, reference);
+        let (name, source, sha256) = cohort;
+        plan.scenario = name.to_string();
+        plan.source = source.to_string();
+        plan.scenario_sha256 = sha256.to_string();
+        plan.table = "knees".to_string();
+        plan.parameters = parameters;
+        plan.knees = knees
+            .iter()
+            .zip(values)
+            .map(|(k, values)| KneeFile {
+                label: k.label.clone(),
+                file: k.file.clone(),
+                sha256: k.sha256.clone(),
+                gait: k.scenario.gait.file.clone(),
+                values,
+            })
+            .collect();
+        Ok(Self {
+            plan,
+            claims,
+            knees: Knees::Named(knees.into_iter().map(|k| k.scenario).collect()),
         })
     }
 
@@ -91,20 +202,43 @@ impl Robustness {
 
     /// The `knee`-th knee's study.
     pub fn knee(&self, knee: usize) -> KneeRecord {
-        let values = self.knees.point(knee);
-        let mut doc = self.document.clone();
-        for (p, &v) in self.plan.parameters.iter().zip(&values) {
-            doc.set_number(&p.path, v, None)
-                .expect("bounds name numbers of the scenario (checked at load)");
-        }
-        let result = match self.base.reparse(&doc.to_string()) {
-            Ok(scenario) => KneeResult::Studied(KneeStudy::of(
-                &scenario.run_study(),
-                &scenario,
-                &self.claims,
-                &mut doc,
-            )),
-            Err(e) => KneeResult::Rejected(e.to_string()),
+        let (values, result) = match &self.knees {
+            Knees::Sampled(sampled) => {
+                let Sampled {
+                    base,
+                    document,
+                    points,
+                } = sampled.as_ref();
+                let values = points.point(knee);
+                let mut doc = document.clone();
+                for (p, &v) in self.plan.parameters.iter().zip(&values) {
+                    doc.set_number(&p.path, v, None)
+                        .expect("bounds name numbers of the scenario (checked at load)");
+                }
+                let result = match base.reparse(&doc.to_string()) {
+                    Ok(scenario) => KneeResult::Studied(KneeStudy::of(
+                        &scenario.run_study(),
+                        &scenario,
+                        &self.claims,
+                        &mut doc,
+                    )),
+                    Err(e) => KneeResult::Rejected(e.to_string()),
+                };
+                (values, result)
+            }
+            Knees::Named(scenarios) => {
+                let scenario = &scenarios[knee];
+                let study = KneeStudy::of(
+                    &scenario.run_study(),
+                    scenario,
+                    &self.claims,
+                    &mut scenario.document(),
+                );
+                (
+                    self.plan.knees[knee].values.clone(),
+                    KneeResult::Studied(study),
+                )
+            }
         };
         KneeRecord {
             knee,

@@ -272,7 +272,18 @@ fn check_header(header: &Header) -> Result<(), Misfit> {
             ),
         );
     }
-    if plan.parameters.is_empty() {
+    if plan.is_named() && plan.knees.len() != plan.samples {
+        return misfit(
+            "plan.knees",
+            format!(
+                "{} named, and the plan counts {} knees",
+                plan.knees.len(),
+                plan.samples
+            ),
+        );
+    }
+    // Named knees need not differ in any number (only in their gait data).
+    if plan.parameters.is_empty() && !plan.is_named() {
         return misfit(
             "plan.parameters",
             "no parameters: a run samples one or more".into(),
@@ -324,7 +335,11 @@ fn check_values(plan: &Plan, sampler: &LatinHypercube, record: &KneeRecord) -> R
             format!("the run samples {} knees, from 0", plan.samples),
         ));
     }
-    let drawn = sampler.point(record.knee);
+    // A named knee's values are the plan's; a sampled knee's, the seed's.
+    let drawn = match plan.knees.get(record.knee) {
+        Some(named) => named.values.clone(),
+        None => sampler.point(record.knee),
+    };
     for (j, ((value, expected), p)) in record
         .values
         .iter()
@@ -345,8 +360,13 @@ fn check_values(plan: &Plan, sampler: &LatinHypercube, record: &KneeRecord) -> R
             return Err((
                 format!("values[{j}]"),
                 format!(
-                    "{} = {value} is not the value the run's seed draws for this knee ({expected}): the record was changed after the run",
-                    p.path
+                    "{} = {value} is not the value {} for this knee ({expected}): the record was changed after the run",
+                    p.path,
+                    if plan.is_named() {
+                        "the run read from its file"
+                    } else {
+                        "the run's seed draws"
+                    }
                 ),
             ));
         }
@@ -376,9 +396,13 @@ fn check_record(plan: &Plan, record: &KneeRecord) -> Result<(), Misfit> {
         ));
     }
     match &record.result {
-        KneeResult::Studied(study) => {
-            check_study(plan, study, "result.studied", Some(&plan.reference))
-        }
+        // Named knees may walk different gait cycles, of different lengths.
+        KneeResult::Studied(study) => check_study(
+            plan,
+            study,
+            "result.studied",
+            (!plan.is_named()).then_some(&plan.reference),
+        ),
         KneeResult::Rejected(_) => Ok(()),
     }
 }

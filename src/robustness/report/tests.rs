@@ -18,6 +18,7 @@ fn knee(knee: usize, values: [f64; 2], att: Option<f64>, claim: ClaimOutcome) ->
                 excess_att_mm: None,
             }],
             claims: vec![claim],
+            margins: vec![None],
         }),
     }
 }
@@ -50,6 +51,7 @@ fn spreads_fractions_and_sensitivities_of_known_knees() {
         }],
         tolerance: Tolerance::DEFAULT,
         min_excess_att_mm: 1.0,
+        knees: Vec::new(),
         reference: KneeStudy {
             conditions: vec![ConditionRecord {
                 solved: 70,
@@ -59,6 +61,7 @@ fn spreads_fractions_and_sensitivities_of_known_knees() {
                 excess_att_mm: None,
             }],
             claims: vec![ClaimOutcome::Holds],
+            margins: vec![Some(0.2)],
         },
     };
     use ClaimOutcome::{Fails, Holds, Tie, Undefined as U};

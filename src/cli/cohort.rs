@@ -1,0 +1,175 @@
+//! `kneesim robustness --knees FILE…`: the knees of a cohort read from
+//! scenario files and manifests, each knee's file and gait data recorded.
+
+use std::path::{Path, PathBuf};
+
+use kneesim::fingerprint::sha256_hex;
+use kneesim::provenance::{Edit, Provenance, Source};
+use kneesim::robustness::NamedKnee;
+use kneesim::robustness::cohort::{Manifest, label_of};
+use kneesim::scenario::Scenario;
+
+use super::{Failure, SetArgs, command_line, say};
+
+/// A cohort as read: its name, where it comes from (and that text's
+/// SHA-256), its knees, and every file read for it.
+pub struct Cohort {
+    pub name: String,
+    pub source: String,
+    pub sha256: String,
+    pub knees: Vec<NamedKnee>,
+    pub files: Vec<PathBuf>,
+    pub provenance: Provenance,
+}
+
+/// One knee to read: its label, the scenario as named, and where a problem
+/// with it is reported.
+struct Entry {
+    label: String,
+    scenario: PathBuf,
+    at: String,
+}
+
+/// Reads the knees `args` name: each a scenario file, a built-in scenario's
+/// name, or a manifest listing knees with their labels; `set` changes every
+/// knee alike.
+pub fn read(args: &[String], set: &SetArgs) -> Result<Cohort, Failure> {
+    let mut entries: Vec<Entry> = Vec::new();
+    let mut manifests: Vec<(String, String, Vec<u8>)> = Vec::new();
+    let mut files = Vec::new();
+    for arg in args {
+        let path = Path::new(arg);
+        let text = path
+            .is_file()
+            .then(|| std::fs::read(path))
+            .transpose()
+            .map_err(|e| Failure::input(format!("{arg}: cannot read: {e}")))?;
+        match text {
+            Some(bytes) if Manifest::is_manifest(&String::from_utf8_lossy(&bytes)) => {
+                let manifest = Manifest::parse(arg, &String::from_utf8_lossy(&bytes))?;
+                files.push(path.to_path_buf());
+                for (i, k) in manifest.knees.into_iter().enumerate() {
+                    entries.push(Entry {
+                        label: k.label,
+                        scenario: Manifest::resolve(path, &k.scenario),
+                        at: format!("{}: knee[{i}].scenario", k.at),
+                    });
+                }
+                manifests.push((manifest.name, arg.clone(), bytes));
+            }
+            _ => entries.push(Entry {
+                label: label_of(arg),
+                scenario: path.to_path_buf(),
+                at: arg.clone(),
+            }),
+        }
+    }
+    for (i, e) in entries.iter().enumerate() {
+        if let Some(first) = entries[..i].iter().find(|f| f.label == e.label) {
+            return Err(Failure::input(format!(
+                "{}: the label {:?} again (first for {}): each knee needs its own; list them in a manifest ([[knee]] label = \"…\", scenario = \"…\") to name them",
+                e.at, e.label, first.at
+            )));
+        }
+    }
+
+    let mut knees = Vec::new();
+    let mut edits: Vec<Edit> = Vec::new();
+    let mut inputs: Vec<(String, Source)> = Vec::new();
+    for (i, e) in entries.into_iter().enumerate() {
+        let name = e.scenario.to_string_lossy().into_owned();
+        let loaded = Scenario::open(&name)
+            .map_err(|err| Failure::input(format!("{}: knee {:?}: {err}", e.at, e.label)))?;
+        for w in &loaded.warnings {
+            say(&format!("warning: knee {:?}: {w}", e.label));
+        }
+        if e.scenario.is_file() {
+            files.push(e.scenario.clone());
+            let dir = e
+                .scenario
+                .parent()
+                .map(Path::to_path_buf)
+                .unwrap_or_default();
+            let gait = dir.join(&loaded.gait_path);
+            if gait.is_file() {
+                files.push(gait);
+            }
+        }
+        let sha256 = loaded.sha256();
+        inputs.push((
+            format!("knee {}", e.label),
+            Source {
+                source: loaded.source.clone(),
+                sha256: sha256.clone(),
+            },
+        ));
+        inputs.push((
+            format!("gait of knee {}", e.label),
+            Source {
+                source: loaded.gait.file.clone(),
+                sha256: loaded.gait.sha256.clone(),
+            },
+        ));
+        let (scenario, own) = set
+            .apply(loaded)
+            .map_err(|err| err.about(format!("{}: knee {:?}", e.at, e.label)))?;
+        // One record of the changes: where the knees held different values
+        // before them, it says so.
+        if i == 0 {
+            edits = own;
+        } else {
+            for (edit, mine) in edits.iter_mut().zip(own) {
+                if edit.old != mine.old {
+                    edit.old = "each knee's own".to_string();
+                }
+            }
+        }
+        knees.push(NamedKnee {
+            label: e.label,
+            file: scenario.source.clone(),
+            sha256,
+            scenario,
+        });
+    }
+
+    // A manifest alone names the cohort; otherwise the list of knees is its
+    // record, hashed as written.
+    let (name, source, sha256) = match (manifests.as_slice(), args.len()) {
+        ([(name, file, bytes)], 1) => (name.clone(), file.clone(), sha256_hex(bytes)),
+        _ => {
+            let list: String = knees
+                .iter()
+                .map(|k| format!("{}\t{}\t{}\n", k.label, k.file, k.sha256))
+                .collect();
+            (
+                "knees".to_string(),
+                format!("{} scenario files", knees.len()),
+                sha256_hex(list.as_bytes()),
+            )
+        }
+    };
+    let mut provenance = Provenance {
+        kneesim: kneesim::provenance::version(),
+        command: command_line(),
+        scenario_name: name.clone(),
+        scenario: Source {
+            source: source.clone(),
+            sha256: sha256.clone(),
+        },
+        gait: None,
+        edits,
+        inputs: Vec::new(),
+    };
+    for (_, file, bytes) in &manifests {
+        provenance = provenance.with_input("manifest", file, bytes);
+    }
+    provenance.inputs.extend(inputs);
+    Ok(Cohort {
+        name,
+        source,
+        sha256,
+        knees,
+        files,
+        provenance,
+    })
+}
