@@ -10,7 +10,9 @@
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::expression::{self, ClaimOutcome, Expression, Facts, Term, Tolerance, Undefined};
+use super::expression::{
+    self, ClaimOutcome, Expression, Extreme, Facts, Term, Tolerance, Undefined,
+};
 use crate::checks::{Checker, parse_toml, read_input};
 use crate::error::{InputError, Location};
 use crate::format::format_number;
@@ -361,10 +363,20 @@ impl Facts for StudyFacts<'_> {
         condition: &str,
         output: &Output,
         window: Option<(f64, f64)>,
+        extreme: Extreme,
     ) -> Result<f64, Undefined> {
         let samples = self.samples(condition, window);
-        if let Some(p) = peak(output, samples.clone()) {
-            return Ok(p.value);
+        let solved = samples
+            .clone()
+            .filter(|s| s.status == Status::Solved)
+            .filter_map(|s| output.value(s));
+        let value = match extreme {
+            Extreme::Magnitude => peak(output, samples.clone()).map(|p| p.value),
+            Extreme::Highest => solved.max_by(f64::total_cmp),
+            Extreme::Lowest => solved.min_by(f64::total_cmp),
+        };
+        if let Some(v) = value {
+            return Ok(v);
         }
         let mut statuses = samples.map(|s| s.status);
         Err(if statuses.clone().any(|s| s == Status::Solved) {

@@ -98,11 +98,14 @@ impl ClaimOutcome {
 pub enum Term {
     Number(f64),
     /// The peak of an output (a catalogue key) over a condition's solved
-    /// samples, in a window of the cycle where one is given.
+    /// samples, in a window of the cycle where one is given: the value of
+    /// largest magnitude (sign kept), or the highest or lowest signed value
+    /// (`max(…)`, `min(…)`).
     Peak {
         condition: String,
         output: String,
         window: Option<(f64, f64)>,
+        extreme: Extreme,
     },
     /// How many of a condition's samples (in the window) are unreachable.
     Unreachable {
@@ -121,6 +124,21 @@ impl Term {
             Self::Number(_) | Self::Scenario(_) => None,
         }
     }
+}
+
+/// Which value of an output over the samples a peak term reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Extreme {
+    /// `CONDITION.OUTPUT`: the value of largest magnitude, its sign kept, as
+    /// `kneesim study` reports a peak (the most posterior ATT where it is
+    /// larger than the most anterior).
+    #[default]
+    Magnitude,
+    /// `max(CONDITION.OUTPUT)`: the highest signed value (the most anterior
+    /// ATT).
+    Highest,
+    /// `min(CONDITION.OUTPUT)`: the lowest signed value.
+    Lowest,
 }
 
 /// A term and the byte offset in the claim's text where it starts.
@@ -248,6 +266,7 @@ pub trait Facts {
         condition: &str,
         output: &Output,
         window: Option<(f64, f64)>,
+        extreme: Extreme,
     ) -> Result<f64, Undefined>;
     fn unreachable(&self, condition: &str, window: Option<(f64, f64)>) -> Result<f64, Undefined>;
     /// A number of the scenario (its path was checked against the scenario).
@@ -298,9 +317,10 @@ impl Expression {
                         condition,
                         output,
                         window,
+                        extreme,
                     } => {
                         let output = outputs::find(output).expect("checked when parsed");
-                        facts.peak(condition, output, *window)
+                        facts.peak(condition, output, *window, *extreme)
                     }
                     Term::Unreachable { condition, window } => {
                         facts.unreachable(condition, *window)
@@ -511,16 +531,54 @@ impl Parser<'_> {
             Some(c) if c.is_ascii_alphabetic() || c == '_' => self.named()?,
             _ => {
                 return Err(self.error(
-                    "expected a term: a number, CONDITION.OUTPUT, CONDITION.unreachable or scenario.PATH",
+                    "expected a term: a number, CONDITION.OUTPUT, max(CONDITION.OUTPUT), min(CONDITION.OUTPUT), CONDITION.unreachable or scenario.PATH",
                 ));
             }
         };
         Ok(Located { term, offset })
     }
 
-    /// `scenario.PATH`, `CONDITION.unreachable[…]` or `CONDITION.OUTPUT[…]`.
+    /// `scenario.PATH`, `CONDITION.unreachable[…]`, `CONDITION.OUTPUT[…]`,
+    /// or `max(CONDITION.OUTPUT[…])` or `min(…)`.
     fn named(&mut self) -> Result<Term, ParseError> {
         let start = self.at;
+        let word = self.word().to_string();
+        if matches!(word.as_str(), "max" | "min") && self.peek() == Some('(') {
+            self.at += 1;
+            self.skip_space();
+            let inner = self.at;
+            let term = match self.peek() {
+                Some(c) if c.is_ascii_alphabetic() || c == '_' => self.named()?,
+                _ => return Err(self.error(format!("expected CONDITION.OUTPUT inside {word}(…)"))),
+            };
+            let Term::Peak {
+                condition,
+                output,
+                window,
+                extreme: Extreme::Magnitude,
+            } = term
+            else {
+                return Err(self.error_at(
+                    inner,
+                    format!("{word}(…) takes an output's values, CONDITION.OUTPUT (with a window if any): not a count, a number of the scenario or another {word}"),
+                ));
+            };
+            if !self.eat(')') {
+                return Err(self.error(format!("expected `)` to close {word}(")));
+            }
+            let extreme = if word == "max" {
+                Extreme::Highest
+            } else {
+                Extreme::Lowest
+            };
+            return Ok(Term::Peak {
+                condition,
+                output,
+                window,
+                extreme,
+            });
+        }
+        self.at = start;
         let condition = self.word().to_string();
         if is_not_finite(&condition) && self.peek() != Some('.') {
             return Err(self.error_at(start, not_a_number(&condition)));
@@ -564,6 +622,7 @@ impl Parser<'_> {
             condition,
             output: key,
             window,
+            extreme: Extreme::Magnitude,
         })
     }
 

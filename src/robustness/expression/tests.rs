@@ -8,6 +8,7 @@ fn peak(condition: &str, output: &str, window: Option<(f64, f64)>) -> Term {
         condition: condition.into(),
         output: output.into(),
         window,
+        extreme: Extreme::Magnitude,
     }
 }
 
@@ -106,7 +107,13 @@ fn numbers_that_are_not_finite_are_named() {
 struct Known;
 
 impl Facts for Known {
-    fn peak(&self, c: &str, o: &Output, _: Option<(f64, f64)>) -> Result<f64, Undefined> {
+    fn peak(
+        &self,
+        c: &str,
+        o: &Output,
+        _: Option<(f64, f64)>,
+        _: Extreme,
+    ) -> Result<f64, Undefined> {
         match (c, o.key.as_str()) {
             ("a", "att_mm") => Ok(2.0),
             ("b", "att_mm") => Ok(1.0),
@@ -183,7 +190,13 @@ fn values_within_the_tolerance_are_tied() {
 struct Pair(f64);
 
 impl Facts for Pair {
-    fn peak(&self, c: &str, _: &Output, _: Option<(f64, f64)>) -> Result<f64, Undefined> {
+    fn peak(
+        &self,
+        c: &str,
+        _: &Output,
+        _: Option<(f64, f64)>,
+        _: Extreme,
+    ) -> Result<f64, Undefined> {
         Ok(if c == "a" { 0.1 * 3.0 + self.0 } else { 0.3 })
     }
     fn unreachable(&self, _: &str, _: Option<(f64, f64)>) -> Result<f64, Undefined> {
@@ -230,4 +243,41 @@ fn a_tie_decides_neither_lt_nor_gt_and_satisfies_le_ge_and_eq() {
         .unwrap()
         .evaluate(&mut Pair(0.0), Tolerance::EXACT);
     assert_eq!(exact, Holds);
+}
+
+#[test]
+fn max_and_min_read_the_highest_and_lowest_signed_value() {
+    let e = parse("max(acld.att_mm) > max(healthy.att_mm[0, 60]) and min(acld.att_mm) < 0").unwrap();
+    let terms: Vec<&Term> = e.terms().map(|t| &t.term).collect();
+    let extreme = |t: &Term| match t {
+        Term::Peak { extreme, .. } => Some(*extreme),
+        _ => None,
+    };
+    assert_eq!(extreme(terms[0]), Some(Extreme::Highest));
+    assert_eq!(extreme(terms[1]), Some(Extreme::Highest));
+    assert_eq!(
+        terms[1],
+        &Term::Peak {
+            condition: "healthy".into(),
+            output: "att_mm".into(),
+            window: Some((0.0, 60.0)),
+            extreme: Extreme::Highest,
+        }
+    );
+    assert_eq!(extreme(terms[2]), Some(Extreme::Lowest));
+    assert_eq!(e.comparisons[0].terms[1].offset, 19);
+    // What max(…) cannot take, and an unclosed one, are located.
+    for (claim, offset, says) in [
+        ("max(comp100.unreachable) = 0", 4, "not a count"),
+        ("max(scenario.plateau.slope-deg) > 1", 4, "not a count"),
+        ("max(max(a.att_mm)) > 1", 4, "another max"),
+        ("max(a.att_mm > 1", 13, "expected `)`"),
+        ("max(1) > 1", 4, "expected CONDITION.OUTPUT"),
+    ] {
+        let e = parse(claim).unwrap_err();
+        assert_eq!(e.offset, offset, "{claim}: {}", e.message);
+        assert!(e.message.contains(says), "{claim}: {}", e.message);
+    }
+    // `max` without a parenthesis is a condition's name, as before.
+    assert!(parse("max.att_mm > 1").is_ok());
 }
