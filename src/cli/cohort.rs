@@ -30,14 +30,64 @@ struct Entry {
     at: String,
 }
 
+/// The arguments with each folder replaced by its `.toml` files, in the
+/// order of their names (a folder of fits `kneesim calibrate --keep-fits`
+/// wrote, or of subjects' scenarios).
+fn expand(args: &[String]) -> Result<Vec<String>, Failure> {
+    let mut out = Vec::new();
+    for arg in args {
+        let path = Path::new(arg);
+        if !path.is_dir() {
+            out.push(arg.clone());
+            continue;
+        }
+        let mut files: Vec<String> = std::fs::read_dir(path)
+            .map_err(|e| Failure::input(format!("{arg}: cannot read the folder: {e}")))?
+            .filter_map(|entry| entry.ok().map(|e| e.path()))
+            .filter(|p| p.is_file() && p.extension().is_some_and(|e| e == "toml"))
+            .map(|p| p.to_string_lossy().into_owned())
+            .collect();
+        if files.is_empty() {
+            return Err(Failure::input(format!(
+                "{arg}: a folder with no .toml files: no knees in it"
+            )));
+        }
+        // `fit-2` before `fit-10`: numbers in names in their order.
+        files.sort_by(|a, b| natural_key(a).cmp(&natural_key(b)));
+        out.extend(files);
+    }
+    Ok(out)
+}
+
+/// A name cut into text and numbers, so that names sort with their numbers
+/// in numeric order (`fit-2` before `fit-10`).
+fn natural_key(name: &str) -> Vec<(String, u128)> {
+    let mut key = Vec::new();
+    let mut text = String::new();
+    let mut digits = String::new();
+    for c in name.chars() {
+        if c.is_ascii_digit() {
+            digits.push(c);
+        } else {
+            if !digits.is_empty() {
+                key.push((std::mem::take(&mut text), digits.parse().unwrap_or(u128::MAX)));
+                digits.clear();
+            }
+            text.push(c);
+        }
+    }
+    key.push((text, digits.parse().unwrap_or(0)));
+    key
+}
+
 /// Reads the knees `args` name: each a scenario file, a built-in scenario's
-/// name, or a manifest listing knees with their labels; `set` changes every
-/// knee alike.
+/// name, a folder of scenario files, or a manifest listing knees with their
+/// labels; `set` changes every knee alike.
 pub fn read(args: &[String], set: &SetArgs) -> Result<Cohort, Failure> {
     let mut entries: Vec<Entry> = Vec::new();
     let mut manifests: Vec<(String, String, Vec<u8>)> = Vec::new();
     let mut files = Vec::new();
-    for arg in args {
+    for arg in &expand(args)? {
         let path = Path::new(arg);
         let text = path
             .is_file()

@@ -27,9 +27,9 @@ pub struct Args {
     #[command(flatten)]
     pub scenario: ScenarioArg,
     /// Study these knees instead of sampled ones: scenario files (or built-in
-    /// scenarios' names), each labelled by its file name, or a manifest TOML
-    /// that lists them with labels ([cohort] name = "…", then [[knee]] label
-    /// = "…", scenario = "FILE" for each).
+    /// scenarios' names, or folders of scenario files), each labelled by its
+    /// file name, or a manifest TOML that lists them with labels ([cohort]
+    /// name = "…", then [[knee]] label = "…", scenario = "FILE" for each).
     #[arg(long, value_name = "FILE", num_args = 1.., conflicts_with_all = ["scenario", "samples", "seed"])]
     pub knees: Vec<String>,
     #[command(flatten)]

@@ -1,4 +1,4 @@
-//! Named knees (docs/model.md §11.5): a cohort of scenario files — a lab's
+//! Named knees (docs/model.md §11.6): a cohort of scenario files — a lab's
 //! subjects, or every fit `kneesim calibrate --keep-fits` kept — whose claims
 //! are evaluated knee by knee instead of over sampled knees. A manifest (TOML)
 //! lists the knees with their labels; the values in which the knees' scenarios

@@ -1,4 +1,4 @@
-//! The report of named knees (docs/model.md §11.5): the sampled report's
+//! The report of named knees (docs/model.md §11.6): the sampled report's
 //! tallies, plus each knee's claims with their margins and the values in
 //! which the knees differ — knee by knee where they are few, as rank
 //! correlations where there are enough of them to rank.
@@ -19,10 +19,10 @@ use crate::format::{aligned_with, format_number};
 pub const KNEE_COLUMNS: usize = 8;
 
 /// One outcome and its margin, as a cell: `holds +12.3%`, `fails −4.0%`,
-/// `— (too little excess ATT)`.
+/// `tie`; `—` where the claim is not defined (the report says why below).
 pub fn cell(outcome: ClaimOutcome, margin: Option<f64>) -> String {
     match (outcome, margin) {
-        (ClaimOutcome::Undefined(why), _) => format!("— ({})", why.describe()),
+        (ClaimOutcome::Undefined(_), _) => "—".to_string(),
         // Tied values differ by round-off: no margin to speak of.
         (ClaimOutcome::Tie, _) => "tie".to_string(),
         (o, Some(m)) => format!("{} {}", o.describe(), signed_percent(m)),
@@ -30,10 +30,45 @@ pub fn cell(outcome: ClaimOutcome, margin: Option<f64>) -> String {
     }
 }
 
-/// A fraction as a signed percentage, with a true minus sign.
+/// A fraction as a signed percentage with a true minus sign: to 0.1%, or
+/// where that would read 0.0% and it is not 0, to two significant digits
+/// (`−4.2e-3%`), so that a margin is never shown as none.
 fn signed_percent(m: f64) -> String {
-    let text = format!("{:+.1}%", 100.0 * m);
+    let percent = 100.0 * m;
+    let text = if percent != 0.0 && percent.abs() < 0.05 {
+        format!("{percent:+.1e}%")
+    } else {
+        format!("{percent:+.1}%")
+    };
     text.replacen('-', "−", 1)
+}
+
+/// Each knee's claims that are not defined, and why: `paper-fit-12: claims
+/// 2, 3, 4 not defined (too little excess ATT)`, one line per knee and reason.
+fn undefined_lines(a: &Analysis) -> String {
+    let mut out = String::new();
+    for k in &a.knees {
+        let mut reasons: Vec<(&'static str, Vec<String>)> = Vec::new();
+        for (c, o) in k.outcomes.iter().enumerate() {
+            if let ClaimOutcome::Undefined(why) = o {
+                let why = why.describe();
+                match reasons.iter_mut().find(|(w, _)| *w == why) {
+                    Some((_, claims)) => claims.push((c + 1).to_string()),
+                    None => reasons.push((why, vec![(c + 1).to_string()])),
+                }
+            }
+        }
+        for (why, claims) in reasons {
+            let _ = writeln!(
+                out,
+                "  {}: {} {} not defined ({why})",
+                a.plan.knees[k.knee].label,
+                if claims.len() == 1 { "claim" } else { "claims" },
+                claims.join(", ")
+            );
+        }
+    }
+    out
 }
 
 /// The report of named knees as text for a terminal.
@@ -77,11 +112,16 @@ pub fn table(a: &Analysis) -> String {
         rows.push(row);
     }
     out += &aligned_with(&rows, 1);
+    out += &undefined_lines(a);
     for (c, claim) in plan.claims.iter().enumerate() {
         let _ = writeln!(out, "  claim {}: {}", c + 1, claim.name);
     }
 
     out += &values_section(a);
+    // Over many knees, the claims' deciders (their ρ) say what separates them.
+    if plan.knees.len() <= KNEE_COLUMNS {
+        out += &splits_section(a);
+    }
 
     out.push_str("\nPeaks over the knees: median and 5–95% range\n\n");
     out += &peaks_section(a, false);
@@ -97,6 +137,101 @@ pub fn table(a: &Analysis) -> String {
         );
     }
     out += &failures_section(a);
+    out
+}
+
+/// How many separating values a split names.
+const SEPARATORS: usize = 3;
+
+/// For each claim that holds for some knees and not for others (fails or
+/// ties), the knees on each side and the values that separate them: those
+/// where every holding knee's value lies above every other knee's, or below,
+/// the widest gaps (as a fraction of the value's range over the knees) first.
+/// Over few knees many values separate two groups by chance; the count says
+/// how many.
+fn splits_section(a: &Analysis) -> String {
+    let plan = &a.plan;
+    let mut out = String::new();
+    for (c, claim) in plan.claims.iter().enumerate() {
+        let defined: Vec<&super::report::KneeClaims> = a
+            .knees
+            .iter()
+            .filter(|k| !matches!(k.outcomes[c], ClaimOutcome::Undefined(_)))
+            .collect();
+        let (holding, other): (Vec<usize>, Vec<usize>) = (
+            defined
+                .iter()
+                .filter(|k| k.outcomes[c] == ClaimOutcome::Holds)
+                .map(|k| k.knee)
+                .collect(),
+            defined
+                .iter()
+                .filter(|k| k.outcomes[c] != ClaimOutcome::Holds)
+                .map(|k| k.knee)
+                .collect(),
+        );
+        if holding.is_empty() || other.is_empty() {
+            continue;
+        }
+        if out.is_empty() {
+            out.push_str("\nWhere the claims split: the knees for which each holds and those for which it does not, and the values that separate them (every knee of one side above every knee of the other)\n");
+        }
+        let labels = |ks: &[usize]| -> String {
+            ks.iter().map(|&k| plan.knees[k].label.as_str()).collect::<Vec<_>>().join(", ")
+        };
+        let mut gaps: Vec<(usize, f64, bool)> = Vec::new();
+        for (p, parameter) in plan.parameters.iter().enumerate() {
+            let range = parameter.max - parameter.min;
+            let side = |ks: &[usize]| {
+                let v: Vec<f64> = ks.iter().map(|&k| plan.knees[k].values[p]).collect();
+                (
+                    v.iter().copied().fold(f64::INFINITY, f64::min),
+                    v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                )
+            };
+            let ((h_lo, h_hi), (o_lo, o_hi)) = (side(&holding), side(&other));
+            if range > 0.0 && h_lo > o_hi {
+                gaps.push((p, (h_lo - o_hi) / range, true));
+            } else if range > 0.0 && h_hi < o_lo {
+                gaps.push((p, (o_lo - h_hi) / range, false));
+            }
+        }
+        gaps.sort_by(|x, y| y.1.total_cmp(&x.1));
+        let _ = writeln!(
+            out,
+            "\n{}: holds for {}; not for {}",
+            claim.name,
+            labels(&holding),
+            labels(&other)
+        );
+        if gaps.is_empty() {
+            out.push_str("  no value separates them: they overlap in every one\n");
+            continue;
+        }
+        let _ = writeln!(
+            out,
+            "  separated by {} of the {} values{}",
+            gaps.len(),
+            plan.parameters.len(),
+            if gaps.len() > SEPARATORS {
+                format!("; the {SEPARATORS} widest gaps:")
+            } else {
+                ":".to_string()
+            }
+        );
+        let rows: Vec<Vec<String>> = gaps
+            .iter()
+            .take(SEPARATORS)
+            .map(|&(p, gap, higher)| {
+                vec![
+                    format!("    {}", plan.parameters[p].path),
+                    format!("{} where it holds", if higher { "higher" } else { "lower" }),
+                    format!("gap {:.0}% of its range", 100.0 * gap),
+                ]
+            })
+            .collect();
+        out += &aligned_with(&rows, 3);
+    }
     out
 }
 
