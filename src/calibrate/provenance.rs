@@ -155,7 +155,11 @@ impl Provenance {
         doc.set_string("scenario.name", &format!("{name}-fit-{}", kept.rank))
             .map_err(|e| e.to_string())?;
         let starts: Vec<String> = kept.basin.starts.iter().map(usize::to_string).collect();
-        let above = if kept.best_cost != 0.0 {
+        // The best fit's own file is not compared with itself (its rounded
+        // point may cost a hair less than the search's best, read -0.0%).
+        let above = if kept.rank == 1 {
+            " (the best fit)".to_string()
+        } else if kept.best_cost != 0.0 {
             format!(
                 " ({:+.1}% of the best's {:.5})",
                 (evaluation.cost / kept.best_cost - 1.0) * 100.0,
