@@ -618,3 +618,123 @@ fn every_fit_kept_gives_its_headers_figures_again() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(!dir.join("fit4.toml").exists());
 }
+
+/// How near the best cost the shipped kept fits are (`--keep-within 200`:
+/// at most three times the best's), as docs/calibration.md says.
+const SHIPPED_WITHIN: &str = "200";
+
+/// The cost, the targets met and the "of N" of a kept fit's first line.
+fn kept_header(text: &str) -> (f64, usize, usize) {
+    let header = text.lines().next().unwrap();
+    let number = |after: &str| -> &str {
+        header
+            .split(after)
+            .nth(1)
+            .and_then(|c| c.split([' ', ',', ')']).next())
+            .unwrap_or_else(|| panic!("{header}: no {after:?}"))
+    };
+    let met = header
+        .split(", ")
+        .find(|p| p.ends_with("targets met"))
+        .and_then(|p| p.split(' ').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    (
+        number("cost ").parse().unwrap(),
+        met,
+        number(" of ").parse().unwrap(),
+    )
+}
+
+/// The kept fits shipped under scenarios/fits/ are what their command keeps:
+/// each file's header figures are its own (studied again against the
+/// targets), and the calibration its header names, run again with
+/// `--keep-fits`, keeps as many fits, each meeting as many targets at a cost
+/// within [`SAME_FIT`] of the shipped one.
+#[test]
+fn the_shipped_kept_fits_are_what_their_calibration_keeps() {
+    for folder in ["paper", "paper-gastrocnemius"] {
+        let dir = root().join("scenarios/fits").join(folder);
+        let mut shipped: Vec<PathBuf> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        shipped.sort();
+        assert!(!shipped.is_empty(), "{folder}");
+        let first = std::fs::read_to_string(&shipped[0]).unwrap();
+        let command = first
+            .lines()
+            .find_map(|l| l.strip_prefix("# Written by `kneesim calibrate "))
+            .and_then(|l| l.split('`').next())
+            .unwrap();
+        let targets = command
+            .split_whitespace()
+            .skip_while(|w| *w != "--targets")
+            .nth(1)
+            .unwrap();
+        let targets = TargetSet::load(&root().join(targets)).unwrap();
+        for file in &shipped {
+            let text = std::fs::read_to_string(file).unwrap();
+            let (cost, met, _) = kept_header(&text);
+            let knee = Scenario::load(file).unwrap();
+            let again = Calibration::new(knee, targets.clone()).unwrap();
+            let evaluation = again.evaluate(&again.initial_values()).unwrap();
+            assert!(
+                (evaluation.cost - cost).abs() <= 1e-5,
+                "{}: cost {cost}, studied again {}",
+                file.display(),
+                evaluation.cost
+            );
+            assert_eq!(again.targets_met(&evaluation), met, "{}", file.display());
+        }
+        let out = temp_dir(&format!("shipped-{folder}"));
+        let kept = out.join("fits");
+        let mut args: Vec<String> = vec!["calibrate".into()];
+        args.extend(command.split_whitespace().map(str::to_string));
+        args.extend(
+            [
+                "--keep-fits",
+                kept.to_str().unwrap(),
+                "--keep-within",
+                SHIPPED_WITHIN,
+                "--out",
+                out.join("fit.toml").to_str().unwrap(),
+            ]
+            .map(str::to_string),
+        );
+        let o = Command::new(env!("CARGO_BIN_EXE_kneesim"))
+            .args(&args)
+            .current_dir(root())
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", stderr(&o));
+        let mut written: Vec<PathBuf> = std::fs::read_dir(&kept)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        written.sort();
+        let names = |files: &[PathBuf]| -> Vec<String> {
+            files
+                .iter()
+                .map(|f| f.file_name().unwrap().to_string_lossy().into_owned())
+                .collect()
+        };
+        assert_eq!(names(&written), names(&shipped), "{folder}: the fits kept");
+        for (shipped, again) in shipped.iter().zip(&written) {
+            let (cost, met, of) = kept_header(&std::fs::read_to_string(shipped).unwrap());
+            let (cost_again, met_again, of_again) =
+                kept_header(&std::fs::read_to_string(again).unwrap());
+            let file = shipped.display();
+            assert_eq!(
+                (met_again, of_again),
+                (met, of),
+                "{file}: targets met, of N"
+            );
+            assert!(
+                (cost_again - cost).abs() <= SAME_FIT * cost.abs(),
+                "{file}: cost {cost}, run again {cost_again}"
+            );
+        }
+    }
+}
