@@ -100,13 +100,29 @@ fn each_named_knee_is_its_own_study_and_its_claims_are_its_peaks_compared() {
             .as_u64()
             .unwrap() as f64;
         let lt = |a: f64, b: f64| greater(b, a);
+        // The most anterior ATT (`max(…)`), from every solved sample.
+        let highest_att = |condition: &str| -> f64 {
+            let csv = ok(&[
+                "solve",
+                "--scenario",
+                scenario,
+                "--condition",
+                condition,
+                "--format",
+                "csv",
+            ]);
+            let csv = String::from_utf8(csv).unwrap();
+            let mut rows = csv.lines().filter(|l| !l.starts_with('#'));
+            let head: Vec<&str> = rows.next().unwrap().split(',').collect();
+            let column = head.iter().position(|h| *h == "att_mm").unwrap();
+            rows.filter_map(|r| r.split(',').nth(column)?.parse::<f64>().ok())
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
         // The claims of scenarios/claims/paper.toml, by hand (claim 5 takes a
-        // peak over a window, which `kneesim study` does not report).
+        // peak over a window, which `kneesim study` does not report; claim 1
+        // the highest ATT, from `kneesim solve`).
         let by_hand = [
-            Some(all(&[greater(
-                peak("acld", "att_mm"),
-                peak("healthy", "att_mm"),
-            )])),
+            Some(all(&[greater(highest_att("acld"), highest_att("healthy"))])),
             Some(all(&[
                 greater(peak("comp100", "hamstring_activation"), 1.0),
                 greater(peak("comp100", "quadriceps_activation"), 1.0),
@@ -305,4 +321,63 @@ fn a_bad_cohort_is_refused_located_and_nothing_is_written() {
     let out = kneesim(&["robustness", "--knees", THREE, "--samples", "5"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("--samples"), "{}", stderr(&out));
+}
+
+/// The shipped cohort (scenarios/cohort/) is what its commands write: each
+/// gait file is `kneesim import` of the OpenSim trial as its header's
+/// command gives it (written elsewhere: all but the command line alike), and
+/// each scenario the copy its header's command writes.
+#[test]
+fn the_shipped_cohort_is_what_its_commands_write() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let cohort = root.join("scenarios/cohort");
+    let dir = scratch("shipped");
+    for gait in ["subject01-gait.csv", "subject01-35-gait.csv"] {
+        let shipped = std::fs::read_to_string(cohort.join(gait)).unwrap();
+        let command = shipped
+            .lines()
+            .find_map(|l| l.strip_prefix("# command: kneesim "))
+            .unwrap();
+        let out = dir.join(gait);
+        let mut args: Vec<String> = command.split_whitespace().map(String::from).collect();
+        let at = args.iter().position(|a| a == "--out").unwrap();
+        args[at + 1] = out.to_str().unwrap().to_string();
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        ok(&args);
+        let again = std::fs::read_to_string(&out).unwrap();
+        let body = |t: &str| -> Vec<String> {
+            t.lines()
+                .filter(|l| !l.starts_with("# command: "))
+                .map(String::from)
+                .collect()
+        };
+        assert_eq!(body(&again), body(&shipped), "{gait}");
+    }
+    for scenario in ["subject01.toml", "subject01-35.toml"] {
+        let shipped = std::fs::read_to_string(cohort.join(scenario)).unwrap();
+        let command = shipped
+            .lines()
+            .find_map(|l| l.strip_prefix("# kneesim scenarios "))
+            .unwrap();
+        // The copy reads its gait file beside it.
+        let gait = command
+            .split_whitespace()
+            .skip_while(|w| *w != "--gait")
+            .nth(1)
+            .unwrap();
+        std::fs::copy(cohort.join(gait), dir.join(gait)).unwrap();
+        let _ = std::fs::remove_file(dir.join(scenario));
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_kneesim"))
+            .arg("scenarios")
+            .args(command.split_whitespace())
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{scenario}: {}", stderr(&out));
+        assert_eq!(
+            std::fs::read_to_string(dir.join(scenario)).unwrap(),
+            shipped,
+            "{scenario}"
+        );
+    }
 }
