@@ -24,10 +24,21 @@ pub struct Cohort {
 
 /// One knee to read: its label, the scenario as named, and where a problem
 /// with it is reported.
-struct Entry {
-    label: String,
-    scenario: PathBuf,
-    at: String,
+pub struct Entry {
+    pub label: String,
+    /// A file, or a built-in scenario's name.
+    pub scenario: PathBuf,
+    /// Where it was named: the manifest's line and field, or the argument.
+    pub at: String,
+}
+
+/// The knees `args` name, not yet read: the entries with their labels
+/// (each label once), the manifests read (name, file, bytes) and every file
+/// read for them.
+pub struct Listed {
+    pub entries: Vec<Entry>,
+    pub manifests: Vec<(String, String, Vec<u8>)>,
+    pub files: Vec<PathBuf>,
 }
 
 /// The arguments with each folder replaced by its `.toml` files, in the
@@ -53,7 +64,7 @@ fn expand(args: &[String]) -> Result<Vec<String>, Failure> {
             )));
         }
         // `fit-2` before `fit-10`: numbers in names in their order.
-        files.sort_by(|a, b| natural_key(a).cmp(&natural_key(b)));
+        files.sort_by_key(|f| natural_key(f));
         out.extend(files);
     }
     Ok(out)
@@ -70,7 +81,10 @@ fn natural_key(name: &str) -> Vec<(String, u128)> {
             digits.push(c);
         } else {
             if !digits.is_empty() {
-                key.push((std::mem::take(&mut text), digits.parse().unwrap_or(u128::MAX)));
+                key.push((
+                    std::mem::take(&mut text),
+                    digits.parse().unwrap_or(u128::MAX),
+                ));
                 digits.clear();
             }
             text.push(c);
@@ -80,10 +94,9 @@ fn natural_key(name: &str) -> Vec<(String, u128)> {
     key
 }
 
-/// Reads the knees `args` name: each a scenario file, a built-in scenario's
-/// name, a folder of scenario files, or a manifest listing knees with their
-/// labels; `set` changes every knee alike.
-pub fn read(args: &[String], set: &SetArgs) -> Result<Cohort, Failure> {
+/// The knees `args` name (scenario files, built-in scenarios' names,
+/// folders, manifests), each label checked to be used once.
+pub fn list(args: &[String]) -> Result<Listed, Failure> {
     let mut entries: Vec<Entry> = Vec::new();
     let mut manifests: Vec<(String, String, Vec<u8>)> = Vec::new();
     let mut files = Vec::new();
@@ -122,6 +135,23 @@ pub fn read(args: &[String], set: &SetArgs) -> Result<Cohort, Failure> {
             )));
         }
     }
+
+    Ok(Listed {
+        entries,
+        manifests,
+        files,
+    })
+}
+
+/// Reads the knees `args` name: each a scenario file, a built-in scenario's
+/// name, a folder of scenario files, or a manifest listing knees with their
+/// labels; `set` changes every knee alike.
+pub fn read(args: &[String], set: &SetArgs) -> Result<Cohort, Failure> {
+    let Listed {
+        entries,
+        manifests,
+        mut files,
+    } = list(args)?;
 
     let mut knees = Vec::new();
     let mut edits: Vec<Edit> = Vec::new();

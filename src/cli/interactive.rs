@@ -22,6 +22,12 @@ pub struct Scenarios {
     /// or a built-in scenario's name.
     #[arg(long, value_name = "FILE|NAME")]
     pub compare: Option<String>,
+    /// A cohort's knees, offered in the picker (Enter opens one, `c`
+    /// compares with it): scenario files, folders of them, or a manifest
+    /// with labels, as `kneesim robustness --knees` takes them. Without
+    /// --scenario, the first knee opens.
+    #[arg(long, value_name = "FILE", num_args = 1..)]
+    pub knees: Vec<String>,
 }
 
 impl Scenarios {
@@ -41,6 +47,17 @@ impl Scenarios {
         let arg = |name: Option<&String>| ScenarioArg {
             name: name.cloned(),
         };
+        let listed = if self.knees.is_empty() {
+            None
+        } else {
+            Some(super::cohort::list(&self.knees).map_err(|e| e.about("--knees"))?)
+        };
+        // Without --scenario, the cohort's first knee.
+        let first_knee = listed
+            .as_ref()
+            .and_then(|l| l.entries.first())
+            .map(|e| e.scenario.to_string_lossy().into_owned());
+        let first = first.or(first_knee.as_ref());
         let (scenario, _) = open_scenario(&arg(first))?;
         let compared = match second {
             Some(name) => Some(
@@ -56,7 +73,23 @@ impl Scenarios {
             .filter(|p| p.is_file())
             .map(Path::to_path_buf)
             .collect();
-        let app = App::new(scenario).with_files(files);
+        let mut app = App::new(scenario).with_files(files);
+        if let Some(listed) = listed {
+            let cohort = match listed.manifests.as_slice() {
+                [(name, file, _)] => format!("of the cohort {name} ({file})"),
+                _ => "named by --knees".to_string(),
+            };
+            // Built-in knees are offered already, by their names.
+            let knees = listed
+                .entries
+                .into_iter()
+                .filter(|e| e.scenario.is_file())
+                .map(|e| {
+                    let summary = format!("knee {:?} {cohort}: {}", e.label, e.scenario.display());
+                    (e.scenario, e.label, summary)
+                });
+            app = app.with_knees(knees);
+        }
         Ok(match compared {
             Some(c) => app.with_comparison(c),
             None => app,

@@ -177,7 +177,10 @@ fn splits_section(a: &Analysis) -> String {
             out.push_str("\nWhere the claims split: the knees for which each holds and those for which it does not, and the values that separate them (every knee of one side above every knee of the other)\n");
         }
         let labels = |ks: &[usize]| -> String {
-            ks.iter().map(|&k| plan.knees[k].label.as_str()).collect::<Vec<_>>().join(", ")
+            ks.iter()
+                .map(|&k| plan.knees[k].label.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
         };
         let mut gaps: Vec<(usize, f64, bool)> = Vec::new();
         for (p, parameter) in plan.parameters.iter().enumerate() {
@@ -210,9 +213,12 @@ fn splits_section(a: &Analysis) -> String {
         }
         let _ = writeln!(
             out,
-            "  separated by {} of the {} values{}",
-            gaps.len(),
-            plan.parameters.len(),
+            "  separated by {}{}",
+            if plan.parameters.len() == 1 {
+                "the one value in which they differ".to_string()
+            } else {
+                format!("{} of the {} values", gaps.len(), plan.parameters.len())
+            },
             if gaps.len() > SEPARATORS {
                 format!("; the {SEPARATORS} widest gaps:")
             } else {
@@ -240,21 +246,34 @@ fn splits_section(a: &Analysis) -> String {
 fn values_section(a: &Analysis) -> String {
     let plan = &a.plan;
     let mut out = String::new();
+    let gaits_differ = plan.knees.iter().any(|k| k.gait != plan.knees[0].gait);
     if plan.parameters.is_empty() {
-        out.push_str(
-            "\nThe knees' scenarios hold the same numbers: they differ in their gait data only\n",
-        );
+        out.push_str(if gaits_differ {
+            "\nThe knees' scenarios hold the same numbers: they differ in their gait data only\n"
+        } else {
+            "\nThe knees' scenarios hold the same numbers and the same gait data\n"
+        });
         return out;
     }
     let few = plan.knees.len() <= KNEE_COLUMNS;
+    let n = plan.parameters.len();
     let _ = writeln!(
         out,
-        "\nThe {} numbers in which the knees' scenarios differ{}\n",
-        plan.parameters.len(),
+        "\nThe {} in which the knees' scenarios differ{}{}\n",
+        if n == 1 {
+            "number".to_string()
+        } else {
+            format!("{n} numbers")
+        },
         if few {
             ", knee by knee"
         } else {
             ": least and greatest"
+        },
+        if gaits_differ {
+            " (and their gait data, which the table of knees names)"
+        } else {
+            ""
         }
     );
     let mut head = vec!["value".to_string()];

@@ -157,6 +157,45 @@ fn the_picker_opens_a_scenario_or_compares_with_one() {
     assert!(asked.contains("open a scenario"), "still picking\n{asked}");
 }
 
+/// `--knees`: a cohort's knees are offered in the picker by their labels,
+/// said to be knees of the cohort; the first knee opens where no
+/// `--scenario` is given; Enter opens a knee and C compares with one.
+#[test]
+fn a_cohorts_knees_are_in_the_picker() {
+    let cohort = ["--knees", "scenarios/cohort/cohort.toml"];
+    let with = |keys: &str| text(&render(&[&cohort[..], &["--keys", keys]].concat()));
+    let picker = with("O");
+    // The manifest's first knee is the built-in physiological knee.
+    assert!(
+        picker.contains("physiological            (shown)"),
+        "{picker}"
+    );
+    for label in ["subject01 ", "subject01-35 "] {
+        assert!(picker.contains(label), "{label} missing\n{picker}");
+    }
+    let at_knee = with("O<Down><Down><Down>");
+    assert!(
+        at_knee.contains("knee \"subject01-35\" of the cohort"),
+        "{at_knee}"
+    );
+    assert!(at_knee.contains("winter-and-subject01"), "{at_knee}");
+    let opened = with("O<Down><Down><Down><Enter>");
+    assert!(opened.contains("opened subject01-35"), "{opened}");
+    let compared = with("O<Down><Down>C");
+    assert!(
+        compared.contains("comparing with subject01 (read-only)"),
+        "{compared}"
+    );
+    // A manifest that cannot be read is refused, naming it.
+    let out = render(&["--knees", "tests/fixtures/cohort/duplicate-label.toml"]);
+    assert_eq!(out.status.code(), Some(2));
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        said.contains("--knees: ") && said.contains("again"),
+        "{said}"
+    );
+}
+
 /// In a model, in the same process: the picker's choice, then `t` sweeps
 /// both knees, and `--ascii` frames stay ASCII while comparing.
 #[test]

@@ -247,7 +247,8 @@ fn a_tie_decides_neither_lt_nor_gt_and_satisfies_le_ge_and_eq() {
 
 #[test]
 fn max_and_min_read_the_highest_and_lowest_signed_value() {
-    let e = parse("max(acld.att_mm) > max(healthy.att_mm[0, 60]) and min(acld.att_mm) < 0").unwrap();
+    let e =
+        parse("max(acld.att_mm) > max(healthy.att_mm[0, 60]) and min(acld.att_mm) < 0").unwrap();
     let terms: Vec<&Term> = e.terms().map(|t| &t.term).collect();
     let extreme = |t: &Term| match t {
         Term::Peak { extreme, .. } => Some(*extreme),

@@ -196,6 +196,30 @@ impl App {
         self
     }
 
+    /// With a cohort's knees in the picker (`--knees`): each knee's file,
+    /// label and what the picker says of it. A knee whose file is already
+    /// offered takes its place.
+    pub fn with_knees(
+        mut self,
+        knees: impl IntoIterator<Item = (PathBuf, String, String)>,
+    ) -> Self {
+        for (path, label, summary) in knees {
+            self.choices.retain(|c| c != &Choice::File(path.clone()));
+            let taken = self
+                .choices
+                .iter()
+                .any(|c| matches!(c, Choice::Knee { path: p, .. } if p == &path));
+            if !taken {
+                self.choices.push(Choice::Knee {
+                    path,
+                    label,
+                    summary,
+                });
+            }
+        }
+        self
+    }
+
     /// Opens comparing with `scenario` (solved here, as the first is).
     pub fn with_comparison(mut self, scenario: Scenario) -> Self {
         self.compare = Some(Session::solved(scenario));

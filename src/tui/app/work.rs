@@ -51,6 +51,13 @@ pub enum Effect {
 pub enum Choice {
     Builtin(&'static Builtin),
     File(PathBuf),
+    /// A knee of a cohort (`--knees`): its file, with its label and what
+    /// the picker says of it.
+    Knee {
+        path: PathBuf,
+        label: String,
+        summary: String,
+    },
 }
 
 impl Choice {
@@ -59,6 +66,7 @@ impl Choice {
         match self {
             Choice::Builtin(b) => b.name.to_string(),
             Choice::File(path) => path.display().to_string(),
+            Choice::Knee { label, .. } => label.clone(),
         }
     }
 
@@ -67,6 +75,7 @@ impl Choice {
         match self {
             Choice::Builtin(b) => b.summary,
             Choice::File(_) => "a scenario file named on the command line",
+            Choice::Knee { summary, .. } => summary,
         }
     }
 
@@ -75,7 +84,7 @@ impl Choice {
     pub fn source(&self) -> String {
         match self {
             Choice::Builtin(b) => b.source(),
-            Choice::File(path) => path.display().to_string(),
+            Choice::File(path) | Choice::Knee { path, .. } => path.display().to_string(),
         }
     }
 
@@ -84,7 +93,7 @@ impl Choice {
     pub fn load(&self) -> Result<(Scenario, Option<PathBuf>), ScenarioError> {
         match self {
             Choice::Builtin(b) => Ok((Scenario::from_builtin(b), None)),
-            Choice::File(path) => {
+            Choice::File(path) | Choice::Knee { path, .. } => {
                 let scenario = Scenario::load(path)?;
                 let dir = path.parent().map(PathBuf::from).unwrap_or_default();
                 Ok((scenario, Some(dir)))
