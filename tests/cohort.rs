@@ -177,6 +177,19 @@ fn each_named_knee_is_its_own_study_and_its_claims_are_its_peaks_compared() {
             );
         }
     }
+    // Over three knees no rank correlation is told, in the JSON as in the
+    // text, and nothing is said of a scenario or a seed the run has not.
+    assert_eq!(report["sensitivity"], Value::Array(Vec::new()));
+    assert!(report.get("seed").is_none());
+    assert!(report["peaks"][0].get("scenario").is_none());
+    // What differs but is not a number every knee has is named.
+    let others = report["other_differences"].as_array().unwrap();
+    assert!(
+        others
+            .iter()
+            .any(|o| o == "gastrocnemius (in 1 of 3 knees)"),
+        "{others:?}"
+    );
     // The tally counts the knees' own outcomes.
     for (i, claim) in report["claims"].as_array().unwrap().iter().enumerate() {
         assert_eq!(claim["knees_holding"], holding[i], "{}", claim["name"]);
@@ -277,6 +290,20 @@ fn shards_of_named_knees_merge_to_the_unsharded_report_byte_for_byte() {
         "{}",
         stderr(&out)
     );
+    // A header whose knee has fewer values than the plan's parameters is
+    // refused at its line, not read.
+    let header: Value = serde_json::from_str(header).unwrap();
+    let mut short = header.clone();
+    short["plan"]["knees"][1]["values"] = Value::Array(Vec::new());
+    let cut = dir.join("short.jsonl");
+    std::fs::write(&cut, format!("{short}\n{records}")).unwrap();
+    let out = kneesim(&["robustness", "merge", cut.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("short.jsonl:1") && stderr(&out).contains("plan.knees[1].values"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
@@ -317,6 +344,23 @@ fn a_bad_cohort_is_refused_located_and_nothing_is_written() {
         );
         assert!(!out_file.exists(), "{knees:?}: nothing written");
     }
+    // A manifest in a folder of knees is not read as a knee: the folder's
+    // scenarios are.
+    let out = kneesim(&[
+        "robustness",
+        "--knees",
+        "scenarios/cohort",
+        "--format",
+        "json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("a manifest in the folder"),
+        "{}",
+        stderr(&out)
+    );
+    let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["samples"], 2);
     // Knees are named, not sampled: no sampling options beside them.
     let out = kneesim(&["robustness", "--knees", THREE, "--samples", "5"]);
     assert_eq!(out.status.code(), Some(2));

@@ -32,13 +32,23 @@ pub struct Entry {
     pub at: String,
 }
 
+/// A manifest as read: the cohort's name, its file and its bytes (for the
+/// record's SHA-256).
+pub struct ManifestRead {
+    pub name: String,
+    pub file: String,
+    pub bytes: Vec<u8>,
+}
+
 /// The knees `args` name, not yet read: the entries with their labels
-/// (each label once), the manifests read (name, file, bytes) and every file
-/// read for them.
+/// (each label once), the manifests read, every file read for them, and
+/// whether the arguments were one manifest alone (which then names the
+/// cohort).
 pub struct Listed {
     pub entries: Vec<Entry>,
-    pub manifests: Vec<(String, String, Vec<u8>)>,
+    pub manifests: Vec<ManifestRead>,
     pub files: Vec<PathBuf>,
+    pub one_manifest: bool,
 }
 
 /// The arguments with each folder replaced by its `.toml` files, in the
@@ -52,19 +62,34 @@ fn expand(args: &[String]) -> Result<Vec<String>, Failure> {
             out.push(arg.clone());
             continue;
         }
-        let mut files: Vec<String> = std::fs::read_dir(path)
-            .map_err(|e| Failure::input(format!("{arg}: cannot read the folder: {e}")))?
-            .filter_map(|entry| entry.ok().map(|e| e.path()))
-            .filter(|p| p.is_file() && p.extension().is_some_and(|e| e == "toml"))
-            .map(|p| p.to_string_lossy().into_owned())
-            .collect();
+        let unreadable =
+            |e: std::io::Error| Failure::input(format!("{arg}: cannot read the folder: {e}"));
+        let mut files: Vec<String> = Vec::new();
+        for entry in std::fs::read_dir(path).map_err(unreadable)? {
+            let file = entry.map_err(unreadable)?.path();
+            if !(file.is_file() && file.extension().is_some_and(|e| e == "toml")) {
+                continue;
+            }
+            // A folder's files are knees: a manifest among them lists knees
+            // of its own, perhaps these; it is left to be given by itself.
+            let text = std::fs::read_to_string(&file).unwrap_or_default();
+            if Manifest::is_manifest(&text) {
+                say(&format!(
+                    "warning: {}: a manifest in the folder {arg}, not read as a knee (give it to --knees by itself to study its knees)",
+                    file.display()
+                ));
+                continue;
+            }
+            files.push(file.to_string_lossy().into_owned());
+        }
         if files.is_empty() {
             return Err(Failure::input(format!(
-                "{arg}: a folder with no .toml files: no knees in it"
+                "{arg}: a folder with no scenario (.toml) files: no knees in it"
             )));
         }
-        // `fit-2` before `fit-10`: numbers in names in their order.
-        files.sort_by_key(|f| natural_key(f));
+        // `fit-2` before `fit-10`: numbers in names in their order (then
+        // by name, so that `fit-02` and `fit-2` keep one order).
+        files.sort_by_key(|f| (natural_key(f), f.clone()));
         out.extend(files);
     }
     Ok(out)
@@ -98,9 +123,10 @@ fn natural_key(name: &str) -> Vec<(String, u128)> {
 /// folders, manifests), each label checked to be used once.
 pub fn list(args: &[String]) -> Result<Listed, Failure> {
     let mut entries: Vec<Entry> = Vec::new();
-    let mut manifests: Vec<(String, String, Vec<u8>)> = Vec::new();
+    let mut manifests: Vec<ManifestRead> = Vec::new();
     let mut files = Vec::new();
-    for arg in &expand(args)? {
+    let expanded = expand(args)?;
+    for arg in &expanded {
         let path = Path::new(arg);
         let text = path
             .is_file()
@@ -118,7 +144,11 @@ pub fn list(args: &[String]) -> Result<Listed, Failure> {
                         at: format!("{}: knee[{i}].scenario", k.at),
                     });
                 }
-                manifests.push((manifest.name, arg.clone(), bytes));
+                manifests.push(ManifestRead {
+                    name: manifest.name,
+                    file: arg.clone(),
+                    bytes,
+                });
             }
             _ => entries.push(Entry {
                 label: label_of(arg),
@@ -136,10 +166,12 @@ pub fn list(args: &[String]) -> Result<Listed, Failure> {
         }
     }
 
+    let one_manifest = expanded.len() == 1 && manifests.len() == 1;
     Ok(Listed {
         entries,
         manifests,
         files,
+        one_manifest,
     })
 }
 
@@ -151,6 +183,7 @@ pub fn read(args: &[String], set: &SetArgs) -> Result<Cohort, Failure> {
         entries,
         manifests,
         mut files,
+        one_manifest,
     } = list(args)?;
 
     let mut knees = Vec::new();
@@ -214,8 +247,20 @@ pub fn read(args: &[String], set: &SetArgs) -> Result<Cohort, Failure> {
 
     // A manifest alone names the cohort; otherwise the list of knees is its
     // record, hashed as written.
-    let (name, source, sha256) = match (manifests.as_slice(), args.len()) {
-        ([(name, file, bytes)], 1) => (name.clone(), file.clone(), sha256_hex(bytes)),
+    // The same scenario and gait twice is the same knee studied twice.
+    for (i, k) in knees.iter().enumerate() {
+        let same = |o: &&NamedKnee| {
+            o.sha256 == k.sha256 && o.scenario.gait.sha256 == k.scenario.gait.sha256
+        };
+        if let Some(first) = knees[..i].iter().find(same) {
+            say(&format!(
+                "warning: knee {:?} is knee {:?} again (the same scenario and gait data): it is counted twice",
+                k.label, first.label
+            ));
+        }
+    }
+    let (name, source, sha256) = match manifests.as_slice() {
+        [m] if one_manifest => (m.name.clone(), m.file.clone(), sha256_hex(&m.bytes)),
         _ => {
             let list: String = knees
                 .iter()
@@ -240,8 +285,8 @@ pub fn read(args: &[String], set: &SetArgs) -> Result<Cohort, Failure> {
         edits,
         inputs: Vec::new(),
     };
-    for (_, file, bytes) in &manifests {
-        provenance = provenance.with_input("manifest", file, bytes);
+    for m in &manifests {
+        provenance = provenance.with_input("manifest", &m.file, &m.bytes);
     }
     provenance.inputs.extend(inputs);
     Ok(Cohort {

@@ -76,9 +76,23 @@ impl Scenarios {
         let mut app = App::new(scenario).with_files(files);
         if let Some(listed) = listed {
             let cohort = match listed.manifests.as_slice() {
-                [(name, file, _)] => format!("of the cohort {name} ({file})"),
+                [m] => format!("of the cohort {} ({})", m.name, m.file),
                 _ => "named by --knees".to_string(),
             };
+            // A knee the picker could not open is refused now, where it is
+            // named, as `kneesim robustness --knees` refuses it.
+            for e in &listed.entries {
+                let name = e.scenario.to_string_lossy();
+                let builtin = kneesim::scenario::BUILTINS.iter().any(|b| b.name == name);
+                if !builtin && !e.scenario.is_file() {
+                    return Err(Failure::input(format!(
+                        "--knees: {}: knee {:?}: {}: no such scenario file (nor a built-in scenario's name)",
+                        e.at,
+                        e.label,
+                        e.scenario.display()
+                    )));
+                }
+            }
             // Built-in knees are offered already, by their names.
             let knees = listed
                 .entries

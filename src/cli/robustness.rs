@@ -271,13 +271,21 @@ fn run_merge(args: &MergeArgs) -> Outcome {
     for (file, text) in &texts {
         provenance = provenance.with_input("shard", file, text.as_bytes());
     }
-    // Named knees: each knee's file, by the hash its shard recorded.
+    // Named knees: each knee's file and gait data, by the hashes its shard
+    // recorded.
     for knee in &plan.knees {
         provenance.inputs.push((
             format!("knee {}", knee.label),
             Source {
                 source: knee.file.clone(),
                 sha256: knee.sha256.clone(),
+            },
+        ));
+        provenance.inputs.push((
+            format!("gait of knee {}", knee.label),
+            Source {
+                source: knee.gait.clone(),
+                sha256: knee.gait_sha256.clone(),
             },
         ));
     }

@@ -425,15 +425,19 @@ mod tests {
     #[test]
     fn a_byte_order_mark_does_not_move_an_expression_error() {
         let text = PAPER_TEXT.replacen(
-            "holds = \"acld.att_mm > healthy.att_mm\"",
-            "holds = \"acld.att_mm > healthy.att_mm µx\"",
+            "holds = \"max(acld.att_mm) > max(healthy.att_mm)\"",
+            "holds = \"max(acld.att_mm) > max(healthy.att_mm) µx\"",
             1,
+        );
+        assert_ne!(
+            text, PAPER_TEXT,
+            "the ACL claim is where the test breaks it"
         );
         let plain = ClaimSet::parse("c.toml", &text).unwrap_err().to_string();
         let marked = ClaimSet::parse("c.toml", &format!("\u{feff}{text}"))
             .unwrap_err()
             .to_string();
-        assert!(plain.starts_with("c.toml:55:"), "{plain}");
+        assert!(plain.starts_with("c.toml:62:"), "{plain}");
         assert_eq!(marked, plain);
     }
 

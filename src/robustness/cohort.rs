@@ -62,12 +62,16 @@ impl Manifest {
     /// Whether `text` is meant as a manifest (it has a `[cohort]` table) rather
     /// than a scenario: a file given to `--knees` may be either.
     pub fn is_manifest(text: &str) -> bool {
-        text.parse::<toml::Table>()
-            .is_ok_and(|t| t.contains_key("cohort") && !t.contains_key("scenario"))
+        // By its `[cohort]` header, so that a manifest that does not parse is
+        // reported as a manifest, where it is wrong.
+        text.lines().any(|l| {
+            let l = l.trim_start_matches('\u{feff}').trim();
+            l == "[cohort]" || l.starts_with("[cohort]") && l[8..].trim_start().starts_with('#')
+        }) && !text.lines().any(|l| l.trim() == "[scenario]")
     }
 
     /// Parses a manifest: at least one knee, each label used once and made of
-    /// letters, digits, `-`, `_` and `.` (a label names a column and a file).
+    /// letters, digits, `-`, `_` and `.`.
     pub fn parse(file: &str, text: &str) -> Result<Self, InputError> {
         let raw: RawManifest = parse_toml(file, text)?;
         let ck = Checker::new(file, text);
@@ -128,10 +132,15 @@ impl Manifest {
     }
 }
 
-/// A label: 1–40 letters, digits, `-`, `_` or `.`.
+/// A character a label may hold.
+fn label_char(c: char) -> bool {
+    c.is_alphanumeric() || matches!(c, '-' | '_' | '.')
+}
+
+/// A label: 1–40 letters, digits, `-`, `_` or `.` (it heads a column of the
+/// report and names a knee in its records).
 pub fn check_label(label: &str) -> Result<(), String> {
-    let fits = |c: char| c.is_alphanumeric() || matches!(c, '-' | '_' | '.');
-    if label.is_empty() || label.chars().count() > 40 || !label.chars().all(fits) {
+    if label.is_empty() || label.chars().count() > 40 || !label.chars().all(label_char) {
         return Err(format!(
             "label {label:?}: expected 1 to 40 letters, digits, `-`, `_` or `.`"
         ));
@@ -147,13 +156,7 @@ pub fn label_of(scenario: &str) -> String {
         .unwrap_or_default();
     let cleaned: String = stem
         .chars()
-        .map(|c| {
-            if c.is_alphanumeric() || matches!(c, '-' | '_' | '.') {
-                c
-            } else {
-                '_'
-            }
-        })
+        .map(|c| if label_char(c) { c } else { '_' })
         .take(40)
         .collect();
     if cleaned.is_empty() {
@@ -169,8 +172,8 @@ const NOT_KNEE_VALUES: [&str; 2] = ["calibration", "robustness"];
 
 /// Every number of a scenario's text by its dotted path (as `--set` and the
 /// bounds name them: `condyle.centre-mm[0]`,
-/// `conditions[2].activation.compensate.fraction`), in the file's order of
-/// tables; the bounds tables left out.
+/// `conditions[2].activation.compensate.fraction`), in the order of the
+/// paths' names; the bounds tables left out.
 pub fn numbers(text: &str) -> Vec<(String, f64)> {
     let mut out = Vec::new();
     if let Ok(table) = text.parse::<toml::Table>() {
@@ -243,6 +246,79 @@ pub fn differing(texts: &[&str]) -> (Vec<FreeParameter>, Vec<Vec<f64>>) {
     (parameters.into_iter().map(|(p, _)| p).collect(), knees)
 }
 
+/// What a scenario's text says of itself rather than of its knee: its name,
+/// description and gait file (which the report names on its own).
+const NOT_COMPARED: [&str; 3] = ["scenario.name", "scenario.description", "scenario.gait"];
+
+/// What else differs between the knees' scenarios, beyond the numbers every
+/// knee has ([`differing`]): a switch or a name that differs, or a table, an
+/// array's element or a value that only some knees have (named once, at its
+/// top: `gastrocnemius (in 1 of 3 knees)`). In the order of the paths' names.
+pub fn other_differences(texts: &[&str]) -> Vec<String> {
+    let tables: Vec<toml::Table> = texts
+        .iter()
+        .map(|t| t.parse::<toml::Table>().unwrap_or_default())
+        .map(|mut t| {
+            for key in NOT_KNEE_VALUES {
+                t.remove(key);
+            }
+            t
+        })
+        .collect();
+    let values: Vec<toml::Value> = tables.into_iter().map(toml::Value::Table).collect();
+    let mut out = Vec::new();
+    compare("", &values.iter().map(Some).collect::<Vec<_>>(), &mut out);
+    out
+}
+
+/// The differences below `path`, where each knee has `values[k]` there (or
+/// nothing).
+fn compare(path: &str, values: &[Option<&toml::Value>], out: &mut Vec<String>) {
+    if NOT_COMPARED.contains(&path) {
+        return;
+    }
+    let present = values.iter().filter(|v| v.is_some()).count();
+    if present < values.len() {
+        out.push(format!("{path} (in {present} of {} knees)", values.len()));
+        return;
+    }
+    let all: Vec<&toml::Value> = values.iter().flatten().copied().collect();
+    let join = |key: &str| {
+        if path.is_empty() {
+            key.to_string()
+        } else {
+            format!("{path}.{key}")
+        }
+    };
+    if all.iter().all(|v| v.is_table()) {
+        let mut keys: Vec<&String> = all
+            .iter()
+            .flat_map(|v| v.as_table().unwrap().keys())
+            .collect();
+        keys.sort();
+        keys.dedup();
+        for key in keys {
+            let below: Vec<Option<&toml::Value>> =
+                all.iter().map(|v| v.get(key.as_str())).collect();
+            compare(&join(key), &below, out);
+        }
+    } else if all.iter().all(|v| v.is_array()) {
+        let longest = all
+            .iter()
+            .map(|v| v.as_array().unwrap().len())
+            .max()
+            .unwrap_or(0);
+        for i in 0..longest {
+            let below: Vec<Option<&toml::Value>> = all.iter().map(|v| v.get(i)).collect();
+            compare(&format!("{path}[{i}]"), &below, out);
+        }
+    } else if all.iter().all(|v| v.is_integer() || v.is_float()) {
+        // Numbers every knee has are the compared values (`differing`).
+    } else if all.iter().any(|v| *v != all[0]) {
+        out.push(path.to_string());
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -274,6 +350,15 @@ mod tests {
         assert_eq!((parameters[0].min, parameters[0].max), (-1.0, 5.0));
         assert_eq!(parameters[0].value, 2.0);
         assert_eq!(values, [[2.0], [5.0], [-1.0]]);
+    }
+
+    #[test]
+    fn what_else_differs_is_named_once_at_its_top() {
+        let differences = other_differences(&[
+            "[scenario]\nname = \"a\"\n[p]\nx = 1\non = true\n",
+            "[scenario]\nname = \"b\"\n[p]\nx = 2\non = false\n[g]\ny = 1\nz = 2\n",
+        ]);
+        assert_eq!(differences, ["g (in 1 of 2 knees)", "p.on"]);
     }
 
     #[test]

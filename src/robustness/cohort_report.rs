@@ -13,10 +13,20 @@ use super::report::{
 };
 use crate::format::{aligned_with, format_number};
 
-/// Up to this many knees, the values in which they differ are shown knee by
-/// knee, one column each; beyond, by their range (a column each would not fit
-/// a terminal).
-pub const KNEE_COLUMNS: usize = 8;
+/// Up to this many knees — as long as they are too few to rank — the values
+/// in which they differ are shown knee by knee, one column each, with the
+/// values that separate the knees where a claim splits them; from
+/// [`report::MIN_RANKED_KNEES`] on, by their range and their ρ.
+pub const KNEE_COLUMNS: usize = report::MIN_RANKED_KNEES - 1;
+
+/// `1 knee`, `3 knees` (of `what`).
+fn knees(n: usize, what: &str) -> String {
+    if n == 1 {
+        format!("1 {what}")
+    } else {
+        format!("{n} {what}s")
+    }
+}
 
 /// One outcome and its margin, as a cell: `holds +12.3%`, `fails −4.0%`,
 /// `tie`; `—` where the claim is not defined (the report says why below).
@@ -77,8 +87,12 @@ pub fn table(a: &Analysis) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "kneesim robustness: {} ({})\n{} named knees, each its own scenario; claims: {}\n{} knees studied",
-        plan.scenario, plan.source, plan.samples, plan.claims_file, a.studied,
+        "kneesim robustness: {} ({})\n{}, each its own scenario; claims: {}\n{} studied",
+        plan.scenario,
+        plan.source,
+        knees(plan.samples, "named knee"),
+        plan.claims_file,
+        knees(a.studied, "knee"),
     );
 
     out.push_str("\nThe knees\n\n");
@@ -101,7 +115,7 @@ pub fn table(a: &Analysis) -> String {
 
     let _ = writeln!(
         out,
-        "\nEach knee's claims: the outcome and its margin (the smallest of the claim's comparisons' differences, relative to the larger value; positive where it holds)\n"
+        "\nEach knee's claims: the outcome and its margin (the smallest of the claim's comparisons' differences, relative to the larger value: positive where it holds with room, 0 where the values are tied)\n"
     );
     let mut head = vec!["knee".to_string()];
     head.extend((1..=plan.claims.len()).map(|c| format!("claim {c}")));
@@ -249,10 +263,11 @@ fn values_section(a: &Analysis) -> String {
     let gaits_differ = plan.knees.iter().any(|k| k.gait != plan.knees[0].gait);
     if plan.parameters.is_empty() {
         out.push_str(if gaits_differ {
-            "\nThe knees' scenarios hold the same numbers: they differ in their gait data only\n"
+            "\nThe knees' scenarios hold the same numbers; they differ in their gait data\n"
         } else {
             "\nThe knees' scenarios hold the same numbers and the same gait data\n"
         });
+        out += &others_line(a);
         return out;
     }
     let few = plan.knees.len() <= KNEE_COLUMNS;
@@ -293,7 +308,17 @@ fn values_section(a: &Analysis) -> String {
         rows.push(row);
     }
     out += &aligned_with(&rows, 1);
+    out += &others_line(a);
     out
+}
+
+/// What else the knees' scenarios differ in, named but not compared.
+fn others_line(a: &Analysis) -> String {
+    let others = &a.plan.other_differences;
+    if others.is_empty() {
+        return String::new();
+    }
+    format!("Also different, not compared: {}\n", others.join(", "))
 }
 
 /// The report of named knees as JSON: the sampled report's, with each knee's
@@ -352,5 +377,34 @@ pub fn to_json(a: &Analysis) -> Value {
         })
         .collect();
     value["knees"] = Value::from(knees);
+    value["other_differences"] = Value::from(plan.other_differences.clone());
+    // What a sampled run says of its scenario and its seed has no meaning
+    // here (the plan's reference is only the first knee's study), and over
+    // too few knees no ρ is told, as in the text.
+    if let Some(object) = value.as_object_mut() {
+        object.remove("seed");
+    }
+    strip(&mut value["peaks"], &["scenario", "scenario_percentile"]);
+    strip(&mut value["claims"], &["scenario"]);
+    strip(&mut value["parameters"], &["scenario"]);
+    if !report::ranks_told(a) {
+        value["sensitivity"] = Value::Array(Vec::new());
+        if let Some(claims) = value["claims"].as_array_mut() {
+            for claim in claims {
+                claim["decided_most_by"] = Value::Array(Vec::new());
+            }
+        }
+    }
     value
+}
+
+/// Removes `keys` from every object of an array.
+fn strip(array: &mut Value, keys: &[&str]) {
+    if let Some(items) = array.as_array_mut() {
+        for item in items.iter_mut().filter_map(Value::as_object_mut) {
+            for key in keys {
+                item.remove(*key);
+            }
+        }
+    }
 }

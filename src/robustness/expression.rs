@@ -7,6 +7,8 @@
 //! op         = "<" | "<=" | ">" | ">=" | "="
 //! term       = NUMBER
 //!            | CONDITION "." OUTPUT [ window ]   the peak of OUTPUT over CONDITION's solved samples
+//!            | ( "max" | "min" ) "(" CONDITION "." OUTPUT [ window ] ")"
+//!                                                its highest or lowest signed value there
 //!            | CONDITION ".unreachable" [ window ]   how many of its samples are unreachable
 //!            | "scenario." PATH                  a number of the knee's scenario, by dotted path
 //! window     = "[" START "," END "]"             % of cycle, inclusive
@@ -227,8 +229,13 @@ impl Op {
 
 impl Op {
     /// How far `a op b` is from changing: the difference that holds,
-    /// relative to the larger magnitude (0 where both are 0).
-    fn margin(self, a: f64, b: f64) -> f64 {
+    /// relative to the larger magnitude; 0 where the two are tied within
+    /// `tolerance` (so an `=` that holds, or a tie, has no margin) or both
+    /// are 0. An `=` between values told apart has a negative margin.
+    fn margin(self, a: f64, b: f64, tolerance: Tolerance) -> f64 {
+        if tolerance.tied(a, b) {
+            return 0.0;
+        }
         let gap = match self {
             Self::Gt | Self::Ge => a - b,
             Self::Lt | Self::Le => b - a,
@@ -294,8 +301,9 @@ impl Expression {
     /// [`Expression::evaluate`], with the claim's margin where it is defined:
     /// the smallest over its comparisons of the difference that holds
     /// (`a − b` for `>` and `>=`, `b − a` for `<` and `<=`, `−|a − b|` for
-    /// `=`) relative to the larger magnitude of the two (0 where both are 0):
-    /// how far the claim is from changing its outcome, as a fraction.
+    /// `=`) relative to the larger magnitude of the two, 0 where the two are
+    /// tied within the tolerance: how far the claim is from changing its
+    /// outcome, as a fraction.
     pub fn evaluate_with_margin(
         &self,
         facts: &mut dyn Facts,
@@ -333,7 +341,7 @@ impl Expression {
                 }
             }
             for (op, pair) in c.ops.iter().zip(values.windows(2)) {
-                margin = margin.min(op.margin(pair[0], pair[1]));
+                margin = margin.min(op.margin(pair[0], pair[1], tolerance));
             }
             verdicts.extend(
                 c.ops
@@ -543,6 +551,8 @@ impl Parser<'_> {
     fn named(&mut self) -> Result<Term, ParseError> {
         let start = self.at;
         let word = self.word().to_string();
+        let after_word = self.at;
+        self.skip_space();
         if matches!(word.as_str(), "max" | "min") && self.peek() == Some('(') {
             self.at += 1;
             self.skip_space();
@@ -560,12 +570,22 @@ impl Parser<'_> {
             else {
                 return Err(self.error_at(
                     inner,
-                    format!("{word}(…) takes an output's values, CONDITION.OUTPUT (with a window if any): not a count, a number of the scenario or another {word}"),
+                    format!("{word}(…) takes an output's values, CONDITION.OUTPUT (with a window if any): not a count, a number of the scenario or another max(…) or min(…)"),
                 ));
             };
             if !self.eat(')') {
                 return Err(self.error(format!("expected `)` to close {word}(")));
             }
+            let closed = self.at;
+            if self.eat('[') {
+                return Err(self.error_at(
+                    closed,
+                    format!(
+                        "a window goes inside the parentheses: {word}(CONDITION.OUTPUT[START, END])"
+                    ),
+                ));
+            }
+            self.at = closed;
             let extreme = if word == "max" {
                 Extreme::Highest
             } else {
@@ -578,8 +598,8 @@ impl Parser<'_> {
                 extreme,
             });
         }
-        self.at = start;
-        let condition = self.word().to_string();
+        self.at = after_word;
+        let condition = word;
         if is_not_finite(&condition) && self.peek() != Some('.') {
             return Err(self.error_at(start, not_a_number(&condition)));
         }

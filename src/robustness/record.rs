@@ -68,6 +68,10 @@ pub struct Plan {
     /// seed is unused. Empty for sampled knees.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub knees: Vec<KneeFile>,
+    /// For named knees, what else their scenarios differ in, by path (a
+    /// switch, a table only some have), named but not compared.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub other_differences: Vec<String>,
 }
 
 /// One named knee: its label, the file it was read from (and its SHA-256),
@@ -78,6 +82,8 @@ pub struct KneeFile {
     pub file: String,
     pub sha256: String,
     pub gait: String,
+    /// The SHA-256 of the gait data as read.
+    pub gait_sha256: String,
     pub values: Vec<f64>,
 }
 
@@ -218,6 +224,7 @@ impl Plan {
             min_excess_att_mm: claims.min_excess_att_mm,
             reference,
             knees: Vec::new(),
+            other_differences: Vec::new(),
         }
     }
 }

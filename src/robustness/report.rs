@@ -464,7 +464,10 @@ pub fn claims_section(a: &Analysis, with_scenario: bool) -> String {
         let counts: Vec<String> = a
             .to_compensate
             .iter()
-            .map(|&(c, n)| format!("{} in {n} of {} knees", plan.conditions[c], a.studied))
+            .map(|&(c, n)| {
+                let of = if a.studied == 1 { "knee" } else { "knees" };
+                format!("{} in {n} of {} {of}", plan.conditions[c], a.studied)
+            })
             .collect();
         let _ = writeln!(
             out,

@@ -156,6 +156,7 @@ impl Robustness {
         }
         let texts: Vec<&str> = knees.iter().map(|k| k.scenario.text.as_str()).collect();
         let (parameters, values) = super::cohort::differing(&texts);
+        let other_differences = super::cohort::other_differences(&texts);
         let mut document = first.scenario.document();
         let reference = KneeStudy::of(
             &first.scenario.run_study(),
@@ -170,6 +171,7 @@ impl Robustness {
         plan.scenario_sha256 = sha256.to_string();
         plan.table = "knees".to_string();
         plan.parameters = parameters;
+        plan.other_differences = other_differences;
         plan.knees = knees
             .iter()
             .zip(values)
@@ -178,6 +180,7 @@ impl Robustness {
                 file: k.file.clone(),
                 sha256: k.sha256.clone(),
                 gait: k.scenario.gait.file.clone(),
+                gait_sha256: k.scenario.gait.sha256.clone(),
                 values,
             })
             .collect();

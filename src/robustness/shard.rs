@@ -16,8 +16,12 @@ use super::sampling::LatinHypercube;
 use crate::error::{InputError, Location};
 use crate::outputs;
 
-/// The header line's format tag.
+/// The header line's format tag, for sampled knees.
 pub const FORMAT: &str = "kneesim robustness shard 3";
+/// The header line's format tag for named knees (`--knees`): a format of its
+/// own, so that a kneesim that does not know named knees refuses the shard
+/// rather than reading it as sampled.
+pub const NAMED_FORMAT: &str = "kneesim robustness shard 4, named knees";
 
 /// One slice of a run: the `index`-th (from 1) of `count`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -70,7 +74,12 @@ struct Header {
 /// ([`write_record`]): a shard written as its knees are studied.
 pub fn write_header(out: &mut dyn Write, shard: Shard, plan: &Plan) -> std::io::Result<()> {
     let header = Header {
-        format: FORMAT.to_string(),
+        format: if plan.is_named() {
+            NAMED_FORMAT
+        } else {
+            FORMAT
+        }
+        .to_string(),
         shard,
         plan: plan.clone(),
     };
@@ -118,11 +127,13 @@ pub fn read(file: &str, text: &str) -> Result<ShardFile, InputError> {
         .get("format")
         .and_then(serde_json::Value::as_str)
         .ok_or_else(not_a_shard)?;
-    if format != FORMAT {
+    if format != FORMAT && format != NAMED_FORMAT {
         return Err(InputError::new(
             at(1, None),
             Some("format"),
-            format!("a shard of format {format:?}; this kneesim reads {FORMAT:?}"),
+            format!(
+                "a shard of format {format:?}; this kneesim reads {FORMAT:?} and {NAMED_FORMAT:?}"
+            ),
         ));
     }
     let header: Header = serde_json::from_str(first).map_err(|e| {
@@ -272,6 +283,17 @@ fn check_header(header: &Header) -> Result<(), Misfit> {
             ),
         );
     }
+    let named = header.format == NAMED_FORMAT;
+    if named != plan.is_named() {
+        return misfit(
+            "plan.knees",
+            format!(
+                "a shard of format {:?} with {} named knees",
+                header.format,
+                plan.knees.len()
+            ),
+        );
+    }
     if plan.is_named() && plan.knees.len() != plan.samples {
         return misfit(
             "plan.knees",
@@ -281,6 +303,36 @@ fn check_header(header: &Header) -> Result<(), Misfit> {
                 plan.samples
             ),
         );
+    }
+    for (k, knee) in plan.knees.iter().enumerate() {
+        let field = format!("plan.knees[{k}]");
+        if plan.knees[..k]
+            .iter()
+            .any(|other| other.label == knee.label)
+        {
+            return misfit(&field, format!("the label {:?} again", knee.label));
+        }
+        if knee.values.len() != plan.parameters.len() {
+            return misfit(
+                &format!("{field}.values"),
+                format!(
+                    "{}, the plan has {}",
+                    count(knee.values.len(), "value"),
+                    count(plan.parameters.len(), "parameter")
+                ),
+            );
+        }
+        for (p, (v, parameter)) in knee.values.iter().zip(&plan.parameters).enumerate() {
+            if !(parameter.min..=parameter.max).contains(v) {
+                return misfit(
+                    &format!("{field}.values[{p}]"),
+                    format!(
+                        "{} = {v} lies outside the knees' range [{}, {}]",
+                        parameter.path, parameter.min, parameter.max
+                    ),
+                );
+            }
+        }
     }
     // Named knees need not differ in any number (only in their gait data).
     if plan.parameters.is_empty() && !plan.is_named() {

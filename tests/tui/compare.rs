@@ -186,6 +186,11 @@ fn a_cohorts_knees_are_in_the_picker() {
         compared.contains("comparing with subject01 (read-only)"),
         "{compared}"
     );
+    // A knee whose file is missing is refused where the manifest names it.
+    let out = render(&["--knees", "tests/fixtures/cohort/missing-file.toml"]);
+    assert_eq!(out.status.code(), Some(2));
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert!(said.contains("missing-file.toml:10:12"), "{said}");
     // A manifest that cannot be read is refused, naming it.
     let out = render(&["--knees", "tests/fixtures/cohort/duplicate-label.toml"]);
     assert_eq!(out.status.code(), Some(2));

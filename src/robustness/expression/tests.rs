@@ -271,7 +271,8 @@ fn max_and_min_read_the_highest_and_lowest_signed_value() {
     for (claim, offset, says) in [
         ("max(comp100.unreachable) = 0", 4, "not a count"),
         ("max(scenario.plateau.slope-deg) > 1", 4, "not a count"),
-        ("max(max(a.att_mm)) > 1", 4, "another max"),
+        ("max(min(a.att_mm)) > 1", 4, "another max(…) or min(…)"),
+        ("max(a.att_mm)[0, 50] > 1", 13, "inside the parentheses"),
         ("max(a.att_mm > 1", 13, "expected `)`"),
         ("max(1) > 1", 4, "expected CONDITION.OUTPUT"),
     ] {
@@ -279,6 +280,53 @@ fn max_and_min_read_the_highest_and_lowest_signed_value() {
         assert_eq!(e.offset, offset, "{claim}: {}", e.message);
         assert!(e.message.contains(says), "{claim}: {}", e.message);
     }
-    // `max` without a parenthesis is a condition's name, as before.
+    // `max` without a parenthesis is a condition's name, as before; a space
+    // may come before the parenthesis.
     assert!(parse("max.att_mm > 1").is_ok());
+    assert_eq!(
+        parse("max (a.att_mm) > 1").unwrap().comparisons[0].terms[0].term,
+        parse("max(a.att_mm) > 1").unwrap().comparisons[0].terms[0].term
+    );
+}
+
+#[test]
+fn a_margin_is_the_room_a_comparison_has_and_none_within_the_tolerance() {
+    let margin = |text: &str| {
+        parse(text)
+            .unwrap()
+            .evaluate_with_margin(&mut Known, Tolerance::DEFAULT)
+    };
+    // a = 2, b = 1 (`Known`): a > b by half of a.
+    assert_eq!(
+        margin("a.att_mm > b.att_mm"),
+        (ClaimOutcome::Holds, Some(0.5))
+    );
+    assert_eq!(
+        margin("a.att_mm < b.att_mm"),
+        (ClaimOutcome::Fails, Some(-0.5))
+    );
+    // The least of a claim's comparisons.
+    let (outcome, least) = margin("a.att_mm > b.att_mm and a.att_mm > 1.9");
+    assert_eq!(outcome, ClaimOutcome::Holds);
+    assert!(
+        (least.unwrap() - 0.05).abs() < 1e-12,
+        "{least:?}: (2 − 1.9) / 2"
+    );
+    // Tied within the tolerance: no margin either way.
+    assert_eq!(
+        margin("a.att_mm = 2.0000000001"),
+        (ClaimOutcome::Holds, Some(0.0))
+    );
+    assert_eq!(margin("0.0000005 <= 0"), (ClaimOutcome::Holds, Some(0.0)));
+    assert_eq!(
+        margin("a.att_mm > 2.0000000001"),
+        (ClaimOutcome::Tie, Some(0.0))
+    );
+    // An `=` between values told apart fails by their difference.
+    assert_eq!(
+        margin("a.att_mm = b.att_mm"),
+        (ClaimOutcome::Fails, Some(-0.5))
+    );
+    // Undefined: no margin.
+    assert_eq!(margin("c.att_mm > 1").1, None);
 }

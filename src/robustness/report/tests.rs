@@ -52,6 +52,7 @@ fn spreads_fractions_and_sensitivities_of_known_knees() {
         tolerance: Tolerance::DEFAULT,
         min_excess_att_mm: 1.0,
         knees: Vec::new(),
+        other_differences: Vec::new(),
         reference: KneeStudy {
             conditions: vec![ConditionRecord {
                 solved: 70,
