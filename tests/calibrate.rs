@@ -545,20 +545,7 @@ fn every_fit_kept_gives_its_headers_figures_again() {
             header.starts_with(&format!("# Kept fit {} of {}", k + 1, kept.len())),
             "{header}"
         );
-        let cost: f64 = header
-            .split("cost ")
-            .nth(1)
-            .and_then(|c| c.split([' ', ',']).next())
-            .unwrap()
-            .parse()
-            .unwrap();
-        let met: usize = header
-            .split(", ")
-            .find(|p| p.ends_with("targets met"))
-            .and_then(|p| p.split(' ').next())
-            .unwrap()
-            .parse()
-            .unwrap();
+        let (cost, met, _) = kept_header(&text);
         let knee = Scenario::load(file).unwrap();
         assert_eq!(knee.name, format!("substitute-fit-{}", k + 1));
         let again = Calibration::new(knee, targets.clone()).unwrap();
