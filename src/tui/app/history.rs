@@ -173,6 +173,17 @@ impl App {
     /// values are those it last wrote, which it says instead. `e` while the
     /// trade-off shows writes the trade-off, once it is computed.
     pub(super) fn ask_write(&mut self, kind: FileKind) {
+        // The results and the plot on screen are of the last study: while
+        // an edit's study is on its way they are not yet the edit's, and a
+        // file of them would record the edit beside the results before it.
+        if self.solving() && matches!(kind, FileKind::Results | FileKind::Figure) {
+            let key = if kind == FileKind::Results { 'e' } else { 'w' };
+            self.message = Some(format!(
+                "the edit is still solving: {key} writes its {} once it is solved (press {key} again)",
+                kind.what()
+            ));
+            return;
+        }
         let last = match kind {
             FileKind::Results => &self.edits.exported,
             FileKind::Scenario => &self.edits.saved_file,
