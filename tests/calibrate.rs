@@ -14,7 +14,7 @@ fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-fn kneesim(args: &[&str]) -> Output {
+fn kneesim<S: AsRef<std::ffi::OsStr>>(args: &[S]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_kneesim"))
         .args(args)
         .current_dir(root())
@@ -462,11 +462,7 @@ fn assert_written_by_its_header(file: &str) {
         "--out".into(),
         out.display().to_string(),
     ]);
-    let o = Command::new(env!("CARGO_BIN_EXE_kneesim"))
-        .args(&args)
-        .current_dir(root())
-        .output()
-        .unwrap();
+    let o = kneesim(&args);
     assert!(o.status.success(), "{}", stderr(&o));
     let written = std::fs::read_to_string(&out).unwrap();
     let (cost, met) = recorded_fit(&paper);
@@ -690,11 +686,7 @@ fn the_shipped_kept_fits_are_what_their_calibration_keeps() {
             ]
             .map(str::to_string),
         );
-        let o = Command::new(env!("CARGO_BIN_EXE_kneesim"))
-            .args(&args)
-            .current_dir(root())
-            .output()
-            .unwrap();
+        let o = kneesim(&args);
         assert!(o.status.success(), "{}", stderr(&o));
         let mut written: Vec<PathBuf> = std::fs::read_dir(&kept)
             .unwrap()
