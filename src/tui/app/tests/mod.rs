@@ -90,6 +90,14 @@ fn compensation_steps_and_limits() {
     assert_eq!(app.control_value(Control::Compensation), "100 %");
     let m = app.message().unwrap_or_default().to_string();
     assert!(m.contains("largest") && !m.contains("not applied"), "{m}");
+    // The steps past the limit changed nothing and left no undo entry: ten
+    // undos go back to 50 %, and an eleventh finds nothing.
+    for _ in 0..10 {
+        act(&mut app, Action::Undo);
+    }
+    assert_eq!(app.control_value(Control::Compensation), "50 %");
+    act(&mut app, Action::Undo);
+    assert_eq!(app.message(), Some("nothing to undo"));
 }
 
 #[test]
