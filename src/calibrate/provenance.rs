@@ -73,6 +73,13 @@ impl Provenance {
         )
     }
 
+    /// The fitted scenario's name: the one given, else the scenario's.
+    pub fn fitted_name(&self, calibration: &Calibration) -> String {
+        self.name
+            .clone()
+            .unwrap_or_else(|| calibration.scenario().name.clone())
+    }
+
     /// The fitted scenario: the fitted values (each commented with its bounds
     /// and its value before), the name and description, and a header naming
     /// the command, what was fitted and the fit's cost.
@@ -87,7 +94,7 @@ impl Provenance {
         let base = calibration.scenario();
         let targets = &calibration.targets;
         let mut doc = calibration.fitted_document(&evaluation.values, &self.targets);
-        let name = self.name.clone().unwrap_or_else(|| base.name.clone());
+        let name = self.fitted_name(calibration);
         let description = self
             .description
             .clone()
@@ -148,10 +155,7 @@ impl Provenance {
     ) -> Result<ScenarioDocument, String> {
         let mut doc =
             self.fitted_scenario(calibration, evaluation, start_cost, evaluations, basins)?;
-        let name = self
-            .name
-            .clone()
-            .unwrap_or_else(|| calibration.scenario().name.clone());
+        let name = self.fitted_name(calibration);
         doc.set_string("scenario.name", &format!("{name}-fit-{}", kept.rank))
             .map_err(|e| e.to_string())?;
         let starts: Vec<String> = kept.basin.starts.iter().map(usize::to_string).collect();

@@ -273,10 +273,7 @@ fn kept_fits(
         Some(pct) => b.cost <= best + best.abs() * pct / 100.0,
         None => true,
     };
-    let name = args
-        .name
-        .clone()
-        .unwrap_or_else(|| calibration.scenario().name.clone());
+    let name = provenance.fitted_name(calibration);
     let mut files = Vec::new();
     for (k, basin) in basins.iter().enumerate().filter(|(_, b)| within(b)) {
         let rank = k + 1;

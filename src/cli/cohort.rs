@@ -196,18 +196,12 @@ pub fn read(args: &[String], set: &SetArgs) -> Result<Cohort, Failure> {
         for w in &loaded.warnings {
             say(&format!("warning: knee {:?}: {w}", e.label));
         }
-        if e.scenario.is_file() {
-            files.push(e.scenario.clone());
-            let dir = e
-                .scenario
-                .parent()
-                .map(Path::to_path_buf)
-                .unwrap_or_default();
-            let gait = dir.join(&loaded.gait_path);
-            if gait.is_file() {
-                files.push(gait);
-            }
-        }
+        files.extend(super::scenario_files(
+            &super::ScenarioArg {
+                name: Some(name.clone()),
+            },
+            &loaded,
+        ));
         let sha256 = loaded.sha256();
         inputs.push((
             format!("knee {}", e.label),

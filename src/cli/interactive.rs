@@ -83,7 +83,7 @@ impl Scenarios {
             // named, as `kneesim robustness --knees` refuses it.
             for e in &listed.entries {
                 let name = e.scenario.to_string_lossy();
-                let builtin = kneesim::scenario::BUILTINS.iter().any(|b| b.name == name);
+                let builtin = kneesim::scenario::builtin::builtin(&name).is_some();
                 if !builtin && !e.scenario.is_file() {
                     return Err(Failure::input(format!(
                         "--knees: {}: knee {:?}: {}: no such scenario file (nor a built-in scenario's name)",

@@ -118,16 +118,15 @@ impl Manifest {
     }
 
     /// Where a knee's scenario is read from: the file beside the manifest
-    /// (also for the error that it is missing), or a built-in scenario where
-    /// the name is a plain word (no `/`, `\\` or `.`) and no such file is
-    /// there.
+    /// (also for the error that it is missing), or the built-in scenario of
+    /// that name where there is no such file.
     pub fn resolve(manifest: &Path, scenario: &str) -> PathBuf {
         let dir = manifest.parent().unwrap_or(Path::new(""));
         let beside = dir.join(scenario);
-        if beside.exists() || scenario.contains(['/', '\\', '.']) {
-            beside
-        } else {
+        if !beside.exists() && crate::scenario::builtin::builtin(scenario).is_some() {
             PathBuf::from(scenario)
+        } else {
+            beside
         }
     }
 }
@@ -170,18 +169,25 @@ pub fn label_of(scenario: &str) -> String {
 /// knee: they are not compared between knees.
 const NOT_KNEE_VALUES: [&str; 2] = ["calibration", "robustness"];
 
-/// Every number of a scenario's text by its dotted path (as `--set` and the
-/// bounds name them: `condyle.centre-mm[0]`,
+/// A knee's scenario text as compared with other knees': its TOML, the
+/// bounds tables left out (an unreadable text is empty: a knee's scenario has
+/// loaded already). [`differing`] and [`other_differences`] read it.
+pub fn knee_values(text: &str) -> toml::Table {
+    let mut table = text.parse::<toml::Table>().unwrap_or_default();
+    for key in NOT_KNEE_VALUES {
+        table.remove(key);
+    }
+    table
+}
+
+/// Every number of a knee's values ([`knee_values`]) by its dotted path (as
+/// `--set` and the bounds name them: `condyle.centre-mm[0]`,
 /// `conditions[2].activation.compensate.fraction`), in the order of the
-/// paths' names; the bounds tables left out.
-pub fn numbers(text: &str) -> Vec<(String, f64)> {
+/// paths' names.
+pub fn numbers(knee: &toml::Table) -> Vec<(String, f64)> {
     let mut out = Vec::new();
-    if let Ok(table) = text.parse::<toml::Table>() {
-        for (key, value) in &table {
-            if !NOT_KNEE_VALUES.contains(&key.as_str()) {
-                walk(key, value, &mut out);
-            }
-        }
+    for (key, value) in knee {
+        walk(key, value, &mut out);
     }
     out
 }
@@ -209,8 +215,8 @@ fn walk(path: &str, value: &toml::Value, out: &mut Vec<(String, f64)>) {
 /// the knees' least and greatest value and whose `value` is the first knee's;
 /// with each knee's values in the parameters' order. Paths that only some
 /// knees have are not compared (they are named in the knees' files).
-pub fn differing(texts: &[&str]) -> (Vec<FreeParameter>, Vec<Vec<f64>>) {
-    let per_knee: Vec<Vec<(String, f64)>> = texts.iter().map(|t| numbers(t)).collect();
+pub fn differing(knees: &[toml::Table]) -> (Vec<FreeParameter>, Vec<Vec<f64>>) {
+    let per_knee: Vec<Vec<(String, f64)>> = knees.iter().map(numbers).collect();
     let lookup: Vec<BTreeMap<&str, f64>> = per_knee
         .iter()
         .map(|n| n.iter().map(|(p, v)| (p.as_str(), *v)).collect())
@@ -240,10 +246,10 @@ pub fn differing(texts: &[&str]) -> (Vec<FreeParameter>, Vec<Vec<f64>>) {
             values,
         ));
     }
-    let knees = (0..texts.len())
+    let values = (0..knees.len())
         .map(|k| parameters.iter().map(|(_, v)| v[k]).collect())
         .collect();
-    (parameters.into_iter().map(|(p, _)| p).collect(), knees)
+    (parameters.into_iter().map(|(p, _)| p).collect(), values)
 }
 
 /// What a scenario's text says of itself rather than of its knee: its name,
@@ -254,18 +260,8 @@ const NOT_COMPARED: [&str; 3] = ["scenario.name", "scenario.description", "scena
 /// knee has ([`differing`]): a switch or a name that differs, or a table, an
 /// array's element or a value that only some knees have (named once, at its
 /// top: `gastrocnemius (in 1 of 3 knees)`). In the order of the paths' names.
-pub fn other_differences(texts: &[&str]) -> Vec<String> {
-    let tables: Vec<toml::Table> = texts
-        .iter()
-        .map(|t| t.parse::<toml::Table>().unwrap_or_default())
-        .map(|mut t| {
-            for key in NOT_KNEE_VALUES {
-                t.remove(key);
-            }
-            t
-        })
-        .collect();
-    let values: Vec<toml::Value> = tables.into_iter().map(toml::Value::Table).collect();
+pub fn other_differences(knees: &[toml::Table]) -> Vec<String> {
+    let values: Vec<toml::Value> = knees.iter().cloned().map(toml::Value::Table).collect();
     let mut out = Vec::new();
     compare("", &values.iter().map(Some).collect::<Vec<_>>(), &mut out);
     out
@@ -327,7 +323,7 @@ mod tests {
     fn numbers_are_named_by_the_paths_set_takes() {
         let text = "[a]\nx = 1\ny = [2.5, 3]\n[[c]]\nz = 4.0\n[[c]]\nz = 5.0\n[calibration]\n\"a.x\" = [0, 2]\n";
         assert_eq!(
-            numbers(text),
+            numbers(&knee_values(text)),
             [
                 ("a.x".to_string(), 1.0),
                 ("a.y[0]".to_string(), 2.5),
@@ -341,9 +337,9 @@ mod tests {
     #[test]
     fn only_values_that_differ_between_the_knees_are_parameters() {
         let (parameters, values) = differing(&[
-            "[a]\nx = 1\ny = 2\nonly = 3\n",
-            "[a]\nx = 1\ny = 5\n",
-            "[a]\nx = 1\ny = -1\nonly = 4\n",
+            knee_values("[a]\nx = 1\ny = 2\nonly = 3\n"),
+            knee_values("[a]\nx = 1\ny = 5\n"),
+            knee_values("[a]\nx = 1\ny = -1\nonly = 4\n"),
         ]);
         assert_eq!(parameters.len(), 1, "{parameters:?}");
         assert_eq!(parameters[0].path, "a.y");
@@ -355,8 +351,8 @@ mod tests {
     #[test]
     fn what_else_differs_is_named_once_at_its_top() {
         let differences = other_differences(&[
-            "[scenario]\nname = \"a\"\n[p]\nx = 1\non = true\n",
-            "[scenario]\nname = \"b\"\n[p]\nx = 2\non = false\n[g]\ny = 1\nz = 2\n",
+            knee_values("[scenario]\nname = \"a\"\n[p]\nx = 1\non = true\n"),
+            knee_values("[scenario]\nname = \"b\"\n[p]\nx = 2\non = false\n[g]\ny = 1\nz = 2\n"),
         ]);
         assert_eq!(differences, ["g (in 1 of 2 knees)", "p.on"]);
     }

@@ -111,10 +111,10 @@ pub struct KneeStudy {
     /// In the plan's order of claims.
     pub claims: Vec<ClaimOutcome>,
     /// Each claim's margin (in the plan's order of claims): the smallest of
-    /// its comparisons' differences relative to the larger value, positive
-    /// where the comparison holds (docs/model.md §11.2); `None` where the
-    /// claim is not defined. Records written before margins were kept have
-    /// none.
+    /// its comparisons' differences relative to the larger value, 0 where
+    /// the two are tied within the tolerance (docs/model.md §11.6); `None`
+    /// where the claim is not defined. Records written before margins were
+    /// kept have none.
     #[serde(default)]
     pub margins: Vec<Option<f64>>,
 }

@@ -154,9 +154,12 @@ impl Robustness {
                 .check(&k.scenario)
                 .map_err(|e| fault(e.to_string()))?;
         }
-        let texts: Vec<&str> = knees.iter().map(|k| k.scenario.text.as_str()).collect();
-        let (parameters, values) = super::cohort::differing(&texts);
-        let other_differences = super::cohort::other_differences(&texts);
+        let compared: Vec<toml::Table> = knees
+            .iter()
+            .map(|k| super::cohort::knee_values(&k.scenario.text))
+            .collect();
+        let (parameters, values) = super::cohort::differing(&compared);
+        let other_differences = super::cohort::other_differences(&compared);
         let mut document = first.scenario.document();
         let reference = KneeStudy::of(
             &first.scenario.run_study(),
@@ -231,12 +234,17 @@ impl Robustness {
             }
             Knees::Named(scenarios) => {
                 let scenario = &scenarios[knee];
-                let study = KneeStudy::of(
-                    &scenario.run_study(),
-                    scenario,
-                    &self.claims,
-                    &mut scenario.document(),
-                );
+                // The first knee's study is the plan's reference: solved once.
+                let study = if knee == 0 {
+                    self.plan.reference.clone()
+                } else {
+                    KneeStudy::of(
+                        &scenario.run_study(),
+                        scenario,
+                        &self.claims,
+                        &mut scenario.document(),
+                    )
+                };
                 (
                     self.plan.knees[knee].values.clone(),
                     KneeResult::Studied(study),
