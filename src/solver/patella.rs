@@ -473,9 +473,14 @@ impl PatellaProblem {
         } else {
             -range.hi
         };
-        let found = scan_roots(from, range.hi, SCAN_INTERVALS, S_TOLERANCE, |s| {
-            self.g(&frame, s)
-        });
+        let g = |s| self.g(&frame, s);
+        // Without corner contacts a root below 0 is taken only where none is
+        // at or above it, and then only the highest.
+        let found = if self.extended_contact {
+            scan_roots(from, range.hi, SCAN_INTERVALS, S_TOLERANCE, g)
+        } else {
+            scan_roots_or_highest(from, range.hi, SCAN_INTERVALS, S_TOLERANCE, 0.0, g)
+        };
         let middle = 0.5 * self.height;
         let best = found
             .iter()
@@ -487,7 +492,7 @@ impl PatellaProblem {
     }
 }
 
-use super::roots::{bracket_outward, brent, geometric_steps, scan_roots};
+use super::roots::{bracket_outward, brent, geometric_steps, scan_roots, scan_roots_or_highest};
 
 mod lift;
 

@@ -168,31 +168,128 @@ pub fn scan_roots(
     hi: f64,
     intervals: usize,
     x_tol: f64,
-    mut f: impl FnMut(f64) -> f64,
+    f: impl FnMut(f64) -> f64,
 ) -> Vec<f64> {
-    let step = (hi - lo) / intervals as f64;
-    let mut found: Vec<f64> = Vec::new();
-    let mut a = lo;
-    let mut fa = f(a);
-    for i in 1..=intervals {
-        let b = if i == intervals {
-            hi
-        } else {
-            lo + step * i as f64
-        };
-        let fb = f(b);
-        // An exact zero at a scan point shows in two intervals: keep it once.
-        if brackets(fa, fb)
-            && let Some(root) = brent(Bracket { a, fa, b, fb }, x_tol, &mut f)
-            && found
-                .last()
-                .is_none_or(|last| (root - last).abs() > 2.0 * x_tol)
+    LazyScan::new(lo, hi, intervals, f).all_roots(x_tol)
+}
+
+/// What a choice of "a root at or above `pivot` where there is one, else the
+/// highest root" needs of [`scan_roots`] on the same scan: every root it finds
+/// where its highest is at or above `pivot`; otherwise only that highest root
+/// (or none). The same points are evaluated and the same
+/// brackets refined, so the roots are the same to the bit; what is saved is
+/// the scan below the highest root where nothing above `pivot` is found
+/// (docs/model.md §5.1: the patella's contact below the apex).
+pub fn scan_roots_or_highest(
+    lo: f64,
+    hi: f64,
+    intervals: usize,
+    x_tol: f64,
+    pivot: f64,
+    f: impl FnMut(f64) -> f64,
+) -> Vec<f64> {
+    let mut scan = LazyScan::new(lo, hi, intervals, f);
+    // Interval `i` is [point(i − 1), point(i)], as in `scan_roots`; from the
+    // top down, the first root found is the highest.
+    let highest = (1..=intervals)
+        .rev()
+        .find_map(|i| scan.root(i, x_tol).map(|root| (i, root)));
+    match highest {
+        None => return Vec::new(),
+        // A root this close to its interval's lower end could be dropped as
+        // the lower interval's root again: that is left to the whole scan.
+        Some((i, root))
+            if root < pivot && root - scan.point(i - 1) > 2.0 * x_tol && root <= scan.point(i) =>
         {
-            found.push(root);
+            return vec![root];
         }
-        (a, fa) = (b, fb);
+        Some(_) => {}
     }
-    found
+    scan.all_roots(x_tol)
+}
+
+/// The most intervals a [`LazyScan`] holds.
+const MAX_SCAN_INTERVALS: usize = 64;
+
+/// A regular scan whose points are evaluated, and whose brackets refined,
+/// once each and only when asked for.
+struct LazyScan<F> {
+    lo: f64,
+    hi: f64,
+    intervals: usize,
+    step: f64,
+    values: [Option<f64>; MAX_SCAN_INTERVALS + 1],
+    roots: [Option<Option<f64>>; MAX_SCAN_INTERVALS + 1],
+    f: F,
+}
+
+impl<F: FnMut(f64) -> f64> LazyScan<F> {
+    fn new(lo: f64, hi: f64, intervals: usize, f: F) -> Self {
+        assert!(
+            (1..=MAX_SCAN_INTERVALS).contains(&intervals),
+            "a scan of 1 to {MAX_SCAN_INTERVALS} intervals"
+        );
+        Self {
+            lo,
+            hi,
+            intervals,
+            step: (hi - lo) / intervals as f64,
+            values: [None; MAX_SCAN_INTERVALS + 1],
+            roots: [None; MAX_SCAN_INTERVALS + 1],
+            f,
+        }
+    }
+
+    /// The scan's `i`-th point.
+    fn point(&self, i: usize) -> f64 {
+        match i {
+            0 => self.lo,
+            i if i == self.intervals => self.hi,
+            i => self.lo + self.step * i as f64,
+        }
+    }
+
+    fn value(&mut self, i: usize) -> f64 {
+        if let Some(v) = self.values[i] {
+            return v;
+        }
+        let x = self.point(i);
+        let v = (self.f)(x);
+        self.values[i] = Some(v);
+        v
+    }
+
+    /// Every interval's root, in increasing order. An exact zero at a scan
+    /// point shows in two intervals: it is kept once.
+    fn all_roots(&mut self, x_tol: f64) -> Vec<f64> {
+        let mut found: Vec<f64> = Vec::new();
+        for i in 1..=self.intervals {
+            if let Some(root) = self.root(i, x_tol)
+                && found
+                    .last()
+                    .is_none_or(|last| (root - last).abs() > 2.0 * x_tol)
+            {
+                found.push(root);
+            }
+        }
+        found
+    }
+
+    /// The root `scan_roots` refines in interval `i`, if it brackets one.
+    fn root(&mut self, i: usize, x_tol: f64) -> Option<f64> {
+        if let Some(r) = self.roots[i] {
+            return r;
+        }
+        let (fa, fb) = (self.value(i - 1), self.value(i));
+        let (a, b) = (self.point(i - 1), self.point(i));
+        let r = if brackets(fa, fb) {
+            brent(Bracket { a, fa, b, fb }, x_tol, &mut self.f)
+        } else {
+            None
+        };
+        self.roots[i] = Some(r);
+        r
+    }
 }
 
 #[cfg(test)]
@@ -266,5 +363,79 @@ mod tests {
         for (r, e) in roots.iter().zip([-3.0, 0.5, 5.5]) {
             assert!((r - e).abs() < 1e-12);
         }
+    }
+
+    /// The choice the patella's scan makes of `scan_roots`' roots: the one
+    /// at or above the pivot nearest `middle`, else the highest.
+    fn chosen(roots: &[f64], pivot: f64, middle: f64) -> Option<f64> {
+        roots
+            .iter()
+            .copied()
+            .filter(|s| *s >= pivot)
+            .min_by(|x, y| (x - middle).abs().total_cmp(&(y - middle).abs()))
+            .or_else(|| roots.iter().copied().max_by(f64::total_cmp))
+    }
+
+    proptest::proptest! {
+        /// The shortened scan chooses what the whole scan chooses, to the
+        /// bit, and evaluates no point the whole scan does not.
+        #[test]
+        fn the_shortened_scan_chooses_what_the_whole_scan_does(
+            roots in proptest::collection::vec(-12.0..12.0f64, 0..5),
+            gap in proptest::option::of((-12.0..12.0f64, 0.0..4.0f64)),
+            sign in proptest::bool::ANY,
+        ) {
+            // A polynomial with these roots, NaN over a gap where it "cannot
+            // be placed".
+            let f = |x: f64| {
+                if let Some((from, width)) = gap && (from..from + width).contains(&x) {
+                    return f64::NAN;
+                }
+                let p: f64 = roots.iter().map(|r| x - r).product();
+                if sign { p } else { -p }
+            };
+            let mut whole_points = Vec::new();
+            let whole = scan_roots(-10.0, 10.0, 32, 1e-11, |x| {
+                whole_points.push(x);
+                f(x)
+            });
+            let mut short_points = Vec::new();
+            let short = scan_roots_or_highest(-10.0, 10.0, 32, 1e-11, 0.0, |x| {
+                short_points.push(x);
+                f(x)
+            });
+            let (a, b) = (chosen(&whole, 0.0, 3.0), chosen(&short, 0.0, 3.0));
+            proptest::prop_assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
+            proptest::prop_assert!(short_points.iter().all(|x| whole_points.contains(x)));
+        }
+    }
+
+    #[test]
+    fn a_root_at_a_scan_point_is_chosen_as_the_whole_scan_chooses_it() {
+        // -5 is the 8th of 32 points from -10 to 10: an exact zero there.
+        for f in [
+            |x: f64| (x + 5.0) * (x + 9.0),
+            |x: f64| (x + 5.0) * (x - 1.0),
+            |x: f64| x + 5.0,
+        ] {
+            let whole = scan_roots(-10.0, 10.0, 32, 1e-11, f);
+            let short = scan_roots_or_highest(-10.0, 10.0, 32, 1e-11, 0.0, f);
+            assert_eq!(chosen(&whole, 0.0, 3.0), chosen(&short, 0.0, 3.0));
+        }
+    }
+
+    #[test]
+    fn a_scan_below_the_pivot_stops_at_its_highest_root() {
+        let f = |x: f64| (x + 1.3) * (x + 6.2) * (x + 8.7);
+        let mut points = 0;
+        let short = scan_roots_or_highest(-10.0, 10.0, 32, 1e-11, 0.0, |x| {
+            points += 1;
+            f(x)
+        });
+        assert_eq!(short.len(), 1);
+        assert!((short[0] + 1.3).abs() < 1e-10);
+        // Down from the top to -1.3's interval and Brent's steps in it: the
+        // lower roots' intervals are never reached.
+        assert!(points < 33, "{points} points");
     }
 }
