@@ -233,7 +233,7 @@ fn with_values(
         doc.set_number(&axis.path, value, None)
             .map_err(|e| refused(e.to_string()))?;
     }
-    scenario.reparse(&doc.to_string()).map_err(|e| {
+    scenario.reparse_document(&mut doc).map_err(|e| {
         // The axis whose path the scenario names in its complaint, else the first.
         let axis = e
             .field

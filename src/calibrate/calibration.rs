@@ -156,8 +156,10 @@ impl Calibration {
     /// Solves the study with `values` and scores it; `None` where the scenario
     /// rejects the values.
     pub fn evaluate(&self, values: &[f64]) -> Option<Evaluation> {
-        let text = self.document_with(values, None).to_string();
-        let scenario = self.base.reparse(&text).ok()?;
+        let scenario = self
+            .base
+            .reparse_document(&mut self.document_with(values, None))
+            .ok()?;
         let study = scenario.run_study();
         let results: Vec<TargetResult> = self
             .targets

@@ -221,7 +221,7 @@ impl Robustness {
                     doc.set_number(&p.path, v, None)
                         .expect("bounds name numbers of the scenario (checked at load)");
                 }
-                let result = match base.reparse(&doc.to_string()) {
+                let result = match base.reparse_document(&mut doc) {
                     Ok(scenario) => KneeResult::Studied(KneeStudy::of(
                         &scenario.run_study(),
                         &scenario,

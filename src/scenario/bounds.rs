@@ -84,10 +84,39 @@ impl BoundsTable {
 /// its bounds is a warning (a calibration starts from the nearest bound).
 pub fn calibration(
     ck: &Checker<'_>,
+    doc: &mut LazyDocument<'_>,
     raw: &BTreeMap<String, Bounds>,
     warnings: &mut Vec<String>,
 ) -> Result<Vec<FreeParameter>, InputError> {
-    free_parameters(ck, BoundsTable::Calibration, raw, warnings)
+    free_parameters(ck, doc, BoundsTable::Calibration, raw, warnings)
+}
+
+/// The scenario's text as a document, to look its numbers up by path: the
+/// one an edit was made in where there is one, else parsed on first need and
+/// then shared by both tables of bounds.
+pub struct LazyDocument<'a> {
+    given: Option<&'a mut ScenarioDocument>,
+    parsed: Option<ScenarioDocument>,
+}
+
+impl<'a> LazyDocument<'a> {
+    /// `given`, where there is one, holds the text being parsed.
+    pub fn new(given: Option<&'a mut ScenarioDocument>) -> Self {
+        Self {
+            given,
+            parsed: None,
+        }
+    }
+
+    fn get(&mut self, ck: &Checker<'_>) -> Result<&mut ScenarioDocument, InputError> {
+        if let Some(doc) = self.given.as_deref_mut() {
+            return Ok(doc);
+        }
+        if self.parsed.is_none() {
+            self.parsed = Some(ScenarioDocument::parse(ck.file, ck.text)?);
+        }
+        Ok(self.parsed.as_mut().expect("parsed just now"))
+    }
 }
 
 /// Checks a table of bounds (see [`BoundsTable`] for what each allows):
@@ -96,6 +125,7 @@ pub fn calibration(
 /// bounds is a warning.
 pub fn free_parameters(
     ck: &Checker<'_>,
+    doc: &mut LazyDocument<'_>,
     table: BoundsTable,
     raw: &BTreeMap<String, Bounds>,
     warnings: &mut Vec<String>,
@@ -103,7 +133,7 @@ pub fn free_parameters(
     if raw.is_empty() {
         return Ok(Vec::new());
     }
-    let mut doc = ScenarioDocument::parse(ck.file, ck.text)?;
+    let doc = doc.get(ck)?;
     let mut out = Vec::new();
     for (path, bounds) in raw {
         let field = format!("{}.\"{path}\"", table.name());

@@ -126,7 +126,7 @@ impl Scenario {
     /// Parses scenario text. `dir` is where relative gait paths are resolved;
     /// with `None` only the built-in gait data can be named.
     pub fn parse(file: &str, text: &str, dir: Option<&Path>) -> Result<Self, InputError> {
-        Self::parse_inner(file, text, dir, None)
+        Self::parse_inner(file, text, dir, None, None)
     }
 
     /// Loads an edited document as if it were a file in `dir`.
@@ -138,7 +138,15 @@ impl Scenario {
     /// gait data, reusing the gait cycle already read (for a calibration's many
     /// evaluations).
     pub fn reparse(&self, text: &str) -> Result<Self, InputError> {
-        Self::parse_inner(&self.source, text, None, Some(self))
+        Self::parse_inner(&self.source, text, None, Some(self), None)
+    }
+
+    /// [`reparse`](Self::reparse) of an edited document: its text, with its
+    /// numbers looked up in the document itself rather than in the text
+    /// parsed again.
+    pub fn reparse_document(&self, doc: &mut ScenarioDocument) -> Result<Self, InputError> {
+        let text = doc.to_string();
+        Self::parse_inner(&self.source, &text, None, Some(self), Some(doc))
     }
 
     fn parse_inner(
@@ -146,6 +154,7 @@ impl Scenario {
         text: &str,
         dir: Option<&Path>,
         same_gait_as: Option<&Scenario>,
+        document: Option<&mut ScenarioDocument>,
     ) -> Result<Self, InputError> {
         let raw: RawScenario = parse_toml(file, text)?;
         let ck = Checker::new(file, text);
@@ -154,9 +163,15 @@ impl Scenario {
         let normal_activation = knee::normal_activation(&ck, &raw.activation.normal)?;
         let conditions = conditions::conditions(&ck, &raw.conditions)?;
         let subject_mass_kg = knee::subject_mass(&ck, raw.subject.as_ref())?;
-        let calibration = bounds::calibration(&ck, &raw.calibration, &mut warnings)?;
-        let robustness =
-            bounds::free_parameters(&ck, BoundsTable::Robustness, &raw.robustness, &mut warnings)?;
+        let mut doc = bounds::LazyDocument::new(document);
+        let calibration = bounds::calibration(&ck, &mut doc, &raw.calibration, &mut warnings)?;
+        let robustness = bounds::free_parameters(
+            &ck,
+            &mut doc,
+            BoundsTable::Robustness,
+            &raw.robustness,
+            &mut warnings,
+        )?;
         let gait_path = raw.scenario.gait.get_ref().clone();
         let gait = match same_gait_as {
             Some(base) if base.gait_path == gait_path => base.gait.clone(),

@@ -217,7 +217,7 @@ impl App {
     /// in memory: the controls never edit the gait file's name, so the gait
     /// cycle read when the scenario was loaded serves (no file is read).
     pub(super) fn reload(&mut self) -> bool {
-        match self.edited.original.reparse(&self.edited.doc.to_string()) {
+        match self.edited.original.reparse_document(&mut self.edited.doc) {
             Ok(scenario) => {
                 self.solve(scenario);
                 true
