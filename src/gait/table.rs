@@ -109,32 +109,29 @@ impl Header<'_> {
     ) -> Result<f64, InputError> {
         let raw = record.get(index).unwrap_or("");
         let name = &self.names[index];
-        let location = Location {
-            file: self.file.to_string(),
-            line: Some(line),
-            column: Some(index + 1),
+        // Made only for an error: a cell is read for every sample.
+        let error = |message: String| {
+            let location = Location {
+                file: self.file.to_string(),
+                line: Some(line),
+                column: Some(index + 1),
+            };
+            InputError::new(location, Some(name), message)
         };
         let value: f64 = raw.parse().map_err(|_| {
-            InputError::new(
-                location.clone(),
-                Some(name),
-                format!("expected a number, found {}", crate::error::quoted(raw)),
-            )
+            error(format!(
+                "expected a number, found {}",
+                crate::error::quoted(raw)
+            ))
         })?;
         if !value.is_finite() {
-            return Err(InputError::new(
-                location,
-                Some(name),
-                format!(
-                    "expected a finite number, found {}",
-                    crate::error::quoted(raw)
-                ),
-            ));
+            return Err(error(format!(
+                "expected a finite number, found {}",
+                crate::error::quoted(raw)
+            )));
         }
         if let Some(range) = ColumnRange::of(name) {
-            range
-                .check(value, raw)
-                .map_err(|m| InputError::new(location, Some(name), m))?;
+            range.check(value, raw).map_err(error)?;
         }
         Ok(value)
     }
