@@ -56,7 +56,7 @@ fn robustness_knee(c: &mut Criterion) {
     group.sample_size(10);
     group.throughput(Throughput::Elements(10));
     group.bench_function("knee-one-core", |b| {
-        b.iter(|| one.install(|| (0..10).map(|k| study.knee(k)).count()))
+        b.iter(|| one.install(|| (0..10).map(|k| study.knee(k)).collect::<Vec<_>>()))
     });
     group.finish();
 }

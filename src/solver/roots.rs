@@ -176,10 +176,10 @@ pub fn scan_roots(
 /// What a choice of "a root at or above `pivot` where there is one, else the
 /// highest root" needs of [`scan_roots`] on the same scan: every root it finds
 /// where its highest is at or above `pivot`; otherwise only that highest root
-/// (or none). The same points are evaluated and the same
-/// brackets refined, so the roots are the same to the bit; what is saved is
-/// the scan below the highest root where nothing above `pivot` is found
-/// (docs/model.md §5.1: the patella's contact below the apex).
+/// (or none). The same points are evaluated and the same brackets refined, so
+/// the roots are the same to the bit; what is saved is the scan below the
+/// highest root where that root is below `pivot` (docs/model.md §5.2, the
+/// inner root: the patella's contact below the apex).
 pub fn scan_roots_or_highest(
     lo: f64,
     hi: f64,
