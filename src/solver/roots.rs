@@ -162,7 +162,7 @@ pub fn geometric_steps(first: f64, reach: f64) -> impl Iterator<Item = f64> {
 }
 
 /// Every root of `f` found on a regular scan of `[lo, hi]` with `intervals`
-/// intervals, each refined to `x_tol`, in increasing order.
+/// intervals (1 to 64), each refined to `x_tol`, in increasing order.
 pub fn scan_roots(
     lo: f64,
     hi: f64,
@@ -175,11 +175,12 @@ pub fn scan_roots(
 
 /// What a choice of "a root at or above `pivot` where there is one, else the
 /// highest root" needs of [`scan_roots`] on the same scan: every root it finds
-/// where its highest is at or above `pivot`; otherwise only that highest root
-/// (or none). The same points are evaluated and the same brackets refined, so
-/// the roots are the same to the bit; what is saved is the scan below the
-/// highest root where that root is below `pivot` (docs/model.md §5.2, the
-/// inner root: the patella's contact below the apex).
+/// where its highest is at or above `pivot`, or lies within `2 x_tol` of its
+/// interval's lower end; otherwise only that highest root (or none). It
+/// evaluates some of the points the whole scan does and refines some of its
+/// brackets, the same ones, so the roots are the same to the bit; what is saved
+/// is the scan below the highest root where that root is below `pivot`
+/// (docs/model.md §5.4, the inner root: the patella's contact below the apex).
 pub fn scan_roots_or_highest(
     lo: f64,
     hi: f64,
@@ -198,6 +199,8 @@ pub fn scan_roots_or_highest(
         None => return Vec::new(),
         // A root this close to its interval's lower end could be dropped as
         // the lower interval's root again: that is left to the whole scan.
+        // Brent's root lies in its bracket; the choice rests on it, so it is
+        // checked.
         Some((i, root))
             if root < pivot && root - scan.point(i - 1) > 2.0 * x_tol && root <= scan.point(i) =>
         {
@@ -422,6 +425,20 @@ mod tests {
             let short = scan_roots_or_highest(-10.0, 10.0, 32, 1e-11, 0.0, f);
             assert_eq!(chosen(&whole, 0.0, 3.0), chosen(&short, 0.0, 3.0));
         }
+    }
+
+    #[test]
+    fn two_roots_closer_than_twice_the_tolerance_across_a_scan_point_are_chosen_as_one() {
+        // -5 is a scan point; the whole scan keeps the lower root and drops
+        // the upper one as the same root again.
+        let f = |x: f64| (x + 5.0 + 5e-12) * (x + 5.0 - 5e-12);
+        let whole = scan_roots(-10.0, 10.0, 32, 1e-11, f);
+        let short = scan_roots_or_highest(-10.0, 10.0, 32, 1e-11, 0.0, f);
+        assert_eq!(whole.len(), 1, "{whole:?}");
+        assert_eq!(
+            chosen(&whole, 0.0, 3.0).map(f64::to_bits),
+            chosen(&short, 0.0, 3.0).map(f64::to_bits)
+        );
     }
 
     #[test]
