@@ -1,4 +1,4 @@
-//! Interface benchmarks (README: "Speed"): the compensation trade-off's 21
+//! Interface benchmarks (docs/speed.md): the compensation trade-off's 21
 //! studies, and a key handled and a frame drawn while that sweep runs on the
 //! other threads, as it does in the interface; and compare mode: a key and
 //! a frame with two knees shown, and both knees' trade-offs.

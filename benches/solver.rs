@@ -1,5 +1,5 @@
 //! Solver benchmarks: one sample, one whole 70-sample cycle of each knee with the
-//! normal activation, and the whole study (README: "Speed").
+//! normal activation, and the whole study (docs/speed.md).
 
 use std::hint::black_box;
 use std::path::Path;

@@ -1,4 +1,4 @@
-//! Benchmarks of many studies (README: "Speed"): a 21-point sweep of the
+//! Benchmarks of many studies (docs/speed.md): a 21-point sweep of the
 //! 50 % compensation's fraction, and a robustness study of 20 knees, on every
 //! core; and the unit of batch work on one core: a robustness knee (its
 //! scenario built, studied and its claims judged) and one calibration
@@ -47,8 +47,9 @@ fn one_core() -> rayon::ThreadPool {
 }
 
 /// Knees differ in cost (a knee with infeasible samples costs several
-/// times one without), so a robustness knee is timed as the mean of the
-/// run's first ten, one after another on one core.
+/// times one without), so a robustness knee is timed as the ten knees of a
+/// 10-knee run (seed 1), one after another on one core: criterion reports
+/// their time and their rate, a knee a tenth of it.
 fn robustness_knee(c: &mut Criterion) {
     let study = Robustness::new(Scenario::embedded(), ClaimSet::paper(), 10, 1).unwrap();
     let one = one_core();
