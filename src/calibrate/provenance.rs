@@ -48,7 +48,7 @@ impl Provenance {
                 .map_err(|e| format!("--set: {e}"))?;
         }
         scenario
-            .reparse(&doc.to_string())
+            .reparse_document(&mut doc)
             .map_err(|e| format!("after --set: {e}"))
     }
 

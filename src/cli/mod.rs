@@ -258,7 +258,7 @@ impl SetArgs {
                 new: doc.value_text(path)?,
             });
         }
-        let edited = scenario.reparse(&doc.to_string()).map_err(|e| {
+        let edited = scenario.reparse_document(&mut doc).map_err(|e| {
             // A key written in that the scenario does not know is no field.
             let unknown = e
                 .message

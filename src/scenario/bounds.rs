@@ -112,10 +112,11 @@ impl<'a> LazyDocument<'a> {
         if let Some(doc) = self.given.as_deref_mut() {
             return Ok(doc);
         }
-        if self.parsed.is_none() {
-            self.parsed = Some(ScenarioDocument::parse(ck.file, ck.text)?);
-        }
-        Ok(self.parsed.as_mut().expect("parsed just now"))
+        let doc = match self.parsed.take() {
+            Some(doc) => doc,
+            None => ScenarioDocument::parse(ck.file, ck.text)?,
+        };
+        Ok(self.parsed.insert(doc))
     }
 }
 
